@@ -1,0 +1,123 @@
+# DanceNet3D in C++: one project, one static library per module, one `dancenet` binary.
+#
+# Modules are discovered from the source tree: src/<module>/*.cpp becomes the static
+# library dancenet_<module>, tests/<module>/*.cpp becomes the GoogleTest binary
+# test_<module>, bench/*.cpp the Google Benchmark binary. A module's dependencies on
+# other modules are listed once, in DANCENET_MODULE_DEPS below (DESIGN.md's order).
+cmake_minimum_required(VERSION 3.22)
+project(dancenet VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DANCENET_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(DANCENET_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+option(DANCENET_TESTS "Build the GoogleTest suites" ON)
+option(DANCENET_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wno-sign-compare)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O3)
+endif()
+if(DANCENET_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(DANCENET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies (Debian packages; tools/setup installs them) ----------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
+pkg_check_modules(KISSFFT REQUIRED IMPORTED_TARGET kissfft-float)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h PATH_SUFFIXES tinygltf REQUIRED)
+
+# Which external libraries each module links (PUBLIC: its headers may use them).
+set(DANCENET_EXTERNAL_core   Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::KISSFFT)
+set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
+set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# Module → the project modules it uses (a module uses only those above it in DESIGN.md).
+set(DANCENET_MODULES core audio motion model data train eval export)
+set(DANCENET_MODULE_DEPS_audio  core)
+set(DANCENET_MODULE_DEPS_motion core)
+set(DANCENET_MODULE_DEPS_model  core motion)
+set(DANCENET_MODULE_DEPS_data   core audio motion)
+set(DANCENET_MODULE_DEPS_train  core audio motion model data)
+set(DANCENET_MODULE_DEPS_eval   core audio motion model data)
+set(DANCENET_MODULE_DEPS_export core motion)
+
+set(DANCENET_LIBS "")
+foreach(mod IN LISTS DANCENET_MODULES)
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${mod}/*.cpp)
+  if(NOT srcs)
+    continue()
+  endif()
+  add_library(dancenet_${mod} STATIC ${srcs})
+  target_include_directories(dancenet_${mod} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                             PRIVATE ${CLI11_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
+  target_link_libraries(dancenet_${mod} PUBLIC ${DANCENET_EXTERNAL_${mod}} Eigen3::Eigen nlohmann_json::nlohmann_json)
+  foreach(dep IN LISTS DANCENET_MODULE_DEPS_${mod})
+    if(TARGET dancenet_${dep})
+      target_link_libraries(dancenet_${mod} PUBLIC dancenet_${dep})
+    endif()
+  endforeach()
+  target_compile_definitions(dancenet_${mod} PUBLIC DANCENET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  list(APPEND DANCENET_LIBS dancenet_${mod})
+endforeach()
+
+# ---- the command-line binary ----------------------------------------------------------
+# CLI sources are compiled straight into the executable (not a static library), so each
+# subcommand file's self-registration object is always linked in.
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(dancenet ${cli_srcs})
+target_include_directories(dancenet PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src
+                           ${CLI11_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
+target_link_libraries(dancenet PRIVATE ${DANCENET_LIBS})
+
+# ---- tests ----------------------------------------------------------------------------
+if(DANCENET_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  foreach(mod IN LISTS DANCENET_MODULES ITEMS e2e)
+    file(GLOB tsrcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${mod}/*.cpp)
+    if(NOT tsrcs)
+      continue()
+    endif()
+    add_executable(test_${mod} ${tsrcs})
+    target_include_directories(test_${mod} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src
+                               ${TINYGLTF_INCLUDE_DIR})
+    target_link_libraries(test_${mod} PRIVATE ${DANCENET_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_${mod} PRIVATE
+      DANCENET_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+      DANCENET_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+      DANCENET_BINARY="$<TARGET_FILE:dancenet>")
+    add_dependencies(test_${mod} dancenet)
+    gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${mod})
+  endforeach()
+endif()
+
+# ---- micro-benchmarks -----------------------------------------------------------------
+if(DANCENET_BENCH)
+  file(GLOB bsrcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  if(bsrcs)
+    find_package(benchmark REQUIRED)
+    add_executable(dancenet_bench ${bsrcs})
+    target_include_directories(dancenet_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(dancenet_bench PRIVATE ${DANCENET_LIBS} benchmark::benchmark)
+  endif()
+endif()
