@@ -1,0 +1,92 @@
+// `dancenet bench KIND`: runs one registered benchmark kind and prints its figures,
+// as a table or (with --json) as DESIGN.md's object
+// {"kind", "config", "cpp_ms", "reference_ms", "ratio", "peak_rss_mb"}.
+#include "cli/bench.hpp"
+
+#include "cli/command.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+namespace dancenet::cli {
+namespace {
+
+struct Kind {
+  std::string description;
+  std::function<BenchResult(const BenchOptions&)> run;
+};
+
+std::map<std::string, Kind>& kinds() {
+  static std::map<std::string, Kind> k;
+  return k;
+}
+
+double peak_rss_mb() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0;  // Linux reports kilobytes
+}
+
+const Command command{
+    "bench", "Time the C++ work (and the reference beside it, when available)", kBench,
+    [](CLI::App& sub) -> Runner {
+      auto kind = std::make_shared<std::string>();
+      auto opts = std::make_shared<BenchOptions>();
+      auto json = std::make_shared<bool>(false);
+      std::vector<std::string> names;
+      for (auto& [name, k] : kinds()) names.push_back(name);
+      sub.add_option("kind", *kind, "What to time")->required()->check(CLI::IsMember(names));
+      sub.add_option("--config", opts->config, "Model config JSON (kinds that use a model)");
+      sub.add_option("--repeats", opts->repeats, "Timed runs; the median is reported")
+          ->check(CLI::Range(1, 1000));
+      sub.add_flag("--no-reference", [opts](int64_t) { opts->reference = false; },
+                   "Skip the reference implementation");
+      sub.add_flag("--json", *json, "Print one JSON object");
+      return [=] {
+        BenchResult r = kinds().at(*kind).run(*opts);
+        nlohmann::json out = {{"kind", *kind},
+                              {"config", opts->config.empty() ? nullptr : nlohmann::json(opts->config)},
+                              {"cpp_ms", r.cpp_ms},
+                              {"reference_ms", nullptr},
+                              {"ratio", nullptr},
+                              {"peak_rss_mb", peak_rss_mb()}};
+        if (r.reference_ms) {
+          out["reference_ms"] = *r.reference_ms;
+          out["ratio"] = r.cpp_ms / *r.reference_ms;
+        }
+        for (auto& [k, v] : r.details.items()) out[k] = v;
+        if (*json) {
+          std::printf("%s\n", out.dump().c_str());
+        } else {
+          for (auto& [k, v] : out.items()) std::printf("%-14s %s\n", k.c_str(), v.dump().c_str());
+        }
+        return 0;
+      };
+    }};
+
+}  // namespace
+
+BenchKind::BenchKind(std::string name, std::string description,
+                     std::function<BenchResult(const BenchOptions&)> run) {
+  kinds()[std::move(name)] = {std::move(description), std::move(run)};
+}
+
+double time_median_ms(int repeats, const std::function<void()>& work) {
+  work();  // warm-up: caches, lazy allocations, thread pools
+  std::vector<double> ms;
+  for (int i = 0; i < repeats; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    work();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace dancenet::cli

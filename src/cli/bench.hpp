@@ -1,0 +1,37 @@
+// Kinds of `dancenet bench`: each benchmark kind lives in its own file and registers
+// itself with a file-scope `BenchKind`, as subcommands do with `Command`.
+//
+// A kind measures the C++ work and, where a reference implementation is available on
+// this machine (the PyTorch reference, a numpy script), the same work there in the same
+// invocation, so the ratio compares like with like.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace dancenet::cli {
+
+struct BenchOptions {
+  std::string config;      // --config FILE (empty: the kind's default)
+  int repeats = 5;         // --repeats: timed runs; the median is reported
+  bool reference = true;   // --no-reference skips the reference run
+};
+
+struct BenchResult {
+  double cpp_ms = 0;                     // median wall time of the C++ work
+  std::optional<double> reference_ms;    // the reference's time for the same work
+  nlohmann::json details = nlohmann::json::object();  // kind-specific figures
+};
+
+struct BenchKind {
+  BenchKind(std::string name, std::string description,
+            std::function<BenchResult(const BenchOptions&)> run);
+};
+
+// Median wall time in milliseconds of `repeats` calls of `work` (after one warm-up call).
+double time_median_ms(int repeats, const std::function<void()>& work);
+
+}  // namespace dancenet::cli
