@@ -103,7 +103,7 @@ if(DANCENET_TESTS)
                                ${TINYGLTF_INCLUDE_DIR})
     target_link_libraries(test_${mod} PRIVATE ${DANCENET_LIBS} GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${mod} PRIVATE
-      DANCENET_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+      DANCENET_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/fixtures"
       DANCENET_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
       DANCENET_BINARY="$<TARGET_FILE:dancenet>")
     add_dependencies(test_${mod} dancenet)
