@@ -39,10 +39,22 @@ namespace dancenet::core {
   X(gelu, "gelu", ops_elementwise.cpp)             \
   X(matmul, "matmul", ops_matmul.cpp)              \
   X(bmm, "bmm", ops_matmul.cpp)                    \
+  X(linear, "linear", ops_linear.cpp)              \
+  X(joint_linear, "joint_linear", ops_linear.cpp)  \
+  X(transpose, "transpose", ops_shape.cpp)         \
+  X(concat, "concat", ops_shape.cpp)               \
+  X(narrow, "narrow", ops_shape.cpp)               \
+  X(index_select, "index_select", ops_shape.cpp)   \
   X(sum, "sum", ops_reduce.cpp)                    \
   X(mean, "mean", ops_reduce.cpp)                  \
   X(sum_all, "sum_all", ops_reduce.cpp)            \
-  X(mean_all, "mean_all", ops_reduce.cpp)
+  X(mean_all, "mean_all", ops_reduce.cpp)          \
+  X(softmax, "softmax", ops_nn.cpp)                \
+  X(log_softmax, "log_softmax", ops_nn.cpp)        \
+  X(layer_norm, "layer_norm", ops_nn.cpp)          \
+  X(dropout, "dropout", ops_nn.cpp)                \
+  X(mse_loss, "mse_loss", ops_loss.cpp)            \
+  X(bce_with_logits, "bce_with_logits", ops_loss.cpp)
 
 // ---- element-wise, with broadcasting ---------------------------------------------------
 Tensor add(const Tensor& a, const Tensor& b);  // broadcast(a, b) → out
@@ -69,6 +81,26 @@ Tensor matmul(const Tensor& a, const Tensor& b, bool transpose_b = false);
 // Batched: [B, M, K] × [B, K, N] → [B, M, N] (or b [B, N, K] with transpose_b).
 Tensor bmm(const Tensor& a, const Tensor& b, bool transpose_b = false);
 
+// ---- fused affine layers ---------------------------------------------------------------
+// x [..., in], weight [out, in] (PyTorch's layout), bias [out] or undefined → [..., out]
+Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias = Tensor());
+// One linear layer per joint, joint-major: x [J, N, in], weight [J, out, in], bias [J, out]
+// or undefined → [J, N, out] with y[j] = x[j] W[j]ᵀ + b[j]. One GEMM per joint, joints
+// spread over threads (bit-identical for any thread count).
+Tensor joint_linear(const Tensor& x, const Tensor& weight, const Tensor& bias = Tensor());
+
+// ---- moving values ---------------------------------------------------------------------
+// Swap two axes: [.., a, .., b, ..] → [.., b, .., a, ..] (a copy; any two of up to 4 axes).
+Tensor transpose(const Tensor& x, int axis0, int axis1);
+// Join along `axis`; all other dims must match: [.., n_k, ..] → [.., Σ n_k, ..].
+Tensor concat(const std::vector<Tensor>& parts, int axis);
+// Indices [start, start + length) of `axis` (a copy; see Tensor::slice for a view on axis 0).
+Tensor narrow(const Tensor& x, int axis, int64_t start, int64_t length);
+// Cut `axis` into consecutive pieces of the given sizes (they must add up to the dim).
+std::vector<Tensor> split(const Tensor& x, const std::vector<int64_t>& sizes, int axis);
+// Gather whole slices: out[.., k, ..] = x[.., indices[k], ..]; repeated indices allowed.
+Tensor index_select(const Tensor& x, int axis, const std::vector<int64_t>& indices);
+
 // ---- reductions ------------------------------------------------------------------------
 // Over one axis: [.., n, ..] → [.., ..] (or [.., 1, ..] with keepdim).
 Tensor sum(const Tensor& a, int axis, bool keepdim = false);
@@ -76,6 +108,26 @@ Tensor mean(const Tensor& a, int axis, bool keepdim = false);
 // Over everything → shape {}.
 Tensor sum_all(const Tensor& a);
 Tensor mean_all(const Tensor& a);
+
+// ---- fused network ops ------------------------------------------------------------------
+// Over the last axis: [..., D] → [..., D]. `mask` (optional, no grad) is added to x before
+// normalising and broadcasts to x with the same last dim, e.g. [L, L] for [B, H, L, L];
+// use -inf (or a large negative number) to exclude entries. A row that is entirely -inf
+// gives zeros (softmax) / -inf (log_softmax), never NaN.
+Tensor softmax(const Tensor& x, const Tensor& mask = Tensor());
+Tensor log_softmax(const Tensor& x, const Tensor& mask = Tensor());
+// (x − mean) / sqrt(var + eps) · γ + β over the last axis (biased var, as torch).
+// x [..., D]; gamma, beta [D], or [J, D] for per-joint parameters when x is [J, ..., D].
+Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, float eps = 1e-5f);
+class Rng;
+// Inverted dropout with probability p in [0, 1), mask drawn from `rng` (deterministic for a
+// seed). Returns x itself when !training or p == 0.
+Tensor dropout(const Tensor& x, float p, Rng& rng, bool training = true);
+
+// ---- losses (mean over all elements → shape {}) ----------------------------------------
+Tensor mse_loss(const Tensor& prediction, const Tensor& target);  // same shapes
+// Binary cross-entropy on logits, numerically stable for any |z|; target in [0, 1].
+Tensor bce_with_logits(const Tensor& logits, const Tensor& target);
 
 // ---- operators, for readable formulas --------------------------------------------------
 inline Tensor operator+(const Tensor& a, const Tensor& b) { return add(a, b); }
