@@ -1,0 +1,65 @@
+// Adam (exactly torch.optim.Adam of torch 1.13, Debian's, without weight decay or amsgrad) and the step-wise
+// learning-rate schedule (torch's MultiStepLR).
+#pragma once
+
+#include "dancenet/core/tensor.hpp"
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dancenet::core {
+
+class ParameterStore;
+
+// Double, as Python floats are in torch: the coefficients are formed in double and rounded
+// to float once, so the update matches torch's bit for bit where its kernels allow.
+struct AdamOptions {
+  double lr = 1e-3;
+  double beta1 = 0.9;
+  double beta2 = 0.999;
+  double eps = 1e-8;
+};
+
+// Per parameter p with gradient g, at step t (1-based):
+//   m ← β1 m + (1 − β1) g            v ← β2 v + (1 − β2) g²
+//   p ← p + (−lr / (1 − β1ᵗ)) · m / (sqrt(v) / sqrt(1 − β2ᵗ) + eps)
+// in float32, in this order, as torch computes it. Parameters without a gradient are skipped
+// (their moments do not move), as in torch.
+class Adam {
+ public:
+  Adam(const ParameterStore& params, AdamOptions options);
+  Adam(std::vector<std::pair<std::string, Tensor>> params, AdamOptions options);
+
+  void step();
+  void zero_grad();
+  double lr() const { return options_.lr; }
+  void set_lr(double lr) { options_.lr = lr; }
+  const AdamOptions& options() const { return options_; }
+  int64_t steps() const { return step_; }
+
+  // The moments as named tensors ("<name>.exp_avg", "<name>.exp_avg_sq") plus the step
+  // count, for checkpoints; load_state() restores them (shapes and names must match).
+  std::vector<std::pair<std::string, Tensor>> state() const;
+  void load_state(const std::vector<std::pair<std::string, Tensor>>& state, int64_t steps);
+
+ private:
+  struct Slot {
+    std::string name;
+    Tensor param, exp_avg, exp_avg_sq;
+  };
+  std::vector<Slot> slots_;
+  AdamOptions options_;
+  int64_t step_ = 0;
+};
+
+// lr(step) = base_lr · gamma^(number of milestones ≤ step), for step = optimiser steps taken.
+struct StepLR {
+  double base_lr = 1e-3;
+  double gamma = 0.1;
+  std::vector<int64_t> milestones;
+  double lr_at(int64_t step) const;
+};
+
+}  // namespace dancenet::core
