@@ -1,0 +1,79 @@
+// Results do not depend on the thread count: bit-for-bit for element-wise ops, reductions,
+// softmax, layer norm, joint_linear, bmm and the RNG; within 1e-6 for one large GEMM (Eigen
+// picks its blocking by thread count).
+#include "dancenet/core/ops.hpp"
+#include "dancenet/core/rng.hpp"
+#include "dancenet/core/threads.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+namespace dancenet::core {
+namespace {
+
+// Runs `work` (returns the tensors to compare) with 1 and then 2 threads.
+std::pair<std::vector<Tensor>, std::vector<Tensor>> with_1_and_2_threads(const std::function<std::vector<Tensor>()>& work) {
+  const int before = num_threads();
+  set_num_threads(1);
+  auto one = work();
+  set_num_threads(2);
+  auto two = work();
+  set_num_threads(before);
+  return {one, two};
+}
+
+std::vector<Tensor> big_graph() {
+  Rng rng(11);
+  // Sizes above kParallelMinElements, so the OpenMP paths really run.
+  Tensor x = rng.normal({8, 64, 256}).requires_grad_();
+  Tensor gamma = rng.normal({256}).requires_grad_(), beta = rng.normal({256}).requires_grad_();
+  Tensor w = rng.normal({8, 64, 256}, 0, 0.05f).requires_grad_();
+  Tensor jb = rng.normal({8, 64}).requires_grad_();
+  Tensor h = gelu(layer_norm(x, gamma, beta));
+  Tensor j = joint_linear(h, w, jb);                       // [8, 64, 64]
+  Tensor s = softmax(bmm(j, j, true));                     // [8, 64, 64]
+  Tensor loss = add(mean_all(mul(tanh(h), sigmoid(h))), sum_all(mul(s, j)));
+  loss = add(loss, mean_all(sum(exp(mul_scalar(h, 0.1f)), 1)));
+  Rng drop(3);
+  loss = add(loss, mean_all(dropout(h, 0.2f, drop)));
+  loss.backward();
+  return {loss, h.detach(), s.detach(), x.grad(), gamma.grad(), beta.grad(), w.grad(), jb.grad(),
+          rng.uniform({1 << 17}), rng.normal({1 << 17})};
+}
+
+TEST(Threads, BitIdenticalForOneAndTwoThreads) {
+  auto [one, two] = with_1_and_2_threads(big_graph);
+  for (size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one[i].numel(), two[i].numel());
+    EXPECT_EQ(std::memcmp(one[i].data(), two[i].data(), sizeof(float) * one[i].numel()), 0) << "tensor " << i;
+  }
+}
+
+TEST(Threads, LargeGemmAgreesWithin1e6) {
+  auto [one, two] = with_1_and_2_threads([] {
+    Rng rng(12);
+    Tensor a = rng.uniform({512, 256}, -1, 1), b = rng.uniform({1024, 256}, -1, 1);
+    return std::vector<Tensor>{matmul(a, b, true)};
+  });
+  double worst = 0;
+  for (int64_t i = 0; i < one[0].numel(); ++i)
+    worst = std::max(worst, std::abs(double(one[0].data()[i]) - two[0].data()[i]) / std::max(1.0, std::abs(double(one[0].data()[i]))));
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(Threads, RngIsCounterBased) {
+  // The same numbers whether drawn in one fill or element by element.
+  Rng a(42), b(42);
+  Tensor t = a.normal({1000});
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(b.normal(), t.data()[i]);
+  EXPECT_EQ(a.counter(), 1000u);
+  Rng c(43);
+  EXPECT_NE(c.normal(), Rng(42).normal());
+  EXPECT_THROW(set_num_threads(0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dancenet::core
