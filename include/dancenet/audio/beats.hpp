@@ -1,0 +1,61 @@
+// Tempo estimation and beat tracking on an onset envelope (Ellis 2007, "Beat Tracking by
+// Dynamic Programming"), and the beat F-measure used to score trackers.
+//
+// Frames are the analysis frames of features.hpp (≈ 43.07 per second); times are seconds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace dancenet::audio {
+
+struct TempoOptions {
+  double prior_bpm = 120.0;    // centre of the log-normal tempo prior
+  double prior_octaves = 1.0;  // its standard deviation, in octaves
+  double min_bpm = 30.0, max_bpm = 320.0;
+  double window_s = 8.0;       // local autocorrelation window (librosa's ac_size)
+};
+
+struct TempoEstimate {
+  double bpm = 0;      // 0 when the envelope shows no periodicity
+  double clarity = 0;  // how much the best lag's autocorrelation stands out, 0..1
+};
+
+// Tempo of an onset envelope: the mean over 8 s windows (1 s apart, Hann weighted) of the
+// normalised local autocorrelation, weighted by the log-normal prior; the period is chosen
+// by Ellis's duple/triple rule (a lag also scores half (duple) or a third (triple) of the
+// weighted autocorrelation at twice / three times itself), refined to a fraction of a frame.
+TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions& opt = {});
+
+struct BeatOptions {
+  TempoOptions tempo;
+  double tightness = 100.0;  // Ellis's α: how strongly beat spacing is held to the period
+  bool trim = true;          // drop weak beats at the start and end
+  double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
+  // Every other tracked beat weaker than this fraction of the others (mean onset peak)
+  // means a subdivision was tracked: the strong beats are kept at half the tempo.
+  double subdivision_ratio = 0.65;
+};
+
+struct BeatTrack {
+  double tempo_bpm = 0;
+  std::vector<double> beats;  // seconds, increasing
+  std::vector<int> frames;    // the same beats as frame indices
+};
+
+// Ellis's dynamic programme: local score = the normalised onset envelope smoothed with a
+// Gaussian of the period's width; each frame's cumulative score adds the best predecessor
+// between 2 and 1/2 periods back, penalised by −tightness·log(Δ/period)²; the path is
+// backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
+// below half the RMS of the beats' onsets are removed from both ends; then the subdivision
+// check (BeatOptions::subdivision_ratio) may halve the tempo. A silent or beatless
+// envelope gives no beats and tempo 0.
+BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {});
+
+// mir_eval's beat.f_measure: beats within ±window s of each other are matched one to one
+// (each reference beat to at most one estimate); F = 2PR/(P+R). As in mir_eval, beats
+// before min_time (default 5 s) are ignored in both lists; F is 0 if either list is empty.
+double beat_f_measure(const std::vector<double>& reference, const std::vector<double>& estimated,
+                      double window = 0.07, double min_time = 5.0);
+
+}  // namespace dancenet::audio

@@ -1,0 +1,81 @@
+// Frame features of a signal: STFT power → log-mel, MFCC, Δ, ΔΔ, log energy, chroma, and
+// the onset-strength envelope the beat tracker reads.
+//
+// Conventions (constants.hpp): 22050 Hz, periodic Hann window, n_fft 2048, hop 512,
+// centred frames with zero padding of n_fft/2 on both sides (librosa ≥ 0.10's stft
+// default), so a signal of N samples has T = 1 + N/512 frames and frame t is centred at
+// t·512 samples (t·512/22050 s).
+//
+//   power      |X_t(k)|², k = 0..1024, from KissFFT's real FFT
+//   log-mel    power_to_db of the 40-band Slaney mel spectrogram as librosa: 10·log10(max(1e-10, S)),
+//              ref 1.0, then floored at (max over the whole signal − 80 dB)
+//   MFCC       DCT-II, orthonormal, of the log-mel over bands; coefficients 0..12
+//   Δ, ΔΔ      Savitzky–Golay derivatives (width 9, polynomial order 1 resp. 2, edges fitted
+//              with the polynomial of the first/last 9 frames) = librosa.feature.delta
+//   log energy ln(1e-10 + Σ_n (w[n]·x_t[n])²), the windowed frame's energy
+//   chroma     12-bin chroma filterbank (filters.hpp) · power, each frame divided by its
+//              maximum (librosa chroma_stft, norm=inf, tuning 0); an all-zero frame stays 0
+//   onset      o[t] = mean over bands of max(0, L[t−2] − L[t−3]) of the log-mel L, zero for
+//              t < 3 (the first difference, delayed by n_fft/(2·hop) frames so a peak sits at
+//              the onset's time, as librosa.onset.onset_strength with center=True)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dancenet/audio/constants.hpp"
+#include "dancenet/audio/filters.hpp"
+
+namespace dancenet::audio {
+
+// Everything the analysis of one signal yields. T = number of frames.
+struct Analysis {
+  Matrix log_mel;            // T × 40, dB
+  Matrix frames;             // T × 52: [MFCC 13 | Δ 13 | ΔΔ 13 | log energy 1 | chroma 12]
+  std::vector<float> onset;  // T, onset strength (dB per band, ≥ 0)
+  size_t samples = 0;        // length of the analysed 22050 Hz signal
+  double duration() const { return double(samples) / kSampleRate; }
+  int num_frames() const { return int(frames.rows()); }
+};
+
+// Time (s) of the centre of frame t.
+inline double frame_time(int t) { return double(t) * kHop / kSampleRate; }
+
+// Streaming analysis: push the 22050 Hz signal in pieces of any size, then finish().
+// Memory: 53 floats per frame plus fixed buffers, so an hour costs ≈ 35 MB here.
+class FrameAnalyzer {
+ public:
+  FrameAnalyzer();
+  ~FrameAnalyzer();
+  FrameAnalyzer(const FrameAnalyzer&) = delete;
+  FrameAnalyzer& operator=(const FrameAnalyzer&) = delete;
+
+  void push(const float* samples, size_t count);
+  // Analyses the frames left (the end is zero padded) and computes the features. A signal
+  // shorter than one hop still yields one frame. Call once.
+  Analysis finish();
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+// Analyses a whole 22050 Hz signal (same results as streaming it).
+Analysis analyze(const std::vector<float>& samples);
+
+// Decodes `path` (any format, rate, channel count; see io.hpp) and analyses it as it is
+// decoded: the decoded signal is never held whole, so an hour stays well under 100 MB.
+Analysis analyze_file(const std::string& path);
+
+// The pieces finish() is built from, public for tests and for other callers:
+// librosa.power_to_db (ref 1, amin 1e-10, top_db 80) of a power matrix, in place.
+void power_to_db(Matrix& power, float top_db = 80.0f);
+// DCT-II (orthonormal) of each row of `log_mel`, first n_coeffs coefficients: T × n_coeffs.
+Matrix mfcc_from_log_mel(const Matrix& log_mel, int n_coeffs = kMfcc);
+// Savitzky–Golay derivative of `order` (1 or 2) along rows (time), width 9 (odd, ≥ 3).
+// Fewer than `width` frames: the polynomial is fitted to all frames (0 if too few).
+Matrix delta(const Matrix& x, int order, int width = kDeltaWidth);
+// The onset envelope of a log-mel matrix (see the header comment).
+std::vector<float> onset_strength(const Matrix& log_mel);
+
+}  // namespace dancenet::audio

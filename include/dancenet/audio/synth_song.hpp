@@ -1,0 +1,34 @@
+// A synthetic song with known beats: drums (kick, snare, hi-hat), bass and chords, at a
+// given tempo and metre, optionally with leading silence, swing and noise.
+//
+// Used by the beat-tracker tests (ground truth for the F-measure), by `dancenet bench
+// features`, and by anyone who needs music whose beats are known exactly. Deterministic
+// for a given seed.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace dancenet::audio {
+
+struct SongSpec {
+  double bpm = 120.0;
+  int beats_per_bar = 4;        // 4 (kick 1 & 3, snare 2 & 4) or 3 (waltz: kick 1, snare 2 & 3)
+  double seconds = 30.0;        // length of the music (after the leading silence)
+  double leading_silence = 0.0; // seconds of silence before the first beat
+  double swing = 0.5;           // where the off-beat eighth falls in the beat: 0.5 straight, 0.667 swung
+  double noise_db = -INFINITY;  // white noise level relative to full scale (RMS, dBFS)
+  int sample_rate = 22050;
+  uint64_t seed = 1;
+};
+
+struct SynthSong {
+  std::vector<float> samples;  // mono, in [-1, 1]
+  int sample_rate = 22050;
+  std::vector<double> beats;   // seconds, the quarter-note (tactus) grid of the music
+};
+
+SynthSong make_song(const SongSpec& spec);
+
+}  // namespace dancenet::audio

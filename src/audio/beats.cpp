@@ -1,0 +1,234 @@
+// Tempo estimation (windowed autocorrelation, log-normal prior, Ellis's duple/triple rule),
+// Ellis's dynamic-programming beat tracker, and the beat F-measure.
+#include "dancenet/audio/beats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "dancenet/audio/features.hpp"
+
+namespace dancenet::audio {
+namespace {
+
+// Mean over windows of the local autocorrelation, each normalised by its lag-0 value.
+std::vector<double> mean_local_autocorrelation(const std::vector<float>& onset, int win) {
+  const int T = int(onset.size()), half = win / 2;
+  const int step = std::max(1, int(std::lround(kFrameRate)));
+  std::vector<double> w(win), seg(win), ac(win, 0.0), acc(win, 0.0);
+  for (int i = 0; i < win; ++i) w[i] = 0.5 - 0.5 * std::cos(2.0 * M_PI * i / win);
+  int used = 0;
+  for (int centre = 0; centre < std::max(T, 1); centre += step) {
+    for (int i = 0; i < win; ++i) {
+      int t = centre - half + i;
+      seg[i] = (t >= 0 && t < T) ? w[i] * onset[t] : 0.0;
+    }
+    for (int lag = 0; lag < win; ++lag) {
+      double s = 0;
+      for (int i = lag; i < win; ++i) s += seg[i] * seg[i - lag];
+      ac[lag] = s;
+    }
+    if (ac[0] <= 1e-12) continue;
+    for (int lag = 0; lag < win; ++lag) acc[lag] += ac[lag] / ac[0];
+    ++used;
+  }
+  if (used > 0)
+    for (double& v : acc) v /= used;
+  return acc;
+}
+
+double value_at(const std::vector<double>& x, int i) {
+  return (i >= 0 && i < int(x.size())) ? x[i] : 0.0;
+}
+
+}  // namespace
+
+TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions& opt) {
+  TempoEstimate est;
+  const int win = std::max(16, int(opt.window_s * kFrameRate));
+  std::vector<double> ac = mean_local_autocorrelation(onset, win);
+  if (ac[0] <= 0) return est;
+  const double fps = kFrameRate;
+  const int lag_lo = std::max(1, int(std::ceil(60.0 * fps / opt.max_bpm)));
+  const int lag_hi = std::min(win - 1, int(std::floor(60.0 * fps / opt.min_bpm)));
+  if (lag_lo >= lag_hi) return est;
+
+  // Prior-weighted autocorrelation (Ellis's TPS), zero outside the allowed lags.
+  std::vector<double> tps(win, 0.0);
+  for (int lag = lag_lo; lag <= lag_hi; ++lag) {
+    double octaves = std::log2(60.0 * fps / lag / opt.prior_bpm) / opt.prior_octaves;
+    tps[lag] = std::exp(-0.5 * octaves * octaves) * std::max(0.0, ac[lag]);
+  }
+  auto at = [&](int i) { return value_at(tps, i); };
+  std::vector<double> score(win, 0.0);
+  for (int lag = lag_lo; lag <= lag_hi; ++lag) {
+    double duple = at(lag) + 0.5 * at(2 * lag) + 0.25 * (at(2 * lag - 1) + at(2 * lag + 1));
+    double triple = at(lag) + (at(3 * lag) + at(3 * lag - 1) + at(3 * lag + 1)) / 3.0;
+    score[lag] = std::max(duple, triple);
+  }
+  int best = int(std::max_element(score.begin() + lag_lo, score.begin() + lag_hi + 1) - score.begin());
+  if (score[best] <= 0) return est;
+  double period = best;
+  if (best > lag_lo && best < lag_hi) {  // parabolic refinement of the peak
+    double a = score[best - 1], b = score[best], c = score[best + 1];
+    double den = a - 2 * b + c;
+    if (den < 0) period += std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
+  }
+  est.bpm = 60.0 * fps / period;
+  // Clarity: the best lag's autocorrelation above the median over the allowed lags.
+  std::vector<double> range(ac.begin() + lag_lo, ac.begin() + lag_hi + 1);
+  std::nth_element(range.begin(), range.begin() + range.size() / 2, range.end());
+  double median = range[range.size() / 2];
+  est.clarity = std::clamp((ac[best] - median) / std::max(1e-9, 1.0 - median), 0.0, 1.0);
+  return est;
+}
+
+BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt) {
+  BeatTrack out;
+  const int T = int(onset.size());
+  if (T < 4) return out;
+  // Normalise by the standard deviation (the DP's penalty is in these units).
+  double mean = std::accumulate(onset.begin(), onset.end(), 0.0) / T, var = 0;
+  for (float v : onset) var += (v - mean) * (v - mean);
+  const double sd = std::sqrt(var / (T - 1));
+  if (!(sd > 1e-9)) return out;
+  TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
+  if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
+
+  const double period = 60.0 * kFrameRate / tempo.bpm;
+  const int p = std::max(1, int(std::lround(period)));
+  // Local score: onsets smoothed with a Gaussian of σ = period/32 (Ellis; librosa).
+  std::vector<double> local(T, 0.0);
+  {
+    std::vector<double> g(2 * p + 1);
+    for (int k = -p; k <= p; ++k) g[k + p] = std::exp(-0.5 * std::pow(k * 32.0 / period, 2));
+    for (int t = 0; t < T; ++t) {
+      double s = 0;
+      for (int k = -p; k <= p; ++k) {
+        int i = t + k;
+        if (i >= 0 && i < T) s += g[k + p] * onset[i] / sd;
+      }
+      local[t] = s;
+    }
+  }
+  const double local_max = *std::max_element(local.begin(), local.end());
+
+  // The dynamic programme.
+  const int back_far = int(std::lround(2 * period)), back_near = std::max(1, int(std::lround(period / 2)));
+  std::vector<double> penalty(back_far + 1, 0.0);
+  for (int d = back_near; d <= back_far; ++d) penalty[d] = -opt.tightness * std::pow(std::log(d / period), 2);
+  std::vector<double> cum(T);
+  std::vector<int> backlink(T, -1);
+  bool first_beat = true;
+  for (int t = 0; t < T; ++t) {
+    double best = -INFINITY;
+    int arg = -1;
+    for (int d = back_near; d <= back_far; ++d) {
+      // A predecessor before the start contributes only its penalty (as librosa).
+      double c = penalty[d] + (t - d >= 0 ? cum[t - d] : 0.0);
+      if (c > best) best = c, arg = t - d;
+    }
+    cum[t] = local[t] + best;
+    // Until the music starts (local score ≥ 1% of its maximum) nothing links back.
+    if (first_beat && local[t] < 0.01 * local_max) {
+      backlink[t] = -1;
+    } else {
+      backlink[t] = arg >= 0 ? arg : -1;
+      first_beat = false;
+    }
+  }
+
+  // The last beat: the latest local maximum of the cumulative score above half the median
+  // of all its local maxima.
+  std::vector<int> maxima;
+  for (int t = 0; t < T; ++t) {
+    bool left = t == 0 || cum[t] > cum[t - 1], right = t == T - 1 || cum[t] >= cum[t + 1];
+    if (left && right) maxima.push_back(t);
+  }
+  if (maxima.empty()) return out;
+  std::vector<double> mvals;
+  for (int t : maxima) mvals.push_back(cum[t]);
+  std::nth_element(mvals.begin(), mvals.begin() + mvals.size() / 2, mvals.end());
+  double median = mvals[mvals.size() / 2];
+  if (mvals.size() % 2 == 0) {  // numpy's median averages the two middle values
+    double lower = *std::max_element(mvals.begin(), mvals.begin() + mvals.size() / 2);
+    median = 0.5 * (median + lower);
+  }
+  int last = -1;
+  for (int t : maxima)
+    if (2 * cum[t] > median) last = t;
+  if (last < 0) return out;
+
+  std::vector<int> beats;
+  for (int b = last; b >= 0; b = backlink[b]) beats.push_back(b);
+  std::reverse(beats.begin(), beats.end());
+
+  if (opt.trim && !beats.empty()) {
+    // Onset strength at the beats, smoothed over neighbouring beats with a 5-point Hann
+    // window; weak beats at either end (below half the RMS) are dropped.
+    const double h[5] = {0.0, 0.5, 1.0, 0.5, 0.0};
+    const int n = int(beats.size());
+    std::vector<double> smooth(n, 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int k = -2; k <= 2; ++k)
+        if (i + k >= 0 && i + k < n) smooth[i] += h[k + 2] * local[beats[i + k]];
+    double ms = 0;
+    for (double v : smooth) ms += v * v;
+    const double threshold = 0.5 * std::sqrt(ms / n);
+    int lo = 0, hi = n - 1;
+    while (lo < n && smooth[lo] <= threshold) ++lo;
+    while (hi >= lo && smooth[hi] <= threshold) --hi;
+    beats = std::vector<int>(beats.begin() + lo, beats.begin() + hi + 1);
+  }
+  double bpm = tempo.bpm;
+  if (int(beats.size()) >= 8 && bpm / 2 >= opt.tempo.min_bpm) {
+    // Subdivision check: when every other beat is much weaker than its neighbours the
+    // tracker is following a subdivision (eighth-note hi-hats at a slow tempo); keep the
+    // strong beats at half the tempo.
+    double sum[2] = {0, 0};
+    int count[2] = {0, 0};
+    for (size_t i = 0; i < beats.size(); ++i) {
+      float peak = 0;
+      for (int k = -2; k <= 2; ++k)
+        if (beats[i] + k >= 0 && beats[i] + k < T) peak = std::max(peak, onset[beats[i] + k]);
+      sum[i % 2] += peak;
+      ++count[i % 2];
+    }
+    const double even = sum[0] / count[0], odd = sum[1] / count[1];
+    if (std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
+      std::vector<int> strong;
+      for (size_t i = even >= odd ? 0 : 1; i < beats.size(); i += 2) strong.push_back(beats[i]);
+      beats = std::move(strong);
+      bpm /= 2;
+    }
+  }
+  out.tempo_bpm = beats.empty() ? 0.0 : bpm;
+  out.frames = beats;
+  for (int b : beats) out.beats.push_back(frame_time(b));
+  return out;
+}
+
+double beat_f_measure(const std::vector<double>& reference, const std::vector<double>& estimated,
+                      double window, double min_time) {
+  std::vector<double> ref, est;
+  for (double r : reference)
+    if (r >= min_time) ref.push_back(r);
+  for (double e : estimated)
+    if (e >= min_time) est.push_back(e);
+  if (ref.empty() || est.empty()) return 0.0;
+  std::sort(ref.begin(), ref.end());
+  std::sort(est.begin(), est.end());
+  // Points matched within a fixed window: the greedy sweep (earliest reference with the
+  // earliest unmatched estimate in range) is a maximum matching.
+  size_t i = 0, j = 0, matched = 0;
+  while (i < ref.size() && j < est.size()) {
+    if (est[j] < ref[i] - window) ++j;
+    else if (est[j] > ref[i] + window) ++i;
+    else ++matched, ++i, ++j;
+  }
+  if (matched == 0) return 0.0;
+  double p = double(matched) / est.size(), r = double(matched) / ref.size();
+  return 2 * p * r / (p + r);
+}
+
+}  // namespace dancenet::audio
