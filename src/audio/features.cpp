@@ -89,6 +89,10 @@ FrameAnalyzer::~FrameAnalyzer() { delete impl_; }
 
 void FrameAnalyzer::push(const float* samples, size_t count) {
   if (impl_->finished) throw std::logic_error("FrameAnalyzer::push after finish");
+  for (size_t i = 0; i < count; ++i)
+    if (!std::isfinite(samples[i]))
+      throw std::runtime_error("audio analysis: sample " + std::to_string(impl_->total + i) +
+                               " is not finite (NaN or infinite)");
   impl_->pending.insert(impl_->pending.end(), samples, samples + count);
   impl_->total += count;
   if (impl_->pending.size() >= 64 * kNfft) impl_->drain();

@@ -1,0 +1,255 @@
+#!/usr/bin/python3
+"""Independent numpy/scipy reference of dancenet's audio analysis (docs/audio.md).
+
+Written from the published definitions (librosa's conventions for the STFT, Slaney mel,
+power_to_db, MFCC, delta and chroma; Ellis 2007 for tempo and beats), vectorised in numpy,
+sharing no code with the C++ module. Two uses:
+
+  audio_reference.py fixtures OUTDIR   writes the test signals (16-bit WAV) and the features
+                                       this script computes for them (JSON) into OUTDIR
+  audio_reference.py bench FILE.wav    decode + resample + features + beats of FILE, prints
+                                       {"ms": wall time, "frames": T, "beats": n, "tempo_bpm"}
+
+Run with Debian's /usr/bin/python3 (python3-numpy, python3-scipy).
+"""
+import json
+import sys
+import time
+
+import numpy as np
+import scipy.io.wavfile
+import scipy.signal
+
+SR, NFFT, HOP, NMELS, NMFCC = 22050, 2048, 512, 40, 13
+FPS = SR / HOP
+
+
+# ---- spectra ---------------------------------------------------------------------------
+def power_spectrogram(y):
+    y = np.pad(y.astype(np.float64), NFFT // 2)
+    n = 1 + (len(y) - NFFT) // HOP
+    idx = np.arange(NFFT)[None, :] + HOP * np.arange(n)[:, None]
+    win = scipy.signal.get_window("hann", NFFT, fftbins=True)
+    frames = y[idx] * win
+    return np.abs(np.fft.rfft(frames, axis=1)) ** 2, frames
+
+
+def hz_to_mel(f):
+    f = np.asarray(f, dtype=np.float64)
+    lin = f / (200.0 / 3)
+    log = 15.0 + np.log(np.maximum(f, 1e-300) / 1000.0) / (np.log(6.4) / 27.0)
+    return np.where(f >= 1000.0, log, lin)
+
+
+def mel_to_hz(m):
+    m = np.asarray(m, dtype=np.float64)
+    return np.where(m >= 15.0, 1000.0 * np.exp(np.log(6.4) / 27.0 * (m - 15.0)), m * 200.0 / 3)
+
+
+def mel_filters():
+    fft_f = np.linspace(0, SR / 2, NFFT // 2 + 1)
+    edges = mel_to_hz(np.linspace(0, hz_to_mel(SR / 2), NMELS + 2))
+    lower = (fft_f[None, :] - edges[:-2, None]) / (edges[1:-1] - edges[:-2])[:, None]
+    upper = (edges[2:, None] - fft_f[None, :]) / (edges[2:] - edges[1:-1])[:, None]
+    w = np.maximum(0, np.minimum(lower, upper))
+    return w * (2.0 / (edges[2:] - edges[:-2]))[:, None]
+
+
+def chroma_filters():
+    f = np.arange(1, NFFT) * SR / NFFT
+    bins = 12 * np.log2(f / (440.0 / 16))
+    bins = np.concatenate([[bins[0] - 18.0], bins])
+    width = np.concatenate([np.maximum(np.diff(bins), 1.0), [1.0]])
+    d = bins[None, :] - np.arange(12)[:, None]
+    d = np.mod(d + 6 + 120, 12) - 6
+    w = np.exp(-0.5 * (2 * d / width[None, :]) ** 2)
+    w /= np.sqrt((w ** 2).sum(axis=0, keepdims=True))
+    w *= np.exp(-0.5 * ((bins / 12 - 5.0) / 2.0) ** 2)[None, :]
+    return np.roll(w, -3, axis=0)[:, : NFFT // 2 + 1]
+
+
+def power_to_db(s, top_db=80.0):
+    db = 10 * np.log10(np.maximum(1e-10, s))
+    return np.maximum(db, db.max() - top_db)
+
+
+def dct_ortho(x, n):
+    N = x.shape[1]
+    k = np.arange(n)[:, None]
+    basis = np.cos(np.pi * k * (2 * np.arange(N)[None, :] + 1) / (2 * N)) * np.sqrt(2.0 / N)
+    basis[0] /= np.sqrt(2.0)
+    return x @ basis.T
+
+
+def delta(x, order):
+    # savgol_filter(..., mode="interp") along time, as librosa.feature.delta does
+    return scipy.signal.savgol_filter(x, 9, order, deriv=order, axis=0, mode="interp")
+
+
+def onset_strength(log_mel):
+    flux = np.maximum(0, np.diff(log_mel, axis=0)).mean(axis=1)
+    return np.concatenate([np.zeros(1 + NFFT // (2 * HOP)), flux])[: len(log_mel)]
+
+
+def analyse(y):
+    power, frames = power_spectrogram(y)
+    log_mel = power_to_db(power @ mel_filters().T)
+    mfcc = dct_ortho(log_mel, NMFCC)
+    energy = np.log(1e-10 + (frames ** 2).sum(axis=1))
+    chroma = power @ chroma_filters().T
+    peak = chroma.max(axis=1, keepdims=True)
+    chroma = chroma / np.where(peak > 0, peak, 1.0)
+    feats = np.hstack([mfcc, delta(mfcc, 1), delta(mfcc, 2), energy[:, None], chroma])
+    return log_mel, feats, onset_strength(log_mel)
+
+
+# ---- tempo and beats (Ellis 2007) --------------------------------------------------------
+def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=320.0):
+    win = int(8.0 * FPS)
+    T = len(onset)
+    hann = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(win) / win)
+    padded = np.concatenate([np.zeros(win), onset, np.zeros(win)])
+    acc, used = np.zeros(win), 0
+    for c in range(0, max(T, 1), int(round(FPS))):
+        seg = padded[win + c - win // 2: win + c - win // 2 + win] * hann
+        ac = np.correlate(seg, seg, mode="full")[win - 1:]
+        if ac[0] > 1e-12:
+            acc += ac / ac[0]
+            used += 1
+    if used == 0:
+        return 0.0, 0.0
+    ac = acc / used
+    lag_lo = max(1, int(np.ceil(60 * FPS / hi_bpm)))
+    lag_hi = min(win - 1, int(np.floor(60 * FPS / lo_bpm)))
+    lags = np.arange(lag_lo, lag_hi + 1)
+    tps = np.zeros(3 * win + 2)
+    tps[lags] = np.exp(-0.5 * (np.log2(60 * FPS / lags / prior_bpm) / octaves) ** 2) * np.maximum(0, ac[lags])
+    duple = tps[lags] + 0.5 * tps[2 * lags] + 0.25 * (tps[2 * lags - 1] + tps[2 * lags + 1])
+    triple = tps[lags] + (tps[3 * lags] + tps[3 * lags - 1] + tps[3 * lags + 1]) / 3
+    score = np.maximum(duple, triple)
+    i = int(np.argmax(score))
+    best = lags[i]
+    period = float(best)
+    if 0 < i < len(lags) - 1:
+        a, b, c = score[i - 1], score[i], score[i + 1]
+        den = a - 2 * b + c
+        if den < 0:
+            period += np.clip(0.5 * (a - c) / den, -0.5, 0.5)
+    med = np.median(ac[lags])
+    clarity = np.clip((ac[best] - med) / max(1e-9, 1 - med), 0, 1)
+    return 60 * FPS / period, clarity
+
+
+def beats(onset, tightness=100.0, min_clarity=0.08, subdivision=0.65):
+    onset = np.asarray(onset, dtype=np.float64)
+    T = len(onset)
+    sd = onset.std(ddof=1) if T > 1 else 0
+    if T < 4 or not sd > 1e-9:
+        return 0.0, []
+    bpm, clarity = tempo(onset)
+    if bpm <= 0 or clarity < min_clarity:
+        return 0.0, []
+    period = 60 * FPS / bpm
+    p = max(1, int(round(period)))
+    g = np.exp(-0.5 * (np.arange(-p, p + 1) * 32.0 / period) ** 2)
+    local = np.convolve(onset / sd, g, mode="same")
+    far, near = int(round(2 * period)), max(1, int(round(period / 2)))
+    d = np.arange(near, far + 1)
+    penalty = -tightness * np.log(d / period) ** 2
+    cum = np.zeros(T)
+    back = -np.ones(T, dtype=int)
+    first = True
+    lmax = local.max()
+    for t in range(T):
+        prev = t - d
+        cand = penalty + np.where(prev >= 0, cum[np.maximum(prev, 0)], 0.0)
+        j = int(np.argmax(cand))
+        cum[t] = local[t] + cand[j]
+        if first and local[t] < 0.01 * lmax:
+            back[t] = -1
+        else:
+            back[t] = prev[j] if prev[j] >= 0 else -1
+            first = False
+    left = np.concatenate([[True], cum[1:] > cum[:-1]])
+    right = np.concatenate([cum[:-1] >= cum[1:], [True]])
+    maxima = np.flatnonzero(left & right)
+    med = np.median(cum[maxima])
+    good = maxima[2 * cum[maxima] > med]
+    if len(good) == 0:
+        return 0.0, []
+    b = [int(good.max())]
+    while back[b[-1]] >= 0:
+        b.append(int(back[b[-1]]))
+    b = np.array(b[::-1])
+    smooth = np.convolve(local[b], [0.0, 0.5, 1.0, 0.5, 0.0], mode="same")
+    thr = 0.5 * np.sqrt((smooth ** 2).mean())
+    valid = np.flatnonzero(smooth > thr)
+    b = b[valid.min(): valid.max() + 1] if len(valid) else b[:0]
+    if len(b) >= 8 and bpm / 2 >= 30:
+        peaks = np.array([onset[max(0, x - 2): x + 3].max() for x in b])
+        even, odd = peaks[0::2].mean(), peaks[1::2].mean()
+        if min(even, odd) < subdivision * max(even, odd):
+            b = b[0::2] if even >= odd else b[1::2]
+            bpm /= 2
+    return (bpm if len(b) else 0.0), (b * HOP / SR).tolist()
+
+
+# ---- the committed test signals -----------------------------------------------------------
+def test_signals():
+    rng = np.random.default_rng(7)
+    t = np.arange(int(1.5 * SR)) / SR
+    chirp = 0.3 * scipy.signal.chirp(t, 100, t[-1], 6000, method="logarithmic") + 0.05 * rng.standard_normal(len(t))
+    triad = np.zeros(len(t))
+    for k, start in enumerate([0.1, 0.6, 1.1]):
+        u = np.clip(t - start, 0, None)
+        env = (t >= start) * np.exp(-u / 0.4)
+        for midi in (60 + k, 64 + k, 67 + k):
+            triad += 0.15 * env * np.sin(2 * np.pi * 440 * 2 ** ((midi - 69) / 12) * u)
+    drums = np.zeros(len(t))
+    for k, start in enumerate(np.arange(0.05, 1.5, 0.25)):
+        u = np.clip(t - start, 0, None)
+        on = t >= start
+        if k % 2 == 0:
+            drums += on * 0.6 * np.exp(-u / 0.1) * np.sin(2 * np.pi * (50 * u + 100 * 0.03 * (1 - np.exp(-u / 0.03))))
+        else:
+            drums += on * 0.3 * np.exp(-u / 0.06) * rng.standard_normal(len(t))
+    return {"chirp_noise": chirp, "triads": triad, "drums": drums}
+
+
+def to_pcm16(x):
+    return np.clip(np.round(x * 32767), -32768, 32767).astype(np.int16)
+
+
+def fixtures(outdir):
+    for name, x in test_signals().items():
+        pcm = to_pcm16(x)
+        scipy.io.wavfile.write(f"{outdir}/{name}.wav", SR, pcm)
+        log_mel, feats, onset = analyse(pcm.astype(np.float64) / 32768.0)
+        rounded = lambda a: [float(f"{v:.7g}") for v in np.ravel(a)]
+        with open(f"{outdir}/{name}.json", "w") as f:
+            json.dump({"frames": int(feats.shape[0]), "log_mel": rounded(log_mel), "features": rounded(feats),
+                       "onset": rounded(onset)}, f, separators=(",", ":"))
+
+
+def bench(path):
+    t0 = time.perf_counter()
+    rate, data = scipy.io.wavfile.read(path)
+    x = data.astype(np.float32) / 32768.0 if data.dtype == np.int16 else data.astype(np.float32)
+    if x.ndim == 2:
+        x = x.mean(axis=1)
+    if rate != SR:
+        g = np.gcd(rate, SR)
+        x = scipy.signal.resample_poly(x, SR // g, rate // g)
+    _, feats, onset = analyse(x)
+    bpm, b = beats(onset)
+    ms = (time.perf_counter() - t0) * 1000
+    print(json.dumps({"ms": ms, "frames": int(feats.shape[0]), "beats": len(b), "tempo_bpm": bpm}))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 3 and sys.argv[1] == "fixtures":
+        fixtures(sys.argv[2])
+    elif len(sys.argv) == 3 and sys.argv[1] == "bench":
+        bench(sys.argv[2])
+    else:
+        sys.exit(__doc__)
