@@ -1,0 +1,45 @@
+// Motion file formats, read and write. Every reader returns a Motion in our frame
+// (right-handed, +Y up, metres, unit local quaternions) and throws std::runtime_error with
+// one line naming the file and the problem for missing, truncated, corrupt or inconsistent
+// input (wrong lengths, NaN, non-unit quaternions, unknown joints, absurd sizes). Writers
+// write to a temporary file and rename it, so a failed write leaves nothing half-written.
+// Details and conventions: docs/motion.md.
+#pragma once
+
+#include "dancenet/motion/motion.hpp"
+
+#include <string>
+
+namespace dancenet::motion {
+
+// PhantomDance motion JSON: {"bone_name": [N], "root_positions": T×3, "rotations": T×N×4}
+// with WORLD rotations (xyzw), 30 fps, in Unity's frame (left-handed: x right, y up,
+// z forward). Conversion to ours mirrors x (UnityGLTF's convention): positions
+// (x,y,z) → (−x,y,z), quaternions (x,y,z,w) → (x,−y,−z,w); a joint on the character's left
+// stays on its left (+x in SMPL). Bones are matched to the SMPL skeleton by name (exact,
+// or ignoring case, '_' and a "m_avg_" prefix); an unknown bone or a missing SMPL joint is
+// an error. Quaternions whose norm is off 1 by more than 0.05 are an error; smaller
+// deviations are renormalised.
+Motion read_phantomdance(const std::string& path);
+// The inverse: SMPL-named bones, world rotations, Unity frame. Needs a motion on a skeleton
+// with SMPL joint names (any order); fps is not stored (PhantomDance is 30 fps).
+void write_phantomdance(const std::string& path, const Motion& motion);
+
+// Our JSON motion (DESIGN.md): PhantomDance's fields in OUR frame (`bone_name`,
+// `root_positions` T×3, `rotations` T×J×4 world xyzw) plus `fps`, `beats` (s), `parents`,
+// `offsets` (J×3 m), `local_rotations` (T×J×4) and `joint_positions` (T×J×3 world).
+// The reader needs `fps` (that is how it tells ours from PhantomDance) and takes the
+// skeleton from bone_name/parents/offsets (or SMPL, by name, when those are absent) and
+// rotations from local_rotations (or from the world rotations when absent).
+Motion read_motion_json(const std::string& path);
+void write_motion_json(const std::string& path, const Motion& motion);
+
+// Reads by extension and content: .bvh → read_bvh, .pkl → read_aistpp, .json → ours when
+// it has "fps", else PhantomDance.
+Motion read_motion(const std::string& path);
+
+// Checks a Motion's invariants (skeleton valid, T×J rotations, finite values, unit
+// quaternions within `tolerance`, positive fps); `what` names the source in the error.
+void validate_motion(const Motion& motion, const std::string& what, float tolerance = 1e-3f);
+
+}  // namespace dancenet::motion

@@ -1,0 +1,133 @@
+// PhantomDance JSON (Unity convention) and our JSON format: round trips, the handedness
+// proof, and clear errors for bad files.
+#include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/kinematics.hpp"
+#include "dancenet/motion/skeleton.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+namespace dancenet::motion {
+namespace {
+
+using nlohmann::json;
+
+void expect_same_motion(const Motion& a, const Motion& b, float rot_tol_rad, float pos_tol_m) {
+  ASSERT_EQ(a.frames(), b.frames());
+  ASSERT_EQ(a.skeleton.names, b.skeleton.names);
+  ASSERT_EQ(a.skeleton.parents, b.skeleton.parents);
+  for (int t = 0; t < a.frames(); ++t) {
+    EXPECT_LT((a.root_positions[t] - b.root_positions[t]).norm(), pos_tol_m);
+    for (int j = 0; j < a.skeleton.joints(); ++j)
+      EXPECT_LT(angle_between(a.rotation(t, j), b.rotation(t, j)), rot_tol_rad) << "t=" << t << " j=" << j;
+  }
+}
+
+std::string write_text(const std::string& name, const std::string& text) {
+  const std::string p = testing::temp_dir() + "/" + name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+// A Unity-frame PhantomDance file of one frame where the left arm is raised: the character
+// faces +z, so in Unity (x right) its left side is −x, and the L_Shoulder's world rotation
+// takes −x to +y (−90° about z).
+json raised_left_arm_unity() {
+  const Skeleton& s = smpl_skeleton();
+  json rots = json::array();
+  const float h = std::sqrt(0.5f);
+  for (int j = 0; j < 24; ++j) {
+    // The arm chain below L_Shoulder inherits its world rotation.
+    bool on_arm = false;
+    for (int k = j; k > 0; k = s.parents[k])
+      if (k == s.index("L_Shoulder")) on_arm = true;
+    rots.push_back(on_arm ? json::array({0, 0, -h, h}) : json::array({0, 0, 0, 1}));
+  }
+  return {{"bone_name", s.names}, {"root_positions", json::array({json::array({0.0, 0.9, 0.0})})},
+          {"rotations", json::array({rots})}};
+}
+
+TEST(PhantomDance, LeftHandStaysOnTheCharactersLeft) {
+  const std::string p = write_text("pd_left.json", raised_left_arm_unity().dump());
+  const Motion m = read_phantomdance(p);
+  EXPECT_EQ(m.fps, 30.0f);
+  const WorldPose w = forward_kinematics(m);
+  const Skeleton& s = m.skeleton;
+  const Eigen::Vector3f hand = w.positions[s.index("L_Hand")], shoulder = w.positions[s.index("L_Shoulder")];
+  const Eigen::Vector3f pelvis = w.positions[0], rhand = w.positions[s.index("R_Hand")];
+  EXPECT_GT(hand.x(), pelvis.x() + 0.1f);  // left is +x in our (SMPL) frame
+  EXPECT_GT(hand.y(), shoulder.y() + 0.4f);  // and the arm points up
+  EXPECT_LT(rhand.x(), pelvis.x() - 0.3f);  // the right arm hangs out on the right, in rest pose
+  EXPECT_LT(std::abs(rhand.y() - w.positions[s.index("R_Shoulder")].y()), 0.1f);
+}
+
+TEST(PhantomDance, RoundTripsThroughUnityFrame) {
+  Motion m = testing::smooth_motion(smpl_skeleton(), 12, 30, 11);
+  const std::string p = testing::temp_dir() + "/pd_rt.json";
+  write_phantomdance(p, m);
+  // The file is in Unity's frame: x mirrored.
+  const json j = json::parse(std::ifstream(p));
+  EXPECT_NEAR(j["root_positions"][3][0].get<float>(), -m.root_positions[3].x(), 1e-6f);
+  expect_same_motion(m, read_phantomdance(p), 1e-3f, 1e-6f);
+  EXPECT_EQ(read_motion(p).frames(), 12);
+}
+
+TEST(MotionJson, RoundTripsEveryField) {
+  Motion m = testing::smooth_motion(smpl_skeleton(), 9, 60, 12);
+  m.beats = {0.0, 0.5, 1.0};
+  const std::string p = testing::temp_dir() + "/ours.json";
+  write_motion_json(p, m);
+  const Motion r = read_motion(p);
+  EXPECT_EQ(r.fps, 60.0f);
+  EXPECT_EQ(r.beats, m.beats);
+  expect_same_motion(m, r, 1e-4f, 1e-6f);
+  const json j = json::parse(std::ifstream(p));
+  const WorldPose w = forward_kinematics(m);
+  EXPECT_NEAR(j["joint_positions"][4][20][1].get<float>(), w.positions[4 * 24 + 20].y(), 1e-6f);
+  // Without local_rotations, the world rotations give the same motion.
+  json k = j;
+  k.erase("local_rotations");
+  expect_same_motion(m, read_motion_json(write_text("world_only.json", k.dump())), 1e-3f, 1e-6f);
+}
+
+TEST(MotionJson, BadFilesGiveOneLineErrorsNamingTheFile) {
+  json good = raised_left_arm_unity();
+  auto expect_error = [](const std::string& path, const std::string& needle) {
+    try {
+      read_motion(path);
+      ADD_FAILURE() << path << " was accepted";
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(path), std::string::npos) << msg;
+      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  };
+  json a = good;
+  a["rotations"][0][3] = json::array({0, 0, 0, 2});
+  expect_error(write_text("nonunit.json", a.dump()), "unit quaternion");
+  json b = good;
+  b["bone_name"][5] = "Tail";
+  expect_error(write_text("unknown.json", b.dump()), "unknown joint 'Tail'");
+  json c = good;
+  c["root_positions"].push_back(json::array({0, 0, 0}));
+  expect_error(write_text("frames.json", c.dump()), "frames");
+  json d = good;
+  d["root_positions"][0][1] = nullptr;
+  expect_error(write_text("nan.json", d.dump()), "non-number");
+  json e = good;
+  e["rotations"][0].erase(2);
+  expect_error(write_text("joints.json", e.dump()), "joints");
+  std::string text = good.dump();
+  expect_error(write_text("trunc.json", text.substr(0, text.size() / 2)), "not valid JSON");
+  expect_error(write_text("empty.json", ""), "empty");
+  expect_error(testing::temp_dir() + "/absent.json", "cannot open");
+  expect_error(write_text("x.unknown", "abc"), "unknown motion format");
+}
+
+}  // namespace
+}  // namespace dancenet::motion
