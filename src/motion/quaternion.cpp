@@ -55,8 +55,9 @@ Eigen::Quaternionf from_matrix(const Eigen::Matrix3f& r) {
 Eigen::Matrix3f to_matrix(const Eigen::Quaternionf& q) { return qnormalise(q).toRotationMatrix(); }
 
 float angle_between(const Eigen::Quaternionf& a, const Eigen::Quaternionf& b) {
-  const float d = std::min(1.0f, std::abs(qnormalise(a).dot(qnormalise(b))));
-  return 2.0f * std::acos(d);
+  // atan2 of the relative rotation's parts: acos(dot) loses everything below ~1e-3 rad in float.
+  const Eigen::Quaternionf r = qnormalise(a).conjugate() * qnormalise(b);
+  return 2.0f * std::atan2(r.vec().norm(), std::abs(r.w()));
 }
 
 void align_hemispheres(std::vector<Eigen::Quaternionf>& q, int stride) {

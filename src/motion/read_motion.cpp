@@ -18,6 +18,7 @@ Motion read_motion(const std::string& path) {
     // Ours always carries "fps"; PhantomDance never does.
     return text.find("\"fps\"") != std::string::npos ? read_motion_json(path) : read_phantomdance(path);
   }
+  if (ext == ".bvh") return read_bvh(path);
   throw std::runtime_error(path + ": unknown motion format '" + ext + "' (expected .json, .bvh or .pkl)");
 }
 

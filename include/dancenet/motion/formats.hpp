@@ -43,3 +43,27 @@ Motion read_motion(const std::string& path);
 void validate_motion(const Motion& motion, const std::string& what, float tolerance = 1e-3f);
 
 }  // namespace dancenet::motion
+
+namespace dancenet::motion {
+
+// BVH of any skeleton: channels in any order per joint, rotations composed in the listed
+// order (CHANNELS … Zrotation Xrotation Yrotation → R = Rz·Rx·Ry), units cm → m, Y up,
+// right-handed (as ours). Position channels either REPLACE the joint's OFFSET or ADD to it;
+// files differ, and the reader decides per file (docs/motion.md): it compares, over all
+// joints with position channels, the channels' frame-0 values with the OFFSETs; when they
+// are closer to the OFFSETs than to zero the channels replace, else they add. A root whose
+// only child also carries position channels (a static "joint_Root" above "Hips") is folded
+// into that child, which becomes joint 0. Other non-root translation channels become a
+// constant offset (their mean). End Sites are not joints.
+Motion read_bvh(const std::string& path);
+// Writes the motion's own skeleton: root with 6 channels (Xposition Yposition Zposition
+// Zrotation Yrotation Xrotation, root OFFSET 0 so both position conventions read it the
+// same), other joints 3 rotation channels (Z Y X), metres → cm, an End Site on each leaf.
+void write_bvh(const std::string& path, const Motion& motion);
+
+// For each of the 24 SMPL joints, the index of the joint of `skeleton` that plays its part
+// (by name: Poser/DAZ "lShldr", Reallusion "CC_Base_L_Upperarm", Mixamo "LeftArm",
+// Bandai "UpperArm_L", SMPL's own names, ...), or -1 where the names do not tell.
+std::vector<int> smpl_joint_map(const Skeleton& skeleton);
+
+}  // namespace dancenet::motion

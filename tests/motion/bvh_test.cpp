@@ -1,0 +1,191 @@
+// BVH: round trips, conventions (channel order, replacing vs adding position channels),
+// the real dance clips of ../shared/data/mocap, errors and a bounded mutation fuzz.
+#include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/kinematics.hpp"
+#include "dancenet/motion/skeleton.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace dancenet::motion {
+namespace {
+
+std::string write_text(const std::string& name, const std::string& text) {
+  const std::string p = testing::temp_dir() + "/" + name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+std::string read_all(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Bvh, RoundTripsAnSmplMotion) {
+  const Motion m = testing::smooth_motion(smpl_skeleton(), 25, 60, 5, 1.4f);
+  const std::string p = testing::temp_dir() + "/rt.bvh";
+  write_bvh(p, m);
+  const Motion r = read_motion(p);
+  ASSERT_EQ(r.frames(), 25);
+  EXPECT_EQ(r.fps, 60.0f);
+  EXPECT_EQ(r.skeleton.names, m.skeleton.names);
+  EXPECT_EQ(r.skeleton.parents, m.skeleton.parents);
+  for (int j = 1; j < 24; ++j) EXPECT_LT((r.skeleton.offsets[j] - m.skeleton.offsets[j]).norm(), 1e-6f);
+  for (int t = 0; t < 25; ++t) {
+    EXPECT_LT((r.root_positions[t] - m.root_positions[t]).norm(), 1e-6f);
+    for (int j = 0; j < 24; ++j) EXPECT_LT(angle_between(r.rotation(t, j), m.rotation(t, j)), 1e-4f) << t << " " << j;
+  }
+}
+
+const char* kTwoJoints = R"(HIERARCHY
+ROOT hip
+{
+  OFFSET 0 100 0
+  CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation
+  JOINT arm
+  {
+    OFFSET 10 0 0
+    CHANNELS 3 Xrotation Yrotation Zrotation
+    End Site
+    {
+      OFFSET 10 0 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.0333333
+)";
+
+TEST(Bvh, ChannelsComposeInTheListedOrder) {
+  // X then Z as listed: R = Rx(90)·Rz(90) takes the arm's +x offset to +y then +z... so
+  // the child joint (offset +x in the root frame) lands where Rx·Rz puts +x: Rz: x→y, Rx: y→z.
+  const std::string p = write_text("order.bvh", std::string(kTwoJoints) + "0 -2 0 90 0 90 0 0 0\n0 -2 0 0 0 0 0 0 0\n");
+  const Motion m = read_bvh(p);
+  EXPECT_EQ(m.fps, 30.0f);
+  const WorldPose w = forward_kinematics(m);
+  EXPECT_LT((w.positions[0] - Eigen::Vector3f(0, 0.98f, 0)).norm(), 1e-5f);  // channels add to OFFSET here
+  EXPECT_LT((w.positions[1] - Eigen::Vector3f(0, 0.98f, 0.1f)).norm(), 1e-5f);
+  EXPECT_LT((w.positions[3] - Eigen::Vector3f(0.1f, 0.98f, 0)).norm(), 1e-5f);  // frame 1: rest
+}
+
+TEST(Bvh, PositionChannelsReplaceWhenTheyMatchTheOffsets) {
+  // The channels repeat the OFFSET (100 cm high): they replace it, so the root is at 1 m.
+  const std::string p = write_text("replace.bvh", std::string(kTwoJoints) + "0 100 0 0 0 0 0 0 0\n5 101 0 0 0 0 0 0 0\n");
+  const Motion m = read_bvh(p);
+  EXPECT_LT((m.root_positions[0] - Eigen::Vector3f(0, 1.0f, 0)).norm(), 1e-6f);
+  EXPECT_LT((m.root_positions[1] - Eigen::Vector3f(0.05f, 1.01f, 0)).norm(), 1e-6f);
+}
+
+struct Clip {
+  const char* file;
+  int frames, joints;
+  float fps, min_pelvis_cm, max_pelvis_cm;
+};
+
+TEST(Bvh, EveryRealDanceClipLoadsAndReexports) {
+  // Figures from ../shared/data/mocap/README.md; joint counts exclude bandai's folded root.
+  const Clip clips[] = {{"cmu_threejs_pirouette.bvh", 592, 43, 120, 60, 100},
+                        {"cmu05_04_iclone.bvh", 600, 100, 60, 80, 125},
+                        {"cmu05_07_iclone.bvh", 596, 100, 60, 80, 125},
+                        {"cmu05_12_iclone.bvh", 677, 100, 60, 80, 125},
+                        {"bandai1_dance-short_normal_001.bvh", 1901, 21, 30, 30, 116}};
+  for (const Clip& c : clips) {
+    SCOPED_TRACE(c.file);
+    const std::string path = std::string(DANCENET_SHARED_DIR) + "/data/mocap/" + c.file;
+    const Motion m = read_motion(path);
+    EXPECT_EQ(m.frames(), c.frames);
+    EXPECT_EQ(m.skeleton.joints(), c.joints);
+    EXPECT_EQ(m.fps, c.fps);
+    float lo = 1e9f, hi = -1e9f;
+    for (int t = (c.fps == 120 ? 1 : 0); t < m.frames(); ++t) {
+      lo = std::min(lo, m.root_positions[t].y() * 100);
+      hi = std::max(hi, m.root_positions[t].y() * 100);
+    }
+    EXPECT_GT(lo, c.min_pelvis_cm);
+    EXPECT_LT(hi, c.max_pelvis_cm);
+    // The SMPL name map finds the main chain on every rig.
+    const auto map = smpl_joint_map(m.skeleton);
+    for (const char* n : {"Pelvis", "L_Hip", "R_Knee", "L_Ankle", "Head", "L_Shoulder", "R_Elbow", "L_Wrist"})
+      EXPECT_GE(map[smpl_skeleton().index(n)], 0) << n;
+    // Re-export (our channel layout) and re-read: the same world positions.
+    const std::string out = testing::temp_dir() + "/re_" + c.file;
+    write_bvh(out, m);
+    const Motion r = read_bvh(out);
+    const WorldPose a = forward_kinematics(m), b = forward_kinematics(r);
+    float worst = 0;
+    for (size_t i = 0; i < a.positions.size(); ++i) worst = std::max(worst, (a.positions[i] - b.positions[i]).norm());
+    EXPECT_LT(worst, 1e-4f);
+  }
+  // Left is left: Poser's lShldr maps to L_Shoulder and sits at +x of the pelvis in rest.
+  const Motion p = read_bvh(std::string(DANCENET_SHARED_DIR) + "/data/mocap/cmu_threejs_pirouette.bvh");
+  EXPECT_EQ(p.skeleton.names[smpl_joint_map(p.skeleton)[16]], "lShldr");
+}
+
+TEST(Bvh, BadFilesGiveOneLineErrorsNamingTheFile) {
+  const std::string good = std::string(kTwoJoints) + "0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n";
+  auto expect_error = [](const std::string& path, const std::string& needle) {
+    try {
+      read_motion(path);
+      ADD_FAILURE() << path << " was accepted";
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(path), std::string::npos) << msg;
+      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  };
+  expect_error(write_text("trunc.bvh", good.substr(0, good.size() - 8)), "truncated");
+  expect_error(write_text("nan.bvh", std::string(kTwoJoints) + "0 0 0 nan 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"), "number");
+  expect_error(write_text("extra.bvh", good + "1 2 3\n"), "more frame data");
+  std::string absurd = good;
+  absurd.replace(absurd.find("Frames: 2"), 9, "Frames: 999999999");
+  expect_error(write_text("absurd.bvh", absurd), "truncated");
+  std::string chan = good;
+  chan.replace(chan.find("Xrotation"), 9, "Wrotation");
+  expect_error(write_text("chan.bvh", chan), "unknown channel");
+  expect_error(write_text("empty.bvh", ""), "empty");
+  expect_error(write_text("head.bvh", "HIERARCHY\nROOT a\n{\n"), "truncated");
+}
+
+TEST(Bvh, RandomMutationsNeverCrash) {
+  const Motion m = testing::smooth_motion(smpl_skeleton(), 3, 30, 2);
+  const std::string seed_path = testing::temp_dir() + "/seed.bvh";
+  write_bvh(seed_path, m);
+  const std::string seed = read_all(seed_path);
+  std::mt19937 rng(1234);
+  int accepted = 0;
+  for (int it = 0; it < 400; ++it) {
+    std::string s = seed;
+    const int edits = 1 + rng() % 4;
+    for (int e = 0; e < edits; ++e) {
+      const size_t at = rng() % s.size();
+      switch (rng() % 4) {
+        case 0: s[at] = static_cast<char>(rng()); break;
+        case 1: s.erase(at, 1 + rng() % 20); break;
+        case 2: s.insert(at, 1, "{}-.e9 \n"[rng() % 8]); break;
+        default: s.resize(at); break;
+      }
+      if (s.empty()) s = "x";
+    }
+    const std::string p = write_text("fuzz.bvh", s);
+    try {
+      const Motion r = read_bvh(p);
+      validate_motion(r, p);
+      ++accepted;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_LT(accepted, 400);  // the mutations do reach the error paths
+}
+
+}  // namespace
+}  // namespace dancenet::motion
