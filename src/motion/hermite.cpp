@@ -1,0 +1,87 @@
+// Evaluation of the 4-knot Hermite curves, their segment decomposition, key frames, and
+// curves → motion.
+#include "dancenet/motion/hermite.hpp"
+
+#include "dancenet/motion/pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dancenet::motion {
+
+namespace {
+
+inline float segment(float ua, float pa, float sa, float ub, float pb, float sb, float u) {
+  const float h = ub - ua;
+  const float t = h > 0 ? (u - ua) / h : 0.0f;
+  const float t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * pa + (t3 - 2 * t2 + t) * h * sa + (-2 * t3 + 3 * t2) * pb + (t3 - t2) * h * sb;
+}
+
+}  // namespace
+
+float HermiteCurve::operator()(float u) const {
+  u = std::clamp(u, 0.0f, 1.0f);
+  if (u <= u2) return segment(0, p1, s1, u2, p2, s2, u);
+  if (u <= u3) return segment(u2, p2, s2, u3, p3, s3, u);
+  return segment(u3, p3, s3, 1, p4, s4, u);
+}
+
+void evaluate_interval(const CurveInterval& in, const float* u, int n, float* out) {
+  const size_t C = in.curves.size();
+  for (int i = 0; i < n; ++i)
+    for (size_t c = 0; c < C; ++c) out[i * C + c] = in.curves[c](u[i]);
+}
+
+std::array<HermiteSegment, 3> hermite_segments(const HermiteCurve& c, double b, double e) {
+  const double d = e - b;
+  const float k = static_cast<float>(1.0 / d);  // dp/du → dp/dt
+  const double t2 = b + c.u2 * d, t3 = b + c.u3 * d;
+  return {HermiteSegment{b, t2, c.p1, c.p2, c.s1 * k, c.s2 * k}, HermiteSegment{t2, t3, c.p2, c.p3, c.s2 * k, c.s3 * k},
+          HermiteSegment{t3, e, c.p3, c.p4, c.s3 * k, c.s4 * k}};
+}
+
+const char* fit_method_name(FitMethod m) {
+  switch (m) {
+    case FitMethod::kPaper: return "paper";
+    case FitMethod::kLeastSquares: return "lsq";
+    case FitMethod::kContinuous: return "continuous";
+  }
+  return "?";
+}
+
+std::vector<int> key_frames(const std::vector<double>& times, float fps, int frames, int min_gap) {
+  std::vector<int> keys;
+  for (double t : times) {
+    if (!std::isfinite(t)) continue;
+    const long f = std::lround(t * fps);
+    if (f < 0 || f >= frames) continue;
+    if (!keys.empty() && f < keys.back() + min_gap) continue;
+    keys.push_back(static_cast<int>(f));
+  }
+  return keys;
+}
+
+Eigen::MatrixXf evaluate_curves(const CurveFit& fit, float fps) {
+  if (fit.intervals.empty()) return Eigen::MatrixXf();
+  const int C = fit.parameters();
+  const double begin = fit.intervals.front().begin_s, end = fit.intervals.back().end_s;
+  const int T = static_cast<int>(std::floor((end - begin) * fps + 1e-4)) + 1;
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out(T, C);
+  size_t iv = 0;
+  for (int k = 0; k < T; ++k) {
+    const double t = begin + k / double(fps);
+    while (iv + 1 < fit.intervals.size() && t > fit.intervals[iv].end_s + 1e-9) ++iv;
+    const CurveInterval& in = fit.intervals[iv];
+    const float u = static_cast<float>((t - in.begin_s) / (in.end_s - in.begin_s));
+    evaluate_interval(in, &u, 1, out.row(k).data());
+  }
+  return out;
+}
+
+Motion curves_to_motion(const CurveFit& fit, const Skeleton& skeleton, float fps) {
+  return from_pose_vectors(evaluate_curves(fit, fps), skeleton, fps);
+}
+
+}  // namespace dancenet::motion
