@@ -3,6 +3,7 @@
 #include "dancenet/eval/frechet.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <cmath>
 #include <limits>
@@ -44,11 +45,12 @@ Eigen::MatrixXd sqrtm_psd(const Eigen::MatrixXd& a) {
 }
 
 double trace_sqrt_product(const Eigen::MatrixXd& sigma1, const Eigen::MatrixXd& sigma2) {
-  const Eigen::MatrixXd s = sqrtm_psd(sigma1);
-  const Eigen::MatrixXd m = s * sigma2 * s;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (m + m.transpose()), Eigen::EigenvaluesOnly);
-  if (eig.info() != Eigen::Success) throw std::runtime_error("Frechet distance: eigendecomposition failed");
-  return robust_roots(eig.eigenvalues()).sum();
+  // With S_i = Σ_i^{1/2}: (S1 S2)(S1 S2)ᵀ = S1 Σ2 S1, so tr (S1 Σ2 S1)^{1/2} is the sum of the
+  // singular values of S1 S2. An SVD gets small singular values to ε·σ_max absolutely, where
+  // the eigenvalues of S1 Σ2 S1 (their squares) would lose the small ones to round-off.
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(sqrtm_psd(sigma1) * sqrtm_psd(sigma2));
+  if (svd.info() != Eigen::Success) throw std::runtime_error("Frechet distance: SVD failed");
+  return svd.singularValues().sum();
 }
 
 double frechet_distance(const Gaussian& a, const Gaussian& b) {

@@ -5,11 +5,10 @@
 //
 // The FID reference code (and Bailando's calc_fid) takes scipy.linalg.sqrtm of the
 // non-symmetric product Σ1Σ2 and retries with 1e-5 on the diagonals when that fails. Here
-// the trace term is computed as tr (S Σ2 S)^{1/2} with S = Σ1^{1/2}: S Σ2 S is symmetric
-// positive semi-definite and has the same eigenvalues as Σ1Σ2, so a self-adjoint
-// eigendecomposition with round-off eigenvalues (|λ| ≲ n·ε·λ_max) set to 0 gives the same value
-// and stays finite and real for singular or near-singular covariances (fewer samples than
-// dimensions, a joint that never moves).
+// the trace term is the sum of the singular values of S1·S2 with S_i = Σ_i^{1/2} (symmetric
+// PSD roots by eigendecomposition): (S1S2)(S1S2)ᵀ = S1Σ2S1 has the eigenvalues of Σ1Σ2, so
+// this equals tr (Σ1Σ2)^{1/2}, and it stays finite, real and accurate for singular or
+// near-singular covariances (fewer samples than dimensions, a joint that never moves).
 #pragma once
 
 #include <Eigen/Core>

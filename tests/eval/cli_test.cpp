@@ -1,0 +1,133 @@
+// Motion → Sequence bridge and the `dancenet eval --motions --reference` command on motion
+// files written with the motion module's JSON writer.
+#include "dancenet/eval/from_motion.hpp"
+#include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/kinematics.hpp"
+#include "dancenet/motion/skeleton.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+namespace dancenet::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A smooth motion on the SMPL skeleton: joints swing about random axes, the root bobs.
+motion::Motion dance(unsigned seed, int frames, float amplitude) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> n(0, 1);
+  motion::Motion m;
+  m.skeleton = motion::smpl_skeleton();
+  m.fps = 30;
+  std::vector<Eigen::Vector3f> axes(24);
+  for (auto& a : axes) a = Eigen::Vector3f(n(rng), n(rng), n(rng)).normalized();
+  for (int t = 0; t < frames; ++t) {
+    m.root_positions.emplace_back(0.3f * std::sin(t / 20.0f), 0.9f + 0.04f * std::cos(t / 2.4f), 0.1f * t / frames);
+    for (int j = 0; j < 24; ++j)
+      m.local_rotations.emplace_back(Eigen::AngleAxisf(amplitude * std::sin(t / (6.0f + j % 5) + j), axes[j]));
+  }
+  for (int b = 5; b < frames; b += 15) m.beats.push_back(b / 30.0);
+  return m;
+}
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    char tmpl[] = "/tmp/dancenet-eval-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+// Runs the binary, returns (exit status, stdout + stderr).
+std::pair<int, std::string> run(const std::string& args) {
+  const std::string cmd = std::string(DANCENET_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+TEST(FromMotion, PositionsAreForwardKinematicsAndParametersThePoseVector) {
+  motion::Motion m = dance(1, 20, 0.7f);
+  m.rotation(5, 3).coeffs() *= -1;  // same rotation, other hemisphere
+  const Sequence s = sequence_from_motion(m, "x");
+  const motion::WorldPose w = motion::forward_kinematics(m);
+  ASSERT_EQ(s.frames(), 20);
+  ASSERT_EQ(s.parameters.cols(), 168);
+  for (int t = 0; t < 20; ++t)
+    for (int j = 0; j < 24; ++j) {
+      EXPECT_NEAR((s.position(t, j) - w.positions[t * 24 + j].cast<double>()).norm(), 0, 1e-6);
+      const Eigen::Vector3d p = s.parameters.block<1, 3>(t, 7 * j).transpose();
+      const Eigen::Vector3d expected = j == 0 ? s.position(t, 0) : Eigen::Vector3d(s.position(t, j) - s.position(t, 0));
+      EXPECT_NEAR((p - expected).norm(), 0, 1e-6);
+      if (t > 0) {
+        const double dot = s.parameters.block<1, 4>(t, 7 * j + 3).dot(s.parameters.block<1, 4>(t - 1, 7 * j + 3));
+        EXPECT_GE(dot, 0) << "frame " << t << " joint " << j;
+      }
+    }
+  EXPECT_EQ(s.beats, m.beats);
+}
+
+TEST(FromMotion, RejectsSkeletonsWithoutSmplJoints) {
+  motion::Motion m = dance(1, 5, 0.5f);
+  m.skeleton.names[20] = "Tail";
+  EXPECT_THROW(sequence_from_motion(m, "x"), std::runtime_error);
+}
+
+TEST(EvalCommand, ScoresAFolderAgainstItsReference) {
+  TempDir gen, ref;
+  for (int i = 0; i < 3; ++i) {
+    motion::Motion truth = dance(10 + i, 90, 0.6f), made = dance(20 + i, 90, 0.3f);
+    made.beats.clear();  // beats come from the ground truth
+    motion::write_motion_json((ref.path / ("song" + std::to_string(i) + ".json")).string(), truth);
+    motion::write_motion_json((gen.path / ("song" + std::to_string(i) + ".json")).string(), made);
+  }
+  auto [status, out] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string() + " --json");
+  ASSERT_EQ(status, 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["songs"], 3);
+  for (const char* m : {"NPSS", "PFD", "VFD", "PVar", "BC", "BA", "FID_k", "FID_g", "Div_k", "Div_g", "PFC"})
+    EXPECT_TRUE(j["metrics"][m].is_number()) << m;
+  EXPECT_GT(j["metrics"]["PFD"].get<double>(), 0);
+  EXPECT_NEAR(j["ground_truth"]["PFD"].get<double>(), 0, 1e-6);
+
+  auto [status2, text] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string() + " --ba bailando");
+  EXPECT_EQ(status2, 0) << text;
+  EXPECT_NE(text.find("ground truth"), std::string::npos) << text;
+}
+
+TEST(EvalCommand, MissingGroundTruthAndBeatsAreOneLineErrors) {
+  TempDir gen, ref;
+  for (int i = 0; i < 2; ++i) {
+    motion::Motion m = dance(30 + i, 40, 0.5f);
+    m.beats.clear();
+    motion::write_motion_json((ref.path / ("s" + std::to_string(i) + ".json")).string(), m);
+    motion::write_motion_json((gen.path / ("s" + std::to_string(i) + ".json")).string(), m);
+  }
+  auto [status, out] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string());
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("no music beats"), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+
+  motion::write_motion_json((gen.path / "extra.json").string(), dance(3, 40, 0.5f));
+  auto [status2, out2] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string());
+  EXPECT_EQ(status2, 1);
+  EXPECT_NE(out2.find("no ground-truth file 'extra.*'"), std::string::npos) << out2;
+
+  auto [status3, out3] = run("eval --motions /nonexistent --reference " + ref.path.string());
+  EXPECT_EQ(status3, 1);
+  EXPECT_NE(out3.find("not a directory"), std::string::npos) << out3;
+}
+
+}  // namespace
+}  // namespace dancenet::eval
