@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 namespace dancenet::eval {
@@ -42,10 +43,18 @@ std::vector<Sequence> dances(const nlohmann::json& list) {
   return out;
 }
 
+// The largest relative difference seen over values not zero by definition (printed at the end).
+double worst_relative = 0;
+std::string worst_what;
+
 // 1e-4 relative; values that are zero by definition (GT against itself) within `floor`.
 void expect_close(double actual, double expected, const std::string& what, double floor = 1e-9) {
   EXPECT_LE(std::abs(actual - expected), 1e-4 * std::abs(expected) + floor)
       << what << ": C++ " << actual << ", reference " << expected;
+  if (std::abs(expected) > 1e-3 && std::abs(actual - expected) / std::abs(expected) > worst_relative) {
+    worst_relative = std::abs(actual - expected) / std::abs(expected);
+    worst_what = what;
+  }
 }
 
 class Reference : public ::testing::Test {
@@ -57,6 +66,8 @@ class Reference : public ::testing::Test {
     expected_ = new nlohmann::json(read_json("expected.json"));
   }
   static void TearDownTestSuite() {
+    std::printf("largest relative difference to the numpy/scipy reference: %.2e (%s)\n", worst_relative,
+                worst_what.c_str());
     delete generated_;
     delete ground_truth_;
     delete expected_;
