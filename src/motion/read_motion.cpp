@@ -19,6 +19,7 @@ Motion read_motion(const std::string& path) {
     return text.find("\"fps\"") != std::string::npos ? read_motion_json(path) : read_phantomdance(path);
   }
   if (ext == ".bvh") return read_bvh(path);
+  if (ext == ".pkl") return read_aistpp(path);
   throw std::runtime_error(path + ": unknown motion format '" + ext + "' (expected .json, .bvh or .pkl)");
 }
 

@@ -67,3 +67,18 @@ void write_bvh(const std::string& path, const Motion& motion);
 std::vector<int> smpl_joint_map(const Skeleton& skeleton);
 
 }  // namespace dancenet::motion
+
+namespace dancenet::motion {
+
+// An AIST++ motion (.pkl: a pickled dict with `smpl_poses` T×72 or T×24×3 axis-angle
+// radians, `smpl_trans` T×3, `smpl_scaling` (1,) or a number, optional `smpl_loss`), read
+// by a native pickle reader (protocols 2–5, numpy arrays of float/int; no Python code is
+// ever run). SMPL skeleton, 60 fps, root position = smpl_trans / smpl_scaling (metres).
+Motion read_aistpp(const std::string& path);
+
+// The music file of an AIST++ sequence: the fifth '_'-separated field of its name plus
+// ".wav" ("gBR_sBM_cAll_d04_mBR0_ch01" or ".../gBR_sBM_cAll_d04_mBR0_ch01.pkl" → "mBR0.wav").
+// Throws when the name has fewer than five fields or the field does not start with 'm'.
+std::string aistpp_music_name(const std::string& sequence);
+
+}  // namespace dancenet::motion
