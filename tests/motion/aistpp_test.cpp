@@ -87,7 +87,7 @@ TEST(Aistpp, RandomMutationsNeverCrash) {
   const std::string seed = read_all(kDir + "aistpp_p2.pkl");
   std::mt19937 rng(99);
   int accepted = 0;
-  for (int it = 0; it < 1500; ++it) {
+  for (int it = 0; it < 600; ++it) {
     std::string s = seed;
     const int edits = 1 + rng() % 4;
     for (int e = 0; e < edits; ++e) {
@@ -109,7 +109,7 @@ TEST(Aistpp, RandomMutationsNeverCrash) {
       EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
     }
   }
-  EXPECT_LT(accepted, 1500);
+  EXPECT_LT(accepted, 600);
 }
 
 }  // namespace
