@@ -2,12 +2,14 @@
 // JSON, PhantomDance JSON, AIST++ pkl, BVH) against ground-truth files of the same names and
 // prints the Table-1-style table of the eval module (docs/eval.md), or DESIGN.md's JSON.
 // The music beats of each song come from the `beats` field of its ground-truth (else its
-// generated) JSON file.
+// generated) JSON file; a generated dance at another frame rate is resampled to its ground
+// truth's.
 #include "cli/command.hpp"
 
 #include "dancenet/eval/evaluate.hpp"
 #include "dancenet/eval/from_motion.hpp"
 #include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/pose.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -63,11 +65,11 @@ int run(const Options& o) {
     const auto ref = reference_files.find(stem);
     if (ref == reference_files.end())
       throw std::runtime_error(path.string() + ": no ground-truth file '" + stem + ".*' in " + o.reference);
-    eval::Sequence g = eval::sequence_from_motion(motion::read_motion(path.string()), stem);
-    eval::Sequence r = eval::sequence_from_motion(motion::read_motion(ref->second.string()), stem);
-    if (g.fps != r.fps)
-      throw std::runtime_error(path.string() + ": " + std::to_string(g.fps) + " fps but its ground truth " +
-                               ref->second.string() + " has " + std::to_string(r.fps) + " fps");
+    motion::Motion made = motion::read_motion(path.string());
+    const motion::Motion real = motion::read_motion(ref->second.string());
+    if (made.fps != real.fps) made = motion::resample(made, real.fps);  // e.g. 30 fps output, 60 fps AIST++
+    eval::Sequence g = eval::sequence_from_motion(made, stem);
+    eval::Sequence r = eval::sequence_from_motion(real, stem);
     if (r.beats.empty()) r.beats = g.beats;
     if (r.beats.empty())
       throw std::runtime_error(ref->second.string() + ": no music beats (neither it nor " + path.string() +

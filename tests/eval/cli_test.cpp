@@ -20,12 +20,12 @@ namespace {
 namespace fs = std::filesystem;
 
 // A smooth motion on the SMPL skeleton: joints swing about random axes, the root bobs.
-motion::Motion dance(unsigned seed, int frames, float amplitude) {
+motion::Motion dance(unsigned seed, int frames, float amplitude, float fps = 30) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> n(0, 1);
   motion::Motion m;
   m.skeleton = motion::smpl_skeleton();
-  m.fps = 30;
+  m.fps = fps;
   std::vector<Eigen::Vector3f> axes(24);
   for (auto& a : axes) a = Eigen::Vector3f(n(rng), n(rng), n(rng)).normalized();
   for (int t = 0; t < frames; ++t) {
@@ -87,7 +87,8 @@ TEST(FromMotion, RejectsSkeletonsWithoutSmplJoints) {
 TEST(EvalCommand, ScoresAFolderAgainstItsReference) {
   TempDir gen, ref;
   for (int i = 0; i < 3; ++i) {
-    motion::Motion truth = dance(10 + i, 90, 0.6f), made = dance(20 + i, 90, 0.3f);
+    // song0's dance is made at 60 fps: the command resamples it to its ground truth's 30.
+    motion::Motion truth = dance(10 + i, 90, 0.6f), made = i == 0 ? dance(20, 180, 0.3f, 60) : dance(20 + i, 90, 0.3f);
     made.beats.clear();  // beats come from the ground truth
     motion::write_motion_json((ref.path / ("song" + std::to_string(i) + ".json")).string(), truth);
     motion::write_motion_json((gen.path / ("song" + std::to_string(i) + ".json")).string(), made);
