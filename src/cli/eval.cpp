@@ -47,7 +47,7 @@ std::map<std::string, fs::path> motion_files(const std::string& dir, const char*
 
 struct Options {
   std::string motions, reference, ba = "fact", npss = "power";
-  bool json = false, slip = false;
+  bool json = false, slip = false, baselines = false;
   double kinetic_frame_time = 1.0 / 30.0;
 };
 
@@ -78,7 +78,8 @@ int run(const Options& o) {
     generated.push_back(std::move(g));
     truth.push_back(std::move(r));
   }
-  const eval::EvalTable table = eval::evaluate(generated, truth, options);
+  eval::EvalTable table = eval::evaluate(generated, truth, options);
+  if (o.baselines) eval::add_baselines(table, truth);
   if (o.json) {
     std::printf("%s\n", eval::to_json(table).dump().c_str());
   } else {
@@ -98,6 +99,7 @@ const Command command{
       sub.add_option("--ba", o->ba, "Beat alignment variant")->check(CLI::IsMember({"fact", "bailando"}));
       sub.add_option("--npss", o->npss, "NPSS spectrum: power (|F|^2) or reference (Re(F)^2, the published code)")
           ->check(CLI::IsMember({"power", "reference"}));
+      sub.add_flag("--baselines", o->baselines, "Also score the mean-pose and random-key-pose baselines");
       sub.add_flag("--acceleration-slip", o->slip, "Kinetic features with the released code's precedence slip");
       sub.add_option("--kinetic-frame-time", o->kinetic_frame_time, "Kinetic features' frame time in s (Bailando: 1/30)")
           ->check(CLI::PositiveNumber);

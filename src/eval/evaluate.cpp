@@ -1,11 +1,13 @@
 // The Table-1-style evaluation of a set of dances (see evaluate.hpp).
 #include "dancenet/eval/evaluate.hpp"
 
+#include "dancenet/eval/baselines.hpp"
 #include "dancenet/eval/distribution.hpp"
 #include "dancenet/eval/fid.hpp"
 #include "dancenet/eval/pfc.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <stdexcept>
@@ -99,6 +101,13 @@ EvalTable evaluate(const std::vector<Sequence>& generated, const std::vector<Seq
   return table;
 }
 
+void add_baselines(EvalTable& table, const std::vector<Sequence>& ground_truth, unsigned seed) {
+  check_set(ground_truth, "eval (ground truth)");
+  table.baselines.emplace_back("mean pose", score(mean_pose_baseline(ground_truth), ground_truth, table.options));
+  table.baselines.emplace_back("random key poses",
+                               score(random_key_pose_baseline(ground_truth, seed), ground_truth, table.options));
+}
+
 nlohmann::json to_json(const EvalTable& table) {
   auto row = [](const EvalRow& r) {
     nlohmann::json j = nlohmann::json::object();
@@ -106,7 +115,7 @@ nlohmann::json to_json(const EvalTable& table) {
     return j;
   };
   const auto& o = table.options;
-  return {{"metrics", row(table.generated)},
+  nlohmann::json out = {{"metrics", row(table.generated)},
           {"ground_truth", row(table.ground_truth)},
           {"songs", table.songs},
           {"options",
@@ -116,23 +125,28 @@ nlohmann::json to_json(const EvalTable& table) {
             {"kinetic_frame_time", o.features.kinetic.frame_time},
             {"acceleration_slip", o.features.kinetic.acceleration_slip},
             {"feature_max_frames", o.features.max_frames}}}};
+  for (const auto& [name, r] : table.baselines) out["baselines"][name] = row(r);
+  return out;
 }
 
 std::string format_table(const EvalTable& table) {
   std::string out;
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%-14s", "");
+  std::snprintf(buf, sizeof buf, "%-18s", "");
   out += buf;
   for (const auto& name : metric_names()) {
     std::snprintf(buf, sizeof buf, "%10s", name.c_str());
     out += buf;
   }
   out += "\n";
-  for (const auto* r : {&table.generated, &table.ground_truth}) {
-    std::snprintf(buf, sizeof buf, "%-14s", r == &table.generated ? "generated" : "ground truth");
+  std::vector<std::pair<std::string, const EvalRow*>> rows = {{"generated", &table.generated},
+                                                               {"ground truth", &table.ground_truth}};
+  for (const auto& [name, r] : table.baselines) rows.emplace_back(name, &r);
+  for (const auto& [name, r] : rows) {
+    std::snprintf(buf, sizeof buf, "%-18s", name.c_str());
     out += buf;
     for (const auto& [k, v] : r->values) {
-      std::snprintf(buf, sizeof buf, "%10.4f", v);
+      std::snprintf(buf, sizeof buf, std::abs(v) < 1e6 ? " %9.4f" : " %9.3g", v);
       out += buf;
     }
     out += "\n";

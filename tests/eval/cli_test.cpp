@@ -102,9 +102,12 @@ TEST(EvalCommand, ScoresAFolderAgainstItsReference) {
   EXPECT_GT(j["metrics"]["PFD"].get<double>(), 0);
   EXPECT_NEAR(j["ground_truth"]["PFD"].get<double>(), 0, 1e-6);
 
-  auto [status2, text] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string() + " --ba bailando");
+  auto [status2, text] =
+      run("eval --motions " + gen.path.string() + " --reference " + ref.path.string() + " --ba bailando --baselines");
   EXPECT_EQ(status2, 0) << text;
   EXPECT_NE(text.find("ground truth"), std::string::npos) << text;
+  EXPECT_NE(text.find("mean pose"), std::string::npos) << text;
+  EXPECT_NE(text.find("random key poses"), std::string::npos) << text;
 }
 
 TEST(EvalCommand, MissingGroundTruthAndBeatsAreOneLineErrors) {

@@ -42,6 +42,7 @@ struct EvalRow {
 struct EvalTable {
   EvalRow generated;     // generated against ground truth
   EvalRow ground_truth;  // ground truth against itself (NPSS, PFD, VFD, FID are 0 by definition)
+  std::vector<std::pair<std::string, EvalRow>> baselines;  // add_baselines: "mean pose", "random key poses"
   int songs = 0;
   EvalOptions options;
 };
@@ -51,10 +52,15 @@ struct EvalTable {
 EvalTable evaluate(const std::vector<Sequence>& generated, const std::vector<Sequence>& ground_truth,
                    const EvalOptions& options = {});
 
-// {"metrics": {NPSS, PFD, …}, "ground_truth": {…}, "songs": N, "options": {…}} (DESIGN.md's eval --json).
+// Scores the trivial baselines of baselines.hpp against `ground_truth` with the table's
+// options and appends them as rows "mean pose" and "random key poses" (seeded).
+void add_baselines(EvalTable& table, const std::vector<Sequence>& ground_truth, unsigned seed = 0);
+
+// {"metrics": {NPSS, PFD, …}, "ground_truth": {…}, "songs": N, "options": {…}} (DESIGN.md's
+// eval --json), plus "baselines": {"mean pose": {…}, …} when baselines were added.
 nlohmann::json to_json(const EvalTable& table);
 
-// A fixed-width text table with the rows "generated" and "ground truth".
+// A fixed-width text table with the rows "generated", "ground truth" and any baselines.
 std::string format_table(const EvalTable& table);
 
 }  // namespace dancenet::eval
