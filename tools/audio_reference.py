@@ -8,7 +8,7 @@ sharing no code with the C++ module. Two uses:
   audio_reference.py fixtures OUTDIR   writes the test signals (16-bit WAV) and the features
                                        this script computes for them (JSON) into OUTDIR
   audio_reference.py bench FILE.wav    decode + resample + features + beats of FILE, prints
-                                       {"ms": wall time, "frames": T, "beats": n, "tempo_bpm"}
+                                       {"ms": wall time, "frames": T, "tempo_bpm", "beats": [s...]}
 
 Run with Debian's /usr/bin/python3 (python3-numpy, python3-scipy).
 """
@@ -100,7 +100,7 @@ def analyse(y):
     peak = chroma.max(axis=1, keepdims=True)
     chroma = chroma / np.where(peak > 0, peak, 1.0)
     feats = np.hstack([mfcc, delta(mfcc, 1), delta(mfcc, 2), energy[:, None], chroma])
-    return log_mel, feats, onset_strength(log_mel)
+    return log_mel, feats, onset_strength(log_mel), onset_strength(log_mel[:, :25])
 
 
 # ---- tempo and beats (Ellis 2007) --------------------------------------------------------
@@ -136,15 +136,16 @@ def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=320.0):
         if den < 0:
             period += np.clip(0.5 * (a - c) / den, -0.5, 0.5)
     med = np.median(ac[lags])
-    clarity = np.clip((ac[best] - med) / max(1e-9, 1 - med), 0, 1)
+    peak = max(ac[m * best] for m in (1, 2, 3) if m * best < win)
+    clarity = np.clip((peak - med) / max(1e-9, 1 - med), 0, 1)
     return 60 * FPS / period, clarity
 
 
-def beats(onset, tightness=100.0, min_clarity=0.08, subdivision=0.65):
+def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_sd=0.3, subdivision=0.35):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
     sd = onset.std(ddof=1) if T > 1 else 0
-    if T < 4 or not sd > 1e-9:
+    if T < 4 or not sd > min_sd:
         return 0.0, []
     bpm, clarity = tempo(onset)
     if bpm <= 0 or clarity < min_clarity:
@@ -186,7 +187,7 @@ def beats(onset, tightness=100.0, min_clarity=0.08, subdivision=0.65):
     valid = np.flatnonzero(smooth > thr)
     b = b[valid.min(): valid.max() + 1] if len(valid) else b[:0]
     if len(b) >= 8 and bpm / 2 >= 30:
-        peaks = np.array([onset[max(0, x - 2): x + 3].max() for x in b])
+        peaks = np.array([accent[max(0, x - 2): x + 3].max() for x in b])
         even, odd = peaks[0::2].mean(), peaks[1::2].mean()
         if min(even, odd) < subdivision * max(even, odd):
             b = b[0::2] if even >= odd else b[1::2]
@@ -224,7 +225,7 @@ def fixtures(outdir):
     for name, x in test_signals().items():
         pcm = to_pcm16(x)
         scipy.io.wavfile.write(f"{outdir}/{name}.wav", SR, pcm)
-        log_mel, feats, onset = analyse(pcm.astype(np.float64) / 32768.0)
+        log_mel, feats, onset, _ = analyse(pcm.astype(np.float64) / 32768.0)
         rounded = lambda a: [float(f"{v:.7g}") for v in np.ravel(a)]
         with open(f"{outdir}/{name}.json", "w") as f:
             json.dump({"frames": int(feats.shape[0]), "log_mel": rounded(log_mel), "features": rounded(feats),
@@ -240,10 +241,10 @@ def bench(path):
     if rate != SR:
         g = np.gcd(rate, SR)
         x = scipy.signal.resample_poly(x, SR // g, rate // g)
-    _, feats, onset = analyse(x)
-    bpm, b = beats(onset)
+    _, feats, onset, accent = analyse(x)
+    bpm, b = beats(onset, accent)
     ms = (time.perf_counter() - t0) * 1000
-    print(json.dumps({"ms": ms, "frames": int(feats.shape[0]), "beats": len(b), "tempo_bpm": bpm}))
+    print(json.dumps({"ms": ms, "frames": int(feats.shape[0]), "tempo_bpm": bpm, "beats": b}))
 
 
 if __name__ == "__main__":

@@ -11,25 +11,43 @@
 namespace dancenet::audio {
 namespace {
 
-// Mean over windows of the local autocorrelation, each normalised by its lag-0 value.
+// Mean over windows of the local autocorrelation of the mean-removed envelope, each
+// normalised by its lag-0 value. Removing the mean makes an aperiodic envelope's
+// autocorrelation ≈ 0 at every lag (not the window's taper), so peaks measure periodicity.
+// Windows far quieter than the loudest (silence, a held note) are left out.
 std::vector<double> mean_local_autocorrelation(const std::vector<float>& onset, int win) {
   const int T = int(onset.size()), half = win / 2;
   const int step = std::max(1, int(std::lround(kFrameRate)));
-  std::vector<double> w(win), seg(win), ac(win, 0.0), acc(win, 0.0);
+  std::vector<double> w(win), seg(win), acc(win, 0.0);
   for (int i = 0; i < win; ++i) w[i] = 0.5 - 0.5 * std::cos(2.0 * M_PI * i / win);
-  int used = 0;
-  for (int centre = 0; centre < std::max(T, 1); centre += step) {
+  auto fill = [&](int centre) {  // the window's mean-removed, Hann-weighted envelope
+    double sum = 0;
+    int n = 0;
     for (int i = 0; i < win; ++i) {
       int t = centre - half + i;
-      seg[i] = (t >= 0 && t < T) ? w[i] * onset[t] : 0.0;
+      if (t >= 0 && t < T) sum += onset[t], ++n;
     }
+    const double mean = n ? sum / n : 0.0;
+    double energy = 0;
+    for (int i = 0; i < win; ++i) {
+      int t = centre - half + i;
+      seg[i] = (t >= 0 && t < T) ? w[i] * (onset[t] - mean) : 0.0;
+      energy += seg[i] * seg[i];
+    }
+    return energy;
+  };
+  double loudest = 0;
+  for (int centre = 0; centre < T; centre += step) loudest = std::max(loudest, fill(centre));
+  if (loudest <= 1e-12) return acc;
+  int used = 0;
+  for (int centre = 0; centre < T; centre += step) {
+    const double energy = fill(centre);
+    if (energy < 1e-4 * loudest) continue;
     for (int lag = 0; lag < win; ++lag) {
       double s = 0;
       for (int i = lag; i < win; ++i) s += seg[i] * seg[i - lag];
-      ac[lag] = s;
+      acc[lag] += s / energy;
     }
-    if (ac[0] <= 1e-12) continue;
-    for (int lag = 0; lag < win; ++lag) acc[lag] += ac[lag] / ac[0];
     ++used;
   }
   if (used > 0)
@@ -75,15 +93,17 @@ TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions
     if (den < 0) period += std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
   }
   est.bpm = 60.0 * fps / period;
-  // Clarity: the best lag's autocorrelation above the median over the allowed lags.
-  std::vector<double> range(ac.begin() + lag_lo, ac.begin() + lag_hi + 1);
-  std::nth_element(range.begin(), range.begin() + range.size() / 2, range.end());
-  double median = range[range.size() / 2];
-  est.clarity = std::clamp((ac[best] - median) / std::max(1e-9, 1.0 - median), 0.0, 1.0);
+  // Clarity: the normalised autocorrelation at the period, or at the bar-level multiples
+  // the duple/triple rule looked at.
+  double peak = ac[best];
+  for (int m : {2, 3})
+    if (m * best < win) peak = std::max(peak, ac[m * best]);
+  est.clarity = std::clamp(peak, 0.0, 1.0);
   return est;
 }
 
-BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt) {
+BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
+  const std::vector<float>& accent = accent_in.size() == onset.size() ? accent_in : onset;
   BeatTrack out;
   const int T = int(onset.size());
   if (T < 4) return out;
@@ -91,7 +111,8 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt) {
   double mean = std::accumulate(onset.begin(), onset.end(), 0.0) / T, var = 0;
   for (float v : onset) var += (v - mean) * (v - mean);
   const double sd = std::sqrt(var / (T - 1));
-  if (!(sd > 1e-9)) return out;
+  // A flat envelope (a held chord's window-phase ripple is ≈ 0.1 dB) has no beat.
+  if (!(sd > opt.min_onset_sd)) return out;
   TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
   if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
 
@@ -190,7 +211,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt) {
     for (size_t i = 0; i < beats.size(); ++i) {
       float peak = 0;
       for (int k = -2; k <= 2; ++k)
-        if (beats[i] + k >= 0 && beats[i] + k < T) peak = std::max(peak, onset[beats[i] + k]);
+        if (beats[i] + k >= 0 && beats[i] + k < T) peak = std::max(peak, accent[beats[i] + k]);
       sum[i % 2] += peak;
       ++count[i % 2];
     }

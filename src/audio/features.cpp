@@ -124,6 +124,7 @@ Analysis FrameAnalyzer::finish() {
   a.frames.col(kEnergyOffset) = Eigen::Map<Eigen::VectorXf>(s.energy.data(), T);
   a.frames.middleCols(kChromaOffset, kChroma) = Eigen::Map<Matrix>(s.chroma_rows.data(), T, kChroma);
   a.onset = onset_strength(a.log_mel);
+  a.accent = onset_strength(a.log_mel, kAccentBands);
   return a;
 }
 
@@ -198,15 +199,16 @@ Matrix delta(const Matrix& x, int order, int width) {
   return out;
 }
 
-std::vector<float> onset_strength(const Matrix& log_mel) {
+std::vector<float> onset_strength(const Matrix& log_mel, int bands) {
+  const int B = bands > 0 ? std::min<int>(bands, int(log_mel.cols())) : int(log_mel.cols());
   const int T = int(log_mel.rows());
   constexpr int kDelay = 1 + kNfft / (2 * kHop);  // lag 1 plus the centring delay
   std::vector<float> o(T, 0.0f);
   for (int t = kDelay; t < T; ++t) {
     const int cur = t - kDelay + 1, prev = t - kDelay;
     float s = 0;
-    for (int m = 0; m < log_mel.cols(); ++m) s += std::max(0.0f, log_mel(cur, m) - log_mel(prev, m));
-    o[t] = s / float(log_mel.cols());
+    for (int m = 0; m < B; ++m) s += std::max(0.0f, log_mel(cur, m) - log_mel(prev, m));
+    o[t] = s / float(B);
   }
   return o;
 }

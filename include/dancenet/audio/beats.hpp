@@ -18,13 +18,15 @@ struct TempoOptions {
 
 struct TempoEstimate {
   double bpm = 0;      // 0 when the envelope shows no periodicity
-  double clarity = 0;  // how much the best lag's autocorrelation stands out, 0..1
+  double clarity = 0;  // how far the autocorrelation at the period (or 2 or 3 periods) stands
+                       // above its median over the allowed lags, 0..1
 };
 
-// Tempo of an onset envelope: the mean over 8 s windows (1 s apart, Hann weighted) of the
-// normalised local autocorrelation, weighted by the log-normal prior; the period is chosen
-// by Ellis's duple/triple rule (a lag also scores half (duple) or a third (triple) of the
-// weighted autocorrelation at twice / three times itself), refined to a fraction of a frame.
+// Tempo of an onset envelope: the mean over 8 s windows (1 s apart, Hann weighted, mean
+// removed) of the normalised local autocorrelation, weighted by the log-normal prior; the
+// period is chosen by Ellis's duple/triple rule (a lag also scores half (duple) or a third
+// (triple) of the weighted autocorrelation at twice / three times itself), refined to a
+// fraction of a frame.
 TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions& opt = {});
 
 struct BeatOptions {
@@ -32,9 +34,11 @@ struct BeatOptions {
   double tightness = 100.0;  // Ellis's α: how strongly beat spacing is held to the period
   bool trim = true;          // drop weak beats at the start and end
   double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
-  // Every other tracked beat weaker than this fraction of the others (mean onset peak)
-  // means a subdivision was tracked: the strong beats are kept at half the tempo.
-  double subdivision_ratio = 0.65;
+  double min_onset_sd = 0.3; // dB: an onset envelope flatter than this is beatless
+  // Every other tracked beat weaker than this fraction of the others (mean peak of the
+  // accent envelope) means a subdivision was tracked: the strong beats are kept at half
+  // the tempo.
+  double subdivision_ratio = 0.35;
 };
 
 struct BeatTrack {
@@ -50,7 +54,11 @@ struct BeatTrack {
 // below half the RMS of the beats' onsets are removed from both ends; then the subdivision
 // check (BeatOptions::subdivision_ratio) may halve the tempo. A silent or beatless
 // envelope gives no beats and tempo 0.
-BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {});
+// `accent` (optional, same length as `onset`): the envelope the subdivision check reads,
+// normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
+// subdivisions do not); empty: the onset envelope itself.
+BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {},
+                      const std::vector<float>& accent = {});
 
 // mir_eval's beat.f_measure: beats within ±window s of each other are matched one to one
 // (each reference beat to at most one estimate); F = 2PR/(P+R). As in mir_eval, beats

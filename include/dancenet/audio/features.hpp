@@ -33,6 +33,7 @@ struct Analysis {
   Matrix log_mel;            // T × 40, dB
   Matrix frames;             // T × 52: [MFCC 13 | Δ 13 | ΔΔ 13 | log energy 1 | chroma 12]
   std::vector<float> onset;  // T, onset strength (dB per band, ≥ 0)
+  std::vector<float> accent; // T, the same over the bands below ≈ 2.9 kHz (kAccentBands)
   size_t samples = 0;        // length of the analysed 22050 Hz signal
   double duration() const { return double(samples) / kSampleRate; }
   int num_frames() const { return int(frames.rows()); }
@@ -75,7 +76,9 @@ Matrix mfcc_from_log_mel(const Matrix& log_mel, int n_coeffs = kMfcc);
 // Savitzky–Golay derivative of `order` (1 or 2) along rows (time), width 9 (odd, ≥ 3).
 // Fewer than `width` frames: the polynomial is fitted to all frames (0 if too few).
 Matrix delta(const Matrix& x, int order, int width = kDeltaWidth);
-// The onset envelope of a log-mel matrix (see the header comment).
-std::vector<float> onset_strength(const Matrix& log_mel);
+// The onset envelope of a log-mel matrix (see the header comment), over bands
+// [0, bands) (all when bands ≤ 0).
+std::vector<float> onset_strength(const Matrix& log_mel, int bands = 0);
+inline constexpr int kAccentBands = 25;  // mel bands 0..24: up to ≈ 2.9 kHz
 
 }  // namespace dancenet::audio

@@ -1,0 +1,134 @@
+// The beat tracker on synthetic songs with known beats (drums, bass, chords) across
+// tempi, metres, leading silence, noise and swing, scored with the beat F-measure; the
+// F-measure itself; and beatless inputs.
+#include "dancenet/audio/beats.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dancenet/audio/features.hpp"
+#include "dancenet/audio/synth_song.hpp"
+
+namespace dancenet::audio {
+namespace {
+
+TEST(BeatFMeasure, MatchesTheDefinition) {
+  std::vector<double> ref;
+  for (int i = 0; i < 40; ++i) ref.push_back(i * 0.5);
+  EXPECT_DOUBLE_EQ(beat_f_measure(ref, ref), 1.0);
+  // Shifted by 60 ms: still inside ±70 ms; by 80 ms: outside.
+  std::vector<double> near = ref, far = ref;
+  for (double& t : near) t += 0.06;
+  for (double& t : far) t += 0.08;
+  EXPECT_DOUBLE_EQ(beat_f_measure(ref, near), 1.0);
+  EXPECT_DOUBLE_EQ(beat_f_measure(ref, far), 0.0);
+  // Double tempo: every reference found (R = 1), half the estimates right (P = 1/2).
+  std::vector<double> dbl;
+  for (int i = 0; i < 80; ++i) dbl.push_back(i * 0.25);
+  EXPECT_NEAR(beat_f_measure(ref, dbl), 2 * 0.5 * 1.0 / 1.5, 0.02);
+  // Beats before 5 s are ignored, one estimate can match only one reference.
+  EXPECT_DOUBLE_EQ(beat_f_measure({1.0, 2.0, 6.0}, {6.01}), 1.0);
+  EXPECT_NEAR(beat_f_measure({6.0, 6.1}, {6.05}), 2 * 1.0 * 0.5 / 1.5, 1e-12);
+  EXPECT_DOUBLE_EQ(beat_f_measure(ref, {}), 0.0);
+}
+
+struct Case {
+  double bpm;
+  int bar;
+  double silence;
+  double noise_db;
+  double swing;
+  const char* label;
+};
+
+double track(const Case& c, double* tempo = nullptr) {
+  SongSpec s;
+  s.bpm = c.bpm;
+  s.beats_per_bar = c.bar;
+  s.seconds = 20;
+  s.leading_silence = c.silence;
+  s.noise_db = c.noise_db;
+  s.swing = c.swing;
+  s.seed = uint64_t(c.bpm * 10 + c.bar + c.silence * 100 + c.swing * 1000);
+  SynthSong song = make_song(s);
+  Analysis a = analyze(song.samples);
+  BeatTrack b = track_beats(a.onset, {}, a.accent);
+  if (tempo) *tempo = b.tempo_bpm;
+  return beat_f_measure(song.beats, b.beats);
+}
+
+// The table of docs/audio.md: every case must reach F ≥ 0.95. (Known miss, not listed:
+// straight or swung 4/4 at 200 BPM without noise is tracked at half tempo, F ≈ 0.67.)
+TEST(BeatTracker, SyntheticSongsAcrossTempiMetresAndConditions) {
+  const double none = -INFINITY;
+  std::vector<Case> cases;
+  for (double bpm : {60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 185})
+    cases.push_back({bpm, 4, 0, none, 0.5, "4/4"});
+  for (double bpm : {60, 80, 100, 120, 140, 160, 180, 200}) cases.push_back({bpm, 3, 0, none, 0.5, "3/4"});
+  for (double bpm : {65, 95, 125, 175}) cases.push_back({bpm, 4, 5.0, none, 0.5, "4/4, 5 s silence first"});
+  for (double bpm : {75, 115, 155, 200}) cases.push_back({bpm, 4, 0, -20, 0.5, "4/4, noise -20 dBFS"});
+  for (double bpm : {70, 105, 135, 165}) cases.push_back({bpm, 4, 0, none, 0.667, "4/4, swing 2:1"});
+  for (double bpm : {90, 150}) cases.push_back({bpm, 3, 0, none, 0.6, "3/4, swing 0.6"});
+  for (double bpm : {60, 120, 180}) cases.push_back({bpm, 4, 2.0, -20, 0.6, "4/4, silence+noise+swing"});
+  for (const Case& c : cases) {
+    double tempo = 0;
+    double f = track(c, &tempo);
+    std::printf("  %-28s %5.0f BPM  F %.3f  tempo %.1f\n", c.label, c.bpm, f, tempo);
+    EXPECT_GE(f, 0.95) << c.label << " at " << c.bpm << " BPM (tracked at " << tempo << ")";
+  }
+}
+
+TEST(BeatTracker, NoHalfOrDoubleTempoAt70And170) {
+  for (double bpm : {70.0, 170.0})
+    for (int bar : {4, 3}) {
+      double tempo = 0;
+      double f = track({bpm, bar, 0, -INFINITY, 0.5, ""}, &tempo);
+      EXPECT_NEAR(tempo, bpm, 0.03 * bpm) << bar;
+      EXPECT_GE(f, 0.95) << bpm << " " << bar;
+    }
+}
+
+TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
+  SongSpec s;
+  s.bpm = 128;
+  s.leading_silence = 7.3;
+  s.seconds = 20;
+  SynthSong song = make_song(s);
+  BeatTrack b = track_beats(analyze(song.samples).onset);
+  ASSERT_FALSE(b.beats.empty());
+  EXPECT_NEAR(b.beats.front(), 7.3, 0.07);  // nothing is placed in the silence
+  EXPECT_NEAR(b.beats.back(), song.beats.back(), 0.6);
+  EXPECT_NEAR(b.tempo_bpm, 128, 2);
+  for (size_t i = 0; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i], frame_time(b.frames[i]), 1e-12);
+}
+
+TEST(BeatTracker, SilenceNoiseAndSustainedTonesHaveNoBeats) {
+  EXPECT_TRUE(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f)).onset).beats.empty());
+  EXPECT_TRUE(track_beats({}).beats.empty());
+  std::mt19937 rng(11);
+  std::normal_distribution<float> n(0.0f, 0.2f);
+  std::vector<float> noise(20 * kSampleRate);
+  for (float& v : noise) v = n(rng);
+  BeatTrack b = track_beats(analyze(noise).onset);
+  EXPECT_TRUE(b.beats.empty()) << b.beats.size() << " beats at " << b.tempo_bpm;
+  EXPECT_EQ(b.tempo_bpm, 0.0);
+  std::vector<float> chord(20 * kSampleRate);
+  for (size_t i = 0; i < chord.size(); ++i)
+    for (double f : {261.6, 329.6, 392.0}) chord[i] += float(0.2 * std::sin(2 * M_PI * f * i / kSampleRate));
+  Analysis held = analyze(chord);
+  EXPECT_TRUE(track_beats(held.onset, {}, held.accent).beats.empty());
+}
+
+TEST(BeatTracker, TempoEstimateOfAPlainPulse) {
+  // An onset envelope with one impulse every 21 frames (≈ 123 BPM).
+  std::vector<float> onset(1500, 0.0f);
+  for (size_t t = 10; t < onset.size(); t += 21) onset[t] = 1.0f;
+  TempoEstimate e = estimate_tempo(onset);
+  EXPECT_NEAR(e.bpm, 60.0 * kFrameRate / 21, 1.0);
+  EXPECT_GT(e.clarity, 0.5);
+}
+
+}  // namespace
+}  // namespace dancenet::audio
