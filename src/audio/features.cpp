@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 
 #include "dancenet/audio/io.hpp"
@@ -49,7 +50,11 @@ struct FrameAnalyzer::Impl {
   std::vector<float> frame = std::vector<float>(kNfft);
   std::vector<kiss_fft_cpx> spectrum = std::vector<kiss_fft_cpx>(kBins);
   Eigen::VectorXf power = Eigen::VectorXf(kBins);
-  std::vector<float> mel_rows, chroma_rows, energy;  // per frame: 40, 12, 1
+  // Per frame: 40 mel powers, 12 chroma, 1 log energy. A deque grows in small blocks, so
+  // an hour never pays for a doubling vector's spare half and its copy.
+  static constexpr int kRow = kMelBands + kChroma + 1;
+  std::deque<float> rows;
+  size_t frames_done = 0;
   bool finished = false;
 
   ~Impl() { kiss_fftr_free(fft); }
@@ -60,17 +65,18 @@ struct FrameAnalyzer::Impl {
       frame[i] = x[i] * b.window[i];
       e += double(frame[i]) * frame[i];
     }
-    energy.push_back(float(std::log(1e-10 + e)));
     kiss_fftr(fft, frame.data(), spectrum.data());
     for (int k = 0; k < kBins; ++k) power[k] = spectrum[k].r * spectrum[k].r + spectrum[k].i * spectrum[k].i;
     for (int m = 0; m < kMelBands; ++m) {
       int lo = b.mel_lo[m], hi = b.mel_hi[m];
-      mel_rows.push_back(lo < hi ? b.mel.row(m).segment(lo, hi - lo).dot(power.segment(lo, hi - lo)) : 0.0f);
+      rows.push_back(lo < hi ? b.mel.row(m).segment(lo, hi - lo).dot(power.segment(lo, hi - lo)) : 0.0f);
     }
     Eigen::Matrix<float, kChroma, 1> c = b.chroma * power;
     float peak = c.cwiseAbs().maxCoeff();
     if (peak > 0) c /= peak;
-    chroma_rows.insert(chroma_rows.end(), c.data(), c.data() + kChroma);
+    rows.insert(rows.end(), c.data(), c.data() + kChroma);
+    rows.push_back(float(std::log(1e-10 + e)));
+    ++frames_done;
   }
 
   // Analyses every complete frame in `pending`, then drops the samples no later frame needs.
@@ -105,7 +111,7 @@ Analysis FrameAnalyzer::finish() {
   // Zero pad the end so the last frame (t = N / hop) is complete.
   const size_t frames = 1 + s.total / kHop;
   s.drain();
-  const size_t done = s.energy.size();
+  const size_t done = s.frames_done;
   s.pending.resize(s.pending.size() + kNfft, 0.0f);
   for (size_t t = done, start = 0; t < frames; ++t, start += kHop) s.analyse_frame(s.pending.data() + start);
   s.pending = {};
@@ -113,16 +119,21 @@ Analysis FrameAnalyzer::finish() {
   Analysis a;
   a.samples = s.total;
   const int T = int(frames);
-  a.log_mel = Eigen::Map<Matrix>(s.mel_rows.data(), T, kMelBands);
-  s.mel_rows = {};
-  power_to_db(a.log_mel);
+  a.log_mel.resize(T, kMelBands);
   a.frames.resize(T, kFeatureDim);
+  for (int t = 0; t < T; ++t) {  // unpack the rows, freeing the deque as it is read
+    auto it = s.rows.begin();
+    for (int m = 0; m < kMelBands; ++m) a.log_mel(t, m) = *it++;
+    for (int k = 0; k < kChroma; ++k) a.frames(t, kChromaOffset + k) = *it++;
+    a.frames(t, kEnergyOffset) = *it++;
+    s.rows.erase(s.rows.begin(), it);
+  }
+  s.rows.shrink_to_fit();
+  power_to_db(a.log_mel);
   Matrix mfcc = mfcc_from_log_mel(a.log_mel);
   a.frames.middleCols(kMfccOffset, kMfcc) = mfcc;
   a.frames.middleCols(kDeltaOffset, kMfcc) = delta(mfcc, 1);
   a.frames.middleCols(kDelta2Offset, kMfcc) = delta(mfcc, 2);
-  a.frames.col(kEnergyOffset) = Eigen::Map<Eigen::VectorXf>(s.energy.data(), T);
-  a.frames.middleCols(kChromaOffset, kChroma) = Eigen::Map<Matrix>(s.chroma_rows.data(), T, kChroma);
   a.onset = onset_strength(a.log_mel);
   a.accent = onset_strength(a.log_mel, kAccentBands);
   return a;

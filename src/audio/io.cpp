@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <system_error>
@@ -56,7 +57,10 @@ class Resampler {
     soxr_error_t err = nullptr;
     soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT32_I, SOXR_FLOAT32_I);
     soxr_quality_spec_t q = soxr_quality_spec(SOXR_HQ, 0);
-    soxr_.reset(soxr_create(in_rate, out_rate, 1, &err, &io, &q, nullptr));
+    // One thread: the analysis is a pipeline stage of its own, and soxr's OpenMP threads
+    // only contend with the caller's.
+    soxr_runtime_spec_t rt = soxr_runtime_spec(1);
+    soxr_.reset(soxr_create(in_rate, out_rate, 1, &err, &io, &q, &rt));
     if (err || !soxr_) fail(path, std::string("cannot create the resampler: ") + (err ? err : "?"));
   }
 
@@ -192,6 +196,27 @@ void write_audio(const std::string& path, const std::vector<float>& mono, int sa
       file.reset();
       fs::remove(tmp);
       fail(path, "write failed: " + why);
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp);
+    fail(path, "cannot rename the written file into place: " + ec.message());
+  }
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  fs::path target(path);
+  fs::path tmp = target.parent_path() / (".tmp-" + target.filename().string() + "-" + std::to_string(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) fail(path, "cannot write (cannot create a file in its folder)");
+    out << text;
+    out.close();
+    if (!out) {
+      fs::remove(tmp);
+      fail(path, "write failed");
     }
   }
   std::error_code ec;

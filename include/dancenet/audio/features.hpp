@@ -43,7 +43,8 @@ struct Analysis {
 inline double frame_time(int t) { return double(t) * kHop / kSampleRate; }
 
 // Streaming analysis: push the 22050 Hz signal in pieces of any size, then finish().
-// Memory: 53 floats per frame plus fixed buffers, so an hour costs ≈ 35 MB here.
+// Memory: 53 floats per frame plus fixed buffers while streaming (an hour: ≈ 33 MB), then
+// the Analysis itself (92 floats per frame: ≈ 57 MB for an hour).
 class FrameAnalyzer {
  public:
   FrameAnalyzer();

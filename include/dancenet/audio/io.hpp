@@ -33,6 +33,10 @@ Audio load_audio(const std::string& path, int target_rate = kSampleRate);
 // Throws on an unknown extension, non-finite samples, a bad rate, or an I/O failure.
 void write_audio(const std::string& path, const std::vector<float>& mono, int sample_rate);
 
+// Writes `text` to `path` through a temporary file in the same folder and a rename, so a
+// reader never sees half a file (used for the beat and feature outputs of the CLI).
+void write_text_file(const std::string& path, const std::string& text);
+
 // Streaming decode: calls `sink(chunk, count)` with consecutive pieces of the mono,
 // resampled signal (count > 0), so an hour of audio never has to be in memory at once.
 // Returns the total number of samples delivered. Same errors as load_audio.

@@ -1,0 +1,142 @@
+// `dancenet bench features`: decode + features + beats of a generated 3-minute stereo
+// 44.1 kHz song (a 16-bit WAV), beside tools/audio_reference.py doing the same work in
+// the same invocation; and, in a child process, the peak memory of streaming one hour.
+#include <sndfile.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "cli/bench.hpp"
+#include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/features.hpp"
+#include "dancenet/audio/synth_song.hpp"
+
+namespace dancenet::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes `copies` back-to-back copies of a stereo version of `song` (slightly different
+// left/right mixes) as 16-bit WAV.
+void write_stereo_wav(const std::string& path, const audio::SynthSong& song, int copies) {
+  SF_INFO info{};
+  info.samplerate = song.sample_rate;
+  info.channels = 2;
+  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
+  if (!f) throw std::runtime_error(path + ": cannot write the benchmark song");
+  std::vector<float> stereo(2 * 65536);
+  for (int c = 0; c < copies; ++c)
+    for (size_t i = 0; i < song.samples.size(); i += 65536) {
+      size_t n = std::min<size_t>(65536, song.samples.size() - i);
+      for (size_t k = 0; k < n; ++k) {
+        float s = song.samples[i + k];
+        stereo[2 * k] = 0.9f * s;
+        stereo[2 * k + 1] = 0.8f * s + (k % 2 ? 0.001f : -0.001f);
+      }
+      sf_writef_float(f, stereo.data(), sf_count_t(n));
+    }
+  sf_close(f);
+}
+
+audio::BeatTrack decode_analyse_track(const std::string& path, int* frames = nullptr) {
+  audio::Analysis a = audio::analyze_file(path);
+  if (frames) *frames = a.num_frames();
+  return audio::track_beats(a.onset, {}, a.accent);
+}
+
+// Streams an hour in a child process; returns {peak RSS MB, seconds} of the child.
+std::pair<double, double> hour_in_child(const std::string& path) {
+  auto t0 = std::chrono::steady_clock::now();
+  pid_t pid = fork();
+  if (pid < 0) return {-1, -1};
+  if (pid == 0) {
+    try {
+      decode_analyse_track(path);
+      _exit(0);
+    } catch (...) {
+      _exit(1);
+    }
+  }
+  int status = 0;
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return {-1, -1};
+  return {ru.ru_maxrss / 1024.0, s};
+}
+
+const BenchKind kind{
+    "features", "decode + features + beats of a 3-minute stereo 44.1 kHz song", [](const BenchOptions& opt) {
+      fs::path dir = fs::temp_directory_path() / ("dancenet-bench-features-" + std::to_string(::getpid()));
+      fs::create_directories(dir);
+      struct Cleanup {
+        fs::path d;
+        ~Cleanup() { fs::remove_all(d); }
+      } cleanup{dir};
+      audio::SongSpec spec;
+      spec.bpm = 124;
+      spec.seconds = 180;
+      spec.sample_rate = 44100;
+      audio::SynthSong song = audio::make_song(spec);
+      const std::string wav = (dir / "song.wav").string();
+      write_stereo_wav(wav, song, 1);
+
+      // The hour first, in a child, so this process's peak RSS stays the 3-minute figure.
+      const std::string hour = (dir / "hour.wav").string();
+      audio::SongSpec mono = spec;
+      mono.sample_rate = audio::kSampleRate;
+      write_stereo_wav(hour, audio::make_song(mono), 20);
+      auto [hour_mb, hour_s] = hour_in_child(hour);
+      fs::remove(hour);
+
+      audio::BeatTrack bt;
+      int frames = 0;
+      BenchResult r;
+      r.cpp_ms = time_median_ms(opt.repeats, [&] { bt = decode_analyse_track(wav, &frames); });
+      // CPU time of one more run: on a shared machine wall time mostly measures the others.
+      timespec c0{}, c1{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+      decode_analyse_track(wav);
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+      const double cpu_ms = (c1.tv_sec - c0.tv_sec) * 1e3 + (c1.tv_nsec - c0.tv_nsec) / 1e6;
+      r.details = {{"audio_s", 180.0},
+                   {"cpp_cpu_ms", cpu_ms},
+                   {"input", "3 min, 2 channels, 44100 Hz, 16-bit WAV"},
+                   {"frames", frames},
+                   {"beats", bt.beats.size()},
+                   {"tempo_bpm", bt.tempo_bpm},
+                   {"beat_f_vs_truth", audio::beat_f_measure(song.beats, bt.beats)},
+                   {"hour_stream_peak_rss_mb", hour_mb},
+                   {"hour_stream_s", hour_s}};
+      const std::string script = std::string(DANCENET_SOURCE_DIR) + "/tools/audio_reference.py";
+      if (opt.reference && fs::exists("/usr/bin/python3") && fs::exists(script)) {
+        std::string cmd = "/usr/bin/python3 '" + script + "' bench '" + wav + "' 2>/dev/null";
+        if (FILE* p = popen(cmd.c_str(), "r")) {
+          std::string out;
+          char buf[4096];
+          while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+          if (pclose(p) == 0) {
+            auto j = nlohmann::json::parse(out, nullptr, false);
+            if (j.is_object() && j.contains("ms")) {
+              r.reference_ms = j["ms"].get<double>();
+              auto ref_beats = j["beats"].get<std::vector<double>>();
+              r.details["reference_tempo_bpm"] = j["tempo_bpm"];
+              r.details["beat_f_cpp_vs_reference"] = audio::beat_f_measure(ref_beats, bt.beats, 0.07, 0.0);
+            }
+          }
+        }
+      }
+      return r;
+    }};
+
+}  // namespace
+}  // namespace dancenet::cli
