@@ -88,7 +88,7 @@ def delta(x, order):
 
 def onset_strength(log_mel):
     flux = np.maximum(0, np.diff(log_mel, axis=0)).mean(axis=1)
-    return np.concatenate([np.zeros(1 + NFFT // (2 * HOP)), flux])[: len(log_mel)]
+    return np.concatenate([np.zeros(2), flux])[: len(log_mel)]
 
 
 def analyse(y):
@@ -141,11 +141,11 @@ def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=320.0):
     return 60 * FPS / period, clarity
 
 
-def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_sd=0.3, subdivision=0.35):
+def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
     sd = onset.std(ddof=1) if T > 1 else 0
-    if T < 4 or not sd > min_sd:
+    if T < 4 or not sd > 1e-9 or not np.partition(onset, int(0.9 * T))[int(0.9 * T)] > min_p90:
         return 0.0, []
     bpm, clarity = tempo(onset)
     if bpm <= 0 or clarity < min_clarity:

@@ -111,8 +111,12 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   double mean = std::accumulate(onset.begin(), onset.end(), 0.0) / T, var = 0;
   for (float v : onset) var += (v - mean) * (v - mean);
   const double sd = std::sqrt(var / (T - 1));
-  // A flat envelope (a held chord's window-phase ripple is ≈ 0.1 dB) has no beat.
-  if (!(sd > opt.min_onset_sd)) return out;
+  if (!(sd > 1e-9)) return out;
+  // A flat envelope has no beat: a held chord's ripple (window phase against the partials)
+  // stays near 0.2 dB at its 90th percentile, music with onsets reaches several dB.
+  std::vector<float> sorted = onset;
+  std::nth_element(sorted.begin(), sorted.begin() + size_t(0.9 * T), sorted.end());
+  if (!(sorted[size_t(0.9 * T)] > opt.min_onset_p90)) return out;
   TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
   if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
 

@@ -213,7 +213,10 @@ Matrix delta(const Matrix& x, int order, int width) {
 std::vector<float> onset_strength(const Matrix& log_mel, int bands) {
   const int B = bands > 0 ? std::min<int>(bands, int(log_mel.cols())) : int(log_mel.cols());
   const int T = int(log_mel.rows());
-  constexpr int kDelay = 1 + kNfft / (2 * kHop);  // lag 1 plus the centring delay
+  // Lag 1 plus one frame of centring delay. librosa delays n_fft/(2·hop) = 2 frames; on
+  // drum onsets that puts the envelope's peaks (and so the beats) 27 ms late, one frame
+  // puts them within 5 ms (measured on synth_song drums, see docs/audio.md).
+  constexpr int kDelay = 2;
   std::vector<float> o(T, 0.0f);
   for (int t = kDelay; t < T; ++t) {
     const int cur = t - kDelay + 1, prev = t - kDelay;

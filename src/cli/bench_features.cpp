@@ -1,7 +1,8 @@
 // `dancenet bench features`: decode + features + beats of a generated 3-minute stereo
 // 44.1 kHz song (a 16-bit WAV), beside tools/audio_reference.py doing the same work in
-// the same invocation; and, in a child process, the peak memory of streaming one hour.
+// the same invocation; and the peak memory of `dancenet beats` on an hour, in a child process.
 #include <sndfile.h>
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -53,18 +54,17 @@ audio::BeatTrack decode_analyse_track(const std::string& path, int* frames = nul
   return audio::track_beats(a.onset, {}, a.accent);
 }
 
-// Streams an hour in a child process; returns {peak RSS MB, seconds} of the child.
-std::pair<double, double> hour_in_child(const std::string& path) {
+// Runs `dancenet beats HOUR --out OUT` as a fresh process (this binary, so nothing of
+// this process's memory is counted); returns {peak RSS MB, seconds} of that process.
+std::pair<double, double> beats_in_child(const std::string& music, const std::string& out) {
   auto t0 = std::chrono::steady_clock::now();
   pid_t pid = fork();
   if (pid < 0) return {-1, -1};
   if (pid == 0) {
-    try {
-      decode_analyse_track(path);
-      _exit(0);
-    } catch (...) {
-      _exit(1);
-    }
+    int devnull = open("/dev/null", O_WRONLY);
+    if (devnull >= 0) dup2(devnull, STDERR_FILENO);
+    execl("/proc/self/exe", "dancenet", "beats", music.c_str(), "--out", out.c_str(), (char*)nullptr);
+    _exit(127);
   }
   int status = 0;
   rusage ru{};
@@ -86,18 +86,19 @@ const BenchKind kind{
       spec.bpm = 124;
       spec.seconds = 180;
       spec.sample_rate = 44100;
+      // The hour first, as a separate process: a 3-minute song at 22050 Hz written 20 times.
+      const std::string hour = (dir / "hour.wav").string();
+      {
+        audio::SongSpec mono = spec;
+        mono.sample_rate = audio::kSampleRate;
+        write_stereo_wav(hour, audio::make_song(mono), 20);
+      }
+      auto [hour_mb, hour_s] = beats_in_child(hour, (dir / "hour-beats.txt").string());
+      fs::remove(hour);
+
       audio::SynthSong song = audio::make_song(spec);
       const std::string wav = (dir / "song.wav").string();
       write_stereo_wav(wav, song, 1);
-
-      // The hour first, in a child, so this process's peak RSS stays the 3-minute figure.
-      const std::string hour = (dir / "hour.wav").string();
-      audio::SongSpec mono = spec;
-      mono.sample_rate = audio::kSampleRate;
-      write_stereo_wav(hour, audio::make_song(mono), 20);
-      auto [hour_mb, hour_s] = hour_in_child(hour);
-      fs::remove(hour);
-
       audio::BeatTrack bt;
       int frames = 0;
       BenchResult r;
@@ -115,8 +116,8 @@ const BenchKind kind{
                    {"beats", bt.beats.size()},
                    {"tempo_bpm", bt.tempo_bpm},
                    {"beat_f_vs_truth", audio::beat_f_measure(song.beats, bt.beats)},
-                   {"hour_stream_peak_rss_mb", hour_mb},
-                   {"hour_stream_s", hour_s}};
+                   {"hour_peak_rss_mb", hour_mb},  // `dancenet beats` on 1 h, 2 ch, 22050 Hz
+                   {"hour_s", hour_s}};
       const std::string script = std::string(DANCENET_SOURCE_DIR) + "/tools/audio_reference.py";
       if (opt.reference && fs::exists("/usr/bin/python3") && fs::exists(script)) {
         std::string cmd = "/usr/bin/python3 '" + script + "' bench '" + wav + "' 2>/dev/null";

@@ -34,7 +34,7 @@ struct BeatOptions {
   double tightness = 100.0;  // Ellis's α: how strongly beat spacing is held to the period
   bool trim = true;          // drop weak beats at the start and end
   double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
-  double min_onset_sd = 0.3; // dB: an onset envelope flatter than this is beatless
+  double min_onset_p90 = 0.4; // dB: an onset envelope whose 90th percentile is lower is beatless
   // Every other tracked beat weaker than this fraction of the others (mean peak of the
   // accent envelope) means a subdivision was tracked: the strong beats are kept at half
   // the tempo.

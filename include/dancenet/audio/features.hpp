@@ -15,9 +15,10 @@
 //   log energy ln(1e-10 + Σ_n (w[n]·x_t[n])²), the windowed frame's energy
 //   chroma     12-bin chroma filterbank (filters.hpp) · power, each frame divided by its
 //              maximum (librosa chroma_stft, norm=inf, tuning 0); an all-zero frame stays 0
-//   onset      o[t] = mean over bands of max(0, L[t−2] − L[t−3]) of the log-mel L, zero for
-//              t < 3 (the first difference, delayed by n_fft/(2·hop) frames so a peak sits at
-//              the onset's time, as librosa.onset.onset_strength with center=True)
+//   onset      o[t] = mean over bands of max(0, L[t−1] − L[t−2]) of the log-mel L, zero for
+//              t < 2: the first difference delayed by one frame, so a peak sits at the
+//              onset's time (librosa's onset_strength delays by n_fft/(2·hop) = 2 frames,
+//              which measured 27 ms late on drum hits; one frame measured within 5 ms)
 #pragma once
 
 #include <string>
