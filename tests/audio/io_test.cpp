@@ -198,3 +198,44 @@ TEST(AudioIo, WriteRefusesBadRequestsAndLeavesNothing) {
 
 }  // namespace
 }  // namespace dancenet::audio
+
+namespace dancenet::audio {
+namespace {
+
+// Random byte mutations of small valid files: decoding either works or throws a
+// std::runtime_error naming the file; it never crashes or hangs.
+TEST(AudioIo, MutatedFilesDecodeOrFailCleanly) {
+  TempDir dir;
+  std::mt19937 rng(42);
+  std::vector<float> x(2205);
+  for (size_t i = 0; i < x.size(); ++i) x[i] = float(0.3 * std::sin(0.05 * i));
+  for (std::string ext : {".wav", ".flac", ".ogg"}) {
+    std::string clean = dir.file("clean" + ext);
+    write_audio(clean, x, kSampleRate);
+    std::ifstream in(clean, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    for (int iter = 0; iter < 60; ++iter) {
+      std::string m = bytes;
+      int edits = 1 + int(rng() % 8);
+      for (int e = 0; e < edits; ++e) {
+        size_t at = rng() % m.size();
+        switch (rng() % 3) {
+          case 0: m[at] = char(rng()); break;
+          case 1: m.resize(at + 1); break;  // truncate
+          default: m.insert(at, 1 + rng() % 16, char(rng()));
+        }
+      }
+      std::string path = dir.file("m" + std::to_string(iter) + ext);
+      std::ofstream(path, std::ios::binary) << m;
+      try {
+        Audio a = load_audio(path);
+        for (float s : a.samples) ASSERT_TRUE(std::isfinite(s));
+      } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dancenet::audio
