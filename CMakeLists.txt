@@ -43,12 +43,14 @@ pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 pkg_check_modules(KISSFFT REQUIRED IMPORTED_TARGET kissfft-float)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h PATH_SUFFIXES tinygltf REQUIRED)
+find_package(TinyGLTF REQUIRED CONFIG)  # Debian builds tinygltf's implementation as libtinygltf.so
+find_package(ZLIB REQUIRED)            # PNG previews
 
 # Which external libraries each module links (PUBLIC: its headers may use them).
 set(DANCENET_EXTERNAL_core   Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::KISSFFT)
 set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
-set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json)
+set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB)
 
 # Module → the project modules it uses (a module uses only those above it in DESIGN.md).
 set(DANCENET_MODULES core audio motion model data train eval export)
