@@ -13,6 +13,8 @@
 // one of them to a track, so a whole dance becomes one track per pose parameter.
 #pragma once
 
+#include "dancenet/motion/hermite.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -90,5 +92,13 @@ struct MotionTracks {
   std::array<HermiteTrack, 3> root_position;                // metres
   std::vector<std::array<HermiteTrack, 4>> local_rotation;  // J joints, xyzw
 };
+
+// The tracks of the motion module's curves (fit_curves, or the model's stage 2): pose
+// parameters 0..2 (pelvis position) and 7j+3..7j+6 (joint j's rotation xyzw) of every
+// interval, appended with append_interval. Times count from the first interval's start, as
+// motion::curves_to_motion's frames do, so the tracks line up with that motion. Throws
+// std::runtime_error when the parameter count is not 7·joints, intervals do not follow
+// each other, or a parameter jumps where two intervals meet.
+MotionTracks tracks_from_curves(const motion::CurveFit& fit, int joints);
 
 }  // namespace dancenet::exporter
