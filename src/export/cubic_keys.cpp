@@ -20,14 +20,32 @@ struct Key {
 
 class KeyBuilder {
  public:
+  // Rounds each component's knots to float, then splits every component at all the others'
+  // knots, so they share one knot list.
   KeyBuilder(const HermiteTrack* comps, int n, bool unit, double tolerance) : n_(n), unit_(unit), tol_(tolerance) {
-    for (int c = 0; c < n; ++c) tracks_.push_back(round_times_to_float(comps[c]));
+    std::set<double> all;
+    for (int c = 0; c < n; ++c) {
+      tracks_.push_back(round_times_to_float(comps[c]));
+      all.insert(tracks_.back().times.begin(), tracks_.back().times.end());
+    }
+    if (all.size() == 1) all.insert(double(float(*all.begin() + 1.0)));  // glTF wants 2 keys
+    const std::vector<double> knots(all.begin(), all.end());
+    for (auto& tr : tracks_) tr = tr.split_at(knots);
   }
 
-  std::set<double> knot_union() const {
-    std::set<double> keys;
-    for (const auto& tr : tracks_) keys.insert(tr.times.begin(), tr.times.end());
-    return keys;
+  int knots() const { return tracks_[0].knots(); }
+
+  // The key at shared knot i: its values and one-sided slopes (the first in-tangent and
+  // the last out-tangent are unused by glTF; they are written as 0).
+  Key knot_key(int i) const {
+    Key k;
+    k.t = tracks_[0].times[i];
+    for (int c = 0; c < n_; ++c) {
+      k.value[c] = tracks_[c].values[i];
+      k.in[c] = i == 0 ? 0.0 : tracks_[c].in_slopes[i];
+      k.out[c] = i == knots() - 1 ? 0.0 : tracks_[c].out_slopes[i];
+    }
+    return unit_ ? normalised(k) : k;
   }
 
   // The curve the motion uses at t: Q, or Q/|Q| for rotations.
@@ -37,21 +55,16 @@ class KeyBuilder {
     return unit_ ? Eigen::Vector4d(q / norm_of(q, t)) : q;
   }
 
+  // A key at time t inside a shared segment (for splitting while refining): each
+  // component's cubic there gives the value and the (two-sided) slope.
   Key key(double t) const {
     Key k;
     k.t = t;
     for (int c = 0; c < n_; ++c) {
       k.value[c] = tracks_[c].value(t);
-      k.in[c] = tracks_[c].slope(t, -1);
-      k.out[c] = tracks_[c].slope(t, +1);
+      k.in[c] = k.out[c] = tracks_[c].slope(t, +1);
     }
-    if (unit_) {  // derivative of Q/|Q|: the part of Q' orthogonal to q̂, over |Q|
-      const double norm = norm_of(k.value, t);
-      k.value /= norm;
-      k.in = (k.in - k.value * k.value.dot(k.in)) / norm;
-      k.out = (k.out - k.value * k.value.dot(k.out)) / norm;
-    }
-    return k;
+    return unit_ ? normalised(k) : k;
   }
 
   // Appends the keys after `a` up to and including `b`, splitting [a, b] while the cubic
@@ -72,6 +85,15 @@ class KeyBuilder {
   double max_error() const { return max_error_; }
 
  private:
+  // Q, Q'± → q̂ = Q/|Q| and its derivatives: the part of Q' orthogonal to q̂, over |Q|.
+  Key normalised(Key k) const {
+    const double norm = norm_of(k.value, k.t);
+    k.value /= norm;
+    k.in = (k.in - k.value * k.value.dot(k.in)) / norm;
+    k.out = (k.out - k.value * k.value.dot(k.out)) / norm;
+    return k;
+  }
+
   double norm_of(const Eigen::Vector4d& q, double t) const {
     const double norm = q.norm();
     if (!(norm > 1e-6))
@@ -107,17 +129,10 @@ class KeyBuilder {
 
 CubicKeys cubic_spline_keys(const HermiteTrack* components, int n, bool unit_quaternion, double tolerance) {
   KeyBuilder builder(components, n, unit_quaternion, tolerance);
-  std::set<double> knots = builder.knot_union();
-  if (knots.size() == 1) knots.insert(double(float(*knots.begin() + 1.0)));  // glTF wants 2 keys
-  std::vector<Key> keys;
-  for (double t : knots) {
-    Key k = builder.key(t);
-    if (keys.empty()) {
-      keys.push_back(std::move(k));
-    } else {
-      const Key previous = keys.back();  // refine() appends to `keys`
-      builder.refine(previous, k, keys, 0);
-    }
+  std::vector<Key> keys = {builder.knot_key(0)};
+  for (int i = 1; i < builder.knots(); ++i) {
+    const Key previous = keys.back();  // refine() appends to `keys`
+    builder.refine(previous, builder.knot_key(i), keys, 0);
   }
   CubicKeys out;
   out.max_error = builder.max_error();

@@ -63,19 +63,39 @@ double HermiteTrack::slope(double t, int side) const {
   return segment(*this, w.seg).slope(t);
 }
 
-void HermiteTrack::split_at(double t) {
-  const Where w = locate(*this, t);
-  if (w.knot >= 0) return;
-  if (w.seg < 0 || w.seg >= knots() - 1)
-    throw std::runtime_error("Hermite track: cannot split at t = " + std::to_string(t) +
-                                " s, outside the track's knots");
-  const Cubic c = segment(*this, w.seg);
-  const double v = c.value(t), m = c.slope(t);
-  const auto at = static_cast<std::ptrdiff_t>(w.seg + 1);
-  times.insert(times.begin() + at, t);
-  values.insert(values.begin() + at, v);
-  in_slopes.insert(in_slopes.begin() + at, m);
-  out_slopes.insert(out_slopes.begin() + at, m);
+HermiteTrack HermiteTrack::split_at(const std::vector<double>& at) const {
+  for (size_t i = 1; i < at.size(); ++i)
+    if (!(at[i] >= at[i - 1])) throw std::runtime_error("Hermite track: split times are not ascending");
+  HermiteTrack out;
+  auto push = [&](double t, double v, double in, double o) {
+    out.times.push_back(t);
+    out.values.push_back(v);
+    out.in_slopes.push_back(in);
+    out.out_slopes.push_back(o);
+  };
+  const int K = knots();
+  size_t i = 0;
+  for (int k = 0; k <= K; ++k) {
+    // New knots strictly before knot k (k == K: after the last knot).
+    for (; i < at.size() && (k == K || at[i] < times[k]); ++i) {
+      const double t = at[i];
+      if (!out.times.empty() && out.times.back() == t) continue;
+      if (k == 0 || k == K) {
+        push(t, k == 0 ? values.front() : values.back(), 0.0, 0.0);
+      } else {
+        const Cubic c = segment(*this, k - 1);
+        const double m = c.slope(t);
+        push(t, c.value(t), m, m);
+      }
+    }
+    if (k == K) break;
+    while (i < at.size() && at[i] == times[k]) ++i;
+    // The track is constant outside its knots, so an end knot's outer slope becomes 0 once
+    // the curve extends past it.
+    const bool extends_after = k == K - 1 && i < at.size();
+    push(times[k], values[k], (k == 0 && !out.times.empty()) ? 0.0 : in_slopes[k], extends_after ? 0.0 : out_slopes[k]);
+  }
+  return out;
 }
 
 void HermiteTrack::validate(const char* what) const {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace dancenet::exporter {
@@ -48,18 +49,21 @@ TEST(HermiteTrack, HitsKnotValuesAndSlopes) {
 
 TEST(HermiteTrack, SplitAnywhereKeepsTheCurveExactly) {
   const HermiteTrack original = random_track(2, 5);
-  HermiteTrack split = original;
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(original.times.front(), original.times.back());
-  for (int i = 0; i < 20; ++i) split.split_at(u(rng));
-  split.split_at(original.times[2]);  // a knot: no-op
+  const double a = original.times.front(), b = original.times.back();
+  std::uniform_real_distribution<double> u(a - 0.3, b + 0.3);  // some outside the knots
+  std::vector<double> at = {original.times[2], original.times[2]};  // a knot, twice: merged
+  for (int i = 0; i < 20; ++i) at.push_back(u(rng));
+  std::sort(at.begin(), at.end());
+  const HermiteTrack split = original.split_at(at);
   EXPECT_EQ(split.knots(), original.knots() + 20);
   split.validate("split");
-  for (double t = original.times.front(); t <= original.times.back(); t += 0.0013) {
+  for (double t = a - 0.4; t <= b + 0.4; t += 0.0013) {
     EXPECT_NEAR(split.value(t), original.value(t), 1e-12) << t;
     EXPECT_NEAR(split.slope(t, +1), original.slope(t, +1), 1e-9) << t;
+    EXPECT_NEAR(split.slope(t, -1), original.slope(t, -1), 1e-9) << t;
   }
-  EXPECT_THROW(split.split_at(original.times.back() + 1), std::runtime_error);
+  EXPECT_THROW(original.split_at({b, a}), std::runtime_error);
 }
 
 TEST(HermiteTrack, AppendIntervalConvertsSlopesAndSharesKeyKnots) {

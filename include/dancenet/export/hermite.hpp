@@ -38,11 +38,13 @@ struct HermiteTrack {
   // knot range the track is constant, so the slope there is 0.
   double slope(double t, int side) const;
 
-  // Inserts a knot at time t, splitting the segment that contains it into two cubics that
-  // together are exactly the original one (a cubic is fixed by its end values and slopes,
-  // so the new knot carries the value and derivative of the old cubic at t). No-op when t
-  // already is a knot. Throws std::runtime_error when t lies outside the knot range.
-  void split_at(double t);
+  // The same curve with knots also at `at` (ascending; duplicates and existing knots are
+  // merged): a segment is split into two cubics that together are exactly the original one
+  // (a cubic is fixed by its end values and slopes, so a new knot carries the value and
+  // derivative of the old cubic there). Times outside the knot range become knots of the
+  // constant extension (value of the end knot, slopes 0). Linear in knots + times.
+  // Throws std::runtime_error when `at` is not ascending.
+  HermiteTrack split_at(const std::vector<double>& at) const;
 
   // Checks the invariants above (equal lengths, at least 1 knot, strictly increasing finite
   // times, finite values and slopes); throws std::runtime_error naming `what` otherwise.
