@@ -86,6 +86,35 @@ TEST(GltfExport, LinearRotationBetweenFramesIsTheSlerpOfTheFrames) {
   EXPECT_LT(worst, 1e-4);
 }
 
+TEST(GltfExport, SignFlippedInputStillSlerpsTheShortWay) {
+  // q and −q are one rotation; a motion may store either. The file's keys are aligned so a
+  // viewer's slerp between frames does not spin the long way round.
+  auto m = smooth_motion(20, 30, 6);
+  const auto reference = m;
+  for (int t = 1; t < m.frames(); t += 2)
+    for (int j = 0; j < m.skeleton.joints(); ++j) m.rotation(t, j).coeffs() *= -1;
+  const std::string path = temp_dir("flip") + "/dance.glb";
+  write_gltf(path, m);
+  const auto g = load_gltf(path);
+  double worst = 0;
+  for (const auto& ch : g.animations[0].channels) {
+    if (ch.target_path != "rotation") continue;
+    const auto& s = g.animations[0].samplers[ch.sampler];
+    const auto out = floats(g, s.output);
+    for (size_t k = 1; k < out.size() / 4; ++k) {
+      double dot = 0;
+      for (int c = 0; c < 4; ++c) dot += double(out[4 * k + c]) * out[4 * (k - 1) + c];
+      EXPECT_GT(dot, 0.0);
+    }
+    for (int t = 0; t + 1 < m.frames(); ++t) {
+      const Eigen::Quaternionf want =
+          motion::qslerp(reference.rotation(t, ch.target_node), reference.rotation(t + 1, ch.target_node), 0.5f);
+      worst = std::max(worst, quat_error(sample(g, s, true, (t + 0.5) / m.fps), want));
+    }
+  }
+  EXPECT_LT(worst, 1e-4);
+}
+
 TEST(GltfExport, JointWorldPositionsMatchForwardKinematics) {
   const auto m = smooth_motion(40, 30, 3);
   const std::string path = temp_dir("fk") + "/dance.gltf";
