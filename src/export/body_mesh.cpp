@@ -3,6 +3,7 @@
 #include "dancenet/export/body_mesh.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <string>

@@ -4,6 +4,7 @@
 #include "dancenet/motion/formats.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
