@@ -15,9 +15,10 @@
 //   log energy ln(1e-10 + Σ_n (w[n]·x_t[n])²), the windowed frame's energy
 //   chroma     12-bin chroma filterbank (filters.hpp) · power, each frame divided by its
 //              maximum (librosa chroma_stft, norm=inf, tuning 0); an all-zero frame stays 0
-//   onset      o[t] = mean over bands of max(0, L[t−2] − L[t−3]) of the log-mel L, zero for
-//              t < 3 (the first difference, delayed by n_fft/(2·hop) frames so a peak sits at
-//              the onset's time, as librosa.onset.onset_strength with center=True)
+//   onset      o[t] = mean over bands of max(0, L[t−1] − L[t−2]) of the log-mel L, zero for
+//              t < 2: the first difference delayed by one frame, so a peak sits at the
+//              onset's time (librosa's onset_strength delays by n_fft/(2·hop) = 2 frames,
+//              which measured 27 ms late on drum hits; one frame measured within 5 ms)
 #pragma once
 
 #include <string>
@@ -33,6 +34,7 @@ struct Analysis {
   Matrix log_mel;            // T × 40, dB
   Matrix frames;             // T × 52: [MFCC 13 | Δ 13 | ΔΔ 13 | log energy 1 | chroma 12]
   std::vector<float> onset;  // T, onset strength (dB per band, ≥ 0)
+  std::vector<float> accent; // T, the same over the bands below ≈ 2.9 kHz (kAccentBands)
   size_t samples = 0;        // length of the analysed 22050 Hz signal
   double duration() const { return double(samples) / kSampleRate; }
   int num_frames() const { return int(frames.rows()); }
@@ -42,7 +44,8 @@ struct Analysis {
 inline double frame_time(int t) { return double(t) * kHop / kSampleRate; }
 
 // Streaming analysis: push the 22050 Hz signal in pieces of any size, then finish().
-// Memory: 53 floats per frame plus fixed buffers, so an hour costs ≈ 35 MB here.
+// Memory: 53 floats per frame plus fixed buffers while streaming (an hour: ≈ 33 MB), then
+// the Analysis itself (92 floats per frame: ≈ 57 MB for an hour).
 class FrameAnalyzer {
  public:
   FrameAnalyzer();
@@ -75,7 +78,9 @@ Matrix mfcc_from_log_mel(const Matrix& log_mel, int n_coeffs = kMfcc);
 // Savitzky–Golay derivative of `order` (1 or 2) along rows (time), width 9 (odd, ≥ 3).
 // Fewer than `width` frames: the polynomial is fitted to all frames (0 if too few).
 Matrix delta(const Matrix& x, int order, int width = kDeltaWidth);
-// The onset envelope of a log-mel matrix (see the header comment).
-std::vector<float> onset_strength(const Matrix& log_mel);
+// The onset envelope of a log-mel matrix (see the header comment), over bands
+// [0, bands) (all when bands ≤ 0).
+std::vector<float> onset_strength(const Matrix& log_mel, int bands = 0);
+inline constexpr int kAccentBands = 25;  // mel bands 0..24: up to ≈ 2.9 kHz
 
 }  // namespace dancenet::audio
