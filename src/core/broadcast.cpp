@@ -28,6 +28,23 @@ Broadcast broadcast_shapes(const Shape& a, const Shape& b, const char* what) {
   }
   bc.out.assign(bc.dims.begin() + (4 - nd), bc.dims.end());
   bc.numel = bc.dims[0] * bc.dims[1] * bc.dims[2] * bc.dims[3];
+  // Trailing-suffix operands (leading 1s dropped) get a flat periodic loop.
+  auto period = [&](const Shape& part) -> int64_t {
+    size_t lead = 0;
+    while (lead < part.size() && part[lead] == 1) ++lead;
+    const size_t k = part.size() - lead;
+    if (k > bc.out.size()) return 0;
+    int64_t n = 1;
+    for (size_t i = 0; i < k; ++i) {
+      if (part[lead + i] != bc.out[bc.out.size() - k + i]) return 0;
+      n *= part[lead + i];
+    }
+    return n;
+  };
+  if (!bc.same && bc.numel > 0) {
+    if (a == bc.out) bc.b_period = period(b);
+    if (b == bc.out) bc.a_period = period(a);
+  }
   return bc;
 }
 

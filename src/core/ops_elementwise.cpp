@@ -24,6 +24,14 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
     parallel_chunks(bc.numel, [&](int64_t s, int64_t e) {
       for (int64_t i = s; i < e; ++i) po[i] = f(pa[i], pb[i]);
     });
+  } else if (const int64_t p = bc.b_period) {
+    parallel_for(bc.numel / p, p, [&](int64_t r) {
+      for (int64_t i = 0, o = r * p; i < p; ++i, ++o) po[o] = f(pa[o], pb[i]);
+    });
+  } else if (const int64_t p = bc.a_period) {
+    parallel_for(bc.numel / p, p, [&](int64_t r) {
+      for (int64_t i = 0, o = r * p; i < p; ++i, ++o) po[o] = f(pa[i], pb[o]);
+    });
   } else {
     for_each_broadcast(bc, [&](int64_t o, int64_t ia, int64_t ib) { po[o] = f(pa[ia], pb[ib]); });
   }
@@ -42,6 +50,25 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
         if (gb)
           for (int64_t i = s; i < e; ++i) gb[i] += pg[i] * db(pa[i], pb[i], py[i]);
       });
+    } else if (bc.a_period || bc.b_period) {
+      // The full-shape operand's gradient in parallel; the periodic one's summed over rows
+      // serially (fixed order).
+      const bool b_periodic = bc.b_period != 0;
+      const int64_t p = b_periodic ? bc.b_period : bc.a_period;
+      const int64_t rows = bc.numel / p;
+      float* gfull = b_periodic ? ga : gb;
+      float* gpart = b_periodic ? gb : ga;
+      auto d_at = [&](bool wrt_a, int64_t o, int64_t i) {
+        const float x = b_periodic ? pa[o] : pa[i], z = b_periodic ? pb[i] : pb[o];
+        return wrt_a ? da(x, z, py[o]) : db(x, z, py[o]);
+      };
+      if (gfull)
+        parallel_for(rows, p, [&](int64_t r) {
+          for (int64_t i = 0, o = r * p; i < p; ++i, ++o) gfull[o] += pg[o] * d_at(b_periodic, o, i);
+        });
+      if (gpart)
+        for (int64_t r = 0; r < rows; ++r)
+          for (int64_t i = 0, o = r * p; i < p; ++i, ++o) gpart[i] += pg[o] * d_at(!b_periodic, o, i);
     } else {  // serial: broadcast operands sum many outputs into one gradient element
       for_each_broadcast(bc, [&](int64_t o, int64_t ia, int64_t ib) {
         if (ga) ga[ia] += pg[o] * da(pa[ia], pb[ib], py[o]);

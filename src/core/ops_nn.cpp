@@ -144,24 +144,19 @@ Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, floa
       parallel_for(rows, d * 8, [&](int64_t r) {
         const int64_t grp = r / rows_per_group;
         const float mu = ps[2 * r], rstd = ps[2 * r + 1];
-        Eigen::ArrayXf xhat = (CArrMap(px + r * d, d) - mu) * rstd;
-        Eigen::ArrayXf dxhat = CArrMap(pg + r * d, d) * CArrMap(pgam + grp * d, d);
+        const auto xhat = (CArrMap(px + r * d, d) - mu) * rstd;  // lazy: no temporaries
+        const auto dxhat = CArrMap(pg + r * d, d) * CArrMap(pgam + grp * d, d);
         const float m1 = dxhat.mean(), m2 = (dxhat * xhat).mean();
         ArrMap(gx + r * d, d) += rstd * (dxhat - m1 - xhat * m2);
       });
     // dγ += Σ_rows g x̂, dβ += Σ_rows g: serial over rows, so the sum order is fixed.
-    if (ggam || gbet) {
-      Eigen::ArrayXf xhat(d);
+    if (ggam || gbet)
       for (int64_t r = 0; r < rows; ++r) {
         const int64_t grp = r / rows_per_group;
         CArrMap gr(pg + r * d, d);
-        if (ggam) {
-          xhat = (CArrMap(px + r * d, d) - ps[2 * r]) * ps[2 * r + 1];
-          ArrMap(ggam + grp * d, d) += gr * xhat;
-        }
+        if (ggam) ArrMap(ggam + grp * d, d) += gr * ((CArrMap(px + r * d, d) - ps[2 * r]) * ps[2 * r + 1]);
         if (gbet) ArrMap(gbet + grp * d, d) += gr;
       }
-    }
   });
 }
 

@@ -1,6 +1,7 @@
 // The Tensor handle: construction, accessors, views (reshape, slice), detach/clone.
 #include "dancenet/core/tensor.hpp"
 
+#include "allocator.hpp"
 #include "tensor_impl.hpp"
 
 #include <cstdlib>
@@ -40,13 +41,10 @@ int normalize_axis(int axis, const Shape& shape, const char* what) {
 }
 
 Storage::Storage(int64_t n) : size(n) {
-  // Round up to a whole cache line: aligned_alloc wants a multiple of the alignment.
-  const size_t bytes = ((static_cast<size_t>(n) * sizeof(float) + 63) / 64) * 64;
-  ptr = static_cast<float*>(std::aligned_alloc(64, bytes ? bytes : 64));
-  if (!ptr) throw std::bad_alloc();
+  ptr = static_cast<float*>(storage_alloc(static_cast<size_t>(n) * sizeof(float)));
 }
 
-Storage::~Storage() { std::free(ptr); }
+Storage::~Storage() { storage_free(ptr, static_cast<size_t>(size) * sizeof(float)); }
 
 std::shared_ptr<TensorImpl> make_impl(const Shape& shape) {
   auto impl = std::make_shared<TensorImpl>();

@@ -68,6 +68,8 @@ std::vector<Case> cases() {
       {"mul", "", uniform_inputs({{2, 3, 4}, {3, 4}}), [](V x) { return mul(x[0], x[1]); }, 1e-3},
       {"div", "", [](Rng& r) { return std::vector<Tensor>{r.uniform({2, 3}, -1, 1), r.uniform({3}, 0.5f, 2)}; },
        [](V x) { return div(x[0], x[1]); }, 2e-3},
+      {"div", "periodic numerator", [](Rng& r) { return std::vector<Tensor>{r.uniform({1, 4}, -1, 1), r.uniform({3, 4}, 0.5f, 2)}; },
+       [](V x) { return div(x[0], x[1]); }, 2e-3},
       {"add_scalar", "", uniform_inputs({{3, 2}}), [](V x) { return add_scalar(x[0], 0.7f); }, 1e-3},
       {"mul_scalar", "", uniform_inputs({{3, 2}}), [](V x) { return mul_scalar(x[0], -1.3f); }, 1e-3},
       {"pow_scalar", "", uniform_inputs({{3, 2}}, 0.3f, 2.0f), [](V x) { return pow_scalar(x[0], 2.5f); }, 2e-3},
