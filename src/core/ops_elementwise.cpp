@@ -79,15 +79,13 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
 }
 
 // ---- unary -----------------------------------------------------------------------------
-// F(x) → y; D(x, y) → dy/dx.
+// F(x, y, n) writes y[i] = f(x[i]) for a chunk; D(x, y) → dy/dx per element.
 template <class F, class D>
 Tensor unary(const Tensor& a, const char* name, F f, D d) {
   Tensor out = Tensor::empty(a.shape());
   const float* pa = a.data();
   float* po = out.data();
-  parallel_chunks(a.numel(), [&](int64_t s, int64_t e) {
-    for (int64_t i = s; i < e; ++i) po[i] = f(pa[i]);
-  });
+  parallel_chunks(a.numel(), [&](int64_t s, int64_t e) { f(pa + s, po + s, e - s); });
   if (!needs_grad({&a})) return out;
   return record(out, name, {a}, [a, y = out.detach(), d](const Tensor& g, std::vector<Tensor>& grads) {
     const float* px = a.data();
@@ -99,6 +97,16 @@ Tensor unary(const Tensor& a, const char* name, F f, D d) {
     });
   });
 }
+
+// A chunk kernel from a scalar function (the compiler vectorises the simple ones).
+template <class S>
+auto each(S fn) {
+  return [fn](const float* x, float* y, int64_t n) {
+    for (int64_t i = 0; i < n; ++i) y[i] = fn(x[i]);
+  };
+}
+using ArrMap = Eigen::Map<Eigen::ArrayXf>;
+using CArrMap = Eigen::Map<const Eigen::ArrayXf>;
 
 constexpr float kInvSqrt2 = 0.70710678118654752f;
 constexpr float kInvSqrt2Pi = 0.39894228040143268f;
@@ -126,41 +134,41 @@ Tensor div(const Tensor& a, const Tensor& b) {
 
 // Scalar ops: x → x + s, x * s, x ^ p (same shape).
 Tensor add_scalar(const Tensor& a, float s) {
-  return unary(a, "add_scalar", [s](float x) { return x + s; }, [](float, float) { return 1.0f; });
+  return unary(a, "add_scalar", each([s](float x) { return x + s; }), [](float, float) { return 1.0f; });
 }
 Tensor mul_scalar(const Tensor& a, float s) {
-  return unary(a, "mul_scalar", [s](float x) { return x * s; }, [s](float, float) { return s; });
+  return unary(a, "mul_scalar", each([s](float x) { return x * s; }), [s](float, float) { return s; });
 }
 Tensor pow_scalar(const Tensor& a, float p) {
-  return unary(a, "pow_scalar", [p](float x) { return std::pow(x, p); },
+  return unary(a, "pow_scalar", each([p](float x) { return std::pow(x, p); }),
                [p](float x, float) { return p * std::pow(x, p - 1.0f); });
 }
 
 // Activations (same shape).
 Tensor exp(const Tensor& a) {
-  return unary(a, "exp", [](float x) { return std::exp(x); }, [](float, float y) { return y; });
+  return unary(a, "exp", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).exp(); }, [](float, float y) { return y; });
 }
 Tensor log(const Tensor& a) {
-  return unary(a, "log", [](float x) { return std::log(x); }, [](float x, float) { return 1.0f / x; });
+  return unary(a, "log", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).log(); }, [](float x, float) { return 1.0f / x; });
 }
 Tensor tanh(const Tensor& a) {
-  return unary(a, "tanh", [](float x) { return std::tanh(x); }, [](float, float y) { return 1.0f - y * y; });
+  return unary(a, "tanh", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).tanh(); }, [](float, float y) { return 1.0f - y * y; });
 }
 Tensor sigmoid(const Tensor& a) {
-  return unary(a, "sigmoid", [](float x) { return 1.0f / (1.0f + std::exp(-x)); },
+  return unary(a, "sigmoid", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).logistic(); },
                [](float, float y) { return y * (1.0f - y); });
 }
 Tensor relu(const Tensor& a) {
-  return unary(a, "relu", [](float x) { return x > 0.0f ? x : 0.0f; },
+  return unary(a, "relu", each([](float x) { return x > 0.0f ? x : 0.0f; }),
                [](float x, float) { return x > 0.0f ? 1.0f : 0.0f; });
 }
 Tensor leaky_relu(const Tensor& a, float slope) {
-  return unary(a, "leaky_relu", [slope](float x) { return x > 0.0f ? x : slope * x; },
+  return unary(a, "leaky_relu", each([slope](float x) { return x > 0.0f ? x : slope * x; }),
                [slope](float x, float) { return x > 0.0f ? 1.0f : slope; });
 }
 // gelu(x) = x Φ(x); d/dx = Φ(x) + x φ(x).
 Tensor gelu(const Tensor& a) {
-  return unary(a, "gelu", [](float x) { return 0.5f * x * (1.0f + std::erf(x * kInvSqrt2)); },
+  return unary(a, "gelu", each([](float x) { return 0.5f * x * (1.0f + std::erf(x * kInvSqrt2)); }),
                [](float x, float) {
                  return 0.5f * (1.0f + std::erf(x * kInvSqrt2)) + x * kInvSqrt2Pi * std::exp(-0.5f * x * x);
                });
