@@ -60,8 +60,8 @@ std::string dnnl_shim() {
   const fs::path lib = fs::temp_directory_path() / "dancenet_sgemm_dnnl.so";
   if (fs::exists(lib)) return lib.string();
   if (!fs::exists(src)) return "";
-  const std::string cmd = "gcc -O2 -shared -fPIC -o " + lib.string() + " " + src.string() +
-                          " -l:libdnnl.so.2 >/dev/null 2>&1";
+  const std::string cmd =
+      "gcc -O2 -shared -fPIC -o " + lib.string() + " " + src.string() + " -l:libdnnl.so.2 >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0 ? lib.string() : "";
 }
 
@@ -75,8 +75,8 @@ std::optional<nlohmann::json> run_torch(int threads, int repeats, const std::str
   } else {
     return std::nullopt;
   }
-  const std::string cmd = (preload.empty() ? "" : "LD_PRELOAD=" + preload + " ") + python + " " + script + " " + std::to_string(threads) + " " +
-                          std::to_string(repeats) + " 2>/dev/null";
+  const std::string cmd = (preload.empty() ? "" : "LD_PRELOAD=" + preload + " ") + python + " " + script + " " +
+                          std::to_string(threads) + " " + std::to_string(repeats) + " 2>/dev/null";
   std::string out;
   if (FILE* p = popen(cmd.c_str(), "r")) {
     char buf[512];

@@ -2,7 +2,6 @@
 // the cache so use-after-free is still caught.
 #include "allocator.hpp"
 
-
 #include <bit>
 #include <cstdlib>
 #include <mutex>

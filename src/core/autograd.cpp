@@ -49,11 +49,9 @@ Tensor record(Tensor out, const char* op, std::vector<Tensor> inputs, BackwardFn
   TensorImpl* impl = out.impl();
   if (!impl) throw std::logic_error(std::string("record(") + op + "): undefined output");
   if (impl->node)
-    throw std::logic_error(std::string("record(") + op + "): output already produced by '" +
-                           impl->node->op + "'");
+    throw std::logic_error(std::string("record(") + op + "): output already produced by '" + impl->node->op + "'");
   for (const Tensor& t : inputs)
-    if (t.impl() == impl)
-      throw std::logic_error(std::string("record(") + op + "): output is one of the inputs");
+    if (t.impl() == impl) throw std::logic_error(std::string("record(") + op + "): output is one of the inputs");
   auto node = std::make_unique<Node>();
   node->op = op;
   node->inputs = std::move(inputs);
@@ -66,11 +64,11 @@ void Tensor::backward() {
   TensorImpl* root = impl();
   if (!root) throw std::logic_error("backward: undefined tensor");
   if (root->numel != 1)
-    throw std::invalid_argument("backward: needs a single-value (scalar) tensor, got shape " +
-                                shape_str(root->shape));
+    throw std::invalid_argument("backward: needs a single-value (scalar) tensor, got shape " + shape_str(root->shape));
   if (!requires_grad())
-    throw std::logic_error("backward: tensor does not require grad (no input required grad, or "
-                           "it was computed under NoGradGuard)");
+    throw std::logic_error(
+        "backward: tensor does not require grad (no input required grad, or "
+        "it was computed under NoGradGuard)");
   NoGradGuard no_grad;  // backward lambdas must not record
 
   // Iterative post-order DFS over nodes: `order` ends up children-before-parents, so walking

@@ -11,10 +11,10 @@
 namespace dancenet::core {
 
 struct Broadcast {
-  Shape out;                        // the broadcast shape
-  std::array<int64_t, 4> dims{};    // out padded on the left with 1s to 4 dims
-  std::array<int64_t, 4> sa{}, sb{};// strides of a and b in the padded index space
-  bool same = false;                // a, b and out have the same shape (flat loops)
+  Shape out;                          // the broadcast shape
+  std::array<int64_t, 4> dims{};      // out padded on the left with 1s to 4 dims
+  std::array<int64_t, 4> sa{}, sb{};  // strides of a and b in the padded index space
+  bool same = false;                  // a, b and out have the same shape (flat loops)
   // The common "trailing" case: one operand has the output's shape, the other's shape is
   // the output's last dims (e.g. [B, L, D] + [D]); its numel is the period, else 0.
   int64_t a_period = 0, b_period = 0;

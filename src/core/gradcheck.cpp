@@ -10,8 +10,8 @@
 
 namespace dancenet::core {
 
-GradCheckResult gradcheck(const std::function<Tensor(const std::vector<Tensor>&)>& f,
-                          std::vector<Tensor> inputs, double eps) {
+GradCheckResult gradcheck(const std::function<Tensor(const std::vector<Tensor>&)>& f, std::vector<Tensor> inputs,
+                          double eps) {
   bool any = false;
   for (const Tensor& t : inputs) any = any || t.requires_grad();
   std::vector<bool> check(inputs.size());

@@ -115,21 +115,24 @@ constexpr float kInvSqrt2Pi = 0.39894228040143268f;
 
 // a + b, a - b, a * b, a / b: broadcast(a, b) → out.
 Tensor add(const Tensor& a, const Tensor& b) {
-  return binary(a, b, "add", [](float x, float y) { return x + y; },
-                [](float, float, float) { return 1.0f; }, [](float, float, float) { return 1.0f; });
+  return binary(
+      a, b, "add", [](float x, float y) { return x + y; }, [](float, float, float) { return 1.0f; },
+      [](float, float, float) { return 1.0f; });
 }
 Tensor sub(const Tensor& a, const Tensor& b) {
-  return binary(a, b, "sub", [](float x, float y) { return x - y; },
-                [](float, float, float) { return 1.0f; }, [](float, float, float) { return -1.0f; });
+  return binary(
+      a, b, "sub", [](float x, float y) { return x - y; }, [](float, float, float) { return 1.0f; },
+      [](float, float, float) { return -1.0f; });
 }
 Tensor mul(const Tensor& a, const Tensor& b) {
-  return binary(a, b, "mul", [](float x, float y) { return x * y; },
-                [](float, float y, float) { return y; }, [](float x, float, float) { return x; });
+  return binary(
+      a, b, "mul", [](float x, float y) { return x * y; }, [](float, float y, float) { return y; },
+      [](float x, float, float) { return x; });
 }
 Tensor div(const Tensor& a, const Tensor& b) {
-  return binary(a, b, "div", [](float x, float y) { return x / y; },
-                [](float, float y, float) { return 1.0f / y; },
-                [](float, float y, float q) { return -q / y; });
+  return binary(
+      a, b, "div", [](float x, float y) { return x / y; }, [](float, float y, float) { return 1.0f / y; },
+      [](float, float y, float q) { return -q / y; });
 }
 
 // Scalar ops: x → x + s, x * s, x ^ p (same shape).
@@ -146,17 +149,24 @@ Tensor pow_scalar(const Tensor& a, float p) {
 
 // Activations (same shape).
 Tensor exp(const Tensor& a) {
-  return unary(a, "exp", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).exp(); }, [](float, float y) { return y; });
+  return unary(
+      a, "exp", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).exp(); },
+      [](float, float y) { return y; });
 }
 Tensor log(const Tensor& a) {
-  return unary(a, "log", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).log(); }, [](float x, float) { return 1.0f / x; });
+  return unary(
+      a, "log", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).log(); },
+      [](float x, float) { return 1.0f / x; });
 }
 Tensor tanh(const Tensor& a) {
-  return unary(a, "tanh", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).tanh(); }, [](float, float y) { return 1.0f - y * y; });
+  return unary(
+      a, "tanh", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).tanh(); },
+      [](float, float y) { return 1.0f - y * y; });
 }
 Tensor sigmoid(const Tensor& a) {
-  return unary(a, "sigmoid", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).logistic(); },
-               [](float, float y) { return y * (1.0f - y); });
+  return unary(
+      a, "sigmoid", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).logistic(); },
+      [](float, float y) { return y * (1.0f - y); });
 }
 Tensor relu(const Tensor& a) {
   return unary(a, "relu", each([](float x) { return x > 0.0f ? x : 0.0f; }),

@@ -19,8 +19,8 @@ inline void affine(const float* x, const float* w, const float* b, float* y, int
 }
 
 // dX += dY W, dW += dYᵀ X, db += Σ_rows dY.
-inline void affine_backward(const float* x, const float* w, const float* gy, float* gx, float* gw, float* gb,
-                            int64_t m, int64_t in, int64_t out) {
+inline void affine_backward(const float* x, const float* w, const float* gy, float* gx, float* gw, float* gb, int64_t m,
+                            int64_t in, int64_t out) {
   CMatMap G(gy, m, out);
   if (gx) MatMap(gx, m, in).noalias() += G * CMatMap(w, out, in);
   if (gw) MatMap(gw, out, in).noalias() += G.transpose() * CMatMap(x, m, in);
@@ -46,11 +46,12 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   Tensor out = Tensor::empty(shape);
   affine(x.data(), weight.data(), bias.defined() ? bias.data() : nullptr, out.data(), m, in, out_dim);
   if (!needs_grad({&x, &weight, &bias})) return out;
-  return record(out, "linear", {x, weight, bias}, [x, weight, m, in, out_dim](const Tensor& g, std::vector<Tensor>& grads) {
-    affine_backward(x.data(), weight.data(), g.data(), grads[0].defined() ? grads[0].data() : nullptr,
-                    grads[1].defined() ? grads[1].data() : nullptr, grads[2].defined() ? grads[2].data() : nullptr,
-                    m, in, out_dim);
-  });
+  return record(out, "linear", {x, weight, bias},
+                [x, weight, m, in, out_dim](const Tensor& g, std::vector<Tensor>& grads) {
+                  affine_backward(x.data(), weight.data(), g.data(), grads[0].defined() ? grads[0].data() : nullptr,
+                                  grads[1].defined() ? grads[1].data() : nullptr,
+                                  grads[2].defined() ? grads[2].data() : nullptr, m, in, out_dim);
+                });
 }
 
 // x [J, N, in], weight [J, out, in], bias [J, out] (optional) → [J, N, out]:
@@ -58,10 +59,9 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
 Tensor joint_linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   if (x.ndim() != 3 || weight.ndim() != 3 || x.dim(0) != weight.dim(0) || x.dim(2) != weight.dim(2) ||
       (bias.defined() && bias.shape() != Shape{weight.dim(0), weight.dim(1)}))
-    throw std::invalid_argument("joint_linear: input " + shape_str(x.shape()) + ", weight " +
-                                shape_str(weight.shape()) + ", bias " +
-                                (bias.defined() ? shape_str(bias.shape()) : "none") +
-                                " (need [J, N, in], [J, out, in], [J, out])");
+    throw std::invalid_argument(
+        "joint_linear: input " + shape_str(x.shape()) + ", weight " + shape_str(weight.shape()) + ", bias " +
+        (bias.defined() ? shape_str(bias.shape()) : "none") + " (need [J, N, in], [J, out, in], [J, out])");
   const int64_t joints = x.dim(0), n = x.dim(1), in = x.dim(2), out_dim = weight.dim(1);
   Tensor out = Tensor::empty({joints, n, out_dim});
   const float* px = x.data();
@@ -75,17 +75,18 @@ Tensor joint_linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   if (!needs_grad({&x, &weight, &bias})) return out;
   return record(out, "joint_linear", {x, weight, bias},
                 [x, weight, joints, n, in, out_dim](const Tensor& g, std::vector<Tensor>& grads) {
-    const float* px = x.data();
-    const float* pw = weight.data();
-    const float* pg = g.data();
-    float* gx = grads[0].defined() ? grads[0].data() : nullptr;
-    float* gw = grads[1].defined() ? grads[1].data() : nullptr;
-    float* gb = grads[2].defined() ? grads[2].data() : nullptr;
-    parallel_for(joints, n * in * out_dim / kGemmCost, [&](int64_t j) {
-      affine_backward(px + j * n * in, pw + j * out_dim * in, pg + j * n * out_dim, gx ? gx + j * n * in : nullptr,
-                      gw ? gw + j * out_dim * in : nullptr, gb ? gb + j * out_dim : nullptr, n, in, out_dim);
-    });
-  });
+                  const float* px = x.data();
+                  const float* pw = weight.data();
+                  const float* pg = g.data();
+                  float* gx = grads[0].defined() ? grads[0].data() : nullptr;
+                  float* gw = grads[1].defined() ? grads[1].data() : nullptr;
+                  float* gb = grads[2].defined() ? grads[2].data() : nullptr;
+                  parallel_for(joints, n * in * out_dim / kGemmCost, [&](int64_t j) {
+                    affine_backward(px + j * n * in, pw + j * out_dim * in, pg + j * n * out_dim,
+                                    gx ? gx + j * n * in : nullptr, gw ? gw + j * out_dim * in : nullptr,
+                                    gb ? gb + j * out_dim : nullptr, n, in, out_dim);
+                  });
+                });
 }
 
 }  // namespace dancenet::core

@@ -62,21 +62,22 @@ Tensor bce_with_logits(const Tensor& logits, const Tensor& target) {
   Tensor out = Tensor::scalar(static_cast<float>(acc / n));
   if (!needs_grad({&logits, &target})) return out;
   // d z = (σ(z) − t) / n · g, d t = −z / n · g
-  return record(out, "bce_with_logits", {logits, target}, [logits, target, n](const Tensor& g, std::vector<Tensor>& grads) {
-    const float k = g.item() / static_cast<float>(n);
-    const float* pz = logits.data();
-    const float* pt = target.data();
-    float* gz = grads[0].defined() ? grads[0].data() : nullptr;
-    float* gt = grads[1].defined() ? grads[1].data() : nullptr;
-    for (int64_t i = 0; i < n; ++i) {
-      const float z = pz[i];
-      // σ(z) without overflow for large |z|
-      const float e = std::exp(-std::abs(z));
-      const float sig = z >= 0 ? 1.0f / (1.0f + e) : e / (1.0f + e);
-      if (gz) gz[i] += k * (sig - pt[i]);
-      if (gt) gt[i] -= k * z;
-    }
-  });
+  return record(out, "bce_with_logits", {logits, target},
+                [logits, target, n](const Tensor& g, std::vector<Tensor>& grads) {
+                  const float k = g.item() / static_cast<float>(n);
+                  const float* pz = logits.data();
+                  const float* pt = target.data();
+                  float* gz = grads[0].defined() ? grads[0].data() : nullptr;
+                  float* gt = grads[1].defined() ? grads[1].data() : nullptr;
+                  for (int64_t i = 0; i < n; ++i) {
+                    const float z = pz[i];
+                    // σ(z) without overflow for large |z|
+                    const float e = std::exp(-std::abs(z));
+                    const float sig = z >= 0 ? 1.0f / (1.0f + e) : e / (1.0f + e);
+                    if (gz) gz[i] += k * (sig - pt[i]);
+                    if (gt) gt[i] -= k * z;
+                  }
+                });
 }
 
 }  // namespace dancenet::core

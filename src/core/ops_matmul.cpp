@@ -16,31 +16,41 @@ namespace {
 }
 
 // C (+)= A × op(B) for row-major A [M, K], B [K, N] or [N, K] (tb).
-inline void gemm(const float* a, const float* b, float* c, int64_t m, int64_t k, int64_t n, bool tb,
-                 bool accumulate) {
+inline void gemm(const float* a, const float* b, float* c, int64_t m, int64_t k, int64_t n, bool tb, bool accumulate) {
   CMatMap A(a, m, k);
   MatMap C(c, m, n);
   if (tb) {
     CMatMap B(b, n, k);
-    if (accumulate) C.noalias() += A * B.transpose(); else C.noalias() = A * B.transpose();
+    if (accumulate)
+      C.noalias() += A * B.transpose();
+    else
+      C.noalias() = A * B.transpose();
   } else {
     CMatMap B(b, k, n);
-    if (accumulate) C.noalias() += A * B; else C.noalias() = A * B;
+    if (accumulate)
+      C.noalias() += A * B;
+    else
+      C.noalias() = A * B;
   }
 }
 
 // Gradients of C = A × op(B) given dC: dA += dC × op(B)ᵀ; dB += Aᵀ dC (or dCᵀ A when tb).
-inline void gemm_backward(const float* a, const float* b, const float* gc, float* ga, float* gb,
-                          int64_t m, int64_t k, int64_t n, bool tb) {
+inline void gemm_backward(const float* a, const float* b, const float* gc, float* ga, float* gb, int64_t m, int64_t k,
+                          int64_t n, bool tb) {
   CMatMap A(a, m, k);
   CMatMap G(gc, m, n);
   if (ga) {
     MatMap GA(ga, m, k);
-    if (tb) GA.noalias() += G * CMatMap(b, n, k); else GA.noalias() += G * CMatMap(b, k, n).transpose();
+    if (tb)
+      GA.noalias() += G * CMatMap(b, n, k);
+    else
+      GA.noalias() += G * CMatMap(b, k, n).transpose();
   }
   if (gb) {
-    if (tb) MatMap(gb, n, k).noalias() += G.transpose() * A;
-    else MatMap(gb, k, n).noalias() += A.transpose() * G;
+    if (tb)
+      MatMap(gb, n, k).noalias() += G.transpose() * A;
+    else
+      MatMap(gb, k, n).noalias() += A.transpose() * G;
   }
 }
 
@@ -74,9 +84,8 @@ Tensor bmm(const Tensor& a, const Tensor& b, bool transpose_b) {
   const float* pa = a.data();
   const float* pb = b.data();
   float* po = out.data();
-  parallel_for(batch, m * k * n, [&](int64_t i) {
-    gemm(pa + i * m * k, pb + i * k * n, po + i * m * n, m, k, n, transpose_b, false);
-  });
+  parallel_for(batch, m * k * n,
+               [&](int64_t i) { gemm(pa + i * m * k, pb + i * k * n, po + i * m * n, m, k, n, transpose_b, false); });
   if (!needs_grad({&a, &b})) return out;
   return record(out, "bmm", {a, b}, [a, b, batch, m, k, n, transpose_b](const Tensor& g, std::vector<Tensor>& grads) {
     float* ga = grads[0].defined() ? grads[0].data() : nullptr;

@@ -108,9 +108,8 @@ Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, floa
   const bool ok = gamma.shape() == beta.shape() && gamma.dim(-1) == d && gamma.ndim() <= 2 &&
                   (!per_group || (x.ndim() >= 2 && x.dim(0) == groups));
   if (!ok)
-    throw std::invalid_argument("layer_norm: gamma " + shape_str(gamma.shape()) + " / beta " +
-                                shape_str(beta.shape()) + " do not fit input " + shape_str(x.shape()) +
-                                " (need [D] or [x.dim(0), D])");
+    throw std::invalid_argument("layer_norm: gamma " + shape_str(gamma.shape()) + " / beta " + shape_str(beta.shape()) +
+                                " do not fit input " + shape_str(x.shape()) + " (need [D] or [x.dim(0), D])");
   const int64_t rows_per_group = rows / groups;
   Tensor out = Tensor::empty(x.shape());
   Tensor stats = Tensor::empty({rows, 2});  // mean, 1/sqrt(var + eps) per row
@@ -132,32 +131,33 @@ Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, floa
   if (!needs_grad({&x, &gamma, &beta})) return out;
   return record(out, "layer_norm", {x, gamma, beta},
                 [x, gamma, stats, d, rows, rows_per_group](const Tensor& g, std::vector<Tensor>& grads) {
-    const float* px = x.data();
-    const float* pgam = gamma.data();
-    const float* ps = stats.data();
-    const float* pg = g.data();
-    float* gx = grads[0].defined() ? grads[0].data() : nullptr;
-    float* ggam = grads[1].defined() ? grads[1].data() : nullptr;
-    float* gbet = grads[2].defined() ? grads[2].data() : nullptr;
-    // dx = rstd (dx̂ - mean(dx̂) - x̂ mean(dx̂ x̂)), dx̂ = g γ
-    if (gx)
-      parallel_for(rows, d * 8, [&](int64_t r) {
-        const int64_t grp = r / rows_per_group;
-        const float mu = ps[2 * r], rstd = ps[2 * r + 1];
-        const auto xhat = (CArrMap(px + r * d, d) - mu) * rstd;  // lazy: no temporaries
-        const auto dxhat = CArrMap(pg + r * d, d) * CArrMap(pgam + grp * d, d);
-        const float m1 = dxhat.mean(), m2 = (dxhat * xhat).mean();
-        ArrMap(gx + r * d, d) += rstd * (dxhat - m1 - xhat * m2);
-      });
-    // dγ += Σ_rows g x̂, dβ += Σ_rows g: serial over rows, so the sum order is fixed.
-    if (ggam || gbet)
-      for (int64_t r = 0; r < rows; ++r) {
-        const int64_t grp = r / rows_per_group;
-        CArrMap gr(pg + r * d, d);
-        if (ggam) ArrMap(ggam + grp * d, d) += gr * ((CArrMap(px + r * d, d) - ps[2 * r]) * ps[2 * r + 1]);
-        if (gbet) ArrMap(gbet + grp * d, d) += gr;
-      }
-  });
+                  const float* px = x.data();
+                  const float* pgam = gamma.data();
+                  const float* ps = stats.data();
+                  const float* pg = g.data();
+                  float* gx = grads[0].defined() ? grads[0].data() : nullptr;
+                  float* ggam = grads[1].defined() ? grads[1].data() : nullptr;
+                  float* gbet = grads[2].defined() ? grads[2].data() : nullptr;
+                  // dx = rstd (dx̂ - mean(dx̂) - x̂ mean(dx̂ x̂)), dx̂ = g γ
+                  if (gx)
+                    parallel_for(rows, d * 8, [&](int64_t r) {
+                      const int64_t grp = r / rows_per_group;
+                      const float mu = ps[2 * r], rstd = ps[2 * r + 1];
+                      const auto xhat = (CArrMap(px + r * d, d) - mu) * rstd;  // lazy: no temporaries
+                      const auto dxhat = CArrMap(pg + r * d, d) * CArrMap(pgam + grp * d, d);
+                      const float m1 = dxhat.mean(), m2 = (dxhat * xhat).mean();
+                      ArrMap(gx + r * d, d) += rstd * (dxhat - m1 - xhat * m2);
+                    });
+                  // dγ += Σ_rows g x̂, dβ += Σ_rows g: serial over rows, so the sum order is fixed.
+                  if (ggam || gbet)
+                    for (int64_t r = 0; r < rows; ++r) {
+                      const int64_t grp = r / rows_per_group;
+                      CArrMap gr(pg + r * d, d);
+                      if (ggam)
+                        ArrMap(ggam + grp * d, d) += gr * ((CArrMap(px + r * d, d) - ps[2 * r]) * ps[2 * r + 1]);
+                      if (gbet) ArrMap(gbet + grp * d, d) += gr;
+                    }
+                });
 }
 
 // Inverted dropout: zero each element with probability p, scale survivors by 1/(1-p).

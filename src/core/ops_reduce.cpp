@@ -26,7 +26,10 @@ Tensor reduce_axis(const Tensor& a, int axis_in, bool keepdim, bool average, con
   const int axis = normalize_axis(axis_in, a.shape(), name);
   const AxisSplit s = split_at(a.shape(), axis);
   Shape shape = a.shape();
-  if (keepdim) shape[axis] = 1; else shape.erase(shape.begin() + axis);
+  if (keepdim)
+    shape[axis] = 1;
+  else
+    shape.erase(shape.begin() + axis);
   Tensor out = Tensor::zeros(shape);
   const float scale = average ? 1.0f / static_cast<float>(s.n) : 1.0f;
   const float* pa = a.data();

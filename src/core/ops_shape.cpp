@@ -151,9 +151,8 @@ std::vector<Tensor> split(const Tensor& x, const std::vector<int64_t>& sizes, in
   int64_t total = 0;
   for (int64_t n : sizes) total += n;
   if (total != x.shape()[a])
-    throw std::invalid_argument("split: sizes add up to " + std::to_string(total) + ", axis " +
-                                std::to_string(axis) + " of shape " + shape_str(x.shape()) + " has " +
-                                std::to_string(x.shape()[a]));
+    throw std::invalid_argument("split: sizes add up to " + std::to_string(total) + ", axis " + std::to_string(axis) +
+                                " of shape " + shape_str(x.shape()) + " has " + std::to_string(x.shape()[a]));
   std::vector<Tensor> out;
   int64_t at = 0;
   for (int64_t n : sizes) {

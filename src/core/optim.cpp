@@ -15,8 +15,7 @@ namespace dancenet::core {
 Adam::Adam(const ParameterStore& params, AdamOptions options) : Adam(params.items(), options) {}
 
 Adam::Adam(std::vector<std::pair<std::string, Tensor>> params, AdamOptions options) : options_(options) {
-  for (auto& [name, p] : params)
-    slots_.push_back({name, p, Tensor::zeros(p.shape()), Tensor::zeros(p.shape())});
+  for (auto& [name, p] : params) slots_.push_back({name, p, Tensor::zeros(p.shape()), Tensor::zeros(p.shape())});
 }
 
 void Adam::step() {

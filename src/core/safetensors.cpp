@@ -32,8 +32,8 @@ SafeTensors parse_safetensors(const uint8_t* bytes, size_t size, const std::stri
   const uint64_t n = read_u64_le(bytes);
   if (n > kMaxSafetensorsHeader) fail(name, "header length " + std::to_string(n) + " is implausibly large");
   if (n > size - 8)
-    fail(name, "truncated: header length " + std::to_string(n) + " but only " + std::to_string(size - 8) +
-                   " bytes follow");
+    fail(name,
+         "truncated: header length " + std::to_string(n) + " but only " + std::to_string(size - 8) + " bytes follow");
   const uint8_t* data = bytes + 8 + n;
   const uint64_t data_size = size - 8 - n;
 
@@ -79,8 +79,8 @@ SafeTensors parse_safetensors(const uint8_t* bytes, size_t size, const std::stri
       fail(name, where + ": data_offsets [" + std::to_string(begin) + ", " + std::to_string(end) +
                      "] out of range (data is " + std::to_string(data_size) + " bytes)");
     if (end - begin != numel * 4)
-      fail(name, where + ": shape " + shape_str(shape) + " needs " + std::to_string(numel * 4) + " bytes, offsets give " +
-                     std::to_string(end - begin));
+      fail(name, where + ": shape " + shape_str(shape) + " needs " + std::to_string(numel * 4) +
+                     " bytes, offsets give " + std::to_string(end - begin));
     Tensor t = Tensor::empty(shape);
     if (numel) std::memcpy(t.data(), data + begin, numel * 4);
     out.tensors.emplace(key, std::move(t));

@@ -35,8 +35,8 @@ int normalize_axis(int axis, const Shape& shape, const char* what) {
   const int nd = static_cast<int>(shape.size());
   const int a = axis < 0 ? axis + nd : axis;
   if (a < 0 || a >= nd)
-    throw std::invalid_argument(std::string(what) + ": axis " + std::to_string(axis) +
-                                " out of range for shape " + shape_str(shape));
+    throw std::invalid_argument(std::string(what) + ": axis " + std::to_string(axis) + " out of range for shape " +
+                                shape_str(shape));
   return a;
 }
 
@@ -93,8 +93,8 @@ Tensor Tensor::scalar(float value) { return full({}, value); }
 Tensor Tensor::from_vector(std::vector<float> values, const Shape& shape) {
   const int64_t n = shape_numel(shape);
   if (static_cast<int64_t>(values.size()) != n)
-    throw std::invalid_argument("Tensor::from_vector: " + std::to_string(values.size()) +
-                                " values for shape " + shape_str(shape));
+    throw std::invalid_argument("Tensor::from_vector: " + std::to_string(values.size()) + " values for shape " +
+                                shape_str(shape));
   Tensor t = empty(shape);
   std::memcpy(t.data(), values.data(), sizeof(float) * n);
   return t;
@@ -109,8 +109,7 @@ const float* Tensor::data() const { return need(impl_, "data()").data; }
 
 float Tensor::item() const {
   if (numel() != 1)
-    throw std::invalid_argument("Tensor::item: tensor of shape " + shape_str(shape()) +
-                                " is not a single value");
+    throw std::invalid_argument("Tensor::item: tensor of shape " + shape_str(shape()) + " is not a single value");
   return impl_->data[0];
 }
 
@@ -125,7 +124,8 @@ Tensor& Tensor::requires_grad_(bool on) {
   TensorImpl& t = need(impl_, "requires_grad_()");
   if (t.node)
     throw std::logic_error(std::string("Tensor::requires_grad_: only leaves can change it; this "
-                                       "tensor comes from op '") + t.node->op + "'");
+                                       "tensor comes from op '") +
+                           t.node->op + "'");
   t.requires_grad = on;
   return *this;
 }
@@ -167,13 +167,12 @@ Tensor Tensor::reshape(const Shape& shape_in) const {
   }
   if (infer >= 0) {
     if (known == 0 || t.numel % known != 0)
-      throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " to " +
-                                  shape_str(shape_in));
+      throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " to " + shape_str(shape_in));
     shape[infer] = t.numel / known;
   }
   if (shape_numel(shape) != t.numel)
-    throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " (" +
-                                std::to_string(t.numel) + " values) to " + shape_str(shape_in));
+    throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " (" + std::to_string(t.numel) +
+                                " values) to " + shape_str(shape_in));
   Tensor out(make_view_impl(t, t.data, shape));
   if (!needs_grad({this})) return out;
   // d in = d out, read in the input's shape (same values, same order).

@@ -23,22 +23,22 @@ struct Storage {
 
 struct Node {
   const char* op = "leaf";
-  std::vector<Tensor> inputs;   // cleared when the graph is freed
-  BackwardFn backward;          // cleared when the graph is freed
-  bool released = false;        // backward has run through this node
-  uint64_t visit = 0;           // topological-sort epoch mark
+  std::vector<Tensor> inputs;  // cleared when the graph is freed
+  BackwardFn backward;         // cleared when the graph is freed
+  bool released = false;       // backward has run through this node
+  uint64_t visit = 0;          // topological-sort epoch mark
   // Tears down long chains iteratively (no recursion depth proportional to graph length).
   ~Node();
 };
 
 struct TensorImpl {
   std::shared_ptr<Storage> storage;
-  float* data = nullptr;        // into storage (views point inside their base's block)
+  float* data = nullptr;  // into storage (views point inside their base's block)
   Shape shape;
   int64_t numel = 0;
-  bool requires_grad = false;   // leaves only; a tensor with a node requires grad implicitly
-  std::unique_ptr<Node> node;   // the op that produced this tensor (null for leaves)
-  Tensor grad;                  // accumulated gradient (leaves keep it; intermediates drop it)
+  bool requires_grad = false;  // leaves only; a tensor with a node requires grad implicitly
+  std::unique_ptr<Node> node;  // the op that produced this tensor (null for leaves)
+  Tensor grad;                 // accumulated gradient (leaves keep it; intermediates drop it)
 };
 
 // A new tensor of `shape` over fresh (uninitialised) storage.

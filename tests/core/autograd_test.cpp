@@ -54,7 +54,7 @@ TEST(Autograd, GraphIsFreedAfterBackward) {
   }
   EXPECT_FALSE(mid.expired());  // kept alive by y's node
   y.backward();
-  EXPECT_TRUE(mid.expired());   // freed with the graph
+  EXPECT_TRUE(mid.expired());  // freed with the graph
   EXPECT_THROW(y.backward(), std::logic_error);
   EXPECT_FLOAT_EQ(x.grad().data()[0], std::exp(1.0f));
 }

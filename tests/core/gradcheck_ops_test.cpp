@@ -23,13 +23,12 @@ struct Case {
   std::string variant;  // what this row exercises
   std::function<std::vector<Tensor>(Rng&)> inputs;
   std::function<Tensor(const std::vector<Tensor>&)> f;  // → op output (any shape)
-  double tol;           // max relative error (gradcheck.hpp's definition)
+  double tol;                                           // max relative error (gradcheck.hpp's definition)
   float eps = 1e-3f;
 };
 
 // Random inputs in [lo, hi).
-std::function<std::vector<Tensor>(Rng&)> uniform_inputs(std::vector<Shape> shapes, float lo = -1.5f,
-                                                         float hi = 1.5f) {
+std::function<std::vector<Tensor>(Rng&)> uniform_inputs(std::vector<Shape> shapes, float lo = -1.5f, float hi = 1.5f) {
   return [=](Rng& rng) {
     std::vector<Tensor> v;
     for (const Shape& s : shapes) v.push_back(rng.uniform(s, lo, hi));
@@ -59,16 +58,26 @@ Tensor causal_mask(int64_t n) {
 std::vector<Case> cases() {
   using V = const std::vector<Tensor>&;
   return {
-      {"reshape", "", uniform_inputs({{2, 3, 4}}), [](V x) { return x[0].reshape({4, -1}); }, 1e-3},
+      {"reshape", "", uniform_inputs({{2, 3, 4}}),
+       [](V x) {
+         return x[0].reshape({4, -1});
+       },
+       1e-3},
       {"slice", "", uniform_inputs({{5, 3}}), [](V x) { return x[0].slice(1, 4); }, 1e-3},
       {"add", "same shape", uniform_inputs({{3, 4}, {3, 4}}), [](V x) { return add(x[0], x[1]); }, 1e-3},
       {"add", "trailing broadcast", uniform_inputs({{2, 3, 4}, {4}}), [](V x) { return add(x[0], x[1]); }, 1e-3},
       {"add", "size-1 dims", uniform_inputs({{2, 1, 4}, {3, 1}}), [](V x) { return add(x[0], x[1]); }, 1e-3},
       {"sub", "", uniform_inputs({{3}, {2, 3}}), [](V x) { return sub(x[0], x[1]); }, 1e-3},
       {"mul", "", uniform_inputs({{2, 3, 4}, {3, 4}}), [](V x) { return mul(x[0], x[1]); }, 1e-3},
-      {"div", "", [](Rng& r) { return std::vector<Tensor>{r.uniform({2, 3}, -1, 1), r.uniform({3}, 0.5f, 2)}; },
+      {"div", "",
+       [](Rng& r) {
+         return std::vector<Tensor>{r.uniform({2, 3}, -1, 1), r.uniform({3}, 0.5f, 2)};
+       },
        [](V x) { return div(x[0], x[1]); }, 2e-3},
-      {"div", "periodic numerator", [](Rng& r) { return std::vector<Tensor>{r.uniform({1, 4}, -1, 1), r.uniform({3, 4}, 0.5f, 2)}; },
+      {"div", "periodic numerator",
+       [](Rng& r) {
+         return std::vector<Tensor>{r.uniform({1, 4}, -1, 1), r.uniform({3, 4}, 0.5f, 2)};
+       },
        [](V x) { return div(x[0], x[1]); }, 2e-3},
       {"add_scalar", "", uniform_inputs({{3, 2}}), [](V x) { return add_scalar(x[0], 0.7f); }, 1e-3},
       {"mul_scalar", "", uniform_inputs({{3, 2}}), [](V x) { return mul_scalar(x[0], -1.3f); }, 1e-3},
@@ -81,42 +90,64 @@ std::vector<Case> cases() {
       {"leaky_relu", "", away_from_zero({3, 4}), [](V x) { return leaky_relu(x[0], 0.2f); }, 1e-3},
       {"gelu", "", uniform_inputs({{3, 4}}, -3, 3), [](V x) { return gelu(x[0]); }, 1e-3},
       {"matmul", "2d", uniform_inputs({{3, 4}, {4, 5}}), [](V x) { return matmul(x[0], x[1]); }, 2e-3},
-      {"matmul", "3d × transposed", uniform_inputs({{2, 3, 4}, {5, 4}}),
-       [](V x) { return matmul(x[0], x[1], true); }, 2e-3},
+      {"matmul", "3d × transposed", uniform_inputs({{2, 3, 4}, {5, 4}}), [](V x) { return matmul(x[0], x[1], true); },
+       2e-3},
       {"bmm", "", uniform_inputs({{2, 3, 4}, {2, 4, 5}}), [](V x) { return bmm(x[0], x[1]); }, 2e-3},
       {"bmm", "transposed", uniform_inputs({{2, 3, 4}, {2, 5, 4}}), [](V x) { return bmm(x[0], x[1], true); }, 2e-3},
-      {"linear", "with bias", uniform_inputs({{2, 3, 4}, {5, 4}, {5}}),
-       [](V x) { return linear(x[0], x[1], x[2]); }, 2e-3},
+      {"linear", "with bias", uniform_inputs({{2, 3, 4}, {5, 4}, {5}}), [](V x) { return linear(x[0], x[1], x[2]); },
+       2e-3},
       {"linear", "no bias", uniform_inputs({{3, 4}, {2, 4}}), [](V x) { return linear(x[0], x[1]); }, 2e-3},
       {"joint_linear", "with bias", uniform_inputs({{3, 2, 4}, {3, 5, 4}, {3, 5}}),
        [](V x) { return joint_linear(x[0], x[1], x[2]); }, 2e-3},
-      {"joint_linear", "no bias", uniform_inputs({{2, 3, 2}, {2, 2, 2}}),
-       [](V x) { return joint_linear(x[0], x[1]); }, 2e-3},
+      {"joint_linear", "no bias", uniform_inputs({{2, 3, 2}, {2, 2, 2}}), [](V x) { return joint_linear(x[0], x[1]); },
+       2e-3},
       {"transpose", "last two", uniform_inputs({{2, 3, 4}}), [](V x) { return transpose(x[0], 1, 2); }, 1e-3},
       {"transpose", "outer of 4d", uniform_inputs({{2, 3, 2, 2}}), [](V x) { return transpose(x[0], 0, -2); }, 1e-3},
       {"concat", "", uniform_inputs({{2, 3, 2}, {2, 1, 2}, {2, 2, 2}}),
-       [](V x) { return concat({x[0], x[1], x[2]}, 1); }, 1e-3},
+       [](V x) {
+         return concat({x[0], x[1], x[2]}, 1);
+       },
+       1e-3},
       {"narrow", "", uniform_inputs({{3, 5}}), [](V x) { return narrow(x[0], 1, 1, 3); }, 1e-3},
       {"narrow", "split", uniform_inputs({{4, 3}}),
-       [](V x) { return split(x[0], {1, 3}, 0)[1]; }, 2e-3},
+       [](V x) {
+         return split(x[0], {1, 3}, 0)[1];
+       },
+       2e-3},
       {"index_select", "repeats", uniform_inputs({{4, 3}}),
-       [](V x) { return index_select(x[0], 0, {3, 0, 3, 1}); }, 1e-3},
+       [](V x) {
+         return index_select(x[0], 0, {3, 0, 3, 1});
+       },
+       1e-3},
       {"index_select", "last axis", uniform_inputs({{2, 2, 4}}),
-       [](V x) { return index_select(x[0], -1, {2, 2, 0}); }, 1e-3},
+       [](V x) {
+         return index_select(x[0], -1, {2, 2, 0});
+       },
+       1e-3},
       {"softmax", "", uniform_inputs({{2, 3, 5}}, -2, 2), [](V x) { return softmax(x[0]); }, 2e-3},
-      {"softmax", "causal mask", uniform_inputs({{2, 4, 4}}, -2, 2),
-       [](V x) { return softmax(x[0], causal_mask(4)); }, 2e-3},
+      {"softmax", "causal mask", uniform_inputs({{2, 4, 4}}, -2, 2), [](V x) { return softmax(x[0], causal_mask(4)); },
+       2e-3},
       {"log_softmax", "", uniform_inputs({{3, 5}}, -2, 2), [](V x) { return log_softmax(x[0]); }, 2e-3},
       {"log_softmax", "finite mask", uniform_inputs({{4, 4}}, -2, 2),
-       [](V x) { return log_softmax(x[0], Tensor::from_vector({0, -3, 1, 0}, {4})); }, 2e-3},
+       [](V x) {
+         return log_softmax(x[0], Tensor::from_vector({0, -3, 1, 0}, {4}));
+       },
+       2e-3},
       {"layer_norm", "shared γ β", uniform_inputs({{2, 3, 6}, {6}, {6}}),
        [](V x) { return layer_norm(x[0], x[1], x[2]); }, 5e-3},
       {"layer_norm", "per-joint γ β", uniform_inputs({{3, 2, 5}, {3, 5}, {3, 5}}),
        [](V x) { return layer_norm(x[0], x[1], x[2]); }, 5e-3},
       {"dropout", "", uniform_inputs({{4, 8}}),
-       [](V x) { Rng r(7); return dropout(x[0], 0.3f, r); }, 1e-3},
+       [](V x) {
+         Rng r(7);
+         return dropout(x[0], 0.3f, r);
+       },
+       1e-3},
       {"mse_loss", "", uniform_inputs({{3, 4}, {3, 4}}), [](V x) { return mse_loss(x[0], x[1]); }, 1e-3},
-      {"bce_with_logits", "", [](Rng& r) { return std::vector<Tensor>{r.uniform({3, 4}, -4, 4), r.uniform({3, 4}, 0, 1)}; },
+      {"bce_with_logits", "",
+       [](Rng& r) {
+         return std::vector<Tensor>{r.uniform({3, 4}, -4, 4), r.uniform({3, 4}, 0, 1)};
+       },
        [](V x) { return bce_with_logits(x[0], x[1]); }, 1e-3},
       {"sum", "middle axis", uniform_inputs({{2, 3, 4}}), [](V x) { return sum(x[0], 1); }, 1e-3},
       {"sum", "last axis keepdim", uniform_inputs({{2, 3, 4}}), [](V x) { return sum(x[0], -1, true); }, 1e-3},

@@ -95,8 +95,8 @@ TEST(OpsValues, LinearLayersMatchPlainMatmul) {
   Tensor x = rng.normal({3, 5, 4}), w = rng.normal({3, 2, 4}), b = rng.normal({3, 2});
   Tensor y = joint_linear(x, w, b);
   for (int j = 0; j < 3; ++j) {
-    Tensor ref = linear(x.slice(j, j + 1).reshape({5, 4}), w.slice(j, j + 1).reshape({2, 4}),
-                        b.slice(j, j + 1).reshape({2}));
+    Tensor ref =
+        linear(x.slice(j, j + 1).reshape({5, 4}), w.slice(j, j + 1).reshape({2, 4}), b.slice(j, j + 1).reshape({2}));
     for (int i = 0; i < 10; ++i) EXPECT_NEAR(y.data()[j * 10 + i], ref.data()[i], 1e-5);
   }
   Tensor m = matmul(x.reshape({15, 4}), w.slice(0, 1).reshape({2, 4}), true);

@@ -105,18 +105,18 @@ TEST(Safetensors, MalformedFilesGiveClearErrors) {
   EXPECT_NE(parse_error(with_header(R"({"a":{"dtype":"F16","shape":[2],"data_offsets":[0,4]}})", 4))
                 .find("dtype F16, only F32"),
             std::string::npos);
-  EXPECT_NE(parse_error(with_header(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})", 4))
-                .find("out of range"),
-            std::string::npos);
-  EXPECT_NE(parse_error(with_header(R"({"a":{"dtype":"F32","shape":[3],"data_offsets":[0,8]}})", 8))
-                .find("needs 12 bytes"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error(with_header(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})", 4)).find("out of range"),
+      std::string::npos);
+  EXPECT_NE(
+      parse_error(with_header(R"({"a":{"dtype":"F32","shape":[3],"data_offsets":[0,8]}})", 8)).find("needs 12 bytes"),
+      std::string::npos);
   EXPECT_NE(parse_error(with_header(R"({"a":{"dtype":"F32","shape":[1,1,1,1,1],"data_offsets":[0,4]}})", 4))
                 .find("at most 4"),
             std::string::npos);
-  EXPECT_NE(parse_error(with_header(R"({"a":{"dtype":"F32","shape":[-1],"data_offsets":[0,4]}})", 4))
-                .find("non-negative"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error(with_header(R"({"a":{"dtype":"F32","shape":[-1],"data_offsets":[0,4]}})", 4)).find("non-negative"),
+      std::string::npos);
   EXPECT_NE(parse_error(with_header(R"({"a":{"dtype":"F32","shape":[4294967296,4294967296],"data_offsets":[0,0]}})", 0))
                 .find("larger than"),
             std::string::npos);

@@ -63,9 +63,10 @@ TEST(Tensor, ErrorsNameShapes) {
   EXPECT_NE(error_of([&] { t.reshape({4, 2}); }).find("[2, 3]"), std::string::npos);
   EXPECT_NE(error_of([&] { t.slice(1, 3); }).find("out of range"), std::string::npos);
   EXPECT_NE(error_of([&] { t.item(); }).find("not a single value"), std::string::npos);
-  EXPECT_NE(error_of([&] { add(t, Tensor::zeros({4})); }).find("[2, 3] and [4] do not broadcast"),
-            std::string::npos);
-  EXPECT_NE(error_of([&] { matmul(t, Tensor::zeros({2, 3})); }).find("cannot multiply [2, 3] by [2, 3]"),
+  EXPECT_NE(error_of([&] { add(t, Tensor::zeros({4})); }).find("[2, 3] and [4] do not broadcast"), std::string::npos);
+  EXPECT_NE(error_of([&] {
+              matmul(t, Tensor::zeros({2, 3}));
+            }).find("cannot multiply [2, 3] by [2, 3]"),
             std::string::npos);
   EXPECT_NE(error_of([&] { sum(t, -3); }).find("axis -3 out of range"), std::string::npos);
   EXPECT_THROW(Tensor().shape(), std::logic_error);

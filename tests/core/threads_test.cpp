@@ -15,7 +15,8 @@ namespace dancenet::core {
 namespace {
 
 // Runs `work` (returns the tensors to compare) with 1 and then 2 threads.
-std::pair<std::vector<Tensor>, std::vector<Tensor>> with_1_and_2_threads(const std::function<std::vector<Tensor>()>& work) {
+std::pair<std::vector<Tensor>, std::vector<Tensor>> with_1_and_2_threads(
+    const std::function<std::vector<Tensor>()>& work) {
   const int before = num_threads();
   set_num_threads(1);
   auto one = work();
@@ -33,15 +34,23 @@ std::vector<Tensor> big_graph() {
   Tensor w = rng.normal({8, 64, 256}, 0, 0.05f).requires_grad_();
   Tensor jb = rng.normal({8, 64}).requires_grad_();
   Tensor h = gelu(layer_norm(x, gamma, beta));
-  Tensor j = joint_linear(h, w, jb);                       // [8, 64, 64]
-  Tensor s = softmax(bmm(j, j, true));                     // [8, 64, 64]
+  Tensor j = joint_linear(h, w, jb);    // [8, 64, 64]
+  Tensor s = softmax(bmm(j, j, true));  // [8, 64, 64]
   Tensor loss = add(mean_all(mul(tanh(h), sigmoid(h))), sum_all(mul(s, j)));
   loss = add(loss, mean_all(sum(exp(mul_scalar(h, 0.1f)), 1)));
   Rng drop(3);
   loss = add(loss, mean_all(dropout(h, 0.2f, drop)));
   loss.backward();
-  return {loss, h.detach(), s.detach(), x.grad(), gamma.grad(), beta.grad(), w.grad(), jb.grad(),
-          rng.uniform({1 << 17}), rng.normal({1 << 17})};
+  return {loss,
+          h.detach(),
+          s.detach(),
+          x.grad(),
+          gamma.grad(),
+          beta.grad(),
+          w.grad(),
+          jb.grad(),
+          rng.uniform({1 << 17}),
+          rng.normal({1 << 17})};
 }
 
 TEST(Threads, BitIdenticalForOneAndTwoThreads) {
@@ -60,7 +69,8 @@ TEST(Threads, LargeGemmAgreesWithin1e6) {
   });
   double worst = 0;
   for (int64_t i = 0; i < one[0].numel(); ++i)
-    worst = std::max(worst, std::abs(double(one[0].data()[i]) - two[0].data()[i]) / std::max(1.0, std::abs(double(one[0].data()[i]))));
+    worst = std::max(worst, std::abs(double(one[0].data()[i]) - two[0].data()[i]) /
+                                std::max(1.0, std::abs(double(one[0].data()[i]))));
   EXPECT_LT(worst, 1e-6);
 }
 

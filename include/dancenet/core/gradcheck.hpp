@@ -24,7 +24,7 @@ struct GradCheckResult {
 
 // f maps the inputs to a single-value tensor. Inputs with requires_grad set are checked; when
 // none has it set, all are. The inputs are copied (the caller's tensors are left untouched).
-GradCheckResult gradcheck(const std::function<Tensor(const std::vector<Tensor>&)>& f,
-                          std::vector<Tensor> inputs, double eps = 1e-3);
+GradCheckResult gradcheck(const std::function<Tensor(const std::vector<Tensor>&)>& f, std::vector<Tensor> inputs,
+                          double eps = 1e-3);
 
 }  // namespace dancenet::core

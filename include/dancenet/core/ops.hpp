@@ -72,7 +72,7 @@ Tensor tanh(const Tensor& a);
 Tensor sigmoid(const Tensor& a);
 Tensor relu(const Tensor& a);
 Tensor leaky_relu(const Tensor& a, float slope = 0.2f);  // x > 0 ? x : slope * x
-Tensor gelu(const Tensor& a);                          // x Φ(x), exact (erf) as torch's default
+Tensor gelu(const Tensor& a);                            // x Φ(x), exact (erf) as torch's default
 
 // ---- matrix products (Eigen GEMM on the raw buffers) -----------------------------------
 // [..., M, K] × [K, N] → [..., M, N]: the leading dims of `a` are flattened into M.

@@ -16,10 +16,10 @@ class Rng {
  public:
   explicit Rng(uint64_t seed = 0);
 
-  uint64_t next_u64();                        // 64 random bits
-  float uniform();                            // [0, 1)
-  float normal();                             // N(0, 1)
-  int64_t randint(int64_t n);                 // [0, n), n > 0
+  uint64_t next_u64();         // 64 random bits
+  float uniform();             // [0, 1)
+  float normal();              // N(0, 1)
+  int64_t randint(int64_t n);  // [0, n), n > 0
 
   // Fill n values; each consumes one counter step per value, in index order.
   void fill_uniform(float* out, int64_t n, float lo = 0.0f, float hi = 1.0f);

@@ -45,8 +45,8 @@ class Tensor {
   int64_t numel() const;
   float* data();
   const float* data() const;
-  float item() const;                      // the single value of a one-element tensor
-  std::vector<float> to_vector() const;    // a copy of the values
+  float item() const;                    // the single value of a one-element tensor
+  std::vector<float> to_vector() const;  // a copy of the values
 
   // Autograd. requires_grad_ is only allowed on leaves (tensors no op produced).
   bool requires_grad() const;
@@ -58,12 +58,12 @@ class Tensor {
   void backward();
 
   // Views: share storage with this tensor, record themselves for autograd.
-  Tensor reshape(const Shape& shape) const;          // one dim may be -1 (inferred)
-  Tensor slice(int64_t begin, int64_t end) const;    // rows [begin, end) of axis 0
-  Tensor detach() const;                             // same storage, no graph, no grad
-  Tensor clone() const;                              // a fresh copy of the values, no graph
+  Tensor reshape(const Shape& shape) const;        // one dim may be -1 (inferred)
+  Tensor slice(int64_t begin, int64_t end) const;  // rows [begin, end) of axis 0
+  Tensor detach() const;                           // same storage, no graph, no grad
+  Tensor clone() const;                            // a fresh copy of the values, no graph
 
-  const char* op() const;   // the producing op's name ("leaf" for leaves)
+  const char* op() const;  // the producing op's name ("leaf" for leaves)
   bool is_leaf() const;
 
   // Internals, for ops and autograd (src/core). Not for model code.
