@@ -86,3 +86,35 @@ TEST(Tensor, ForwardValues) {
 
 }  // namespace
 }  // namespace dancenet::core
+
+#include "core/allocator.hpp"
+
+namespace dancenet::core {
+namespace {
+
+TEST(Storage, SizeClassesBoundTheSlackAndAlign) {
+  for (size_t bytes : {size_t(0), size_t(4), size_t(100), size_t(4096), size_t(4097), size_t(3 << 20),
+                       size_t(786432 * 4), size_t(1) << 30}) {
+    const size_t cap = storage_capacity(bytes);
+    EXPECT_GE(cap, bytes);
+    EXPECT_EQ(cap % 64, 0u) << bytes;
+    EXPECT_LE(cap, bytes + bytes / 8 + 64) << bytes;
+    void* p = storage_alloc(bytes);
+    EXPECT_EQ(reinterpret_cast<uintptr_t>(p) % 64, 0u);
+    storage_free(p, bytes);
+  }
+}
+
+TEST(Tensor, EmptyTensorsFlowThroughOps) {
+  Tensor e = Tensor::zeros({0, 4}).requires_grad_();
+  Tensor w = Tensor::ones({3, 4}).requires_grad_();
+  Tensor y = linear(e, w);
+  EXPECT_EQ(y.shape(), (Shape{0, 3}));
+  sum_all(relu(y)).backward();
+  EXPECT_EQ(w.grad().to_vector(), std::vector<float>(12, 0.0f));
+  EXPECT_EQ(softmax(Tensor::zeros({0, 5})).numel(), 0);
+  EXPECT_EQ(concat({e, e}, 0).shape(), (Shape{0, 4}));
+}
+
+}  // namespace
+}  // namespace dancenet::core
