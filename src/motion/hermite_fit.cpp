@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -143,6 +145,78 @@ void refine_knots(int N, const Eigen::VectorXf& x, HermiteCurve& h) {
   h.s1 = best_theta(2), h.s2 = best_theta(3), h.s3 = best_theta(4), h.s4 = best_theta(5);
 }
 
+// The least-squares method's exhaustive search on interval rows [a, a+N]. For each frame
+// pair the design matrix A is shared by all curves and has at most 4 non-zeros per row, so
+// per curve only b = Aᵀy and |y|² are accumulated (in double, row by row over contiguous
+// curves); θ = (AᵀA + λI)⁻¹(b + λθ0) and the error |y|² − 2θ·b + θᵀAᵀAθ follow from 6×6
+// algebra. Writes u2, u3, p2, p3 and the slopes of every curve of `in`.
+void lsq_search(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInterval& in) {
+  const int C = static_cast<int>(x.cols());
+  std::vector<double> best(C, std::numeric_limits<double>::infinity()), b(6 * size_t(C)), yy(C);
+  std::vector<std::array<double, 6>> best_theta(C);
+  std::vector<int> bi(C, 1), bj(C, 2);
+  const float *xa = x.row(a).data(), *xb = x.row(a + N).data();
+  for (int i = 1; i <= N - 2; ++i)
+    for (int j = i + 1; j <= N - 1; ++j) {
+      std::fill(b.begin(), b.end(), 0.0);
+      std::fill(yy.begin(), yy.end(), 0.0);
+      Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
+      const double ui = double(i) / N, uj = double(j) / N;
+      for (int k = 1; k < N; ++k) {
+        // Row k of A: up to 4 θ indices with weights (unused slots weigh 0); c1w, c4w weigh
+        // the fixed keys p1, p4.
+        const double u = double(k) / N;
+        int idx[4];
+        double w[4], c1w = 0, c4w = 0;
+        if (k <= i) {
+          const Basis h = basis(float(u / ui), float(ui));
+          c1w = h.h00, idx[0] = 2, w[0] = h.h10, idx[1] = 0, w[1] = h.h01, idx[2] = 3, w[2] = h.h11, idx[3] = 1, w[3] = 0;
+        } else if (k <= j) {
+          const Basis h = basis(float((u - ui) / (uj - ui)), float(uj - ui));
+          idx[0] = 0, w[0] = h.h00, idx[1] = 3, w[1] = h.h10, idx[2] = 1, w[2] = h.h01, idx[3] = 4, w[3] = h.h11;
+        } else {
+          const Basis h = basis(float((u - uj) / (1 - uj)), float(1 - uj));
+          idx[0] = 1, w[0] = h.h00, idx[1] = 4, w[1] = h.h10, c4w = h.h01, idx[2] = 5, w[2] = h.h11, idx[3] = 0, w[3] = 0;
+        }
+        for (int p = 0; p < 4; ++p)
+          for (int q = 0; q < 4; ++q) G(idx[p], idx[q]) += w[p] * w[q];
+        const float* xk = x.row(a + k).data();
+        double *b0 = &b[idx[0] * size_t(C)], *b1 = &b[idx[1] * size_t(C)], *b2 = &b[idx[2] * size_t(C)],
+               *b3 = &b[idx[3] * size_t(C)];
+#pragma omp simd
+        for (int c = 0; c < C; ++c) {
+          const double v = double(xk[c]) - c1w * xa[c] - c4w * xb[c];
+          b0[c] += w[0] * v, b1[c] += w[1] * v, b2[c] += w[2] * v, b3[c] += w[3] * v;
+          yy[c] += v * v;
+        }
+      }
+      const double lambda = 1e-5 * G.trace() / 6 + 1e-12;
+      Eigen::Matrix<double, 6, 6> Gr = G;
+      Gr.diagonal().array() += lambda;
+      const Eigen::Matrix<double, 6, 6> Ginv = Gr.inverse();
+      for (int c = 0; c < C; ++c) {
+        // The paper's values for this pair anchor the ridge: the optimum of error + λ|θ−θ0|²
+        // has error at most the paper's.
+        Eigen::Matrix<double, 6, 1> th0, bc;
+        th0 << x(a + i, c), x(a + j, c), m(a, c) * N, m(a + i, c) * N, m(a + j, c) * N, m(a + N, c) * N;
+        for (int p = 0; p < 6; ++p) bc(p) = b[p * size_t(C) + c];
+        const Eigen::Matrix<double, 6, 1> th = Ginv * (bc + lambda * th0);
+        const double err = yy[c] - 2 * th.dot(bc) + th.dot(G * th);
+        if (err < best[c]) {
+          best[c] = err, bi[c] = i, bj[c] = j;
+          for (int p = 0; p < 6; ++p) best_theta[c][p] = th(p);
+        }
+      }
+    }
+  for (int c = 0; c < C; ++c) {
+    HermiteCurve& h = in.curves[c];
+    const auto& t = best_theta[c];
+    h.u2 = float(bi[c]) / N, h.u3 = float(bj[c]) / N;
+    h.p2 = float(t[0]), h.p3 = float(t[1]);
+    h.s1 = float(t[2]), h.s2 = float(t[3]), h.s3 = float(t[4]), h.s4 = float(t[5]);
+  }
+}
+
 }  // namespace
 
 CurveFit fit_curves(const Eigen::MatrixXf& poses, float fps, const std::vector<int>& keys, FitMethod method) {
@@ -161,8 +235,6 @@ CurveFit fit_curves(const Eigen::MatrixXf& poses, float fps, const std::vector<i
   const RowMatrix m = frame_slopes(x);
   CurveFit fit;
   std::vector<int> bi, bj;
-  Eigen::MatrixXf A;
-  Eigen::VectorXf c1, c4;
   for (size_t k = 0; k + 1 < keys.size(); ++k) {
     const int a = keys[k], N = keys[k + 1] - keys[k];
     CurveInterval in;
@@ -179,29 +251,9 @@ CurveFit fit_curves(const Eigen::MatrixXf& poses, float fps, const std::vector<i
         h.s1 = m(a, c) * N, h.s2 = m(a + bi[c], c) * N, h.s3 = m(a + bj[c], c) * N, h.s4 = m(a + N, c) * N;
       }
     } else {
-      std::vector<float> best(C, std::numeric_limits<float>::infinity());
-      Eigen::MatrixXf theta0(6, C), theta, best_theta(6, C);
-      bi.assign(C, 1);
-      bj.assign(C, 2);
-      for (int i = 1; i <= N - 2; ++i)
-        for (int j = i + 1; j <= N - 1; ++j) {
-          lsq_design(N, float(i) / N, float(j) / N, A, c1, c4);
-          // The paper's values for this pair anchor the ridge: the least-squares optimum of
-          // error + λ|θ−θ0|² has error at most the paper's.
-          for (int c = 0; c < C; ++c)
-            theta0.col(c) << x(a + i, c), x(a + j, c), m(a, c) * N, m(a + i, c) * N, m(a + j, c) * N, m(a + N, c) * N;
-          const Eigen::MatrixXf Y = x.middleRows(a + 1, N - 1) - c1 * x.row(a) - c4 * x.row(a + N);  // (N−1) × C
-          const Eigen::RowVectorXf err = ridge_solve(A, Y, theta0, theta);
-          for (int c = 0; c < C; ++c)
-            if (err(c) < best[c]) best[c] = err(c), bi[c] = i, bj[c] = j, best_theta.col(c) = theta.col(c);
-        }
-      for (int c = 0; c < C; ++c) {
-        HermiteCurve& h = in.curves[c];
-        h.u2 = float(bi[c]) / N, h.u3 = float(bj[c]) / N;
-        h.p2 = best_theta(0, c), h.p3 = best_theta(1, c);
-        h.s1 = best_theta(2, c), h.s2 = best_theta(3, c), h.s3 = best_theta(4, c), h.s4 = best_theta(5, c);
-        if (method == FitMethod::kContinuous) refine_knots(N, x.block(a, c, N + 1, 1), h);
-      }
+      lsq_search(x, m, a, N, in);
+      if (method == FitMethod::kContinuous)
+        for (int c = 0; c < C; ++c) refine_knots(N, x.block(a, c, N + 1, 1), in.curves[c]);
     }
     fit.intervals.push_back(std::move(in));
   }
