@@ -1,7 +1,10 @@
-// `dancenet fit MOTION (--beats FILE | --interval S) [--json]`: fits the Hermite curves of
-// every method at the key times and prints the reconstruction error per method (DESIGN.md's
-// JSON with --json). Works on the motion's own skeleton; only moving joints are counted.
+// `dancenet fit MOTION (--music MUSIC | --beats FILE | --interval S) [--json]`: fits the
+// Hermite curves of every method at the key times (the music's tracked beats, a beats file,
+// or a fixed interval) and prints the reconstruction error per method (DESIGN.md's JSON with
+// --json). Works on the motion's own skeleton; only moving joints are counted.
 #include "cli/command.hpp"
+#include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/features.hpp"
 #include "dancenet/motion/fit_error.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/hermite.hpp"
@@ -64,30 +67,38 @@ const Command command{
     "fit", "Fit Hermite curves between key poses and report the reconstruction error", kFit,
     [](CLI::App& sub) -> Runner {
       struct Opts {
-        std::string motion, beats;
+        std::string motion, music, beats;
         double interval = 0;
         int start_frame = 0;
         bool json = false;
       };
       auto o = std::make_shared<Opts>();
       sub.add_option("motion", o->motion, "Motion file (.bvh, .json, .pkl)")->required();
+      auto* mu = sub.add_option("--music", o->music, "Key times: the beats tracked in this music (as `dancenet beats`)");
       auto* b = sub.add_option("--beats", o->beats, "Key times: one second value per line, or beats --json output");
       auto* iv = sub.add_option("--interval", o->interval, "Key times every S seconds (motion without music)")
                      ->check(CLI::PositiveNumber);
       b->excludes(iv);
+      mu->excludes(b);
+      mu->excludes(iv);
       sub.add_option("--start-frame", o->start_frame,
                      "Drop the frames before this one (e.g. 1 for a file whose frame 0 is an added T-pose)")
           ->check(CLI::NonNegativeNumber);
       sub.add_flag("--json", o->json, "Print DESIGN.md's JSON object");
       return [o] {
-        if (o->beats.empty() && !(o->interval > 0)) throw std::runtime_error("fit: give --beats FILE or --interval S");
+        if (o->music.empty() && o->beats.empty() && !(o->interval > 0))
+          throw std::runtime_error("fit: give --music MUSIC, --beats FILE or --interval S");
         Motion m = read_motion(o->motion);
         if (o->start_frame >= m.frames())
           throw std::runtime_error(o->motion + ": --start-frame " + std::to_string(o->start_frame) + " is past its " +
                                    std::to_string(m.frames()) + " frames");
         m = slice_frames(m, o->start_frame, m.frames() - o->start_frame);
         std::vector<double> times;
-        if (!o->beats.empty()) {
+        if (!o->music.empty()) {
+          const audio::Analysis a = audio::analyze_file(o->music);
+          times = audio::track_beats(a.onset, {}, a.accent).beats;
+          if (times.size() < 2) throw std::runtime_error(o->music + ": fewer than 2 beats found in the music");
+        } else if (!o->beats.empty()) {
           times = read_beats(o->beats);
         } else {
           for (double t = 0; t <= m.duration() + 1e-9; t += o->interval) times.push_back(t);

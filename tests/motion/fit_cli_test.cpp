@@ -1,5 +1,7 @@
 // `dancenet fit` end to end: JSON fields (DESIGN.md), methods ordered by error, --beats
 // files, and one-line failures.
+#include "dancenet/audio/io.hpp"
+#include "dancenet/audio/synth_song.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/skeleton.hpp"
 #include "test_util.hpp"
@@ -53,6 +55,25 @@ TEST(FitCli, ReportsEveryMethodInDesignJson) {
   std::string out2;
   ASSERT_EQ(run("fit " + dir + "/clip.bvh --beats " + dir + "/beats.txt --json", out2), 0) << out2;
   EXPECT_NEAR(nlohmann::json::parse(out2)["methods"]["paper"]["rot_rms_deg"].get<double>(), paper, 1e-9);
+}
+
+TEST(FitCli, MusicBeatsBecomeTheKeys) {
+  // A 120 BPM synthetic song: its tracked beats, 0.5 s apart, split a 6 s motion into
+  // intervals of 15 frames.
+  const std::string dir = testing::temp_dir();
+  audio::SongSpec spec;
+  spec.seconds = 6.5;
+  const audio::SynthSong song = audio::make_song(spec);
+  audio::write_audio(dir + "/song.wav", song.samples, song.sample_rate);
+  write_bvh(dir + "/dance.bvh", testing::smooth_motion(smpl_skeleton(), 181, 30, 23));
+  std::string out;
+  ASSERT_EQ(run("fit " + dir + "/dance.bvh --music " + dir + "/song.wav --json", out), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_GE(j["intervals"].get<int>(), 8);
+  EXPECT_LE(j["intervals"].get<int>(), 12);
+  EXPECT_GT(j["methods"]["paper"]["rot_rms_deg"].get<double>(), 0);
+  EXPECT_EQ(run("fit " + dir + "/dance.bvh --music " + dir + "/absent.wav", out), 1);
+  EXPECT_NE(out.find("absent.wav"), std::string::npos) << out;
 }
 
 TEST(FitCli, FailsWithOneLineNamingTheInput) {
