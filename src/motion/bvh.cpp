@@ -66,7 +66,7 @@ class Tokens {
     i_ = p - s_.data();
     return v;
   }
-  // The rest of the current line (for "Frame Time:" variants).
+  // Bytes not yet read.
   size_t remaining() const { return s_.size() - i_; }
 
  private:
@@ -175,6 +175,7 @@ Motion read_bvh(const std::string& path) {
   tok.expect("Time:");
   const float dt = tok.number("frame time");
   if (frames_f < 1 || frames_f != std::floor(frames_f)) throw std::runtime_error(path + ": bad frame count");
+  if (frames_f > 1e9f) throw std::runtime_error(path + ": absurd frame count");
   if (!(dt > 1e-5f) || dt > 10) throw std::runtime_error(path + ": bad frame time " + std::to_string(dt));
   const size_t T = static_cast<size_t>(frames_f);
   // Every value takes at least 2 bytes ("0 "), so a larger count is a lie.

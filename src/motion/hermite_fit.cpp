@@ -49,7 +49,6 @@ void add_segment_error(const RowMatrix& x, const RowMatrix& m, int ka, int kb, f
   for (int k = ka + 1; k < kb; ++k) {
     const Basis w = basis((k - ka) / L, L);
     const float* xk = x.row(k).data();
-#pragma omp simd
     for (int c = 0; c < C; ++c) {
       const float r = w.h00 * xa[c] + w.h10 * ma[c] + w.h01 * xb[c] + w.h11 * mb[c] - xk[c];
       acc[c] += r * r;
@@ -183,7 +182,6 @@ void lsq_search(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInter
         const float* xk = x.row(a + k).data();
         double *b0 = &b[idx[0] * size_t(C)], *b1 = &b[idx[1] * size_t(C)], *b2 = &b[idx[2] * size_t(C)],
                *b3 = &b[idx[3] * size_t(C)];
-#pragma omp simd
         for (int c = 0; c < C; ++c) {
           const double v = double(xk[c]) - c1w * xa[c] - c4w * xb[c];
           b0[c] += w[0] * v, b1[c] += w[1] * v, b2[c] += w[2] * v, b3[c] += w[3] * v;

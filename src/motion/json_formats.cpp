@@ -170,9 +170,8 @@ Motion read_phantomdance(const std::string& path) {
 
 void write_phantomdance(const std::string& path, const Motion& m) {
   validate_motion(m, path);
-  const Skeleton& smpl = smpl_skeleton();
-  const auto map = match_bones(m.skeleton.names, smpl, path + " (writing)");
-  (void)map;  // the names are SMPL's; bones are written in the motion's own order
+  // PhantomDance bones are SMPL's; they are written in the motion's own order.
+  match_bones(m.skeleton.names, smpl_skeleton(), path + " (writing)");
   const WorldPose w = forward_kinematics(m);
   const int J = m.skeleton.joints();
   json roots = json::array(), rots = json::array();

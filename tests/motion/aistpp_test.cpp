@@ -72,14 +72,15 @@ TEST(Aistpp, BadFilesGiveOneLineErrorsNamingTheFile) {
   expect_error(write_bytes("trunc.pkl", good.substr(0, good.size() / 2)), "truncated");
   expect_error(write_bytes("empty.pkl", ""), "empty");
   // A pickle that would run code: os.system("true").
-  expect_error(write_bytes("evil.pkl", std::string("\x80\x02" "cos\nsystem\nX\x04\x00\x00\x00true\x85R.", 27)),
-               "refusing to call 'os.system'");
+  static const char evil[] = "\x80\x02" "cos\nsystem\nX\x04\x00\x00\x00true\x85R.";
+  expect_error(write_bytes("evil.pkl", std::string(evil, sizeof evil - 1)), "refusing to call 'os.system'");
   // Renaming the poses key makes the file inconsistent with AIST++.
   std::string renamed = good;
   renamed.replace(renamed.find("smpl_poses"), 10, "smpl_posez");
   expect_error(write_bytes("nokey.pkl", renamed), "missing 'smpl_poses'");
   // A plain list instead of a dict.
-  expect_error(write_bytes("list.pkl", std::string("\x80\x02]q\x00.", 6)), "does not hold a dict");
+  static const char list[] = "\x80\x02]q\x00.";
+  expect_error(write_bytes("list.pkl", std::string(list, sizeof list - 1)), "does not hold a dict");
   expect_error(kDir + "absent.pkl", "cannot open");
 }
 

@@ -44,6 +44,22 @@ TEST(Bvh, RoundTripsAnSmplMotion) {
   }
 }
 
+TEST(Bvh, JsonToMotionToBvhAndBack) {
+  Motion m = testing::smooth_motion(smpl_skeleton(), 15, 30, 6, 1.0f);
+  const std::string dir = testing::temp_dir();
+  write_motion_json(dir + "/chain.json", m);
+  write_bvh(dir + "/chain.bvh", read_motion(dir + "/chain.json"));
+  write_motion_json(dir + "/chain2.json", read_motion(dir + "/chain.bvh"));
+  const Motion r = read_motion(dir + "/chain2.json");
+  ASSERT_EQ(r.frames(), 15);
+  EXPECT_EQ(r.skeleton.names, m.skeleton.names);
+  const WorldPose a = forward_kinematics(m), b = forward_kinematics(r);
+  for (size_t i = 0; i < a.positions.size(); ++i) {
+    EXPECT_LT((a.positions[i] - b.positions[i]).norm(), 1e-5f);
+    EXPECT_LT(angle_between(a.rotations[i], b.rotations[i]), 2e-4f);
+  }
+}
+
 const char* kTwoJoints = R"(HIERARCHY
 ROOT hip
 {

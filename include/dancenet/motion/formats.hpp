@@ -9,6 +9,7 @@
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
+#include <vector>
 
 namespace dancenet::motion {
 
@@ -42,9 +43,6 @@ Motion read_motion(const std::string& path);
 // quaternions within `tolerance`, positive fps); `what` names the source in the error.
 void validate_motion(const Motion& motion, const std::string& what, float tolerance = 1e-3f);
 
-}  // namespace dancenet::motion
-
-namespace dancenet::motion {
 
 // BVH of any skeleton: channels in any order per joint, rotations composed in the listed
 // order (CHANNELS … Zrotation Xrotation Yrotation → R = Rz·Rx·Ry), units cm → m, Y up,
@@ -66,9 +64,6 @@ void write_bvh(const std::string& path, const Motion& motion);
 // Bandai "UpperArm_L", SMPL's own names, ...), or -1 where the names do not tell.
 std::vector<int> smpl_joint_map(const Skeleton& skeleton);
 
-}  // namespace dancenet::motion
-
-namespace dancenet::motion {
 
 // An AIST++ motion (.pkl: a pickled dict with `smpl_poses` T×72 or T×24×3 axis-angle
 // radians, `smpl_trans` T×3, `smpl_scaling` (1,) or a number, optional `smpl_loss`), read
