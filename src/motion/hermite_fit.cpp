@@ -191,7 +191,7 @@ void lsq_search(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInter
       const double lambda = 1e-5 * G.trace() / 6 + 1e-12;
       Eigen::Matrix<double, 6, 6> Gr = G;
       Gr.diagonal().array() += lambda;
-      const Eigen::Matrix<double, 6, 6> Ginv = Gr.inverse();
+      const Eigen::Matrix<double, 6, 6> Ginv = Gr.llt().solve(Eigen::Matrix<double, 6, 6>::Identity());
       for (int c = 0; c < C; ++c) {
         // The paper's values for this pair anchor the ridge: the optimum of error + λ|θ−θ0|²
         // has error at most the paper's.
