@@ -48,6 +48,7 @@ find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h PATH_SUFFIXES tinygltf REQUIRED)
 set(DANCENET_EXTERNAL_core   Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::KISSFFT)
 set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
+set(DANCENET_EXTERNAL_data   OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # Module → the project modules it uses (a module uses only those above it in DESIGN.md).
