@@ -1,0 +1,49 @@
+// The synthetic dance dataset: songs of every style with their dances, written to a folder
+// that `dancenet prepare --format synth` reads. Layout (docs/synth.md):
+//   DIR/index.json             what was made (seed, options) and one entry per song
+//   DIR/music/<id>.wav         the song, mono PCM16
+//   DIR/motion/<id>.json       its dance, PhantomDance JSON (30 fps)
+//   DIR/beats/<id>.json        true beats, downbeats, tempo, meter, style, sections, moves
+//   DIR/vocabulary.json        every style's key poses (local rotations), for style checks
+// The same options give byte-identical files, whatever the number of threads.
+#pragma once
+
+#include "dancenet/data/synth_dance.hpp"
+#include "dancenet/data/synth_music.hpp"
+#include "dancenet/data/synth_score.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace dancenet::data {
+
+struct SynthOptions {
+  int songs = 100;          // 1..100000
+  double seconds = 30;      // length of each song, 4..600 s
+  uint64_t seed = 1;
+  int sample_rate = 22050;  // of the WAV files
+  float fps = 30;           // of the dances (PhantomDance's rate)
+};
+
+struct SynthSong {
+  std::string id;           // "synth_00042"
+  SongPlan plan;
+  std::vector<Note> notes;
+  std::vector<float> audio; // plan.duration_s seconds at options.sample_rate
+  Dance dance;
+};
+
+// Song `index` of the dataset (its style cycles through kAllStyles, so every style gets an
+// equal share). A pure function of (options, index).
+SynthSong make_synth_song(const SynthOptions& options, int index);
+
+// Makes every song (in parallel across songs) and writes the folder. Each file is written
+// to a temporary name and renamed; index.json is written last, so a folder with an
+// index.json is complete. `progress(done, total)` is called after each song (from one
+// thread at a time). Throws std::runtime_error naming the folder or option on failure.
+void write_synth_dataset(const std::string& dir, const SynthOptions& options,
+                         const std::function<void(int, int)>& progress = {});
+
+}  // namespace dancenet::data
