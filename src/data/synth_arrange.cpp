@@ -153,7 +153,8 @@ class Arranger {
     // Pitched parts follow the bar's chord.
     const int degree = plan_.bar_chords[bar];
     const double T = plan_.beat_period();
-    if (sec.name != "intro") {
+    {  // the bass plays from the start (softer in the intro), so no stretch of the song is thin
+      const float bass_gain = sec.name == "intro" ? 0.6f * drive : drive;
       for (int s = 0; s < steps_; ++s) {
         if (g_.bass[s] == '.') continue;
         int next = s + 1;
@@ -162,7 +163,7 @@ class Arranger {
         const bool fifth = (plan_.style == Style::Waltz && bar % 2 == 1) ||
                            (plan_.style == Style::Latin && (s / 4) % 2 == 1);
         const int pitch = scale_pitch(plan_, degree + (fifth ? 4 : 0));
-        add(Voice::Bass, bar0 + s, drive * hit_velocity(g_.bass[s]), float(pitch), 0.9 * (next - s) * T / 4);
+        add(Voice::Bass, bar0 + s, bass_gain * hit_velocity(g_.bass[s]), float(pitch), 0.9 * (next - s) * T / 4);
       }
     }
     const int chord_steps[4] = {0, 2, 4, 6};

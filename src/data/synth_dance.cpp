@@ -76,6 +76,19 @@ class Choreographer {
   }
 
  private:
+  // Same pose as `prev` (a symmetric move looks the same mirrored)?
+  bool same_pose(const BeatMove& a, const BeatMove& prev) const {
+    return a.move == prev.move && (a.mirrored == prev.mirrored || symmetric(a.move));
+  }
+  bool symmetric(int move) const {
+    const PoseChannels& p = moves_[move].pose;
+    const PoseChannels m = mirror_pose(p);
+    for (int c = 0; c < kPoseChannels; ++c)
+      if (std::abs(p[c] - m[c]) > 0.5f) return false;
+    return true;
+  }
+
+  // Every beat but a deliberate hold changes the pose, so the dance moves into each beat.
   std::vector<BeatMove> phrase(int len) {
     std::vector<BeatMove> p(len);
     for (int i = 0; i < len; ++i) {
@@ -84,10 +97,15 @@ class Choreographer {
         p[i] = {strong_[rng_.below(int(strong_.size()))], rng_.chance(0.5), false};
       } else if (prev && moves_[prev->move].hit && !prev->hold && rng_.chance(g_.hold_prob)) {
         p[i] = {prev->move, prev->mirrored, true};
-      } else if (prev && !prev->hold && rng_.chance(g_.alternate_prob)) {
+        continue;
+      } else if (prev && !prev->hold && !symmetric(prev->move) && rng_.chance(g_.alternate_prob)) {
         p[i] = {prev->move, !prev->mirrored, false};
       } else {
         p[i] = {weak_[rng_.below(int(weak_.size()))], rng_.chance(0.5), false};
+      }
+      for (int tries = 0; prev && same_pose(p[i], *prev) && tries < 8; ++tries) {
+        const auto& pool = i % plan_.meter == 0 ? strong_ : weak_;
+        p[i] = {pool[rng_.below(int(pool.size()))], rng_.chance(0.5), false};
       }
     }
     return p;
@@ -184,7 +202,8 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps) {
   }
 
   // Curve keys: ease in and out of every key pose (zero slope), except hits that are held:
-  // they arrive with speed, overshoot by 12% and settle back during the held beat.
+  // they arrive with 1.5 times the mean speed, overshoot while braking evenly for at most
+  // 45 ms (about 7% of the move at 120 BPM) and settle back during the held beat.
   std::vector<Key> keys{{0.0, stance, zero_pose()}};
   for (int b = 0; b < nb; ++b) {
     const PoseChannels& prev = keys.back().value;
@@ -194,20 +213,21 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps) {
       continue;
     }
     PoseChannels slope, over;
-    const double dt = plan.beats[b] - keys.back().t;
+    const double dt = plan.beats[b] - keys.back().t, brake = std::min(0.1 * dt, 0.045);
     for (int c = 0; c < kPoseChannels; ++c) {
-      const float delta = d.key_poses[b][c] - prev[c];
-      slope[c] = float(delta / dt);
-      over[c] = d.key_poses[b][c] + 0.12f * delta;
+      const double v = 1.5 * (d.key_poses[b][c] - prev[c]) / dt;
+      slope[c] = float(v);
+      over[c] = float(d.key_poses[b][c] + 0.5 * v * brake);
     }
     keys.push_back({plan.beats[b], d.key_poses[b], slope});
-    keys.push_back({plan.beats[b] + 0.18 * dt, over, zero_pose()});
+    keys.push_back({plan.beats[b] + brake, over, zero_pose()});
   }
   keys.push_back({std::max(plan.duration_s, keys.back().t + 1e-3), keys.back().value, zero_pose()});
 
-  // Jumps: ballistic flights landing on the beat of a jump move in a high-energy section.
+  // Jumps: ballistic flights from the off-beat "and" to the beat of a jump move in a
+  // high-energy section (at most 0.3 s in the air: 11 cm high).
   std::vector<std::pair<double, double>> flights;
-  const double air = std::min(0.32, 0.6 * T);
+  const double air = std::min(0.3, 0.5 * T);
   for (int b = 1; b < nb; ++b) {
     if (!moves[seq[b].move].jump || seq[b].hold) continue;
     if (plan.section_of_bar(plan.bar_of_beat(b)).energy < 0.9 || !rng.chance(g.jump_prob)) continue;
@@ -230,9 +250,10 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps) {
 
     while (beat + 1 < plan.beats.size() && plan.beats[beat + 1] <= t) ++beat;
     const double energy = nb ? plan.section_of_bar(plan.bar_of_beat(int(beat))).energy : 0.5;
-    // Bounce: down on every beat (phase measured from the nearest beat before t).
-    const double phase = nb ? (t - plan.beats[beat]) / T : 0.0;
-    const float down = float(0.5 + 0.5 * std::cos(2 * kPi * phase)) * float(0.5 + 0.5 * energy);
+    // Bounce: down on one beat, up on the next, easing in and out of each, so its still
+    // moments are the beats themselves and its fastest ones fall between them.
+    const double beats_in = nb ? double(beat) + (t - plan.beats[beat]) / T : 0.0;
+    const float down = float(0.5 + 0.5 * std::cos(kPi * std::max(0.0, beats_in))) * float(0.5 + 0.5 * energy);
     add_knee_bend(p, g.bounce_deg * down);
     p[3 * kHead] += g.nod_deg * down;
     // Anticipation: before a strong move, a knee dip and a lean against the coming torso motion.

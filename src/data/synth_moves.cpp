@@ -97,7 +97,7 @@ constexpr Side L = Side::Left, R = Side::Right, B = Side::Both;
 
 std::vector<DanceMove> house() {
   return vocabulary(
-      [](Pose& p) { p.leg(B, 12, 8, 8, 24).arm(B, -65, 15, 0, 45); },
+      [](Pose& p) { p.leg(B, 10, 6, 6, 22).arm(B, -45, 35, 0, 80); },  // upright, forearms up in front
       {{"jack", false, false, false, [](Pose& p) { p.torso(18, 0, 0).head(18, 0, 0).arm(B, -55, 25, 0, 70).leg(B, 22, 8, 8, 44); }},
        {"punch_up", true, true, true, [](Pose& p) { p.arm(L, 80, 20, 0, 10).arm(R, -55, 30, 0, 80).torso(-5, -8, 8).head(-10, 10, 0); }},
        {"side_step", true, false, false, [](Pose& p) { p.root(0.14f, 0).hips(7, 0, 0).leg(L, 10, 22, 10, 18).arm(B, -30, 20, 0, 85); }},
@@ -110,7 +110,7 @@ std::vector<DanceMove> house() {
 
 std::vector<DanceMove> hiphop() {
   return vocabulary(
-      [](Pose& p) { p.leg(B, 20, 14, 12, 32).torso(12, 0, 0).arm(B, -70, 15, 0, 55); },
+      [](Pose& p) { p.leg(B, 22, 18, 14, 36).torso(15, 0, 0).head(8, 0, 0).arm(B, -72, 10, 0, 40); },  // wide and low
       {{"rock", false, false, false, [](Pose& p) { p.torso(24, 0, 0).head(22, 0, 0).arm(B, -68, 20, 0, 85); }},
        {"shoulder_pop", false, false, false, [](Pose& p) { p.collar(L, 22, 5).torso(12, 6, 8).head(8, 0, 12); }},
        {"point", true, true, false, [](Pose& p) { p.arm(L, 5, 70, -40, 5).arm(R, -70, 20, 0, 95).torso(10, 20, 0).head(0, 25, 0); }},
@@ -123,7 +123,7 @@ std::vector<DanceMove> hiphop() {
 
 std::vector<DanceMove> poprock() {
   return vocabulary(
-      [](Pose& p) { p.leg(B, 8, 12, 10, 16).arm(B, -68, 10, 0, 35); },
+      [](Pose& p) { p.leg(B, 5, 12, 10, 10).torso(-3, 0, 0).arm(B, -75, 5, 0, 20); },  // tall, arms loose
       {{"headbang", false, false, false, [](Pose& p) { p.head(35, 0, 0).torso(24, 0, 0).arm(B, -60, 20, 0, 35); }},
        {"fist_pump", true, true, true, [](Pose& p) { p.arm(L, 85, 15, 0, 30).arm(R, -65, 15, 0, 60).head(-15, 0, 0).torso(-6, 0, -5); }},
        {"air_guitar", true, false, false, [](Pose& p) { p.arm(L, -20, 50, 40, 80).arm(R, -55, 25, 0, 95).torso(16, -15, 0).leg(L, 12, 18, 15, 20).head(15, -10, 0); }},
