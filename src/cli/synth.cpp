@@ -1,5 +1,6 @@
 // `dancenet synth --out DIR [--songs N] [--seconds S] [--seed K]`: writes the synthetic
 // music-and-dance dataset (docs/synth.md) and says how long it took.
+#include "cli/bench.hpp"
 #include "cli/command.hpp"
 
 #include "dancenet/data/synth_dataset.hpp"
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <omp.h>
 
 namespace dancenet::cli {
 namespace {
@@ -36,6 +38,20 @@ const Command command{
         return 0;
       };
     }};
+
+// `dancenet bench synth`: the time to make one 30 s song (music, dance) in memory, one per
+// style in turn, and what that means for the default 100-song dataset on this machine's
+// threads (file writing not included; `dancenet synth` reports the whole run's time).
+const BenchKind bench{"synth", "Synthesise one 30 s song of each style in memory", [](const BenchOptions& opt) {
+  data::SynthOptions o;
+  BenchResult r;
+  r.cpp_ms = time_median_ms(opt.repeats, [&] {
+    for (int i = 0; i < data::kStyleCount; ++i) (void)data::make_synth_song(o, i);
+  }) / data::kStyleCount;
+  r.details = {{"ms_per_song", r.cpp_ms}, {"threads", omp_get_max_threads()},
+               {"projected_100_songs_s", 100 * r.cpp_ms / 1000.0 / omp_get_max_threads()}};
+  return r;
+}};
 
 }  // namespace
 }  // namespace dancenet::cli

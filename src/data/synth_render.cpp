@@ -66,17 +66,21 @@ class Decay {
   double factor_, value_ = 1.0;
 };
 
-// One note's oscillator. Harmonic timbres (piano, organ, sine) sum sin(h·x) through the
-// Chebyshev recurrence sin(h x) = 2 cos(x) sin((h-1) x) - sin((h-2) x), so a sample costs
-// one sin and one cos whatever the number of harmonics.
+// One note's oscillator, owning its phase. Harmonic timbres (piano, organ, sine) keep
+// the fundamental as a rotating phasor (cos x, sin x), advanced by one complex
+// multiplication per sample, and sum sin(h·x) through the Chebyshev recurrence
+// sin(h x) = 2 cos(x) sin((h-1) x) - sin((h-2) x): no sin or cos per sample.
 class Oscillator {
  public:
   Oscillator(Osc kind, double sr) : kind_(kind) {
     for (int h = 1; h <= kHarmonics; ++h) decay_[h - 1] = std::exp(-(1.5 + 2.5 * h) / sr);
   }
 
-  // The next sample at phase `ph` (cycles, [0,1)) advancing `dt` cycles per sample.
-  double next(double ph, double dt) {
+  // The next sample, advancing `dt` cycles per sample.
+  double next(double dt) {
+    const double ph = phase_;
+    phase_ += dt;
+    phase_ -= std::floor(phase_);
     switch (kind_) {
       case Osc::Saw: return saw(ph, dt);
       case Osc::Square: return square(ph, dt);
@@ -84,7 +88,20 @@ class Oscillator {
       case Osc::Guitar: return std::tanh(3.0 * saw(ph, dt)) * 0.8;
       default: break;
     }
-    const double x = kTwoPi * ph, s1 = std::sin(x), c2 = 2.0 * std::cos(x);
+    if (dt != step_dt_) {  // the step only changes with vibrato
+      step_dt_ = dt;
+      step_c_ = std::cos(kTwoPi * dt);
+      step_s_ = std::sin(kTwoPi * dt);
+    }
+    const double s1 = s_, c2 = 2.0 * c_;
+    const double c = c_ * step_c_ - s_ * step_s_, s = s_ * step_c_ + c_ * step_s_;
+    c_ = c;
+    s_ = s;
+    if (++count_ % 4096 == 0) {  // keep the phasor on the unit circle
+      const double r = 1.0 / std::sqrt(c_ * c_ + s_ * s_);
+      c_ *= r;
+      s_ *= r;
+    }
     double prev = 0, cur = s1, v = 0;
     for (int h = 1; h <= kHarmonics && h * dt < 0.45; ++h) {
       v += cur * weight(h);
@@ -106,6 +123,8 @@ class Oscillator {
     }
   }
   Osc kind_;
+  double phase_ = 0, c_ = 1, s_ = 0, step_dt_ = -1, step_c_ = 1, step_s_ = 0;
+  long count_ = 0;
   double amp_[kHarmonics] = {1, 1, 1, 1, 1};
   double decay_[kHarmonics];
 };
@@ -207,7 +226,6 @@ class Renderer {
   void pitched(const Note& n, Osc kind, double gain, double a, double d, double s, double r,
                double cutoff, double vibrato, int unison) {
     const double f = midi_hz(n.pitch), held = std::max(n.length_s, 0.02);
-    std::vector<double> ph(unison, 0.0);
     std::vector<Oscillator> oscs(unison, Oscillator(kind, sr_));
     Decay to_sustain(d, sr_), opening(0.08 / 16, sr_);  // `opening` advances every 16 samples
     const double release = std::exp(-1.0 / (r * sr_));
@@ -222,12 +240,7 @@ class Renderer {
                                                  std::min(1.0, double(i) / (0.3 * sr_))
                                      : 1.0;
       double v = 0;
-      for (int u = 0; u < unison; ++u) {
-        const double dt = f * wob * (1.0 + 0.006 * u) / sr_;
-        ph[u] += dt;
-        ph[u] -= std::floor(ph[u]);
-        v += oscs[u].next(ph[u], dt);
-      }
+      for (int u = 0; u < unison; ++u) v += oscs[u].next(f * wob * (1.0 + 0.006 * u) / sr_);
       y1 += c * (v - y1);
       y2 += c * (y1 - y2);  // two poles: a gentler, more analogue roll-off
       if (i < attack) level = double(i) / attack;

@@ -1,11 +1,16 @@
 // Tests of the synthetic music: song plans (tempo, meter, beat grid, sections), the score
 // (drums on the beat grid) and the rendered audio (its onsets fall on the written beats).
+#include "dancenet/data/synth_dataset.hpp"
 #include "dancenet/data/synth_music.hpp"
+
+#include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/features.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace dancenet::data {
@@ -150,6 +155,34 @@ TEST(SynthRender, IsAPureFunctionOfItsArguments) {
   EXPECT_NE(render_song(pa, na, 22050, 5), render_song(pa, na, 22050, 6));  // drum noise differs
   EXPECT_EQ(render_song(pa, na, 44100, 5).size(), size_t(8 * 44100));
   EXPECT_THROW(render_song(pa, na, 100, 5), std::runtime_error);
+}
+
+TEST(SynthRender, TheProjectsBeatTrackerFindsTheWrittenBeats) {
+  // The songs must look like music to the audio pipeline: its tracker (Ellis DP on the
+  // onset envelope) should find the tempo and the beats written beside each song.
+  SynthOptions o;
+  o.seconds = 30;
+  o.seed = 2;
+  double f_sum = 0;
+  int exact_tempo = 0;
+  const int n = 12;
+  for (int i = 0; i < n; ++i) {
+    const SynthSong s = make_synth_song(o, i);
+    const audio::Analysis a = audio::analyze(s.audio);
+    const audio::BeatTrack bt = audio::track_beats(a.onset, {}, a.accent);
+    const double f = audio::beat_f_measure(s.plan.beats, bt.beats);
+    const double ratio = bt.tempo_bpm / s.plan.tempo_bpm;
+    std::printf("  %-8s %5.1f BPM %d/4: tracked %5.1f BPM, beat F %.2f\n", style_name(s.plan.style),
+                s.plan.tempo_bpm, s.plan.meter, bt.tempo_bpm, f);
+    exact_tempo += std::abs(ratio - 1) < 0.03;
+    // Octave errors (half or double tempo) are the tracker's usual ones; anything else is not music-like.
+    EXPECT_TRUE(std::abs(ratio - 1) < 0.03 || std::abs(ratio - 2) < 0.06 || std::abs(ratio - 0.5) < 0.015)
+        << style_name(s.plan.style) << " tracked at " << bt.tempo_bpm << " BPM, true " << s.plan.tempo_bpm;
+    f_sum += f;
+  }
+  std::printf("  mean beat F-measure %.3f, tempo exact in %d/%d songs\n", f_sum / n, exact_tempo, n);
+  EXPECT_GT(f_sum / n, 0.75);
+  EXPECT_GE(exact_tempo, 9);
 }
 
 }  // namespace
