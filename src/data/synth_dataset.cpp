@@ -19,14 +19,20 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 void check_options(const SynthOptions& o) {
   if (o.songs < 1 || o.songs > 100000)
     throw std::runtime_error("synth: --songs " + std::to_string(o.songs) + " is outside 1..100000");
   if (!(o.seconds >= 4.0 && o.seconds <= 600.0))
-    throw std::runtime_error("synth: --seconds " + std::to_string(o.seconds) + " is outside 4..600");
+    throw std::runtime_error("synth: --seconds " + num(o.seconds) + " is outside 4..600");
   if (o.sample_rate < 8000 || o.sample_rate > 96000)
-    throw std::runtime_error("synth: sample rate " + std::to_string(o.sample_rate) + " is outside 8000..96000");
-  if (!(o.fps >= 10 && o.fps <= 120)) throw std::runtime_error("synth: fps " + std::to_string(o.fps) + " is outside 10..120");
+    throw std::runtime_error("synth: --sample-rate " + std::to_string(o.sample_rate) + " is outside 8000..96000");
+  if (!(o.fps >= 10 && o.fps <= 120)) throw std::runtime_error("synth: fps " + num(o.fps) + " is outside 10..120");
 }
 
 void write_json(const fs::path& path, const json& j) {
