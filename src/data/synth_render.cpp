@@ -134,7 +134,7 @@ double one_pole(double cutoff_hz, double sr) { return 1.0 - std::exp(-kTwoPi * c
 class Renderer {
  public:
   Renderer(const SongPlan& plan, int sr, uint64_t seed, std::vector<double>& mix)
-      : plan_(plan), sr_(sr), seed_(seed), tm_(timbre(plan.style)), mix_(mix) {}
+      : sr_(sr), seed_(seed), tm_(timbre(plan.style)), mix_(mix) {}
 
   void note(const Note& n, uint64_t index) {
     SynthRng noise(seed_, index);
@@ -250,7 +250,6 @@ class Renderer {
     });
   }
 
-  const SongPlan& plan_;
   const int sr_;
   const uint64_t seed_;
   const Timbre& tm_;
