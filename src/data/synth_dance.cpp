@@ -159,7 +159,17 @@ void add_knee_bend(PoseChannels& p, float deg) {
 
 }  // namespace
 
-float lowest_foot_point(const motion::Skeleton& skel, const Eigen::Vector3f& root, const PoseChannels& pose) {
+namespace {
+
+// The lowest sole point of a pose: its world position, which foot (0 left, 1 right) and
+// the middle of that foot's sole (heel and toe), the point kept still while it bears weight.
+struct Contact {
+  Eigen::Vector3f point;
+  int foot;
+  Eigen::Vector3f middle;
+};
+
+Contact lowest_contact(const motion::Skeleton& skel, const Eigen::Vector3f& root, const PoseChannels& pose) {
   Eigen::Quaternionf local[kSmplJoints], rot[kSmplJoints];
   Eigen::Vector3f pos[kSmplJoints];
   for (int j = 0; j < kSmplJoints; ++j) local[j] = joint_rotation(pose, j);
@@ -167,10 +177,20 @@ float lowest_foot_point(const motion::Skeleton& skel, const Eigen::Vector3f& roo
   // Sole points: the heel 7.5 cm below and 3 cm behind the ankle joint, the toe tip 1.5 cm
   // below and 4 cm ahead of the foot joint; at rest both lie 0.97 m below the pelvis.
   const Eigen::Vector3f heel(0, -0.075f, -0.03f), toe(0, -0.015f, 0.04f);
-  float low = 1e9f;
-  for (int a : {kLAnkle, kRAnkle}) low = std::min(low, (pos[a] + rot[a] * heel).y());
-  for (int f : {kLFoot, kRFoot}) low = std::min(low, (pos[f] + rot[f] * toe).y());
-  return low;
+  Contact c{Eigen::Vector3f(0, 1e9f, 0), 0, Eigen::Vector3f::Zero()};
+  for (int side : {0, 1}) {
+    const int a = side ? kRAnkle : kLAnkle, f = side ? kRFoot : kLFoot;
+    const Eigen::Vector3f h = pos[a] + rot[a] * heel, t = pos[f] + rot[f] * toe;
+    for (const Eigen::Vector3f& p : {h, t})
+      if (p.y() < c.point.y()) c = {p, side, 0.5f * (h + t)};
+  }
+  return c;
+}
+
+}  // namespace
+
+float lowest_foot_point(const motion::Skeleton& skel, const Eigen::Vector3f& root, const PoseChannels& pose) {
+  return lowest_contact(skel, root, pose).point.y();
 }
 
 Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps) {
@@ -243,6 +263,8 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps) {
   d.motion.root_positions.resize(frames);
   d.motion.local_rotations.resize(size_t(frames) * kSmplJoints);
   size_t seg = 0, beat = 0, flight = 0;
+  Eigen::Vector2f slip(0, 0), planted(0, 0);  // foot-planting correction of the root (x, z)
+  int support = -1;
   for (int f = 0; f < frames; ++f) {
     const double t = f / double(fps);
     while (seg + 2 < keys.size() && keys[seg + 1].t <= t) ++seg;
@@ -276,9 +298,25 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps) {
     clamp_to_limits(p);
     d.frames[f] = p;
 
-    // Root: the keyed horizontal offset; height so the lowest sole point touches the floor.
-    Eigen::Vector3f root(p[kRootX], 0.0f, p[kRootZ]);
-    root.y() = -lowest_foot_point(skel, root, p) + float(lift);
+    // Root: the keyed horizontal offset plus a correction that keeps the supporting foot
+    // planted (the body moves over the foot, not the foot under the body); the correction
+    // leaks back to zero with a 0.75 s time constant so the dancer stays near home. Height:
+    // the lowest sole point touches the floor (plus the flight of a jump).
+    slip *= float(1.0 - 1.0 / (0.75 * fps));
+    Eigen::Vector3f root(p[kRootX] + slip.x(), 0.0f, p[kRootZ] + slip.y());
+    const Contact c = lowest_contact(skel, root, p);
+    if (lift == 0 && f > 0 && c.foot == support) {
+      const Eigen::Vector2f shift = planted - Eigen::Vector2f(c.middle.x(), c.middle.z());
+      // At most 20 cm of correction: beyond that the foot slides rather than the dancer wander.
+      const Eigen::Vector2f next_slip = (slip + shift).norm() > 0.2f ? Eigen::Vector2f((slip + shift).normalized() * 0.2f) : Eigen::Vector2f(slip + shift);
+      root.x() += next_slip.x() - slip.x();
+      root.z() += next_slip.y() - slip.y();
+      slip = next_slip;
+    } else {
+      planted = Eigen::Vector2f(c.middle.x(), c.middle.z());
+      support = c.foot;
+    }
+    root.y() = -c.point.y() + float(lift);
     d.motion.root_positions[f] = root;
     for (int j = 0; j < kSmplJoints; ++j) d.motion.local_rotations[size_t(f) * kSmplJoints + j] = joint_rotation(p, j);
   }
