@@ -1,0 +1,114 @@
+// One FK-IK block of the kinematic convolution network: a root→leaves pass then a
+// leaves→root pass, a depth level at a time (each level is a contiguous joint range), one
+// per-joint GEMM each, with the LeakyReLU applied in place.
+#include "dancenet/model/kernels.hpp"
+
+#include "eigen_maps.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace dancenet::model::kernels {
+
+KinematicTree KinematicTree::from_parents(const std::vector<int>& parents) {
+  KinematicTree t;
+  t.parents = parents;
+  t.children.assign(parents.size(), {});
+  std::vector<int> depth(parents.size(), 0);
+  for (size_t j = 0; j < parents.size(); ++j) {
+    const int p = parents[j];
+    if ((j == 0) != (p < 0) || p >= int(j))
+      throw std::runtime_error("kinematic tree: joint " + std::to_string(j) + " has parent " +
+                               std::to_string(p) + " (joints must be numbered parent-first)");
+    if (p >= 0) {
+      depth[j] = depth[p] + 1;
+      t.children[p].push_back(int(j));
+      if (depth[j] < depth[j - 1])
+        throw std::runtime_error("kinematic tree: joints are not sorted by depth at joint " +
+                                 std::to_string(j));
+    }
+    if (t.levels.empty() || depth[j] != depth[j - 1])
+      t.levels.push_back({int(j), int(j) + 1});
+    else
+      t.levels.back().second = int(j) + 1;
+  }
+  if (parents.empty()) throw std::runtime_error("kinematic tree: no joints");
+  return t;
+}
+
+namespace {
+
+void act_inplace(float* y, long n, float slope) {
+  for (long i = 0; i < n; ++i) y[i] = y[i] > 0 ? y[i] : slope * y[i];
+}
+
+// da = gy ⊙ act'(y), with act' read from the activation's output y.
+void act_grad(const float* y, const float* gy, float* da, long n, float slope) {
+  for (long i = 0; i < n; ++i) da[i] = y[i] > 0 ? gy[i] : slope * gy[i];
+}
+
+// y = act(x · Wᵀ + b) for one joint.
+void linear_act(const float* x, const float* w, const float* b, float* y, int rows, int D,
+                float slope) {
+  MatMap Y(y, rows, D);
+  Y.rowwise() = CVecMap(b, D);
+  Y.noalias() += CMatMap(x, rows, D) * CMatMap(w, D, D).transpose();
+  act_inplace(y, long(rows) * D, slope);
+}
+
+}  // namespace
+
+void fkik_forward(const FkIkShape& s, const float* x, const float* w, const float* b,
+                  const float* v, const float* c, float* g, float* z, float* h, float* u) {
+  const KinematicTree& tree = *s.tree;
+  const int N = s.rows, D = s.dim;
+  const long m = long(N) * D, dd = long(D) * D;
+  for (auto [a, e] : tree.levels)
+    for (int j = a; j < e; ++j) {
+      const int p = tree.parents[j];
+      MatMap Z(z + j * m, N, D);
+      Z = CMatMap(x + j * m, N, D);
+      if (p >= 0) Z += CMatMap(h + p * m, N, D);
+      linear_act(z + j * m, w + j * dd, b + long(j) * D, h + j * m, N, D, s.slope);
+    }
+  for (auto it = tree.levels.rbegin(); it != tree.levels.rend(); ++it)
+    for (int j = it->first; j < it->second; ++j) {
+      MatMap U(u + j * m, N, D);
+      U = CMatMap(h + j * m, N, D);
+      for (int ch : tree.children[j]) U += CMatMap(g + ch * m, N, D);
+      linear_act(u + j * m, v + j * dd, c + long(j) * D, g + j * m, N, D, s.slope);
+    }
+}
+
+void fkik_backward(const FkIkShape& s, const float* w, const float* v, const float* z,
+                   const float* h, const float* u, const float* g, const float* gg, float* gx,
+                   float* gw, float* gb, float* gv, float* gc) {
+  const KinematicTree& tree = *s.tree;
+  const int N = s.rows, D = s.dim, J = tree.joints();
+  const long m = long(N) * D, dd = long(D) * D;
+  std::vector<float> dg(gg, gg + J * m), dh(J * m, 0.0f), da(m), du(m);
+  MatMap DA(da.data(), N, D), DU(du.data(), N, D);
+  // IK backward, root → leaves: a joint's gradient is complete once its parent is done.
+  for (auto [a, e] : tree.levels)
+    for (int j = a; j < e; ++j) {
+      act_grad(g + j * m, dg.data() + j * m, da.data(), m, s.slope);
+      if (gv) MatMap(gv + j * dd, D, D).noalias() += DA.transpose() * CMatMap(u + j * m, N, D);
+      if (gc) VecMap(gc + long(j) * D, D) += DA.colwise().sum();
+      DU.noalias() = DA * CMatMap(v + j * dd, D, D);
+      MatMap(dh.data() + j * m, N, D) += DU;
+      for (int ch : tree.children[j]) MatMap(dg.data() + ch * m, N, D) += DU;
+    }
+  // FK backward, leaves → root.
+  for (auto it = tree.levels.rbegin(); it != tree.levels.rend(); ++it)
+    for (int j = it->first; j < it->second; ++j) {
+      act_grad(h + j * m, dh.data() + j * m, da.data(), m, s.slope);
+      if (gw) MatMap(gw + j * dd, D, D).noalias() += DA.transpose() * CMatMap(z + j * m, N, D);
+      if (gb) VecMap(gb + long(j) * D, D) += DA.colwise().sum();
+      DU.noalias() = DA * CMatMap(w + j * dd, D, D);
+      if (gx) MatMap(gx + j * m, N, D) += DU;
+      const int p = tree.parents[j];
+      if (p >= 0) MatMap(dh.data() + p * m, N, D) += DU;
+    }
+}
+
+}  // namespace dancenet::model::kernels
