@@ -1,0 +1,49 @@
+// Model/training configuration: the sizes in configs/{tiny,small,paper}.json (the same
+// files as the PyTorch reference's configs/), parsed and validated.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace dancenet::model {
+
+// Input/output widths of one stage (DESIGN.md "model").
+struct StageDims {
+  int in_dim = 0;   // encoder input features per step (S1: 52, S2: 4·52)
+  int dec_in = 0;   // decoder input per joint (S1: 7, S2: 56 + 14)
+  int out = 0;      // output per joint (S1: 7, S2: 56)
+};
+
+struct ModelConfig {
+  std::string name;
+  int joints = 24;
+  std::vector<int> parents;       // SMPL tree, parent-first and sorted by depth
+  int frame_features = 52;
+  int interval_subwindows = 4;
+  struct {
+    int d_model = 0, heads = 0, layers = 0, ffn = 0;
+  } encoder;
+  struct {
+    int groups = 0, joint_dim = 0, half_window = 8, embed_blocks = 1, ffn_blocks = 2;
+    double sigma = 5.0;
+  } decoder;
+  StageDims stage1, stage2;
+  int disc_hidden = 0;
+  float act_slope = 0.2f, ln_eps = 1e-5f, lambda_rec = 10.0f;
+  struct {
+    float lr = 2e-4f, beta1 = 0.5f, beta2 = 0.999f, eps = 1e-8f, gamma = 0.1f;
+    std::vector<long> milestones;
+  } optim;
+  nlohmann::json json;  // the document it was parsed from (stored in checkpoints)
+
+  // Throws std::runtime_error naming `source` and the offending key on a missing key, a
+  // wrong type or an impossible size (e.g. d_model not divisible by heads, dropout > 0,
+  // which this implementation does not support).
+  static ModelConfig from_json(const nlohmann::json& j, const std::string& source = "config");
+  static ModelConfig load(const std::string& path);
+  const StageDims& dims(int stage) const;  // stage 1 or 2; throws otherwise
+};
+
+}  // namespace dancenet::model

@@ -1,0 +1,108 @@
+// Parsing and validation of model configs.
+#include "dancenet/model/config.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace dancenet::model {
+namespace {
+
+struct Reader {
+  const std::string& source;
+  const nlohmann::json& at(const nlohmann::json& j, const char* key, const std::string& path) const {
+    if (!j.is_object() || !j.contains(key))
+      throw std::runtime_error(source + ": missing key '" + path + key + "'");
+    return j.at(key);
+  }
+  int positive_int(const nlohmann::json& j, const char* key, const std::string& path = "") const {
+    const auto& v = at(j, key, path);
+    if (!v.is_number_integer() || v.get<long>() <= 0 || v.get<long>() > 1'000'000)
+      throw std::runtime_error(source + ": '" + path + key + "' must be a positive integer");
+    return v.get<int>();
+  }
+  double number(const nlohmann::json& j, const char* key, const std::string& path = "") const {
+    const auto& v = at(j, key, path);
+    if (!v.is_number()) throw std::runtime_error(source + ": '" + path + key + "' must be a number");
+    return v.get<double>();
+  }
+  StageDims stage(const nlohmann::json& j, const char* key) const {
+    const auto& s = at(j, key, "");
+    const std::string p = std::string(key) + ".";
+    return {positive_int(s, "in_dim", p), positive_int(s, "dec_in", p), positive_int(s, "out", p)};
+  }
+};
+
+}  // namespace
+
+ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& source) {
+  Reader r{source};
+  ModelConfig c;
+  c.json = j;
+  c.name = j.is_object() && j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : "";
+  c.joints = r.positive_int(j, "joints");
+  const auto& par = r.at(j, "parents", "");
+  if (!par.is_array() || int(par.size()) != c.joints)
+    throw std::runtime_error(source + ": 'parents' must be an array of 'joints' integers");
+  for (const auto& p : par) {
+    if (!p.is_number_integer()) throw std::runtime_error(source + ": 'parents' must hold integers");
+    c.parents.push_back(p.get<int>());
+  }
+  c.frame_features = r.positive_int(j, "frame_features");
+  c.interval_subwindows = r.positive_int(j, "interval_subwindows");
+  const auto& e = r.at(j, "encoder", "");
+  c.encoder = {r.positive_int(e, "d_model", "encoder."), r.positive_int(e, "heads", "encoder."),
+               r.positive_int(e, "layers", "encoder."), r.positive_int(e, "ffn", "encoder.")};
+  if (c.encoder.d_model % c.encoder.heads != 0)
+    throw std::runtime_error(source + ": encoder.d_model must be divisible by encoder.heads");
+  if (c.encoder.d_model % 2 != 0) throw std::runtime_error(source + ": encoder.d_model must be even");
+  const auto& d = r.at(j, "decoder", "");
+  c.decoder.groups = r.positive_int(d, "groups", "decoder.");
+  c.decoder.joint_dim = r.positive_int(d, "joint_dim", "decoder.");
+  c.decoder.half_window = r.positive_int(d, "lla_half_window", "decoder.");
+  c.decoder.sigma = r.number(d, "lla_sigma", "decoder.");
+  c.decoder.embed_blocks = r.positive_int(d, "embed_blocks", "decoder.");
+  c.decoder.ffn_blocks = r.positive_int(d, "ffn_blocks", "decoder.");
+  if (c.decoder.half_window > 64) throw std::runtime_error(source + ": decoder.lla_half_window must be at most 64");
+  c.stage1 = r.stage(j, "stage1");
+  c.stage2 = r.stage(j, "stage2");
+  c.disc_hidden = r.positive_int(r.at(j, "discriminator", ""), "hidden", "discriminator.");
+  c.act_slope = float(r.number(j, "act_slope"));
+  c.ln_eps = float(r.number(j, "ln_eps"));
+  c.lambda_rec = float(r.number(j, "lambda_rec"));
+  if (c.act_slope < 0) throw std::runtime_error(source + ": act_slope must be >= 0");
+  if (!(c.ln_eps > 0)) throw std::runtime_error(source + ": ln_eps must be > 0");
+  if (j.contains("dropout") && r.number(j, "dropout") != 0.0)
+    throw std::runtime_error(source + ": dropout > 0 is not supported (every shipped config uses 0)");
+  const auto& o = r.at(j, "optim", "");
+  c.optim.lr = float(r.number(o, "lr", "optim."));
+  const auto& betas = r.at(o, "betas", "optim.");
+  if (!betas.is_array() || betas.size() != 2 || !betas[0].is_number() || !betas[1].is_number())
+    throw std::runtime_error(source + ": optim.betas must be two numbers");
+  c.optim.beta1 = betas[0].get<float>();
+  c.optim.beta2 = betas[1].get<float>();
+  c.optim.eps = float(r.number(o, "eps", "optim."));
+  if (o.contains("gamma")) c.optim.gamma = float(r.number(o, "gamma", "optim."));
+  if (o.contains("milestones") && o["milestones"].is_array())
+    for (const auto& m : o["milestones"]) c.optim.milestones.push_back(m.get<long>());
+  return c;
+}
+
+ModelConfig ModelConfig::load(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open config");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
+  }
+  return from_json(j, path);
+}
+
+const StageDims& ModelConfig::dims(int stage) const {
+  if (stage == 1) return stage1;
+  if (stage == 2) return stage2;
+  throw std::runtime_error("model stage must be 1 or 2, got " + std::to_string(stage));
+}
+
+}  // namespace dancenet::model
