@@ -1,6 +1,7 @@
 // MoTrans decoder forward (teacher forcing) from the fused ops.
 #include "dancenet/model/decoder.hpp"
 
+#include "dancenet/core/ops.hpp"
 #include "dancenet/model/ops.hpp"
 
 #include <stdexcept>
@@ -77,10 +78,10 @@ Tensor MoTransDecoder::forward(const Tensor& dec_in_t, const Tensor& mem, const 
   for (const DecoderLayer& l : layers) {
     const Tensor h = l.norm1(x);
     const LlaAttention& sa = l.self_attn;
-    x = ops::add(x, ops::lla(sa.q(h), sa.k(h), sa.v(h), sa.kernel, B, true, lengths));
+    x = core::add(x, ops::lla(sa.q(h), sa.k(h), sa.v(h), sa.kernel, B, true, lengths));
     const LlaAttention& ca = l.cross_attn;
-    x = ops::add(x, ops::lla(ca.q(l.norm2(x)), ca.k(mem), ca.v(mem), ca.kernel, B, false, lengths));
-    x = ops::add(x, kcn(l.ffn, l.norm3(x)));
+    x = core::add(x, ops::lla(ca.q(l.norm2(x)), ca.k(mem), ca.v(mem), ca.kernel, B, false, lengths));
+    x = core::add(x, kcn(l.ffn, l.norm3(x)));
   }
   return ops::from_joint_major(head(norm(x)), B);
 }

@@ -1,6 +1,7 @@
 // Transformer encoder: h = in_proj(x) + PE; per layer h += MHA(LN1 h), h += FFN(LN2 h).
 #include "dancenet/model/encoder.hpp"
 
+#include "dancenet/core/ops.hpp"
 #include "dancenet/model/ops.hpp"
 
 #include <cmath>
@@ -49,11 +50,11 @@ Tensor Encoder::forward(const Tensor& music, const std::vector<int>& lengths) co
   const std::vector<float> pe = sinusoidal_positions(L, d_);
   Tensor pos = Tensor::empty({B, L, d_});
   for (int b = 0; b < B; ++b) std::copy(pe.begin(), pe.end(), pos.data() + size_t(b) * L * d_);
-  Tensor h = ops::add(in_proj_(music), pos);
+  Tensor h = core::add(in_proj_(music), pos);
   for (const Layer& l : layers_) {
     const Tensor a = l.norm1(h);
-    h = ops::add(h, l.o(ops::mha(l.q(a), l.k(a), l.v(a), heads_, lengths)));
-    h = ops::add(h, l.fc2(ops::leaky_relu(l.fc1(l.norm2(h)), 0.0f)));
+    h = core::add(h, l.o(ops::mha(l.q(a), l.k(a), l.v(a), heads_, lengths)));
+    h = core::add(h, l.fc2(core::relu(l.fc1(l.norm2(h)))));
   }
   return norm_(h);
 }

@@ -167,32 +167,6 @@ Tensor mha(const Tensor& q, const Tensor& k, const Tensor& v, int heads, const s
                       });
 }
 
-Tensor leaky_relu(const Tensor& x, float slope) {
-  Tensor y = Tensor::empty(x.shape());
-  kernels::leaky_relu_forward(x.numel(), slope, x.data(), y.data());
-  if (!any_grad({&x})) return y;
-  return core::record(y, "leaky_relu", {x}, [slope, y = y.detach()](const Tensor& gy, std::vector<Tensor>& g) {
-    kernels::leaky_relu_backward(y.numel(), slope, y.data(), gy.data(), g[0].data());
-  });
-}
-
-Tensor add(const Tensor& a, const Tensor& b) {
-  require(a.shape() == b.shape(), "add", "shapes " + shp(a) + " and " + shp(b) + " differ");
-  Tensor y = Tensor::empty(a.shape());
-  const float *pa = a.data(), *pb = b.data();
-  float* py = y.data();
-  for (int64_t i = 0, n = a.numel(); i < n; ++i) py[i] = pa[i] + pb[i];
-  if (!any_grad({&a, &b})) return y;
-  return core::record(y, "add", {a, b}, [](const Tensor& gy, std::vector<Tensor>& g) {
-    const float* p = gy.data();
-    for (size_t i = 0; i < 2; ++i)
-      if (g[i].defined()) {
-        float* q = g[i].data();
-        for (int64_t n = 0, m = gy.numel(); n < m; ++n) q[n] += p[n];
-      }
-  });
-}
-
 namespace {
 
 // out[j, b·L + t, :] = in[b, t, j, :] (forward) or the reverse; accumulate adds.

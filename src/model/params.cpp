@@ -60,9 +60,7 @@ Tensor JointLinear::operator()(const Tensor& x) const { return ops::joint_linear
 Tensor Norm::operator()(const Tensor& x) const { return ops::layer_norm(x, weight, bias, eps); }
 
 void Builder::uniform(Tensor& t, float bound) const {
-  std::uniform_real_distribution<float> d(-bound, bound);
-  float* p = t.data();
-  for (int64_t i = 0; i < t.numel(); ++i) p[i] = d(rng_);
+  rng_.fill_uniform(t.data(), t.numel(), -bound, bound);
 }
 
 Linear Builder::linear(const std::string& name, int in, int out) const {

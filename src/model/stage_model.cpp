@@ -1,14 +1,13 @@
 // Assembly of one stage's generator and discriminator.
 #include "dancenet/model/stage_model.hpp"
 
-#include <random>
 #include <string>
 
 namespace dancenet::model {
 
 StageModel::StageModel(const ModelConfig& cfg, int stage, uint64_t seed) : cfg_(cfg), stage_(stage) {
   const StageDims& sd = cfg.dims(stage);
-  std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
+  core::Rng rng(seed);
   const std::string pre = "s" + std::to_string(stage) + ".";
   encoder = Encoder(cfg, sd.in_dim, Builder(generator_params, rng, pre + "encoder."));
   decoder = MoTransDecoder(cfg, sd.dec_in, sd.out, Builder(generator_params, rng, pre + "decoder."));

@@ -98,10 +98,4 @@ void mha_forward(const MhaShape& s, const float* q, const float* k, const float*
 void mha_backward(const MhaShape& s, const float* q, const float* k, const float* v,
                   const float* probs, const float* gout, float* gq, float* gk, float* gv);
 
-// ---- elementwise -------------------------------------------------------------------
-// y = x > 0 ? x : slope·x (slope 0: ReLU). In place allowed.
-void leaky_relu_forward(long n, float slope, const float* x, float* y);
-// gx += gy · (y > 0 ? 1 : slope), from the forward OUTPUT y (valid for slope ≥ 0).
-void leaky_relu_backward(long n, float slope, const float* y, const float* gy, float* gx);
-
 }  // namespace dancenet::model::kernels

@@ -34,8 +34,6 @@ Tensor fkik_block(const Tensor& x, const Tensor& w, const Tensor& b, const Tenso
 // Multi-head attention core: q, k, v [B, L, d] → [B, L, d], `heads` heads, masked keys.
 Tensor mha(const Tensor& q, const Tensor& k, const Tensor& v, int heads,
            const std::vector<int>& lengths = {});
-Tensor leaky_relu(const Tensor& x, float slope);  // slope 0: ReLU
-Tensor add(const Tensor& a, const Tensor& b);     // same shapes
 // [B, L, J, k] ↔ [J, B·L, k].
 Tensor to_joint_major(const Tensor& x);
 Tensor from_joint_major(const Tensor& x, int batch);

@@ -5,13 +5,13 @@
 // structs of tensor handles into a ParamSet; a Builder registers and initialises them the
 // way the reference's init_params does: Linear/per-joint linear W, b ~ U(±1/√fan_in),
 // layer norm γ = 1, β = 0, LLA kernel exp(−(o−R)²/(2σ²)). (Values come from our own
-// generator, so they are not torch's numbers; the parity tests load torch's weights.)
+// counter-based core::Rng, so they are not torch's numbers; the parity tests load torch's weights.)
 #pragma once
 
+#include "dancenet/core/rng.hpp"
 #include "dancenet/core/tensor.hpp"
 
 #include <map>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,7 +57,7 @@ struct Norm {  // weight/bias [D] or [J, D]
 // Registers parameters under `prefix` in a ParamSet and initialises them from `rng`.
 class Builder {
  public:
-  Builder(ParamSet& params, std::mt19937& rng, std::string prefix)
+  Builder(ParamSet& params, core::Rng& rng, std::string prefix)
       : params_(params), rng_(rng), prefix_(std::move(prefix)) {}
   Builder sub(const std::string& name) const { return Builder(params_, rng_, prefix_ + name + "."); }
   Linear linear(const std::string& name, int in, int out) const;
@@ -68,7 +68,7 @@ class Builder {
  private:
   void uniform(Tensor& t, float bound) const;
   ParamSet& params_;
-  std::mt19937& rng_;
+  core::Rng& rng_;
   std::string prefix_;
 };
 
