@@ -1,48 +1,11 @@
-// Test helpers: reading the reference's safetensors exports (tests/fixtures/model) and
-// comparing tensors with the parity tolerance.
+// Test helper: comparing tensors with the parity tolerance.
 #pragma once
 
-#include "dancenet/core/tensor.hpp"
-
-#include <nlohmann/json.hpp>
-
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <fstream>
-#include <map>
-#include <stdexcept>
-#include <string>
-#include <vector>
 
 namespace dancenet::model::testing {
-
-struct SafetensorsFile {
-  std::map<std::string, core::Tensor> tensors;
-  std::map<std::string, std::string> metadata;
-};
-
-// Minimal F32 safetensors reader for the fixtures (the product code uses core's).
-inline SafetensorsFile read_fixture(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error(path + ": cannot open");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  uint64_t n = 0;
-  std::memcpy(&n, bytes.data(), 8);
-  const auto header = nlohmann::json::parse(std::string(bytes.data() + 8, n));
-  SafetensorsFile out;
-  for (auto& [name, info] : header.items()) {
-    if (name == "__metadata__") {
-      for (auto& [k, v] : info.items()) out.metadata[k] = v.get<std::string>();
-      continue;
-    }
-    core::Shape shape = info["shape"].get<core::Shape>();
-    const auto off = info["data_offsets"].get<std::vector<uint64_t>>();
-    std::vector<float> v((off[1] - off[0]) / 4);
-    std::memcpy(v.data(), bytes.data() + 8 + n + off[0], off[1] - off[0]);
-    out.tensors[name] = core::Tensor::from_vector(std::move(v), shape);
-  }
-  return out;
-}
 
 struct Comparison {
   double max_abs = 0, worst_rel = 0;  // worst |a−b| / |ref| among elements over the abs floor

@@ -181,7 +181,7 @@ TEST(StageModel, EndToEndFiniteDifferencesOnAFewParameters) {
       {"s1.disc.pose.0.weight", 200},              {"s1.disc.head.2.weight", 4}};
   core::NoGradGuard ng;
   for (auto [name, idx] : probes) {
-    Tensor p = m.generator_params.contains(name) ? m.generator_params.get(name) : m.discriminator_params.get(name);
+    Tensor p = m.generator_params.contains(name) ? m.generator_params.at(name) : m.discriminator_params.at(name);
     const float keep = p.data()[idx], eps = 1e-2f;
     p.data()[idx] = keep + eps;
     const double lp = loss().item();

@@ -6,6 +6,8 @@
 #include "dancenet/model/ops.hpp"
 #include "dancenet/model/stage_model.hpp"
 
+#include "dancenet/core/safetensors.hpp"
+
 #include "model/fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +16,6 @@ namespace dancenet::model {
 namespace {
 
 using testing::compare;
-using testing::read_fixture;
 
 struct Export {
   std::map<std::string, Tensor> weights, inputs, outputs;
@@ -25,10 +26,10 @@ struct Export {
 Export load_export(const std::string& name) {
   const std::string dir = std::string(DANCENET_TEST_DATA) + "/model/" + name + "/";
   Export e;
-  auto w = read_fixture(dir + "weights.safetensors");
+  auto w = core::read_safetensors(dir + "weights.safetensors");
   e.weights = w.tensors;
-  e.inputs = read_fixture(dir + "inputs.safetensors").tensors;
-  e.outputs = read_fixture(dir + "outputs.safetensors").tensors;
+  e.inputs = core::read_safetensors(dir + "inputs.safetensors").tensors;
+  e.outputs = core::read_safetensors(dir + "outputs.safetensors").tensors;
   e.cfg = ModelConfig::from_json(nlohmann::json::parse(w.metadata.at("config")), name);
   e.stage = std::stoi(w.metadata.at("stage"));
   return e;
@@ -47,9 +48,9 @@ Tensor unjoint(const Tensor& x, int B) { return ops::from_joint_major(x.detach()
 void run_parity(const std::string& name) {
   Export e = load_export(name);
   StageModel m(e.cfg, e.stage, 123);
-  m.generator_params.load(e.weights, name);
-  m.discriminator_params.load(e.weights, name);
-  EXPECT_EQ(m.generator_params.list().size() + m.discriminator_params.list().size(), e.weights.size());
+  m.generator_params.load(e.weights, false);
+  m.discriminator_params.load(e.weights, false);
+  EXPECT_EQ(m.generator_params.items().size() + m.discriminator_params.items().size(), e.weights.size());
   const Tensor& music = e.inputs.at("music");
   const Tensor& target = e.inputs.at("target");
   const int B = int(music.dim(0));
@@ -65,7 +66,7 @@ void run_parity(const std::string& name) {
   expect_close("d_fake", dl.d_fake, e.outputs.at("d_fake"));
   dl.loss.backward();
   int checked_d = 0;
-  for (const auto& [pname, p] : m.discriminator_params.list())
+  for (const auto& [pname, p] : m.discriminator_params.items())
     if (e.outputs.count("grad_d." + pname)) {
       expect_close("grad_d." + pname, p.grad(), e.outputs.at("grad_d." + pname));
       ++checked_d;
@@ -78,15 +79,17 @@ void run_parity(const std::string& name) {
   expect_close("loss_g_rec", gl.rec, e.outputs.at("loss_g_rec"));
   gl.loss.backward();
   int checked = 0;
-  for (const ParamSet* ps : {&m.generator_params, &m.discriminator_params})
-    for (const auto& [pname, p] : ps->list()) {
+  for (const core::ParameterStore* ps : {&m.generator_params, &m.discriminator_params})
+    for (const auto& [pname, p] : ps->items()) {
       const Tensor& ref = e.outputs.at("grad." + pname);
       // unused parameters (causal taps 9..16) have no gradient at all: torch exports zeros
       expect_close("grad." + pname, p.grad().defined() ? p.grad() : Tensor::zeros(ref.shape()), ref);
       ++checked;
     }
   EXPECT_EQ(checked, int(e.weights.size()));
-  if (e.stage == 1) EXPECT_EQ(checked_d, int(m.discriminator_params.list().size()));
+  if (e.stage == 1) {
+    EXPECT_EQ(checked_d, int(m.discriminator_params.items().size()));
+  }
 
   auto gen = generate(m, music, e.stage == 1 ? e.inputs.at("start_pose") : e.inputs.at("keyposes"));
   expect_close("gen_out", gen.output, e.outputs.at("gen_out"));

@@ -32,8 +32,8 @@ class StageModel {
   int stage() const { return stage_; }
   const StageDims& dims() const { return cfg_.dims(stage_); }
 
-  ParamSet generator_params;      // "sK.encoder.*", "sK.decoder.*"
-  ParamSet discriminator_params;  // "sK.disc.*"
+  core::ParameterStore generator_params;    // "sK.encoder.*", "sK.decoder.*"
+  core::ParameterStore discriminator_params;  // "sK.disc.*"
   Encoder encoder;
   MoTransDecoder decoder;
   Discriminator disc;
