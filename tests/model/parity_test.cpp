@@ -5,6 +5,7 @@
 #include "dancenet/model/generate.hpp"
 #include "dancenet/model/ops.hpp"
 #include "dancenet/model/stage_model.hpp"
+#include "dancenet/train/step.hpp"
 
 #include "dancenet/core/safetensors.hpp"
 
@@ -94,6 +95,39 @@ void run_parity(const std::string& name) {
   auto gen = generate(m, music, e.stage == 1 ? e.inputs.at("start_pose") : e.inputs.at("keyposes"));
   expect_close("gen_out", gen.output, e.outputs.at("gen_out"));
   if (e.outputs.count("gen_dec_in")) expect_close("gen_dec_in", gen.dec_in, e.outputs.at("gen_dec_in"));
+}
+
+// One train_step (D step, then G step through the updated D) with fresh Adam state: both
+// losses and every parameter afterwards (the fixture's after.*; stage 1 only, see
+// tools/make_model_fixtures).
+TEST(Parity, Stage1TinyTrainingIterationUpdatesEveryParameterLikeTorch) {
+  Export e = load_export("tiny-s1");
+  StageModel m(e.cfg, e.stage, 123);
+  m.generator_params.load(e.weights, false);
+  m.discriminator_params.load(e.weights, false);
+  core::Adam opt_g(m.generator_params, train::adam_options(e.cfg));
+  core::Adam opt_d(m.discriminator_params, train::adam_options(e.cfg));
+  train::Batch batch{e.inputs.at("music"), e.inputs.at("target"), e.inputs.at("dec_in"), {}};
+  const train::StepLosses l = train::train_step(m, opt_g, opt_d, batch);
+  EXPECT_NEAR(l.loss_d, e.outputs.at("step.loss_d").item(), 1e-4 * std::abs(e.outputs.at("step.loss_d").item()));
+  EXPECT_NEAR(l.loss_g, e.outputs.at("step.loss_g").item(), 1e-4 * std::abs(e.outputs.at("step.loss_g").item()));
+  int checked = 0;
+  for (const core::ParameterStore* ps : {&m.generator_params, &m.discriminator_params})
+    for (const auto& [pname, p] : ps->items()) {
+      ++checked;
+      if (pname.size() > 7 && pname.compare(pname.size() - 7, 7, ".k.bias") == 0) {
+        // Attention key biases have an identically zero true gradient (softmax ignores a
+        // shift common to all scores), so both sides hold rounding noise and Adam's first
+        // step turns it into ±lr: check only that they moved by at most lr.
+        const Tensor& before = e.weights.at(pname);
+        for (int64_t i = 0; i < p.numel(); ++i)
+          EXPECT_LE(std::abs(p.data()[i] - before.data()[i]), 1.001 * e.cfg.optim.lr) << pname;
+        continue;
+      }
+      expect_close("after." + pname, p, e.outputs.at("after." + pname));
+    }
+  EXPECT_EQ(checked, int(e.weights.size()));
+  for (const auto& [pname, p] : m.discriminator_params.items()) EXPECT_TRUE(p.requires_grad()) << pname;
 }
 
 TEST(Parity, Stage1TinyOutputsLossesEveryGradientAndGeneration) { run_parity("tiny-s1"); }

@@ -1,0 +1,35 @@
+// One adversarial training iteration of a stage, exactly as the reference's train_step:
+// the generator forward once (teacher forcing), then the discriminator step on
+// (real, fake.detach()), then the generator step through the just-updated, frozen
+// discriminator. The training loops (train module) are built around it.
+#pragma once
+
+#include "dancenet/core/optim.hpp"
+#include "dancenet/core/tensor.hpp"
+#include "dancenet/model/stage_model.hpp"
+
+#include <vector>
+
+namespace dancenet::train {
+
+struct Batch {
+  core::Tensor music;   // [B, L, in_dim] standardised features
+  core::Tensor target;  // [B, L, J, out] ground truth (S1 key poses, S2 curve numbers)
+  core::Tensor dec_in;  // [B, L, J, dec_in] right-shifted decoder input (see reference make_batch)
+  std::vector<int> lengths;  // valid steps per sequence; empty = all L
+};
+
+struct StepLosses {
+  double loss_d = 0;      // discriminator loss before its update
+  double loss_g = 0;      // adv + λ·rec, judged by the updated discriminator
+  double loss_g_adv = 0;
+  double loss_g_rec = 0;
+};
+
+// Adam options from the model config (lr, betas, eps).
+core::AdamOptions adam_options(const model::ModelConfig& cfg);
+
+// opt_g must hold model.generator_params, opt_d model.discriminator_params.
+StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch);
+
+}  // namespace dancenet::train

@@ -1,0 +1,55 @@
+// One training iteration (D step, then G step through the updated D).
+#include "dancenet/train/step.hpp"
+
+#include "dancenet/model/discriminator.hpp"
+
+namespace dancenet::train {
+namespace {
+
+void set_requires_grad(core::ParameterStore& ps, bool on) {
+  for (auto& [name, t] : ps.items()) {
+    core::Tensor h = t;
+    h.requires_grad_(on);
+  }
+}
+
+}  // namespace
+
+core::AdamOptions adam_options(const model::ModelConfig& cfg) {
+  core::AdamOptions o;
+  o.lr = cfg.optim.lr;
+  o.beta1 = cfg.optim.beta1;
+  o.beta2 = cfg.optim.beta2;
+  o.eps = cfg.optim.eps;
+  return o;
+}
+
+StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch) {
+  StepLosses r;
+  const auto out = model.forward(batch.music, batch.dec_in, batch.lengths);
+
+  set_requires_grad(model.discriminator_params, true);
+  opt_d.zero_grad();
+  auto dl = model::discriminator_loss(model.disc, out.enc, batch.target, out.fake, batch.lengths);
+  r.loss_d = dl.loss.item();
+  dl.loss.backward();
+  opt_d.step();
+
+  // Frozen D: the adversarial gradient reaches G through the fake poses only, and no D
+  // weight gradients are computed.
+  struct Frozen {  // unfreezes D however this scope is left
+    core::ParameterStore& ps;
+    explicit Frozen(core::ParameterStore& p) : ps(p) { set_requires_grad(ps, false); }
+    ~Frozen() { set_requires_grad(ps, true); }
+  } frozen(model.discriminator_params);
+  opt_g.zero_grad();
+  auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, model.config().lambda_rec, batch.lengths);
+  r.loss_g = gl.loss.item();
+  r.loss_g_adv = gl.adv.item();
+  r.loss_g_rec = gl.rec.item();
+  gl.loss.backward();
+  opt_g.step();
+  return r;
+}
+
+}  // namespace dancenet::train
