@@ -11,9 +11,10 @@
 namespace dancenet::model::ops {
 namespace {
 
-using Buffer = std::shared_ptr<std::vector<float>>;
+// Saved forward state for a backward; uninitialised (the kernels write every element).
+using Buffer = std::shared_ptr<float[]>;
 
-Buffer buffer(size_t n) { return std::make_shared<std::vector<float>>(n); }
+Buffer buffer(size_t n) { return Buffer(new float[n]); }
 
 bool any_grad(std::initializer_list<const Tensor*> ts) {
   if (!core::grad_enabled()) return false;
@@ -90,11 +91,11 @@ Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, floa
   kernels::NormShape s{J, int(x.numel() / (int64_t(J) * D)), D, eps};
   Tensor y = Tensor::empty(x.shape());
   Buffer mean = buffer(size_t(J) * s.rows), rstd = buffer(size_t(J) * s.rows);
-  kernels::layer_norm_forward(s, x.data(), gamma.data(), beta.data(), y.data(), mean->data(), rstd->data());
+  kernels::layer_norm_forward(s, x.data(), gamma.data(), beta.data(), y.data(), mean.get(), rstd.get());
   if (!any_grad({&x, &gamma, &beta})) return y;
   return core::record(y, "layer_norm", {x, gamma, beta},
                       [s, x = x.detach(), gamma = gamma.detach(), mean, rstd](const Tensor& gy, std::vector<Tensor>& g) {
-                        kernels::layer_norm_backward(s, x.data(), gamma.data(), mean->data(), rstd->data(),
+                        kernels::layer_norm_backward(s, x.data(), gamma.data(), mean.get(), rstd.get(),
                                                      gy.data(), grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2));
                       });
 }
@@ -114,14 +115,14 @@ Tensor lla(const Tensor& q, const Tensor& k, const Tensor& v, const Tensor& kern
   Tensor out = Tensor::empty(q.shape());
   const bool grad = any_grad({&q, &k, &v, &kernel});
   Buffer probs = grad ? buffer(size_t(q.dim(0)) * q.dim(1) * kernel.dim(1)) : nullptr;
-  kernels::lla_forward(s, q.data(), k.data(), v.data(), kernel.data(), out.data(), grad ? probs->data() : nullptr);
+  kernels::lla_forward(s, q.data(), k.data(), v.data(), kernel.data(), out.data(), grad ? probs.get() : nullptr);
   if (!grad) return out;
   return core::record(out, "lla", {q, k, v, kernel},
                       [s, lens, probs, q = q.detach(), k = k.detach(), v = v.detach(), w = kernel.detach()](
                           const Tensor& go, std::vector<Tensor>& g) {
                         kernels::LlaShape sb = s;
                         sb.key_lengths = lens->empty() ? nullptr : lens->data();
-                        kernels::lla_backward(sb, q.data(), k.data(), v.data(), w.data(), probs->data(), go.data(),
+                        kernels::lla_backward(sb, q.data(), k.data(), v.data(), w.data(), probs.get(), go.data(),
                                               grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2), grad_ptr(g, 3));
                       });
 }
@@ -138,11 +139,11 @@ Tensor fkik_block(const Tensor& x, const Tensor& w, const Tensor& b, const Tenso
   Tensor g = Tensor::empty(x.shape());
   const size_t n = size_t(x.numel());
   Buffer z = buffer(n), h = buffer(n), u = buffer(n);
-  kernels::fkik_forward(s, x.data(), w.data(), b.data(), v.data(), c.data(), g.data(), z->data(), h->data(), u->data());
+  kernels::fkik_forward(s, x.data(), w.data(), b.data(), v.data(), c.data(), g.data(), z.get(), h.get(), u.get());
   if (!any_grad({&x, &w, &b, &v, &c})) return g;
   return core::record(g, "fkik_block", {x, w, b, v, c},
                       [s, z, h, u, out = g.detach(), w = w.detach(), v = v.detach()](const Tensor& gg, std::vector<Tensor>& gr) {
-                        kernels::fkik_backward(s, w.data(), v.data(), z->data(), h->data(), u->data(), out.data(),
+                        kernels::fkik_backward(s, w.data(), v.data(), z.get(), h.get(), u.get(), out.data(),
                                                gg.data(), grad_ptr(gr, 0), grad_ptr(gr, 1), grad_ptr(gr, 2),
                                                grad_ptr(gr, 3), grad_ptr(gr, 4));
                       });
@@ -156,13 +157,13 @@ Tensor mha(const Tensor& q, const Tensor& k, const Tensor& v, int heads, const s
   kernels::MhaShape s{B, L, int(q.dim(2)), heads, lens->empty() ? nullptr : lens->data()};
   Tensor out = Tensor::empty(q.shape());
   Buffer probs = buffer(size_t(B) * heads * L * L);
-  kernels::mha_forward(s, q.data(), k.data(), v.data(), out.data(), probs->data());
+  kernels::mha_forward(s, q.data(), k.data(), v.data(), out.data(), probs.get());
   if (!any_grad({&q, &k, &v})) return out;
   return core::record(out, "mha", {q, k, v},
                       [s, lens, probs, q = q.detach(), k = k.detach(), v = v.detach()](const Tensor& go, std::vector<Tensor>& g) {
                         kernels::MhaShape sb = s;
                         sb.key_lengths = lens->empty() ? nullptr : lens->data();
-                        kernels::mha_backward(sb, q.data(), k.data(), v.data(), probs->data(), go.data(),
+                        kernels::mha_backward(sb, q.data(), k.data(), v.data(), probs.get(), go.data(),
                                               grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2));
                       });
 }

@@ -1,11 +1,30 @@
 // Assembly of one stage's generator and discriminator.
 #include "dancenet/model/stage_model.hpp"
 
+#include <malloc.h>
+
+#include <mutex>
 #include <string>
 
 namespace dancenet::model {
+namespace {
+
+// Training allocates and frees the same few-megabyte activations every iteration. glibc
+// serves blocks that large with mmap/munmap by default, so every iteration page-faults
+// and zero-fills them afresh (measured: ~30 % of a small-config iteration in the kernel).
+// Raising the thresholds keeps them on the heap, where freed blocks are reused.
+void keep_large_blocks_on_the_heap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 512 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  });
+}
+
+}  // namespace
 
 StageModel::StageModel(const ModelConfig& cfg, int stage, uint64_t seed) : cfg_(cfg), stage_(stage) {
+  keep_large_blocks_on_the_heap();
   const StageDims& sd = cfg.dims(stage);
   core::Rng rng(seed);
   const std::string pre = "s" + std::to_string(stage) + ".";

@@ -1,0 +1,201 @@
+// Bench kinds `train-step` and `generate`: the C++ model against the PyTorch reference
+// (../shared/reference/torch_dancenet.py bench) in the same invocation.
+//
+// train-step: one stage-1 training iteration (G forward, D step, G step through D, Adam),
+//   batch 8 × 64 beats, median of --repeats after one warm-up.
+// generate:   360-step cached generation, batch 1, stage 1 then stage 2 (encoder + cross
+//   k/v + 360 decoder steps each); the time is the sum of both stages.
+// Both sides run on one thread. The reference runs at its strongest here (its README):
+// torch with the oneDNN sgemm shim (LD_PRELOAD, built with gcc into a temporary folder)
+// and 1 thread; without gcc or libdnnl it runs stock torch and says so.
+#include "cli/bench.hpp"
+
+#include "dancenet/core/optim.hpp"
+#include "dancenet/core/rng.hpp"
+#include "dancenet/core/threads.hpp"
+#include "dancenet/model/generate.hpp"
+#include "dancenet/model/stage_model.hpp"
+#include "dancenet/train/step.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace dancenet::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using core::Tensor;
+
+constexpr int kBatch = 8, kLen = 64, kGenLen = 360;
+
+std::string config_path(const BenchOptions& o) {
+  return o.config.empty() ? std::string(DANCENET_SOURCE_DIR) + "/configs/small.json" : o.config;
+}
+
+std::string reference_dir() {
+  if (const char* env = std::getenv("DANCENET_REFERENCE")) return env;
+  return std::string(DANCENET_SOURCE_DIR) + "/../shared/reference";
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Output of a shell command (stderr discarded), or nullopt when it fails.
+std::optional<std::string> run_capture(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (!p) return std::nullopt;
+  std::string out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  return pclose(p) == 0 ? std::optional<std::string>(out) : std::nullopt;
+}
+
+struct Reference {
+  std::string python = "/usr/bin/python3";
+  std::string script, preload, variant;
+  fs::path tmp;
+  ~Reference() {
+    std::error_code ec;
+    if (!tmp.empty()) fs::remove_all(tmp, ec);
+  }
+};
+
+// The reference at its strongest, or nullopt when torch is not available.
+std::optional<Reference> find_reference() {
+  Reference r;
+  r.script = reference_dir() + "/torch_dancenet.py";
+  if (!fs::exists(r.script) || !fs::exists(r.python) || !run_capture(r.python + " -c 'import torch'")) return std::nullopt;
+  r.variant = "stock torch, 1 thread";
+  char tmpl[] = "/tmp/dancenet-bench-XXXXXX";
+  if (mkdtemp(tmpl)) {
+    r.tmp = tmpl;
+    const std::string so = (r.tmp / "libsgemm_dnnl.so").string();
+    const std::string cc = "gcc -O2 -shared -fPIC -o " + shell_quote(so) + " " +
+                           shell_quote(reference_dir() + "/blas_shim/sgemm_dnnl.c") + " -l:libdnnl.so.2";
+    if (run_capture(cc) && fs::exists(so)) {
+      r.preload = so;
+      r.variant = "torch + oneDNN sgemm shim, 1 thread";
+    }
+  }
+  return r;
+}
+
+std::optional<nlohmann::json> run_reference(const Reference& r, const std::string& cfg, int stage, const std::string& args) {
+  std::string cmd = (r.preload.empty() ? "" : "LD_PRELOAD=" + shell_quote(r.preload) + " ") + r.python + " " +
+                    shell_quote(r.script) + " bench --config " + shell_quote(cfg) + " --stage " + std::to_string(stage) +
+                    " --threads 1 --batch " + std::to_string(kBatch) + " --len " + std::to_string(kLen) + " " + args;
+  auto out = run_capture(cmd);
+  if (!out) return std::nullopt;
+  try {
+    return nlohmann::json::parse(*out);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// A random, well-formed batch like the reference's make_batch.
+train::Batch random_batch(const model::ModelConfig& cfg, int stage, int B, int L, core::Rng& rng) {
+  const model::StageDims& sd = cfg.dims(stage);
+  const int J = cfg.joints;
+  train::Batch b{rng.normal({B, L, sd.in_dim}), rng.normal({B, L, J, sd.out}, 0.0f, 0.5f),
+                 Tensor::zeros({B, L, J, sd.dec_in}), {}};
+  const Tensor extra = stage == 1 ? rng.normal({B, J, sd.out}, 0.0f, 0.5f) : rng.normal({B, L + 1, J, 7}, 0.0f, 0.5f);
+  for (int n = 0; n < B; ++n)
+    for (int t = 0; t < L; ++t)
+      for (int j = 0; j < J; ++j) {
+        float* dst = b.dec_in.data() + ((int64_t(n) * L + t) * J + j) * sd.dec_in;
+        const float* prev = stage == 1 && t == 0 ? extra.data() + (int64_t(n) * J + j) * sd.out
+                                                 : b.target.data() + ((int64_t(n) * L + t - 1) * J + j) * sd.out;
+        if (t > 0 || stage == 1) std::copy_n(prev, sd.out, dst);
+        if (stage == 2)
+          for (int e = 0; e < 2; ++e)
+            std::copy_n(extra.data() + ((int64_t(n) * (L + 1) + t + e) * J + j) * 7, 7, dst + sd.out + 7 * e);
+      }
+  return b;
+}
+
+BenchResult bench_train_step(const BenchOptions& o) {
+  core::set_num_threads(1);
+  const std::string path = config_path(o);
+  const auto cfg = model::ModelConfig::load(path);
+  model::StageModel m(cfg, 1, 0);
+  core::Adam opt_g(m.generator_params, train::adam_options(cfg)), opt_d(m.discriminator_params, train::adam_options(cfg));
+  core::Rng rng(1);
+  const train::Batch batch = random_batch(cfg, 1, kBatch, kLen, rng);
+  BenchResult r;
+  r.cpp_ms = time_median_ms(o.repeats, [&] { train::train_step(m, opt_g, opt_d, batch); });
+  r.details["stage"] = 1;
+  r.details["batch"] = kBatch;
+  r.details["len"] = kLen;
+  r.details["threads"] = 1;
+  r.details["generator_params"] = m.generator_params.numel();
+  if (!o.reference) return r;
+  if (auto ref = find_reference()) {
+    r.details["reference_variant"] = ref->variant;
+    const std::string args = "--steps " + std::to_string(o.repeats) + " --warmup 1 --gen-len 4 --gen-reps 1";
+    if (auto j = run_reference(*ref, path, 1, args)) {
+      r.reference_ms = (*j)["train_iter_ms"]["median"].get<double>();
+      const double flops = (*j)["flops"]["iter_est"].get<double>();
+      r.details["gflop_per_iter_est"] = flops / 1e9;
+      r.details["cpp_gflops_per_s"] = flops / (r.cpp_ms * 1e6);
+      r.details["reference_others_busy"] = (*j)["train_other_cores_busy"];
+    }
+  }
+  return r;
+}
+
+BenchResult bench_generate(const BenchOptions& o) {
+  core::set_num_threads(1);
+  const std::string path = config_path(o);
+  const auto cfg = model::ModelConfig::load(path);
+  model::StageModel s1(cfg, 1, 0), s2(cfg, 2, 0);
+  core::Rng rng(2);
+  const Tensor music1 = rng.normal({1, kGenLen, cfg.stage1.in_dim}), start = rng.normal({1, cfg.joints, 7}, 0.0f, 0.5f);
+  const Tensor music2 = rng.normal({1, kGenLen, cfg.stage2.in_dim});
+  const Tensor keys = rng.normal({1, kGenLen + 1, cfg.joints, 7}, 0.0f, 0.5f);
+  BenchResult r;
+  double ms1 = 0, ms2 = 0;
+  r.cpp_ms = time_median_ms(o.repeats, [&] {
+    auto t0 = std::chrono::steady_clock::now();
+    model::generate(s1, music1, start);
+    auto t1 = std::chrono::steady_clock::now();
+    model::generate(s2, music2, keys);
+    ms1 = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    ms2 = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+  });
+  r.details["steps"] = kGenLen;
+  r.details["cpp_stage1_ms"] = ms1;
+  r.details["cpp_stage2_ms"] = ms2;
+  r.details["threads"] = 1;
+  if (!o.reference) return r;
+  if (auto ref = find_reference()) {
+    r.details["reference_variant"] = ref->variant;
+    const std::string args = "--steps 1 --warmup 0 --gen-len " + std::to_string(kGenLen) +
+                             " --gen-reps " + std::to_string(std::min(o.repeats, 3));
+    auto j1 = run_reference(*ref, path, 1, args), j2 = run_reference(*ref, path, 2, args);
+    if (j1 && j2) {
+      const double a = (*j1)["generate"]["total_ms"]["median"].get<double>();
+      const double b = (*j2)["generate"]["total_ms"]["median"].get<double>();
+      r.reference_ms = a + b;
+      r.details["reference_stage1_ms"] = a;
+      r.details["reference_stage2_ms"] = b;
+    }
+  }
+  return r;
+}
+
+const BenchKind train_step_kind{"train-step", "One stage-1 training iteration, batch 8 x 64 beats", bench_train_step};
+const BenchKind generate_kind{"generate", "360-step cached generation, stage 1 + stage 2, batch 1", bench_generate};
+
+}  // namespace
+}  // namespace dancenet::cli
