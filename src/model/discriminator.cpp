@@ -18,17 +18,17 @@ Discriminator::Discriminator(const ModelConfig& cfg, int stage, const Builder& b
 
 Tensor Discriminator::music_code(const Tensor& enc, const std::vector<int>& lengths) const {
   Tensor h = enc;
-  for (const Linear& l : music_) h = core::leaky_relu(l(h), slope_);
+  for (const Linear& l : music_) h = l(h, slope_);
   return ops::time_mean(h, lengths);
 }
 
 Tensor Discriminator::judge(const Tensor& pose, const Tensor& mcode, const std::vector<int>& lengths) const {
   if (pose.ndim() != 4) throw std::runtime_error("discriminator: pose " + core::shape_str(pose.shape()) + " is not [B, L, J, k]");
   Tensor h = pose.reshape({pose.dim(0), pose.dim(1), pose.dim(2) * pose.dim(3)});
-  for (const Linear& l : pose_) h = core::leaky_relu(l(h), slope_);
+  for (const Linear& l : pose_) h = l(h, slope_);
   Tensor z = ops::concat_columns(ops::time_mean(h, lengths), mcode);
-  z = core::leaky_relu(head_[0](z), slope_);
-  z = core::leaky_relu(head_[1](z), slope_);
+  z = head_[0](z, slope_);
+  z = head_[1](z, slope_);
   z = head_[2](z);
   return z.reshape({z.dim(0)});
 }

@@ -54,7 +54,7 @@ Tensor Encoder::forward(const Tensor& music, const std::vector<int>& lengths) co
   for (const Layer& l : layers_) {
     const Tensor a = l.norm1(h);
     h = core::add(h, l.o(ops::mha(l.q(a), l.k(a), l.v(a), heads_, lengths)));
-    h = core::add(h, l.fc2(core::relu(l.fc1(l.norm2(h)))));
+    h = core::add(h, l.fc2(l.fc1(l.norm2(h), 0.0f)));
   }
   return norm_(h);
 }

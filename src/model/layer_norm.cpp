@@ -2,6 +2,8 @@
 // encoder's ordinary LayerNorm).
 #include "dancenet/model/kernels.hpp"
 
+#include "eigen_maps.hpp"
+
 #include <cmath>
 
 namespace dancenet::model::kernels {
@@ -16,13 +18,11 @@ void layer_norm_forward(const NormShape& s, const float* x, const float* gamma,
       const long r = long(j) * s.rows + n;
       const float* xr = x + r * D;
       float* yr = y + r * D;
-      float m = 0;
-      for (int i = 0; i < D; ++i) m += xr[i];
-      m /= D;
-      float var = 0;
-      for (int i = 0; i < D; ++i) var += (xr[i] - m) * (xr[i] - m);
-      const float rs = 1.0f / std::sqrt(var / D + s.eps);
-      for (int i = 0; i < D; ++i) yr[i] = (xr[i] - m) * rs * g[i] + be[i];
+      const auto X = CVecMap(xr, D).array();
+      const float m = X.sum() / D;
+      const float var = (X - m).square().sum() / D;
+      const float rs = 1.0f / std::sqrt(var + s.eps);
+      VecMap(yr, D).array() = (X - m) * rs * CVecMap(g, D).array() + CVecMap(be, D).array();
       if (mean) mean[r] = m;
       if (rstd) rstd[r] = rs;
     }

@@ -2,6 +2,8 @@
 // in-window keys are scored, so memory and time are O(L·window), never O(L²).
 #include "dancenet/model/kernels.hpp"
 
+#include "eigen_maps.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -22,11 +24,10 @@ Window window(const LlaShape& s, int b, int i) {
   return {lo, hi};
 }
 
-inline float dot(const float* a, const float* b, int n) {
-  float acc = 0;
-  for (int i = 0; i < n; ++i) acc += a[i] * b[i];
-  return acc;
-}
+// Vectorised through Eigen (a plain loop would not be: float reductions need reassociation).
+inline float dot(const float* a, const float* b, int n) { return CVecMap(a, n).dot(CVecMap(b, n)); }
+
+inline void axpy(float c, const float* x, float* y, int n) { VecMap(y, n) += c * CVecMap(x, n); }
 
 }  // namespace
 
@@ -62,9 +63,7 @@ void lla_forward(const LlaShape& s, const float* q, const float* k, const float*
         for (int t = win.lo; t <= win.hi; ++t) {
           const float pt = p[t + base] * inv;
           if (pr) pr[t + base] = pt;
-          const float c = pt * wj[t + base];
-          const float* vt = vb + long(t) * D;
-          for (int d = 0; d < D; ++d) o[d] += c * vt[d];
+          axpy(pt * wj[t + base], vb + long(t) * D, o, D);
         }
       }
     }
@@ -102,24 +101,14 @@ void lla_backward(const LlaShape& s, const float* q, const float* k, const float
           if (gwj) gwj[o] += pr[o] * a;
           ds[o] = wj[o] * a;
           pdp += pr[o] * ds[o];
-          if (gvb) {
-            const float c = pr[o] * wj[o];
-            float* gvt = gvb + long(t) * D;
-            for (int d = 0; d < D; ++d) gvt[d] += c * go[d];
-          }
+          if (gvb) axpy(pr[o] * wj[o], go, gvb + long(t) * D, D);
         }
         float* gqi = gq ? gq + row * D : nullptr;
         for (int t = win.lo; t <= win.hi; ++t) {
           const int o = t + base;
           const float g = pr[o] * (ds[o] - pdp) * scale;
-          if (gqi) {
-            const float* kt = kb + long(t) * D;
-            for (int d = 0; d < D; ++d) gqi[d] += g * kt[d];
-          }
-          if (gkb) {
-            float* gkt = gkb + long(t) * D;
-            for (int d = 0; d < D; ++d) gkt[d] += g * qi[d];
-          }
+          if (gqi) axpy(g, kb + long(t) * D, gqi, D);
+          if (gkb) axpy(g, qi, gkb + long(t) * D, D);
         }
       }
     }

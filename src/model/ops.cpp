@@ -64,7 +64,7 @@ Tensor joint_linear(const Tensor& x, const Tensor& w, const Tensor& b) {
                       });
 }
 
-Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b) {
+Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b, std::optional<float> slope) {
   require(w.ndim() == 2 && b.ndim() == 1 && b.dim(0) == w.dim(0) && x.ndim() >= 1 && x.dim(-1) == w.dim(1),
           "linear", "input " + shp(x) + ", weight " + shp(w) + ", bias " + shp(b) + " do not fit");
   core::Shape out_shape = x.shape();
@@ -72,11 +72,25 @@ Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b) {
   kernels::JointLinearShape s{1, int(x.numel() / w.dim(1)), int(w.dim(1)), int(w.dim(0)), false};
   Tensor y = Tensor::empty(out_shape);
   kernels::joint_linear_forward(s, x.data(), w.data(), b.data(), y.data());
+  const int64_t n = y.numel();
+  if (slope) {
+    float* p = y.data();
+    const float a = *slope;
+    for (int64_t i = 0; i < n; ++i) p[i] = p[i] > 0 ? p[i] : a * p[i];
+  }
   if (!any_grad({&x, &w, &b})) return y;
-  return core::record(y, "linear", {x, w, b},
-                      [s, x = x.detach(), w = w.detach()](const Tensor& gy, std::vector<Tensor>& g) {
-                        kernels::joint_linear_backward(s, x.data(), w.data(), gy.data(), grad_ptr(g, 0),
-                                                       grad_ptr(g, 1), grad_ptr(g, 2));
+  return core::record(y, slope ? "linear_act" : "linear", {x, w, b},
+                      [s, slope, n, x = x.detach(), w = w.detach(), y = y.detach()](const Tensor& gy, std::vector<Tensor>& g) {
+                        const float* grad = gy.data();
+                        Buffer da;
+                        if (slope) {  // through the activation, read from its output (slope ≥ 0)
+                          da = buffer(size_t(n));
+                          const float a = *slope;
+                          for (int64_t i = 0; i < n; ++i) da[i] = y.data()[i] > 0 ? grad[i] : a * grad[i];
+                          grad = da.get();
+                        }
+                        kernels::joint_linear_backward(s, x.data(), w.data(), grad, grad_ptr(g, 0), grad_ptr(g, 1),
+                                                       grad_ptr(g, 2));
                       });
 }
 

@@ -8,6 +8,7 @@
 namespace dancenet::model {
 
 Tensor Linear::operator()(const Tensor& x) const { return ops::linear(x, weight, bias); }
+Tensor Linear::operator()(const Tensor& x, float act_slope) const { return ops::linear(x, weight, bias, act_slope); }
 Tensor JointLinear::operator()(const Tensor& x) const { return ops::joint_linear(x, weight, bias); }
 Tensor Norm::operator()(const Tensor& x) const { return ops::layer_norm(x, weight, bias, eps); }
 

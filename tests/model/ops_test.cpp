@@ -33,6 +33,10 @@ TEST(ModelOps, LinearLayers) {
         {randn(rng, {5, 4}), randn(rng, {3, 6, 4}), randn(rng, {3, 6})});
   check("linear", [](const auto& in) { return ops::linear(in[0], in[1], in[2]); },
         {randn(rng, {2, 3, 4}), randn(rng, {5, 4}), randn(rng, {5})});
+  check("linear + leaky relu", [](const auto& in) { return ops::linear(in[0], in[1], in[2], 0.2f); },
+        {randn(rng, {2, 3, 4}), randn(rng, {5, 4}), randn(rng, {5})}, 2e-2);
+  check("linear + relu", [](const auto& in) { return ops::linear(in[0], in[1], in[2], 0.0f); },
+        {randn(rng, {2, 3, 4}), randn(rng, {5, 4}), randn(rng, {5})}, 2e-2);
 }
 
 TEST(ModelOps, LayerNorms) {

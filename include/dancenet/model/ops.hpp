@@ -12,6 +12,7 @@
 #include "dancenet/core/tensor.hpp"
 #include "dancenet/model/kernels.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace dancenet::model::ops {
@@ -22,7 +23,8 @@ using core::Tensor;
 // shape [N, in], every joint reads the same input (the memory projection).
 Tensor joint_linear(const Tensor& x, const Tensor& w, const Tensor& b);
 // Ordinary linear layer over the last dim: x [..., in], W [out, in], b [out] → [..., out].
-Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b);
+// With `slope`, the LeakyReLU (slope 0: ReLU) is fused in: y = act(x·Wᵀ + b).
+Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b, std::optional<float> slope = std::nullopt);
 // Layer norm over the last dim. gamma/beta [D] (any x [..., D]) or [J, D] (x [J, N, D]).
 Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, float eps);
 // Fused LLA (see kernels::lla_forward): q [J, B·Lq, D], k, v [J, B·Lk, D], kernel [J, 2R+1].

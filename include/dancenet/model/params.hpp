@@ -24,6 +24,7 @@ using core::Tensor;
 struct Linear {  // weight [out, in], bias [out]
   Tensor weight, bias;
   Tensor operator()(const Tensor& x) const;
+  Tensor operator()(const Tensor& x, float act_slope) const;  // fused LeakyReLU (0: ReLU)
 };
 struct JointLinear {  // weight [J, out, in], bias [J, out]
   Tensor weight, bias;
