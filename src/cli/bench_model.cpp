@@ -19,10 +19,15 @@
 
 #include <unistd.h>
 
+#include <time.h>
+
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -33,6 +38,35 @@ namespace fs = std::filesystem;
 using core::Tensor;
 
 constexpr int kBatch = 8, kLen = 64, kGenLen = 360;
+
+// Wall and CPU time of `work`, after one warm-up call: median and minimum over `repeats`.
+// The machine may be shared: the minimum and the CPU time (this process only, one thread)
+// are less disturbed by other processes than the median wall time.
+struct Timing {
+  double median_ms = 0, min_ms = 0, cpu_median_ms = 0;
+};
+
+Timing time_runs(int repeats, const std::function<void()>& work) {
+  auto cpu_ms = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+  };
+  work();
+  std::vector<double> wall, cpu;
+  for (int i = 0; i < repeats; ++i) {
+    const double c0 = cpu_ms();
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(cpu_ms() - c0);
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  return {median(wall), *std::min_element(wall.begin(), wall.end()), median(cpu)};
+}
 
 std::string config_path(const BenchOptions& o) {
   return o.config.empty() ? std::string(DANCENET_SOURCE_DIR) + "/configs/small.json" : o.config;
@@ -133,7 +167,10 @@ BenchResult bench_train_step(const BenchOptions& o) {
   core::Rng rng(1);
   const train::Batch batch = random_batch(cfg, 1, kBatch, kLen, rng);
   BenchResult r;
-  r.cpp_ms = time_median_ms(o.repeats, [&] { train::train_step(m, opt_g, opt_d, batch); });
+  const Timing t = time_runs(o.repeats, [&] { train::train_step(m, opt_g, opt_d, batch); });
+  r.cpp_ms = t.median_ms;
+  r.details["cpp_min_ms"] = t.min_ms;
+  r.details["cpp_cpu_ms"] = t.cpu_median_ms;
   r.details["stage"] = 1;
   r.details["batch"] = kBatch;
   r.details["len"] = kLen;
@@ -145,6 +182,9 @@ BenchResult bench_train_step(const BenchOptions& o) {
     const std::string args = "--steps " + std::to_string(o.repeats) + " --warmup 1 --gen-len 4 --gen-reps 1";
     if (auto j = run_reference(*ref, path, 1, args)) {
       r.reference_ms = (*j)["train_iter_ms"]["median"].get<double>();
+      const double ref_min = (*j)["train_iter_ms"]["min"].get<double>();
+      r.details["reference_min_ms"] = ref_min;
+      r.details["ratio_min"] = t.min_ms / ref_min;
       const double flops = (*j)["flops"]["iter_est"].get<double>();
       r.details["gflop_per_iter_est"] = flops / 1e9;
       r.details["cpp_gflops_per_s"] = flops / (r.cpp_ms * 1e6);
@@ -165,7 +205,7 @@ BenchResult bench_generate(const BenchOptions& o) {
   const Tensor keys = rng.normal({1, kGenLen + 1, cfg.joints, 7}, 0.0f, 0.5f);
   BenchResult r;
   double ms1 = 0, ms2 = 0;
-  r.cpp_ms = time_median_ms(o.repeats, [&] {
+  const Timing t = time_runs(o.repeats, [&] {
     auto t0 = std::chrono::steady_clock::now();
     model::generate(s1, music1, start);
     auto t1 = std::chrono::steady_clock::now();
@@ -173,6 +213,9 @@ BenchResult bench_generate(const BenchOptions& o) {
     ms1 = std::chrono::duration<double, std::milli>(t1 - t0).count();
     ms2 = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   });
+  r.cpp_ms = t.median_ms;
+  r.details["cpp_min_ms"] = t.min_ms;
+  r.details["cpp_cpu_ms"] = t.cpu_median_ms;
   r.details["steps"] = kGenLen;
   r.details["cpp_stage1_ms"] = ms1;
   r.details["cpp_stage2_ms"] = ms2;
@@ -187,6 +230,9 @@ BenchResult bench_generate(const BenchOptions& o) {
       const double a = (*j1)["generate"]["total_ms"]["median"].get<double>();
       const double b = (*j2)["generate"]["total_ms"]["median"].get<double>();
       r.reference_ms = a + b;
+      const double ref_min = (*j1)["generate"]["total_ms"]["min"].get<double>() + (*j2)["generate"]["total_ms"]["min"].get<double>();
+      r.details["reference_min_ms"] = ref_min;
+      r.details["ratio_min"] = t.min_ms / ref_min;
       r.details["reference_stage1_ms"] = a;
       r.details["reference_stage2_ms"] = b;
     }
