@@ -1,6 +1,7 @@
 // The Tensor handle: construction, accessors, views (reshape, slice), detach/clone.
 #include "dancenet/core/tensor.hpp"
 
+#include "allocator.hpp"
 #include "tensor_impl.hpp"
 
 #include <cstdlib>
@@ -34,19 +35,16 @@ int normalize_axis(int axis, const Shape& shape, const char* what) {
   const int nd = static_cast<int>(shape.size());
   const int a = axis < 0 ? axis + nd : axis;
   if (a < 0 || a >= nd)
-    throw std::invalid_argument(std::string(what) + ": axis " + std::to_string(axis) +
-                                " out of range for shape " + shape_str(shape));
+    throw std::invalid_argument(std::string(what) + ": axis " + std::to_string(axis) + " out of range for shape " +
+                                shape_str(shape));
   return a;
 }
 
 Storage::Storage(int64_t n) : size(n) {
-  // Round up to a whole cache line: aligned_alloc wants a multiple of the alignment.
-  const size_t bytes = ((static_cast<size_t>(n) * sizeof(float) + 63) / 64) * 64;
-  ptr = static_cast<float*>(std::aligned_alloc(64, bytes ? bytes : 64));
-  if (!ptr) throw std::bad_alloc();
+  ptr = static_cast<float*>(storage_alloc(static_cast<size_t>(n) * sizeof(float)));
 }
 
-Storage::~Storage() { std::free(ptr); }
+Storage::~Storage() { storage_free(ptr, static_cast<size_t>(size) * sizeof(float)); }
 
 std::shared_ptr<TensorImpl> make_impl(const Shape& shape) {
   auto impl = std::make_shared<TensorImpl>();
@@ -95,8 +93,8 @@ Tensor Tensor::scalar(float value) { return full({}, value); }
 Tensor Tensor::from_vector(std::vector<float> values, const Shape& shape) {
   const int64_t n = shape_numel(shape);
   if (static_cast<int64_t>(values.size()) != n)
-    throw std::invalid_argument("Tensor::from_vector: " + std::to_string(values.size()) +
-                                " values for shape " + shape_str(shape));
+    throw std::invalid_argument("Tensor::from_vector: " + std::to_string(values.size()) + " values for shape " +
+                                shape_str(shape));
   Tensor t = empty(shape);
   std::memcpy(t.data(), values.data(), sizeof(float) * n);
   return t;
@@ -111,8 +109,7 @@ const float* Tensor::data() const { return need(impl_, "data()").data; }
 
 float Tensor::item() const {
   if (numel() != 1)
-    throw std::invalid_argument("Tensor::item: tensor of shape " + shape_str(shape()) +
-                                " is not a single value");
+    throw std::invalid_argument("Tensor::item: tensor of shape " + shape_str(shape()) + " is not a single value");
   return impl_->data[0];
 }
 
@@ -127,7 +124,8 @@ Tensor& Tensor::requires_grad_(bool on) {
   TensorImpl& t = need(impl_, "requires_grad_()");
   if (t.node)
     throw std::logic_error(std::string("Tensor::requires_grad_: only leaves can change it; this "
-                                       "tensor comes from op '") + t.node->op + "'");
+                                       "tensor comes from op '") +
+                           t.node->op + "'");
   t.requires_grad = on;
   return *this;
 }
@@ -169,13 +167,12 @@ Tensor Tensor::reshape(const Shape& shape_in) const {
   }
   if (infer >= 0) {
     if (known == 0 || t.numel % known != 0)
-      throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " to " +
-                                  shape_str(shape_in));
+      throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " to " + shape_str(shape_in));
     shape[infer] = t.numel / known;
   }
   if (shape_numel(shape) != t.numel)
-    throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " (" +
-                                std::to_string(t.numel) + " values) to " + shape_str(shape_in));
+    throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " (" + std::to_string(t.numel) +
+                                " values) to " + shape_str(shape_in));
   Tensor out(make_view_impl(t, t.data, shape));
   if (!needs_grad({this})) return out;
   // d in = d out, read in the input's shape (same values, same order).
