@@ -47,6 +47,9 @@ Tensor Encoder::forward(const Tensor& music, const std::vector<int>& lengths) co
     throw std::runtime_error("encoder: music features " + core::shape_str(music.shape()) + " are not [B, L, " +
                              std::to_string(in_dim_) + "]");
   const int B = int(music.dim(0)), L = int(music.dim(1));
+  if (B == 0 || L == 0) throw std::runtime_error("encoder: empty music features " + core::shape_str(music.shape()));
+  for (int64_t i = 0, n = music.numel(); i < n; ++i)
+    if (!std::isfinite(music.data()[i])) throw std::runtime_error("encoder: music features hold NaN or Inf");
   const std::vector<float> pe = sinusoidal_positions(L, d_);
   Tensor pos = Tensor::empty({B, L, d_});
   for (int b = 0; b < B; ++b) std::copy(pe.begin(), pe.end(), pos.data() + size_t(b) * L * d_);

@@ -5,6 +5,7 @@
 #include "dancenet/core/autograd.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -109,6 +110,9 @@ Generated generate(const StageModel& model, const Tensor& music, const Tensor& s
   if (start.shape() != want)
     throw std::runtime_error(std::string("generate: ") + (s1 ? "start pose " : "key poses ") +
                              core::shape_str(start.shape()) + " should be " + core::shape_str(want));
+  for (int64_t i = 0, n = start.numel(); i < n; ++i)
+    if (!std::isfinite(start.data()[i]))
+      throw std::runtime_error(std::string("generate: ") + (s1 ? "start pose" : "key poses") + " hold NaN or Inf");
   if (!s1 && din != dout + 14) throw std::runtime_error("generate: stage-2 decoder input must be out + 14");
   IncrementalDecoder inc(dec, dec.project_memory(model.encoder.forward(music)), B);
   Generated g{Tensor::empty({B, L, J, dout}), Tensor::empty({B, L, J, din})};

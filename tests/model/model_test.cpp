@@ -149,6 +149,9 @@ TEST(Generate, RejectsWrongStartShapes) {
   EXPECT_THROW(generate(m, Tensor::zeros({1, 5, 52}), Tensor::zeros({1, 24, 6})), std::runtime_error);
   StageModel m2(config("tiny"), 2);
   EXPECT_THROW(generate(m2, Tensor::zeros({1, 5, 208}), Tensor::zeros({1, 5, 24, 7})), std::runtime_error);
+  EXPECT_THROW(generate(m, Tensor::full({1, 5, 52}, NAN), Tensor::zeros({1, 24, 7})), std::runtime_error);
+  EXPECT_THROW(generate(m, Tensor::zeros({1, 5, 52}), Tensor::full({1, 24, 7}, INFINITY)), std::runtime_error);
+  EXPECT_THROW(generate(m, Tensor::zeros({1, 0, 52}), Tensor::zeros({1, 24, 7})), std::runtime_error);
 }
 
 TEST(StageModel, EndToEndFiniteDifferencesOnAFewParameters) {
