@@ -1,0 +1,183 @@
+// The cache round-trips every array exactly, and truncated, corrupt or foreign files are
+// reported with the file's name instead of being read out of bounds.
+#include "dancenet/data/cache.hpp"
+#include "dancenet/data/stats.hpp"
+#include "data/fake_song.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace dancenet::data {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::fake_song;
+
+std::string temp_path(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("dancenet_cache_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+CacheContents fake_contents() {
+  CacheContents c;
+  c.window_spec = {8, 4};
+  for (int i = 0; i < 3; ++i) {
+    c.songs.push_back(fake_song(i, 10 + 5 * i));
+    c.splits.push_back(i == 1 ? Split::kTest : Split::kTrain);
+    for (const Window& w : song_windows(i, c.songs.back().num_beats(), c.window_spec)) c.windows.push_back(w);
+  }
+  c.songs[2].true_beats.clear();
+  StatsAccumulator b(kFeatureDim), iv(4 * kFeatureDim), p(kPoseDim), cu(kCurveDim);
+  for (const auto& s : c.songs) {
+    b.add(s.beat_features.data(), s.num_beats());
+    iv.add(s.interval_features.data(), s.num_beats() - 1);
+    p.add(s.key_poses.data(), s.num_beats());
+    cu.add(s.curves.data(), s.num_beats() - 1);
+  }
+  c.beat_stats = b.finish();
+  c.interval_stats = iv.finish();
+  c.pose_stats = p.finish();
+  c.curve_stats = cu.finish();
+  c.summary = {{"pairs", 4}, {"skipped", 1}};
+  return c;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), bytes.size());
+}
+
+TEST(Cache, RoundTripsEveryArrayExactly) {
+  const CacheContents c = fake_contents();
+  const std::string path = temp_path("round.cache");
+  write_cache(path, c);
+  const Cache cache = Cache::open(path);
+  ASSERT_EQ(cache.num_songs(), 3);
+  EXPECT_EQ(cache.subwindows(), 4);
+  EXPECT_EQ(cache.windows(), c.windows);
+  EXPECT_EQ(cache.window_spec().beats, 8);
+  EXPECT_EQ(cache.window_spec().hop, 4);
+  EXPECT_EQ(cache.summary().at("skipped"), 1);
+  for (int i = 0; i < 3; ++i) {
+    const SongData d = cache.song_data(i);
+    const SongData& s = c.songs[i];
+    EXPECT_EQ(d.name, s.name);
+    EXPECT_EQ(d.style, s.style);
+    EXPECT_EQ(d.music, s.music);
+    EXPECT_EQ(d.beats, s.beats);
+    EXPECT_EQ(d.true_beats, s.true_beats);
+    EXPECT_EQ(d.beat_features, s.beat_features);
+    EXPECT_EQ(d.key_poses, s.key_poses);
+    EXPECT_EQ(d.interval_features, s.interval_features);
+    EXPECT_EQ(d.curves, s.curves);
+    EXPECT_EQ(d.start_pose, s.start_pose);
+    EXPECT_EQ(cache.song(i).split, c.splits[i]);
+    EXPECT_EQ(cache.song(i).intervals, s.num_beats() - 1);
+  }
+  EXPECT_EQ(cache.stats("curves").mean, c.curve_stats.mean);
+  EXPECT_EQ(cache.stats("beat_features").std, c.beat_stats.std);
+  EXPECT_THROW(cache.song(3), std::runtime_error);
+}
+
+TEST(Cache, PartFileWithoutStatsSaysSo) {
+  CacheContents c;
+  c.songs.push_back(fake_song(0, 5));
+  c.splits.push_back(Split::kTrain);
+  const std::string path = temp_path("part.cache");
+  write_cache(path, c);
+  const Cache cache = Cache::open(path);
+  EXPECT_EQ(cache.song_data(0).curves, c.songs[0].curves);
+  EXPECT_THROW(cache.stats("key_poses"), std::runtime_error);
+}
+
+TEST(Cache, WriterRejectsInconsistentSongs) {
+  CacheContents c = fake_contents();
+  c.songs[1].curves.pop_back();
+  EXPECT_THROW(write_cache(temp_path("bad.cache"), c), std::runtime_error);
+  c = fake_contents();
+  c.songs[0].beats[3] = c.songs[0].beats[2];
+  EXPECT_THROW(write_cache(temp_path("bad.cache"), c), std::runtime_error);
+  c = fake_contents();
+  c.windows.push_back({0, 5, 8});  // beyond song 0's 10 beats
+  EXPECT_THROW(write_cache(temp_path("bad.cache"), c), std::runtime_error);
+  EXPECT_FALSE(fs::exists(temp_path("bad.cache")));  // nothing half-written
+}
+
+void expect_error_naming(const std::string& path, const std::string& what) {
+  try {
+    Cache::open(path);
+    FAIL() << "opened a broken cache: " << what;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(Cache, ReportsMissingEmptyTruncatedForeignAndCorruptFiles) {
+  const std::string good = temp_path("good.cache"), bad = temp_path("broken.cache");
+  write_cache(good, fake_contents());
+  const std::string bytes = read_bytes(good);
+  expect_error_naming(temp_path("absent.cache"), "cannot open");
+  write_bytes(bad, "");
+  expect_error_naming(bad, "too short");
+  write_bytes(bad, bytes.substr(0, bytes.size() - 100));
+  expect_error_naming(bad, "truncated");
+  std::string foreign = bytes;
+  foreign.replace(0, 4, "RIFF");
+  write_bytes(bad, foreign);
+  expect_error_naming(bad, "bad magic");
+  std::string v = bytes;
+  v[8] = 9;
+  write_bytes(bad, v);
+  expect_error_naming(bad, "version 9");
+  std::string flipped = bytes;
+  flipped[bytes.size() - 7] ^= 0x10;
+  write_bytes(bad, flipped);
+  expect_error_naming(bad, "checksum");
+  std::string header = bytes;
+  header[45] = '#';
+  write_bytes(bad, header);
+  expect_error_naming(bad, "corrupt cache header");
+}
+
+TEST(Cache, RandomMutationsNeverCrash) {
+  const std::string good = temp_path("fuzz_src.cache"), bad = temp_path("fuzz.cache");
+  write_cache(good, fake_contents());
+  const std::string bytes = read_bytes(good);
+  // The data section is checksummed, so mutate where the parser works: the prelude and header.
+  const size_t header_end = 40 + *reinterpret_cast<const uint64_t*>(bytes.data() + 16);
+  std::mt19937 rng(7);
+  int opened = 0;
+  for (int iter = 0; iter < 300; ++iter) {
+    std::string m = bytes;
+    const int edits = 1 + rng() % 4;
+    for (int e = 0; e < edits; ++e) {
+      const size_t at = rng() % header_end;
+      m[at] = static_cast<char>(rng() % 3 == 0 ? "0123456789"[rng() % 10] : rng() % 256);
+    }
+    if (rng() % 5 == 0) m.resize(rng() % m.size());
+    write_bytes(bad, m);
+    try {
+      const Cache c = Cache::open(bad);
+      // Whatever opened must be readable in full without leaving the mapping.
+      for (int s = 0; s < c.num_songs(); ++s) {
+        const SongData d = c.song_data(s);
+        EXPECT_GE(d.num_beats(), 2);
+      }
+      ++opened;
+    } catch (const std::runtime_error&) {
+    }
+  }
+  EXPECT_LT(opened, 300);
+}
+
+}  // namespace
+}  // namespace dancenet::data
