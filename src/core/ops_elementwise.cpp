@@ -24,6 +24,14 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
     parallel_chunks(bc.numel, [&](int64_t s, int64_t e) {
       for (int64_t i = s; i < e; ++i) po[i] = f(pa[i], pb[i]);
     });
+  } else if (const int64_t p = bc.b_period) {
+    parallel_for(bc.numel / p, p, [&](int64_t r) {
+      for (int64_t i = 0, o = r * p; i < p; ++i, ++o) po[o] = f(pa[o], pb[i]);
+    });
+  } else if (const int64_t p = bc.a_period) {
+    parallel_for(bc.numel / p, p, [&](int64_t r) {
+      for (int64_t i = 0, o = r * p; i < p; ++i, ++o) po[o] = f(pa[i], pb[o]);
+    });
   } else {
     for_each_broadcast(bc, [&](int64_t o, int64_t ia, int64_t ib) { po[o] = f(pa[ia], pb[ib]); });
   }
@@ -42,6 +50,25 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
         if (gb)
           for (int64_t i = s; i < e; ++i) gb[i] += pg[i] * db(pa[i], pb[i], py[i]);
       });
+    } else if (bc.a_period || bc.b_period) {
+      // The full-shape operand's gradient in parallel; the periodic one's summed over rows
+      // serially (fixed order).
+      const bool b_periodic = bc.b_period != 0;
+      const int64_t p = b_periodic ? bc.b_period : bc.a_period;
+      const int64_t rows = bc.numel / p;
+      float* gfull = b_periodic ? ga : gb;
+      float* gpart = b_periodic ? gb : ga;
+      auto d_at = [&](bool wrt_a, int64_t o, int64_t i) {
+        const float x = b_periodic ? pa[o] : pa[i], z = b_periodic ? pb[i] : pb[o];
+        return wrt_a ? da(x, z, py[o]) : db(x, z, py[o]);
+      };
+      if (gfull)
+        parallel_for(rows, p, [&](int64_t r) {
+          for (int64_t i = 0, o = r * p; i < p; ++i, ++o) gfull[o] += pg[o] * d_at(b_periodic, o, i);
+        });
+      if (gpart)
+        for (int64_t r = 0; r < rows; ++r)
+          for (int64_t i = 0, o = r * p; i < p; ++i, ++o) gpart[i] += pg[o] * d_at(!b_periodic, o, i);
     } else {  // serial: broadcast operands sum many outputs into one gradient element
       for_each_broadcast(bc, [&](int64_t o, int64_t ia, int64_t ib) {
         if (ga) ga[ia] += pg[o] * da(pa[ia], pb[ib], py[o]);
@@ -52,15 +79,13 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
 }
 
 // ---- unary -----------------------------------------------------------------------------
-// F(x) → y; D(x, y) → dy/dx.
+// F(x, y, n) writes y[i] = f(x[i]) for a chunk; D(x, y) → dy/dx per element.
 template <class F, class D>
 Tensor unary(const Tensor& a, const char* name, F f, D d) {
   Tensor out = Tensor::empty(a.shape());
   const float* pa = a.data();
   float* po = out.data();
-  parallel_chunks(a.numel(), [&](int64_t s, int64_t e) {
-    for (int64_t i = s; i < e; ++i) po[i] = f(pa[i]);
-  });
+  parallel_chunks(a.numel(), [&](int64_t s, int64_t e) { f(pa + s, po + s, e - s); });
   if (!needs_grad({&a})) return out;
   return record(out, name, {a}, [a, y = out.detach(), d](const Tensor& g, std::vector<Tensor>& grads) {
     const float* px = a.data();
@@ -72,6 +97,16 @@ Tensor unary(const Tensor& a, const char* name, F f, D d) {
     });
   });
 }
+
+// A chunk kernel from a scalar function (the compiler vectorises the simple ones).
+template <class S>
+auto each(S fn) {
+  return [fn](const float* x, float* y, int64_t n) {
+    for (int64_t i = 0; i < n; ++i) y[i] = fn(x[i]);
+  };
+}
+using ArrMap = Eigen::Map<Eigen::ArrayXf>;
+using CArrMap = Eigen::Map<const Eigen::ArrayXf>;
 
 constexpr float kInvSqrt2 = 0.70710678118654752f;
 constexpr float kInvSqrt2Pi = 0.39894228040143268f;
@@ -99,41 +134,41 @@ Tensor div(const Tensor& a, const Tensor& b) {
 
 // Scalar ops: x → x + s, x * s, x ^ p (same shape).
 Tensor add_scalar(const Tensor& a, float s) {
-  return unary(a, "add_scalar", [s](float x) { return x + s; }, [](float, float) { return 1.0f; });
+  return unary(a, "add_scalar", each([s](float x) { return x + s; }), [](float, float) { return 1.0f; });
 }
 Tensor mul_scalar(const Tensor& a, float s) {
-  return unary(a, "mul_scalar", [s](float x) { return x * s; }, [s](float, float) { return s; });
+  return unary(a, "mul_scalar", each([s](float x) { return x * s; }), [s](float, float) { return s; });
 }
 Tensor pow_scalar(const Tensor& a, float p) {
-  return unary(a, "pow_scalar", [p](float x) { return std::pow(x, p); },
+  return unary(a, "pow_scalar", each([p](float x) { return std::pow(x, p); }),
                [p](float x, float) { return p * std::pow(x, p - 1.0f); });
 }
 
 // Activations (same shape).
 Tensor exp(const Tensor& a) {
-  return unary(a, "exp", [](float x) { return std::exp(x); }, [](float, float y) { return y; });
+  return unary(a, "exp", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).exp(); }, [](float, float y) { return y; });
 }
 Tensor log(const Tensor& a) {
-  return unary(a, "log", [](float x) { return std::log(x); }, [](float x, float) { return 1.0f / x; });
+  return unary(a, "log", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).log(); }, [](float x, float) { return 1.0f / x; });
 }
 Tensor tanh(const Tensor& a) {
-  return unary(a, "tanh", [](float x) { return std::tanh(x); }, [](float, float y) { return 1.0f - y * y; });
+  return unary(a, "tanh", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).tanh(); }, [](float, float y) { return 1.0f - y * y; });
 }
 Tensor sigmoid(const Tensor& a) {
-  return unary(a, "sigmoid", [](float x) { return 1.0f / (1.0f + std::exp(-x)); },
+  return unary(a, "sigmoid", [](const float* x, float* y, int64_t n) { ArrMap(y, n) = CArrMap(x, n).logistic(); },
                [](float, float y) { return y * (1.0f - y); });
 }
 Tensor relu(const Tensor& a) {
-  return unary(a, "relu", [](float x) { return x > 0.0f ? x : 0.0f; },
+  return unary(a, "relu", each([](float x) { return x > 0.0f ? x : 0.0f; }),
                [](float x, float) { return x > 0.0f ? 1.0f : 0.0f; });
 }
 Tensor leaky_relu(const Tensor& a, float slope) {
-  return unary(a, "leaky_relu", [slope](float x) { return x > 0.0f ? x : slope * x; },
+  return unary(a, "leaky_relu", each([slope](float x) { return x > 0.0f ? x : slope * x; }),
                [slope](float x, float) { return x > 0.0f ? 1.0f : slope; });
 }
 // gelu(x) = x Φ(x); d/dx = Φ(x) + x φ(x).
 Tensor gelu(const Tensor& a) {
-  return unary(a, "gelu", [](float x) { return 0.5f * x * (1.0f + std::erf(x * kInvSqrt2)); },
+  return unary(a, "gelu", each([](float x) { return 0.5f * x * (1.0f + std::erf(x * kInvSqrt2)); }),
                [](float x, float) {
                  return 0.5f * (1.0f + std::erf(x * kInvSqrt2)) + x * kInvSqrt2Pi * std::exp(-0.5f * x * x);
                });
