@@ -61,6 +61,7 @@ void Progress::update(long done, const std::string& detail) {
   } else {
     if (since < line_interval_s_) return;
     std::fprintf(stream_, "%s\n", render(done, detail, false).c_str());
+    last_line_done_ = done;
   }
   std::fflush(stream_);
   last_draw_ = now;
@@ -71,7 +72,7 @@ void Progress::finish(const std::string& detail) {
   if (mode_ == Mode::kSilent) return;
   if (mode_ == Mode::kBar)
     std::fprintf(stream_, "\r\033[K%s\n", render(total_, detail, true).c_str());
-  else
+  else if (last_line_done_ != total_)
     std::fprintf(stream_, "%s\n", render(total_, detail, false).c_str());
   std::fflush(stream_);
 }

@@ -11,7 +11,7 @@ namespace dancenet::train {
 
 using namespace dancenet::data;
 
-float Batch::valid_fraction() const {
+float WindowBatch::valid_fraction() const {
   if (mask.empty()) return 0.0f;
   double s = 0;
   for (float m : mask) s += m;
@@ -29,12 +29,12 @@ std::vector<Window> split_windows(const Cache& cache, Split split) {
   return out;
 }
 
-Batch make_batch(const Cache& cache, const FeatureNorm& norm, int stage, const std::vector<Window>& windows,
+WindowBatch make_batch(const Cache& cache, const FeatureNorm& norm, int stage, const std::vector<Window>& windows,
                  std::span<const int> indices) {
   if (stage != 1 && stage != 2) throw std::runtime_error("stage must be 1 or 2");
   if (indices.empty()) throw std::runtime_error("a batch needs at least one window");
   const int L = cache.window_spec().beats;
-  Batch b;
+  WindowBatch b;
   b.stage = stage;
   b.batch = static_cast<int>(indices.size());
   b.length = stage == 1 ? L : L - 1;

@@ -18,13 +18,6 @@ namespace dancenet::train {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-float learning_rate(const LoopOptions& o, long step) {
-  float lr = o.lr;
-  for (long m : o.milestones)
-    if (step >= m) lr *= o.gamma;
-  return lr;
-}
-
 RunFiles::RunFiles(const std::string& rundir)
     : dir(rundir),
       checkpoint((fs::path(rundir) / "checkpoint.safetensors").string()),
@@ -119,7 +112,7 @@ json TrainingRun::validate(int stage, Trainee& trainee, const ExtraValidation& e
   for (size_t i = 0; i < windows.size(); i += opt_.batch_size) {
     std::vector<int> idx(std::min<size_t>(opt_.batch_size, windows.size() - i));
     std::iota(idx.begin(), idx.end(), static_cast<int>(i));
-    const Batch b = make_batch(cache_, norm, stage, windows, idx);
+    const WindowBatch b = make_batch(cache_, norm, stage, windows, idx);
     const int per = data::kJoints * b.out_dim;
     double valid = 0;
     for (size_t r = 0; r < b.mask.size(); ++r) {
@@ -145,14 +138,14 @@ void TrainingRun::train_stage(int stage, Trainee& trainee, const ExtraValidation
   data::Progress progress("train stage " + std::to_string(stage), opt_.steps, stderr, opt_.progress,
                           opt_.line_interval_s);
   progress.rebase(first);
-  StepLosses sum;
+  Losses sum;
   int in_sum = 0;
   char detail[160] = "";
   for (long step = first; step < opt_.steps; ++step) {
     const std::vector<int> idx = order.batch_at(step);
-    const Batch batch = make_batch(cache_, norm, stage, windows, idx);
-    const float lr = learning_rate(opt_, step);
-    const StepLosses l = trainee.step(batch, lr);
+    const WindowBatch batch = make_batch(cache_, norm, stage, windows, idx);
+    const float lr = static_cast<float>(opt_.schedule.lr_at(step));
+    const Losses l = trainee.step(batch, lr);
     if (!std::isfinite(l.loss_g) || !std::isfinite(l.loss_d) || !std::isfinite(l.loss_rec)) {
       progress.finish(detail);
       const bool saved = std::filesystem::exists(files_.checkpoint);

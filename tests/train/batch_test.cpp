@@ -15,7 +15,7 @@ namespace {
 
 using namespace dancenet::data;
 
-TEST(Batch, StageOneRowsMasksAndStartPoses) {
+TEST(WindowBatch, StageOneRowsMasksAndStartPoses) {
   const Cache cache = Cache::open(testing::fake_cache(testing::temp_dir("batch1")));
   const FeatureNorm norm = FeatureNorm::from_cache(cache);
   const std::vector<Window>& w = cache.windows();
@@ -28,7 +28,7 @@ TEST(Batch, StageOneRowsMasksAndStartPoses) {
   ASSERT_GE(mid, 0);
   ASSERT_GE(shortw, 0);
   const std::vector<int> idx{mid, shortw};
-  const Batch b = make_batch(cache, norm, 1, w, idx);
+  const WindowBatch b = make_batch(cache, norm, 1, w, idx);
   EXPECT_EQ(b.batch, 2);
   EXPECT_EQ(b.length, 8);
   EXPECT_EQ(b.in_dim, 52);
@@ -52,12 +52,12 @@ TEST(Batch, StageOneRowsMasksAndStartPoses) {
   EXPECT_NEAR(b.valid_fraction(), (8 + sh.beats) / 16.0, 1e-6);
 }
 
-TEST(Batch, StageTwoIntervalsAndKeyPosesAtBothEnds) {
+TEST(WindowBatch, StageTwoIntervalsAndKeyPosesAtBothEnds) {
   const Cache cache = Cache::open(testing::fake_cache(testing::temp_dir("batch2")));
   const FeatureNorm norm = FeatureNorm::from_cache(cache);
   const std::vector<Window>& w = cache.windows();
   const std::vector<int> idx{1};
-  const Batch b = make_batch(cache, norm, 2, w, idx);
+  const WindowBatch b = make_batch(cache, norm, 2, w, idx);
   EXPECT_EQ(b.length, 7);
   EXPECT_EQ(b.in_dim, 4 * 52);
   EXPECT_EQ(b.out_dim, 56);
@@ -68,7 +68,7 @@ TEST(Batch, StageTwoIntervalsAndKeyPosesAtBothEnds) {
   EXPECT_TRUE(b.start_pose.empty());
 }
 
-TEST(Batch, SplitWindowsFollowTheSongSplit) {
+TEST(WindowBatch, SplitWindowsFollowTheSongSplit) {
   const Cache cache = Cache::open(testing::fake_cache(testing::temp_dir("batch3")));
   const auto train = split_windows(cache, Split::kTrain), test = split_windows(cache, Split::kTest);
   EXPECT_EQ(train.size() + test.size(), cache.windows().size());

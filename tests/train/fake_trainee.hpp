@@ -20,7 +20,7 @@ class FakeTrainee : public Trainee {
   long nan_at = -1;  // return a NaN loss at this call (0-based), for the guard test
   long calls = 0;
 
-  StepLosses step(const Batch& b, float lr) override {
+  Losses step(const WindowBatch& b, float lr) override {
     if (calls++ == nan_at) return {std::numeric_limits<double>::quiet_NaN(), 0, 0};
     std::vector<float> grad(w_.size(), 0.0f);
     const double rec = loss(b, &grad);
@@ -34,7 +34,7 @@ class FakeTrainee : public Trainee {
     }
     return {1.0 + 10 * rec, 1.4 - 0.01 * t_ / (1 + t_), rec};
   }
-  double reconstruction_error(const Batch& b) override { return loss(b, nullptr); }
+  double reconstruction_error(const WindowBatch& b) override { return loss(b, nullptr); }
   State state() const override {
     const std::string p = "s" + std::to_string(stage_) + ".fake.";
     return {{p + "w", {{in_, out_}, w_}}, {p + "adam_m", {{in_, out_}, m_}},
@@ -53,7 +53,7 @@ class FakeTrainee : public Trainee {
 
  private:
   // Masked mean squared error of music·W against the targets, with its gradient.
-  double loss(const Batch& b, std::vector<float>* grad) const {
+  double loss(const WindowBatch& b, std::vector<float>* grad) const {
     if (b.in_dim != in_ || b.out_dim * 24 != out_) throw std::runtime_error("fake trainee: batch shape mismatch");
     double sum = 0, n = 0;
     for (size_t r = 0; r < b.mask.size(); ++r) {

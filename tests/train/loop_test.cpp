@@ -27,8 +27,7 @@ LoopOptions quiet(long steps) {
   o.log_every = 5;
   o.validate_every = 10;
   o.checkpoint_every = 10;
-  o.lr = 0.01f;
-  o.milestones = {30};
+  o.schedule = {0.01, 0.1, {30}};
   o.progress = data::Progress::Mode::kSilent;
   return o;
 }
@@ -36,17 +35,6 @@ LoopOptions quiet(long steps) {
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), {}};
-}
-
-TEST(LearningRate, StepSchedule) {
-  LoopOptions o;
-  o.lr = 1.0f;
-  o.milestones = {10, 20};
-  o.gamma = 0.5f;
-  EXPECT_FLOAT_EQ(learning_rate(o, 0), 1.0f);
-  EXPECT_FLOAT_EQ(learning_rate(o, 9), 1.0f);
-  EXPECT_FLOAT_EQ(learning_rate(o, 10), 0.5f);
-  EXPECT_FLOAT_EQ(learning_rate(o, 25), 0.25f);
 }
 
 TEST(Loop, LossFallsAndEverythingIsWritten) {

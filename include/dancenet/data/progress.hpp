@@ -36,6 +36,7 @@ class Progress {
   double line_interval_s_;
   std::chrono::steady_clock::time_point start_, last_draw_;
   bool drawn_ = false;
+  long last_line_done_ = -1;  // kLines: what the last line showed (finish() does not repeat it)
 };
 
 // "1:02:03" / "4:05" style duration for ETAs.

@@ -12,7 +12,7 @@
 
 namespace dancenet::train {
 
-struct Batch {
+struct WindowBatch {
   int stage = 1;
   int batch = 0;     // B
   int length = 0;    // T: beats (stage 1) or intervals (stage 2) per row
@@ -35,7 +35,7 @@ struct FeatureNorm {
 // Builds the batch of `windows[indices[i]]`, i = 0..B−1. Stage 1's start pose is the key
 // pose one beat before the window (the dance's first frame for a window at beat 0), i.e.
 // the right shift of the key-pose sequence continues across window boundaries.
-Batch make_batch(const data::Cache& cache, const FeatureNorm& norm, int stage,
+WindowBatch make_batch(const data::Cache& cache, const FeatureNorm& norm, int stage,
                  const std::vector<data::Window>& windows, std::span<const int> indices);
 
 // The windows of one split, in cache order.

@@ -8,6 +8,7 @@
 // one go and N/2 + resume + N/2 give bit-identical weights.
 #pragma once
 
+#include "dancenet/core/optim.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/progress.hpp"
 #include "dancenet/train/trainee.hpp"
@@ -32,15 +33,10 @@ struct LoopOptions {
   int log_every = 10;         // a metrics line every this many steps (and at the end)
   int validate_every = 200;   // validation on the test split (and at the end)
   int checkpoint_every = 200; // a checkpoint (and at the end)
-  float lr = 2e-4f;           // step schedule: lr · gamma^(milestones passed)
-  std::vector<long> milestones;
-  float gamma = 0.1f;
+  core::StepLR schedule{2e-4, 0.1, {}};  // lr · gamma^(milestones passed), per stage step
   data::Progress::Mode progress = data::Progress::Mode::kAuto;
   double line_interval_s = 10.0;  // plain progress lines: at most one per this many seconds
 };
-
-// The learning rate of 0-based step `step`.
-float learning_rate(const LoopOptions& options, long step);
 
 // Extra validation figures for a stage (e.g. beat consistency of generated key poses),
 // merged into each validation line; may be empty.

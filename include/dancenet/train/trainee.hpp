@@ -12,7 +12,7 @@
 
 namespace dancenet::train {
 
-struct StepLosses {
+struct Losses {
   double loss_g = 0;    // adversarial BCE + λ·reconstruction
   double loss_d = 0;    // discriminator BCE (real + fake)
   double loss_rec = 0;  // the reconstruction term alone (mean squared error)
@@ -33,10 +33,10 @@ class Trainee {
  public:
   virtual ~Trainee() = default;
   // One iteration at learning rate `lr`: a discriminator update, then a generator update.
-  virtual StepLosses step(const Batch& batch, float lr) = 0;
+  virtual Losses step(const WindowBatch& batch, float lr) = 0;
   // Mean squared error of the teacher-forced generator output over the unmasked entries,
   // without updating anything.
-  virtual double reconstruction_error(const Batch& batch) = 0;
+  virtual double reconstruction_error(const WindowBatch& batch) = 0;
   virtual State state() const = 0;
   // Restores a state() taken earlier (from a checkpoint); throws on a missing or
   // mis-shaped entry, naming it.

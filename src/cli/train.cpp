@@ -1,0 +1,92 @@
+// `dancenet train --config FILE --data CACHE --out RUNDIR [--stage 1|2|both] [--steps N]
+// [--resume]`: adversarial training of one or both stages on a prepared cache
+// (train/loop.hpp for the loop, train/model_trainee.hpp for the model).
+#include "cli/command.hpp"
+#include "dancenet/data/cache.hpp"
+#include "dancenet/model/config.hpp"
+#include "dancenet/train/loop.hpp"
+#include "dancenet/train/model_trainee.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace dancenet::cli {
+namespace {
+
+nlohmann::json stats_json(const data::Stats& s) { return {{"mean", s.mean}, {"std", s.std}}; }
+
+struct TrainArgs {
+  std::string config, data, out, stage = "both";
+  long steps = 1000;
+  bool resume = false;
+  int batch_size = 8, log_every = 10, validate_every = 200, checkpoint_every = 200;
+  uint64_t seed = 0;
+};
+
+int run_training(const TrainArgs& a) {
+  const model::ModelConfig cfg = model::ModelConfig::load(a.config);
+  const data::Cache cache = data::Cache::open(a.data);
+  if (cache.subwindows() != cfg.interval_subwindows)
+    throw std::runtime_error(a.data + ": cache has " + std::to_string(cache.subwindows()) +
+                             " sub-windows per interval, the config wants " + std::to_string(cfg.interval_subwindows));
+  train::LoopOptions o;
+  o.steps = a.steps;
+  o.batch_size = a.batch_size;
+  o.seed = a.seed;
+  o.log_every = a.log_every;
+  o.validate_every = a.validate_every;
+  o.checkpoint_every = a.checkpoint_every;
+  o.schedule.base_lr = cfg.optim.lr;
+  o.schedule.gamma = cfg.optim.gamma;
+  o.schedule.milestones.assign(cfg.optim.milestones.begin(), cfg.optim.milestones.end());
+  const nlohmann::json meta = {
+      {"config", cfg.json},
+      {"feature_stats",
+       {{"beat_features", stats_json(cache.stats("beat_features"))},
+        {"interval_features", stats_json(cache.stats("interval_features"))}}},
+      {"window_beats", cache.window_spec().beats},
+      {"data", a.data}};
+  std::vector<int> stages = a.stage == "1" ? std::vector<int>{1} : a.stage == "2" ? std::vector<int>{2}
+                                                                                   : std::vector<int>{1, 2};
+  std::map<int, std::unique_ptr<train::ModelTrainee>> owned;
+  std::map<int, train::Trainee*> trainees;
+  for (int s : {1, 2}) {
+    owned[s] = std::make_unique<train::ModelTrainee>(cfg, s, a.seed + s);
+    trainees[s] = owned[s].get();
+  }
+  train::TrainingRun run(a.out, cache, o, meta);
+  run.run(stages, trainees, a.resume);
+  std::printf("%s: stage 1 %ld steps, stage 2 %ld steps; metrics %s, plot %s\n", run.files().checkpoint.c_str(),
+              run.steps_done(1), run.steps_done(2), run.files().metrics.c_str(), run.files().plot.c_str());
+  return 0;
+}
+
+const Command command{
+    "train", "Train the two stages adversarially on a prepared cache", kTrain, [](CLI::App& sub) -> Runner {
+      auto a = std::make_shared<TrainArgs>();
+      sub.add_option("--config", a->config, "Model config JSON (configs/tiny.json, small.json, paper.json)")
+          ->required()
+          ->check(CLI::ExistingFile);
+      sub.add_option("--data", a->data, "Cache from `dancenet prepare`")->required();
+      sub.add_option("--out", a->out, "Run folder (checkpoint, metrics.jsonl, loss_curve.svg)")->required();
+      sub.add_option("--stage", a->stage, "Stage to train: 1, 2 or both")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"1", "2", "both"}));
+      sub.add_option("--steps", a->steps, "Target steps per stage (a resumed run continues up to it)")
+          ->capture_default_str()
+          ->check(CLI::Range(0L, 100000000L));
+      sub.add_flag("--resume", a->resume, "Continue the run in --out from its checkpoint");
+      sub.add_option("--batch-size", a->batch_size, "Windows per step")->capture_default_str()->check(CLI::Range(1, 4096));
+      sub.add_option("--seed", a->seed, "Initialisation and data-order seed")->capture_default_str();
+      sub.add_option("--log-every", a->log_every, "Steps per metrics line")->capture_default_str()->check(CLI::PositiveNumber);
+      sub.add_option("--validate-every", a->validate_every, "Steps between test-split validations")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--checkpoint-every", a->checkpoint_every, "Steps between checkpoints")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      return [a] { return run_training(*a); };
+    }};
+
+}  // namespace
+}  // namespace dancenet::cli

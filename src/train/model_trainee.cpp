@@ -1,0 +1,136 @@
+// The model behind the Trainee interface (see model_trainee.hpp).
+#include "dancenet/train/model_trainee.hpp"
+
+#include "dancenet/core/autograd.hpp"
+#include "dancenet/train/step.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace dancenet::train {
+
+using core::Tensor;
+using data::kJoints;
+
+std::vector<float> decoder_input(const WindowBatch& b) {
+  const int B = b.batch, T = b.length, J = kJoints;
+  if (b.stage == 1) {
+    std::vector<float> d(size_t(B) * T * J * 7, 0.0f);
+    for (int i = 0; i < B; ++i) {
+      float* row = d.data() + size_t(i) * T * J * 7;
+      std::memcpy(row, b.start_pose.data() + size_t(i) * J * 7, sizeof(float) * J * 7);
+      std::memcpy(row + J * 7, b.target.data() + size_t(i) * T * J * 7, sizeof(float) * (T - 1) * J * 7);
+    }
+    return d;
+  }
+  const int out = b.out_dim, din = out + 14;
+  std::vector<float> d(size_t(B) * T * J * din, 0.0f);
+  for (int i = 0; i < B; ++i)
+    for (int m = 0; m < T; ++m)
+      for (int j = 0; j < J; ++j) {
+        float* x = d.data() + ((size_t(i) * T + m) * J + j) * din;
+        if (m > 0) std::memcpy(x, b.target.data() + ((size_t(i) * T + m - 1) * J + j) * out, sizeof(float) * out);
+        std::memcpy(x + out, b.keyposes.data() + ((size_t(i) * (T + 1) + m) * J + j) * 7, sizeof(float) * 7);
+        std::memcpy(x + out + 7, b.keyposes.data() + ((size_t(i) * (T + 1) + m + 1) * J + j) * 7, sizeof(float) * 7);
+      }
+  return d;
+}
+
+namespace {
+
+Batch to_model_batch(const WindowBatch& b, const model::StageDims& dims) {
+  if (b.in_dim != dims.in_dim || b.out_dim != dims.out)
+    throw std::runtime_error("the cache's features (" + std::to_string(b.in_dim) + " per step) do not fit stage " +
+                             std::to_string(b.stage) + " of the config (" + std::to_string(dims.in_dim) + ")");
+  Batch m;
+  const int64_t B = b.batch, T = b.length;
+  m.music = Tensor::from_vector(b.music, {B, T, b.in_dim});
+  m.target = Tensor::from_vector(b.target, {B, T, kJoints, b.out_dim});
+  m.dec_in = Tensor::from_vector(decoder_input(b), {B, T, kJoints, dims.dec_in});
+  bool padded = false;
+  for (int i = 0; i < b.batch; ++i) {
+    int n = 0;
+    while (n < T && b.mask[size_t(i) * T + n] > 0) ++n;
+    m.lengths.push_back(n);
+    padded |= n < T;
+  }
+  if (!padded) m.lengths.clear();
+  return m;
+}
+
+std::vector<std::pair<std::string, Tensor>> named(const State& s, const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, Tensor>> out;
+  for (const auto& n : names) {
+    auto it = s.find(n);
+    if (it == s.end()) throw std::runtime_error("checkpoint lacks " + n);
+    out.emplace_back(n, Tensor::from_vector(it->second.values, it->second.shape));
+  }
+  return out;
+}
+
+NamedArray to_array(const Tensor& t) { return {t.shape(), std::vector<float>(t.data(), t.data() + t.numel())}; }
+
+}  // namespace
+
+ModelTrainee::ModelTrainee(const model::ModelConfig& config, int stage, uint64_t seed)
+    : model_(std::make_unique<model::StageModel>(config, stage, seed)), stage_(stage) {
+  const core::AdamOptions o = adam_options(config);
+  opt_g_ = std::make_unique<core::Adam>(model_->generator_params, o);
+  opt_d_ = std::make_unique<core::Adam>(model_->discriminator_params, o);
+}
+
+Losses ModelTrainee::step(const WindowBatch& batch, float lr) {
+  opt_g_->set_lr(lr);
+  opt_d_->set_lr(lr);
+  const StepLosses l = train_step(*model_, *opt_g_, *opt_d_, to_model_batch(batch, model_->dims()));
+  return {l.loss_g, l.loss_d, l.loss_g_rec};
+}
+
+double ModelTrainee::reconstruction_error(const WindowBatch& batch) {
+  core::NoGradGuard no_grad;
+  const Batch m = to_model_batch(batch, model_->dims());
+  const Tensor fake = model_->forward(m.music, m.dec_in, m.lengths).fake;
+  const int per = kJoints * batch.out_dim;
+  double sum = 0, n = 0;
+  for (size_t r = 0; r < batch.mask.size(); ++r) {
+    if (!batch.mask[r]) continue;
+    for (int k = 0; k < per; ++k) {
+      const double e = double(fake.data()[r * per + k]) - batch.target[r * per + k];
+      sum += e * e;
+    }
+    n += per;
+  }
+  return n ? sum / n : 0.0;
+}
+
+State ModelTrainee::state() const {
+  State s;
+  for (const auto* ps : {&model_->generator_params, &model_->discriminator_params})
+    for (const auto& [name, t] : ps->items()) s[name] = to_array(t);
+  for (const auto* opt : {opt_g_.get(), opt_d_.get()})
+    for (const auto& [name, t] : opt->state()) s[name] = to_array(t);
+  const std::string p = "s" + std::to_string(stage_) + ".";
+  s[p + "adam_g.steps"] = {{1}, {static_cast<float>(opt_g_->steps())}};
+  s[p + "adam_d.steps"] = {{1}, {static_cast<float>(opt_d_->steps())}};
+  return s;
+}
+
+void ModelTrainee::load_state(const State& s) {
+  for (auto* ps : {&model_->generator_params, &model_->discriminator_params}) {
+    std::map<std::string, Tensor> values;
+    for (const auto& [name, t] : ps->items()) values[name] = named(s, {name})[0].second;
+    ps->load(values);
+  }
+  const std::string p = "s" + std::to_string(stage_) + ".";
+  auto restore = [&](core::Adam& opt, const std::string& key) {
+    std::vector<std::string> names;
+    for (const auto& [name, t] : opt.state()) names.push_back(name);
+    const auto steps = named(s, {p + key})[0].second;
+    opt.load_state(named(s, names), static_cast<int64_t>(steps.data()[0]));
+  };
+  restore(*opt_g_, "adam_g.steps");
+  restore(*opt_d_, "adam_d.steps");
+}
+
+}  // namespace dancenet::train

@@ -1,0 +1,186 @@
+// prepare on a small synthetic dataset: every pair becomes a song with consistent arrays,
+// curve targets reproduce the dance between key poses, mismatched pairs are skipped by
+// name and counted, and an interrupted run resumes from its parts.
+#include "dancenet/audio/io.hpp"
+#include "dancenet/data/cache.hpp"
+#include "dancenet/data/prepare.hpp"
+#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/hermite.hpp"
+#include "dancenet/motion/pose.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace dancenet::data {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One synthetic dataset shared by the tests (made once: it is the slow part).
+const std::string& synth_root() {
+  static const std::string root = [] {
+    const fs::path dir = fs::temp_directory_path() / ("dancenet_prepare_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    SynthOptions o;
+    o.songs = 3;
+    o.seconds = 14;
+    o.seed = 11;
+    write_synth_dataset((dir / "synth").string(), o);
+    return (dir / "synth").string();
+  }();
+  return root;
+}
+
+PrepareOptions options(const std::string& out) {
+  PrepareOptions o;
+  o.format = Format::kSynth;
+  o.root = synth_root();
+  o.out = out;
+  o.window = {8, 4};
+  o.test_fraction = 0.34;
+  o.progress = Progress::Mode::kSilent;
+  return o;
+}
+
+TEST(Prepare, SynthPairsBecomeConsistentSongs) {
+  const std::string out = fs::path(synth_root()).parent_path() / "all.cache";
+  const PrepareSummary s = prepare_dataset(options(out));
+  EXPECT_EQ(s.pairs, 3);
+  EXPECT_EQ(s.prepared, 3);
+  EXPECT_TRUE(s.skipped.empty());
+  EXPECT_EQ(s.test_songs, 1);
+  EXPECT_GT(s.mean_beat_f_measure, 0.8);  // the tracker finds the synthetic beats
+  EXPECT_FALSE(fs::exists(out + ".parts"));
+  const Cache c = Cache::open(out);
+  ASSERT_EQ(c.num_songs(), 3);
+  EXPECT_EQ(c.summary().at("prepared"), 3);
+  EXPECT_FALSE(c.windows().empty());
+  const SongView v = c.song(0);
+  EXPECT_FALSE(v.style.empty());
+  EXPECT_GT(v.beats, 14);  // ≥ 80 BPM over ~14 s
+  EXPECT_GT(v.num_true_beats, 0);
+
+  // Curve targets: rebuilding interval 2's curves from the stored numbers and the key poses
+  // must reproduce the dance's pose vectors at its in-between frames (a wrong layout would not).
+  const motion::Motion dance = motion::read_phantomdance(synth_root() + "/" + v.info->at("motion").get<std::string>());
+  const Eigen::MatrixXf poses = motion::to_pose_vectors(dance);
+  const int m = 2;
+  const int f0 = std::lround(v.beat_times[m] * v.fps), f1 = std::lround(v.beat_times[m + 1] * v.fps);
+  ASSERT_GT(f1 - f0, 3);
+  double err = 0, range = 0;
+  int n = 0;
+  for (int p = 0; p < kPoseDim; ++p) {
+    const float* k = v.curves + size_t(m) * kCurveDim + p * 8;
+    motion::HermiteCurve curve;
+    curve.p1 = v.key_poses[m * kPoseDim + p];
+    curve.p4 = v.key_poses[(m + 1) * kPoseDim + p];
+    curve.u2 = k[0], curve.p2 = k[1], curve.u3 = k[2], curve.p3 = k[3];
+    curve.s1 = k[4], curve.s2 = k[5], curve.s3 = k[6], curve.s4 = k[7];
+    EXPECT_EQ(curve.p1, poses(f0, p));
+    for (int f = f0 + 1; f < f1; ++f) {
+      err += std::pow(curve(float(f - f0) / (f1 - f0)) - poses(f, p), 2);
+      range += std::pow(poses(f, p) - curve.p1, 2);
+      ++n;
+    }
+  }
+  EXPECT_LT(std::sqrt(err / n), 0.01) << "rms " << std::sqrt(err / n) << " vs motion rms " << std::sqrt(range / n);
+}
+
+TEST(Prepare, MismatchedPairsAreSkippedByNameAndCounted) {
+  // A PhantomDance-layout folder: one good pair, music shorter than its dance, a corrupt
+  // motion file, silent music, and an audio file without a dance.
+  const fs::path dir = fs::path(synth_root()).parent_path() / "pd";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path synth(synth_root());
+  std::string first;
+  for (auto& e : fs::directory_iterator(synth / "motion")) first = e.path().stem().string();
+  fs::copy_file(synth / "motion" / (first + ".json"), dir / "good.json");
+  fs::copy_file(synth / "music" / (first + ".wav"), dir / "good.wav");
+  fs::copy_file(synth / "motion" / (first + ".json"), dir / "short.json");
+  const audio::Audio a = audio::load_audio((synth / "music" / (first + ".wav")).string());
+  audio::write_audio((dir / "short.wav").string(), std::vector<float>(a.samples.begin(), a.samples.begin() + a.samples.size() / 2), a.sample_rate);
+  std::ofstream(dir / "corrupt.json") << "{\"bone_name\": [\"Pelvis\"], \"root_positions\": [[0, 1";
+  fs::copy_file(synth / "music" / (first + ".wav"), dir / "corrupt.wav");
+  fs::copy_file(synth / "motion" / (first + ".json"), dir / "silent.json");
+  audio::write_audio((dir / "silent.wav").string(), std::vector<float>(a.samples.size(), 0.0f), a.sample_rate);
+  fs::copy_file(synth / "music" / (first + ".wav"), dir / "lonely.wav");
+
+  PrepareOptions o = options((dir / "pd.cache").string());
+  o.format = Format::kPhantomDance;
+  o.root = dir.string();
+  const PrepareSummary s = prepare_dataset(o);
+  EXPECT_EQ(s.pairs, 4);
+  EXPECT_EQ(s.prepared, 1);
+  ASSERT_EQ(s.skipped.size(), 4u);
+  auto reason = [&](const std::string& file) {
+    for (const auto& k : s.skipped)
+      if (k.file == file) return k.reason;
+    return std::string("<not skipped>");
+  };
+  EXPECT_NE(reason("short.json").find("shorter than the dance"), std::string::npos) << reason("short.json");
+  EXPECT_NE(reason("corrupt.json").find("corrupt.json"), std::string::npos) << reason("corrupt.json");
+  EXPECT_NE(reason("silent.json").find("no beats"), std::string::npos) << reason("silent.json");
+  EXPECT_NE(reason("lonely.wav").find("no motion"), std::string::npos) << reason("lonely.wav");
+  const Cache c = Cache::open(o.out);
+  EXPECT_EQ(c.song(0).name, "good");
+  EXPECT_EQ(c.summary().at("skipped"), 4);
+}
+
+TEST(Prepare, ResumesFromPartsAndRedoesChangedPairs) {
+  const std::string out = fs::path(synth_root()).parent_path() / "resume.cache";
+  PrepareOptions o = options(out);
+  o.keep_parts = true;
+  const PrepareSummary first = prepare_dataset(o);
+  EXPECT_EQ(first.reused, 0);
+  const Cache before = Cache::open(out);
+  std::vector<SongData> first_songs;
+  for (int i = 0; i < before.num_songs(); ++i) first_songs.push_back(before.song_data(i));
+  const std::vector<Window> first_windows = before.windows();
+  // As if the run had been killed after its parts were written: the cache is rebuilt from them.
+  fs::remove(out);
+  const PrepareSummary second = prepare_dataset(o);
+  EXPECT_EQ(second.reused, 3);
+  const Cache after = Cache::open(out);
+  ASSERT_EQ(after.num_songs(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const SongData d = after.song_data(i);
+    EXPECT_TRUE(d.curves == first_songs[i].curves && d.key_poses == first_songs[i].key_poses &&
+                d.beat_features == first_songs[i].beat_features && d.beats == first_songs[i].beats)
+        << d.name;
+  }
+  EXPECT_EQ(after.windows(), first_windows);
+  // A damaged part is redone rather than trusted.
+  for (auto& e : fs::directory_iterator(out + ".parts")) {
+    std::ofstream(e.path(), std::ios::trunc) << "garbage";
+    break;
+  }
+  EXPECT_EQ(prepare_dataset(o).reused, 2);
+}
+
+TEST(Prepare, BadRootsAndOptionsAreClearErrors) {
+  PrepareOptions o = options("/tmp/never.cache");
+  o.root = "/nonexistent/folder";
+  EXPECT_THROW(prepare_dataset(o), std::runtime_error);
+  o = options("/tmp/never.cache");
+  o.window = {8, 9};
+  EXPECT_THROW(prepare_dataset(o), std::runtime_error);
+  o = options("/tmp/never.cache");
+  o.format = Format::kBvh;  // no .bvh files at all
+  EXPECT_THROW(prepare_dataset(o), std::runtime_error);
+}
+
+TEST(Discover, AistppMusicIdIsTheFifthField) {
+  EXPECT_EQ(aistpp_music_id("gBR_sBM_cAll_d04_mBR0_ch01"), "mBR0");
+  EXPECT_EQ(aistpp_music_id("gBR_sBM_cAll_d04"), "");
+  EXPECT_EQ(aistpp_music_id("a_b_c_d_e"), "e");
+  EXPECT_THROW(parse_format("mp4"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace dancenet::data

@@ -1,0 +1,149 @@
+// End to end on the real model: a few synthetic songs → prepare → tiny-config training of
+// both stages for a few dozen steps; the reconstruction loss must fall, and the command
+// line must produce the run folder and resume it.
+#include "dancenet/data/prepare.hpp"
+#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/model/config.hpp"
+#include "dancenet/train/loop.hpp"
+#include "dancenet/train/metrics.hpp"
+#include "dancenet/train/model_trainee.hpp"
+#include "train/train_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace dancenet::train {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Four 12-second synthetic songs, prepared into windows of 16 beats (made once).
+const std::string& tiny_cache() {
+  static const std::string path = [] {
+    const std::string dir = testing::temp_dir("e2e");
+    data::SynthOptions so;
+    so.songs = 4;
+    so.seconds = 12;
+    so.seed = 5;
+    data::write_synth_dataset(dir + "/synth", so);
+    data::PrepareOptions po;
+    po.format = data::Format::kSynth;
+    po.root = dir + "/synth";
+    po.out = dir + "/synth.cache";
+    po.window = {16, 8};
+    po.test_fraction = 0.25;
+    po.fit = data::CurveFitMethod::kPaper;
+    po.progress = data::Progress::Mode::kSilent;
+    data::prepare_dataset(po);
+    return po.out;
+  }();
+  return path;
+}
+
+std::string tiny_config() { return std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json"; }
+
+// Losses per stage from a run's metrics: training reconstruction means and test errors.
+struct StageCurves {
+  std::vector<double> rec, test;
+};
+StageCurves curves(const std::string& metrics, int stage) {
+  StageCurves c;
+  for (const auto& l : MetricsLog::read(metrics)) {
+    if (l["stage"] != stage) continue;
+    if (l.contains("split")) {
+      c.test.push_back(l["rec_error"]);
+      EXPECT_GT(l["baseline_rec_error"].get<double>(), 0.0);
+    } else {
+      c.rec.push_back(l["loss_rec"]);
+      EXPECT_TRUE(std::isfinite(l["loss_g"].get<double>()));
+      EXPECT_TRUE(std::isfinite(l["loss_d"].get<double>()));
+    }
+  }
+  return c;
+}
+
+LoopOptions e2e_options(double lr) {
+  LoopOptions o;
+  o.steps = 40;
+  o.batch_size = 4;
+  o.log_every = 5;
+  o.validate_every = 20;
+  o.checkpoint_every = 40;
+  o.schedule = {lr, 0.1, {}};
+  o.progress = data::Progress::Mode::kSilent;
+  return o;
+}
+
+TEST(EndToEnd, TinyModelLossFallsOnBothStages) {
+  const data::Cache cache = data::Cache::open(tiny_cache());
+  const model::ModelConfig cfg = model::ModelConfig::load(tiny_config());
+  // Stage 1 at a higher rate than the paper's so a few dozen steps halve the error; stage 2
+  // at the paper's 2e-4 (faster rates let its discriminator win within these steps, and
+  // the adversarial term then pushes the reconstruction back up).
+  ModelTrainee s1(cfg, 1, 1), s2(cfg, 2, 2);
+  TrainingRun run1(testing::temp_dir("e2e_run1"), cache, e2e_options(2e-3), {{"config", cfg.json}});
+  run1.run({1}, {{1, &s1}}, false);
+  TrainingRun run2(testing::temp_dir("e2e_run2"), cache, e2e_options(2e-4), {{"config", cfg.json}});
+  run2.run({2}, {{2, &s2}}, false);
+  const StageCurves c1 = curves(run1.files().metrics, 1), c2 = curves(run2.files().metrics, 2);
+  ASSERT_EQ(c1.rec.size(), 8u);
+  ASSERT_EQ(c2.rec.size(), 8u);
+  EXPECT_LT(c1.rec.back(), 0.5 * c1.rec.front());
+  EXPECT_LT(c2.rec.back(), 0.85 * c2.rec.front());
+  ASSERT_EQ(c1.test.size(), 2u);
+  EXPECT_LT(c1.test.back(), c1.test.front());
+  ASSERT_EQ(c2.test.size(), 2u);
+  EXPECT_TRUE(fs::exists(run1.files().plot));
+}
+
+TEST(EndToEnd, ModelResumeIsBitIdentical) {
+  const data::Cache cache = data::Cache::open(tiny_cache());
+  const model::ModelConfig cfg = model::ModelConfig::load(tiny_config());
+  LoopOptions o;
+  o.batch_size = 2;
+  o.progress = data::Progress::Mode::kSilent;
+  const std::string dir = testing::temp_dir("e2e_resume");
+  o.steps = 6;
+  ModelTrainee a(cfg, 1, 3);
+  TrainingRun(dir + "/one", cache, o, {}).run({1}, {{1, &a}}, false);
+  o.steps = 3;
+  {
+    ModelTrainee b(cfg, 1, 3);
+    TrainingRun(dir + "/two", cache, o, {}).run({1}, {{1, &b}}, false);
+  }
+  o.steps = 6;
+  ModelTrainee c(cfg, 1, 3);
+  TrainingRun(dir + "/two", cache, o, {}).run({1}, {{1, &c}}, true);
+  EXPECT_EQ(a.state(), c.state());
+}
+
+TEST(EndToEnd, CommandLineTrainsResumesAndReportsBadInput) {
+  const std::string dir = testing::temp_dir("e2e_cli");
+  const std::string bin = DANCENET_BINARY;
+  const std::string common = bin + " train --config " + tiny_config() + " --data " + tiny_cache() + " --out " + dir +
+                             "/run --batch-size 2 --log-every 2 --validate-every 4 --checkpoint-every 4";
+  ASSERT_EQ(std::system((common + " --stage 1 --steps 4 2>" + dir + "/err1.txt").c_str()), 0);
+  EXPECT_TRUE(fs::exists(dir + "/run/checkpoint.safetensors"));
+  EXPECT_TRUE(fs::exists(dir + "/run/loss_curve.svg"));
+  // Without --resume the run folder is protected; with it, training goes on to 6 steps.
+  EXPECT_NE(std::system((common + " --stage 1 --steps 6 2>/dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((common + " --stage 1 --steps 6 --resume 2>/dev/null").c_str()), 0);
+  long last = 0;
+  for (const auto& l : MetricsLog::read(dir + "/run/metrics.jsonl"))
+    if (!l.contains("split")) last = l["step"];
+  EXPECT_EQ(last, 6);
+  const std::string err_file = dir + "/err2.txt";
+  EXPECT_NE(std::system((bin + " train --config " + tiny_config() + " --data /nonexistent.cache --out " + dir +
+                         "/x 2>" + err_file).c_str()),
+            0);
+  std::ifstream in(err_file);
+  const std::string err{std::istreambuf_iterator<char>(in), {}};
+  EXPECT_NE(err.find("dancenet: /nonexistent.cache"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace dancenet::train
