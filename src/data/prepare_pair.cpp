@@ -9,6 +9,7 @@
 #include "dancenet/motion/pose.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -45,6 +46,22 @@ std::vector<double> read_true_beats(const std::string& path) {
     return nlohmann::json::parse(in).at("beats").get<std::vector<double>>();
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": bad true-beats file: " + e.what());
+  }
+}
+
+// A retargeted dance must stand: on average the head above the pelvis and both feet below
+// it. retarget_to_smpl's world-rotation copy fails this when the source's rest pose is not
+// SMPL's T-pose, and such a pair is skipped rather than trained on.
+void check_upright(const Eigen::MatrixXf& poses, const std::string& path) {
+  constexpr int kHead = 15, kLeftFoot = 10, kRightFoot = 11;
+  auto mean_height = [&](int joint) { return poses.col(joint * 7 + 1).mean(); };
+  if (!(mean_height(kHead) > 0.2f && mean_height(kLeftFoot) < -0.2f && mean_height(kRightFoot) < -0.2f)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  ": the dance on SMPL is not upright (mean head %.2f m, feet %.2f/%.2f m relative to the pelvis); "
+                  "its rest pose differs from SMPL's T-pose",
+                  mean_height(kHead), mean_height(kLeftFoot), mean_height(kRightFoot));
+    throw std::runtime_error(path + buf);
   }
 }
 
@@ -95,6 +112,7 @@ SongData prepare_pair(const PairSource& pair, const PrepareOptions& o) {
 
   const Eigen::MatrixXf poses = motion::to_pose_vectors(dance);  // T × 168
   if (poses.cols() != kPoseDim) throw std::runtime_error(motion_path + ": pose vectors are not 168 wide");
+  if (o.format == Format::kBvh) check_upright(poses, motion_path);
   s.start_pose.resize(kPoseDim);
   for (int c = 0; c < kPoseDim; ++c) s.start_pose[c] = poses(0, c);
   for (int key : keys)
