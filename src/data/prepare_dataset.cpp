@@ -116,8 +116,7 @@ PrepareSummary prepare_dataset(const PrepareOptions& o) {
       sum.reused += reused;
       songs.push_back(std::move(song));
     } else {
-      if (o.progress == Progress::Mode::kBar || (o.progress == Progress::Mode::kAuto && progress.mode() == Progress::Mode::kBar))
-        std::fprintf(stderr, "\r\033[K");
+      if (progress.mode() == Progress::Mode::kBar) std::fprintf(stderr, "\r\033[K");  // clear the bar first
       std::fprintf(stderr, "warning: skipping %s: %s\n", pair.motion.c_str(), reason.c_str());
       sum.skipped.push_back({pair.motion, reason});
     }
