@@ -3,11 +3,13 @@
 // (train/loop.hpp for the loop, train/model_trainee.hpp for the model).
 #include "cli/command.hpp"
 #include "dancenet/data/cache.hpp"
+#include "dancenet/model/checkpoint.hpp"
 #include "dancenet/model/config.hpp"
 #include "dancenet/train/loop.hpp"
 #include "dancenet/train/model_trainee.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 namespace dancenet::cli {
@@ -56,6 +58,20 @@ int run_training(const TrainArgs& a) {
   }
   train::TrainingRun run(a.out, cache, o, meta);
   run.run(stages, trainees, a.resume);
+  // The model for `dancenet generate`/`eval`: the trained stages' weights and the feature
+  // statistics, without the optimiser state (a fraction of the checkpoint's size).
+  const std::string model_path = (std::filesystem::path(a.out) / "model.safetensors").string();
+  std::vector<const model::StageModel*> trained;
+  for (int s : {1, 2})
+    if (run.steps_done(s) > 0) trained.push_back(&owned[s]->model());
+  if (!trained.empty()) {
+    const auto as_model_stats = [](const data::Stats& st) { return model::FeatureStats{st.mean, st.std}; };
+    model::save_checkpoint(model_path, trained,
+                           {{1, as_model_stats(cache.stats("beat_features"))},
+                            {2, as_model_stats(cache.stats("interval_features"))}},
+                           {{"data", a.data}, {"steps", std::to_string(run.steps_done(1)) + "," + std::to_string(run.steps_done(2))}});
+    std::printf("%s: the model for generate\n", model_path.c_str());
+  }
   std::printf("%s: stage 1 %ld steps, stage 2 %ld steps; metrics %s, plot %s\n", run.files().checkpoint.c_str(),
               run.steps_done(1), run.steps_done(2), run.files().metrics.c_str(), run.files().plot.c_str());
   return 0;
@@ -68,7 +84,7 @@ const Command command{
           ->required()
           ->check(CLI::ExistingFile);
       sub.add_option("--data", a->data, "Cache from `dancenet prepare`")->required();
-      sub.add_option("--out", a->out, "Run folder (checkpoint, metrics.jsonl, loss_curve.svg)")->required();
+      sub.add_option("--out", a->out, "Run folder (checkpoint, model.safetensors, metrics.jsonl, loss_curve.svg)")->required();
       sub.add_option("--stage", a->stage, "Stage to train: 1, 2 or both")
           ->capture_default_str()
           ->check(CLI::IsMember({"1", "2", "both"}));

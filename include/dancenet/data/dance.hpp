@@ -1,0 +1,46 @@
+// Song → dance with a trained model: the generation half of DanceNet3D's pipeline.
+//
+// Beats and features of the song (audio module) → stage 1 generates one key pose per beat,
+// autoregressively from a start pose → stage 2 generates the 8 Hermite numbers of every
+// pose parameter for every interval between consecutive beats, given the key poses at
+// both ends → the curves are evaluated at the output frame rate (motion module).
+// The model's outputs use the cache's layouts (data/cache.hpp): key poses are pose vectors
+// (168 = 24×7), curve numbers are joint·56 + channel·8 + k with k = (u2,p2,u3,p3,s1..s4).
+#pragma once
+
+#include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/features.hpp"
+#include "dancenet/model/checkpoint.hpp"
+#include "dancenet/motion/hermite.hpp"
+#include "dancenet/motion/motion.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <optional>
+
+namespace dancenet::data {
+
+struct DanceOptions {
+  float fps = 30.0f;                       // output frame rate (30 or 60)
+  uint64_t seed = 0;                       // varies the start pose (and so the dance)
+  std::optional<Eigen::VectorXf> start_pose;  // a 168-number pose vector; default: rest pose
+};
+
+struct Dance {
+  motion::Motion motion;    // frame k at k/fps seconds of the song; beats = the song's beats
+  motion::CurveFit curves;  // the generated curves, times in seconds of the song
+  double tempo_bpm = 0;
+};
+
+// The start pose for a seed: the SMPL rest pose standing on the floor, with every joint
+// turned by a small seed-dependent rotation (seed 0: the plain rest pose).
+Eigen::VectorXf start_pose_for_seed(uint64_t seed);
+
+// Generates a dance for a song's analysis and beats. Needs a checkpoint with both stages
+// and their feature statistics; throws std::runtime_error when it lacks them, or when the
+// song has fewer than 2 beats.
+Dance generate_dance(const model::Checkpoint& model, const audio::Analysis& song,
+                     const audio::BeatTrack& beats, const DanceOptions& options = {});
+
+}  // namespace dancenet::data

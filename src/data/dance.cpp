@@ -1,0 +1,149 @@
+// Song → dance: stage 1 key poses on the beats, stage 2 curves between them, evaluated.
+#include "dancenet/data/dance.hpp"
+
+#include "dancenet/audio/segments.hpp"
+#include "dancenet/core/autograd.hpp"
+#include "dancenet/core/rng.hpp"
+#include "dancenet/data/cache.hpp"
+#include "dancenet/model/generate.hpp"
+#include "dancenet/motion/kinematics.hpp"
+#include "dancenet/motion/pose.hpp"
+#include "dancenet/motion/skeleton.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace dancenet::data {
+namespace {
+
+using core::Tensor;
+constexpr int kChannels = motion::kPoseStride;  // px,py,pz,qx,qy,qz,qw
+
+// Rows standardised with a stage's statistics, as training batches are.
+Tensor standardised(const audio::Matrix& rows, const model::FeatureStats& st, const std::string& what) {
+  const int n = int(rows.rows()), d = int(rows.cols());
+  if (int(st.mean.size()) != d || int(st.stddev.size()) != d)
+    throw std::runtime_error("model: " + what + " statistics have " + std::to_string(st.mean.size()) +
+                             " values, the song's features " + std::to_string(d));
+  std::vector<float> v(size_t(n) * d);
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < d; ++c) v[size_t(i) * d + c] = (rows(i, c) - st.mean[c]) / st.stddev[c];
+  return Tensor::from_vector(std::move(v), {1, n, d});
+}
+
+const model::FeatureStats& stats_of(const model::Checkpoint& m, int stage) {
+  auto it = m.feature_stats.find(stage);
+  if (it == m.feature_stats.end())
+    throw std::runtime_error("model: no feature statistics for stage " + std::to_string(stage));
+  return it->second;
+}
+
+// Unit quaternions, and each joint's rotation on the same hemisphere as at the previous
+// beat: the curves interpolate quaternion components, which is only meaningful between
+// nearby quaternions (training key poses are hemisphere-aligned the same way).
+void normalise_key_poses(float* keys, int L) {
+  for (int t = 0; t < L; ++t)
+    for (int j = 0; j < kJoints; ++j) {
+      float* q = keys + (size_t(t) * kJoints + j) * kChannels + 3;
+      float n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(n > 1e-6f)) { q[0] = q[1] = q[2] = 0; q[3] = 1; n = 1; }
+      float sign = 1.0f;
+      if (t > 0) {
+        const float* p = q - kJoints * kChannels;
+        if (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3] < 0) sign = -1.0f;
+      }
+      for (int c = 0; c < 4; ++c) q[c] *= sign / n;
+    }
+}
+
+// A curve that holds one value (before the first beat, after the last).
+motion::CurveInterval hold(const float* pose, double begin, double end) {
+  motion::CurveInterval in{begin, end, std::vector<motion::HermiteCurve>(kJoints * kChannels)};
+  for (int c = 0; c < kJoints * kChannels; ++c) {
+    auto& cv = in.curves[c];
+    cv.p1 = cv.p2 = cv.p3 = cv.p4 = pose[c];
+  }
+  return in;
+}
+
+}  // namespace
+
+Eigen::VectorXf start_pose_for_seed(uint64_t seed) {
+  const motion::Skeleton& smpl = motion::smpl_skeleton();
+  motion::Motion m;
+  m.skeleton = smpl;
+  m.root_positions = {Eigen::Vector3f::Zero()};
+  m.local_rotations.assign(smpl.joints(), Eigen::Quaternionf::Identity());
+  if (seed != 0) {
+    core::Rng rng(seed);
+    for (int j = 1; j < smpl.joints(); ++j) {
+      Eigen::Vector3f axis(rng.normal(), rng.normal(), rng.normal());
+      const float angle = 0.15f * rng.normal();  // about 9° standard deviation
+      if (axis.norm() > 1e-6f) m.local_rotations[j] = Eigen::AngleAxisf(angle, axis.normalized());
+    }
+  }
+  // Stand on the floor: the lowest joint at y = 0.
+  const motion::WorldPose world = motion::forward_kinematics(m);
+  float lowest = 0;
+  for (const auto& p : world.positions) lowest = std::min(lowest, p.y());
+  m.root_positions[0].y() = -lowest;
+  return motion::to_pose_vectors(m).row(0).transpose();
+}
+
+Dance generate_dance(const model::Checkpoint& ckpt, const audio::Analysis& song,
+                     const audio::BeatTrack& track, const DanceOptions& opt) {
+  const std::vector<double>& beats = track.beats;
+  const int L = int(beats.size());
+  if (L < 2) throw std::runtime_error("the song has " + std::to_string(L) + " beat(s): a dance needs at least 2");
+  if (!(opt.fps > 0 && opt.fps <= 240)) throw std::runtime_error("fps must be in (0, 240]");
+  const model::StageModel& s1 = ckpt.stage(1);
+  const model::StageModel& s2 = ckpt.stage(2);
+  const int S = s2.config().interval_subwindows;
+
+  Eigen::VectorXf start = opt.start_pose ? *opt.start_pose : start_pose_for_seed(opt.seed);
+  if (start.size() != kPoseDim) throw std::runtime_error("start pose must have " + std::to_string(kPoseDim) + " numbers");
+
+  // Stage 1: one key pose per beat.
+  core::NoGradGuard no_grad;
+  Tensor music1 = standardised(audio::beat_features(song.frames, beats), stats_of(ckpt, 1), "stage-1 feature");
+  Tensor start1 = Tensor::from_vector(std::vector<float>(start.data(), start.data() + kPoseDim), {1, kJoints, kChannels});
+  Tensor keys = model::generate(s1, music1, start1).output.reshape({1, L, kJoints, kChannels});
+  normalise_key_poses(keys.data(), L);
+
+  // Stage 2: the curves of the L − 1 intervals, with the key poses at their ends.
+  Tensor music2 = standardised(audio::interval_features(song.frames, beats, S), stats_of(ckpt, 2), "stage-2 feature");
+  Tensor curves = model::generate(s2, music2, keys).output;  // [1, L−1, 24, 56]
+
+  Dance d;
+  d.tempo_bpm = track.tempo_bpm;
+  const float* key = keys.data();
+  const float* cur = curves.data();
+  const int P = kJoints * kChannels;
+  if (beats.front() > 1e-3) d.curves.intervals.push_back(hold(key, 0.0, beats.front()));
+  for (int m = 0; m + 1 < L; ++m) {
+    motion::CurveInterval in{beats[m], beats[m + 1], std::vector<motion::HermiteCurve>(P)};
+    for (int c = 0; c < P; ++c) {
+      const float* k8 = cur + (size_t(m) * P + c) * kCurveParams;  // joint·56 + channel·8 = c·8
+      motion::HermiteCurve& cv = in.curves[c];
+      cv.p1 = key[size_t(m) * P + c];
+      cv.p4 = key[size_t(m + 1) * P + c];
+      // The model's head is unconstrained; knots must stay ordered inside the interval.
+      cv.u2 = std::clamp(k8[0], 0.02f, 0.96f);
+      cv.p2 = k8[1];
+      cv.u3 = std::clamp(k8[2], cv.u2 + 0.02f, 0.98f);
+      cv.p3 = k8[3];
+      cv.s1 = k8[4]; cv.s2 = k8[5]; cv.s3 = k8[6]; cv.s4 = k8[7];
+    }
+    d.curves.intervals.push_back(std::move(in));
+  }
+  const double end = std::max(song.duration(), beats.back());
+  if (end - beats.back() > 1e-3) d.curves.intervals.push_back(hold(key + size_t(L - 1) * P, beats.back(), end));
+
+  d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), opt.fps);
+  d.motion.beats = beats;
+  return d;
+}
+
+}  // namespace dancenet::data

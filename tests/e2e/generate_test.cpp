@@ -1,0 +1,141 @@
+// The song-to-dance pipeline end to end: data::generate_dance on a model with random
+// weights (what the pipeline does with the model's numbers, not how well it dances), and
+// the `dancenet generate` command's files and errors.
+#include "dancenet/audio/features.hpp"
+#include "dancenet/audio/io.hpp"
+#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/data/dance.hpp"
+#include "dancenet/export/gltf.hpp"
+#include "dancenet/model/checkpoint.hpp"
+#include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/pose.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace dancenet {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Fixture {
+  fs::path dir, song, model;
+};
+
+// A 12 s song at 120 BPM and a tiny two-stage model with unit feature statistics.
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture x;
+    x.dir = fs::temp_directory_path() / ("dancenet_e2e_" + std::to_string(::getpid()));
+    fs::create_directories(x.dir);
+    audio::SongSpec spec;
+    spec.seconds = 12;
+    spec.leading_silence = 0.4;
+    const audio::SynthSong s = audio::make_song(spec);
+    x.song = x.dir / "song.wav";
+    audio::write_audio(x.song.string(), s.samples, s.sample_rate);
+    const auto cfg = model::ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json");
+    model::StageModel s1(cfg, 1, 1), s2(cfg, 2, 2);
+    const model::FeatureStats st1{std::vector<float>(52, 0.0f), std::vector<float>(52, 1.0f)};
+    const model::FeatureStats st2{std::vector<float>(208, 0.0f), std::vector<float>(208, 1.0f)};
+    x.model = x.dir / "tiny.safetensors";
+    model::save_checkpoint(x.model.string(), {&s1, &s2}, {{1, st1}, {2, st2}});
+    return x;
+  }();
+  return f;
+}
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(DANCENET_BINARY) + " " + args + " 2>/dev/null";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(GenerateDance, KeyPosesSitOnTheBeatsAndTheMotionCoversTheSong) {
+  const Fixture& f = fixture();
+  const model::Checkpoint ckpt = model::load_checkpoint(f.model.string());
+  const audio::Analysis a = audio::analyze_file(f.song.string());
+  const audio::BeatTrack beats = audio::track_beats(a.onset, {}, a.accent);
+  ASSERT_GE(beats.beats.size(), 16u);
+  const data::Dance d = data::generate_dance(ckpt, a, beats, {});
+
+  EXPECT_EQ(d.motion.frames(), int(std::floor(a.duration() * 30 + 1e-4)) + 1);
+  EXPECT_EQ(d.motion.beats, beats.beats);
+  for (const auto& q : d.motion.local_rotations) ASSERT_NEAR(q.norm(), 1.0f, 1e-4f);
+  // Intervals follow the beats (plus the holds before the first and after the last beat);
+  // consecutive intervals share their key values, so the motion is continuous at beats.
+  const auto& iv = d.curves.intervals;
+  ASSERT_EQ(iv.size(), beats.beats.size() + 1);
+  for (size_t m = 1; m < iv.size(); ++m) {
+    EXPECT_DOUBLE_EQ(iv[m].begin_s, iv[m - 1].end_s);
+    for (size_t c = 0; c < iv[m].curves.size(); ++c) ASSERT_EQ(iv[m].curves[c].p1, iv[m - 1].curves[c].p4);
+  }
+  for (const auto& in : iv)
+    for (const auto& cv : in.curves) {
+      ASSERT_GT(cv.u2, 0.0f);
+      ASSERT_LT(cv.u2, cv.u3);
+      ASSERT_LT(cv.u3, 1.0f);
+    }
+  // The pose at a beat frame is the key pose (to the frame grid's rounding of the time).
+  const Eigen::MatrixXf poses = motion::to_pose_vectors(d.motion);
+  const int k = int(std::lround(beats.beats[5] * 30));
+  if (std::abs(k / 30.0 - beats.beats[5]) < 1e-3) EXPECT_NEAR(poses(k, 1), iv[6].curves[1].p1, 1e-3);
+}
+
+TEST(GenerateDance, SeedsChangeTheDanceAndRepeatExactly) {
+  const Fixture& f = fixture();
+  const fs::path a = f.dir / "a.json", b = f.dir / "b.json", c = f.dir / "c.json";
+  const std::string base = f.song.string() + " --model " + f.model.string();
+  ASSERT_EQ(run("generate " + base + " --seed 3 --out " + a.string()), 0);
+  ASSERT_EQ(run("generate " + base + " --seed 3 --out " + b.string()), 0);
+  ASSERT_EQ(run("generate " + base + " --seed 4 --out " + c.string()), 0);
+  EXPECT_EQ(bytes(a), bytes(b));
+  EXPECT_NE(bytes(a), bytes(c));
+  const motion::Motion m = motion::read_motion_json(a.string());
+  EXPECT_EQ(m.skeleton.joints(), 24);
+  EXPECT_FALSE(m.beats.empty());
+}
+
+TEST(GenerateCommand, WritesGltfInBothSamplingsAndBvh) {
+  const Fixture& f = fixture();
+  const std::string base = "generate " + f.song.string() + " --model " + f.model.string();
+  const fs::path glb = f.dir / "d.glb", gltf = f.dir / "d.gltf", bvh = f.dir / "d.bvh";
+  ASSERT_EQ(run(base + " --fps 60 --out " + glb.string()), 0);
+  ASSERT_EQ(run(base + " --sampling curves --out " + gltf.string()), 0);
+  ASSERT_EQ(run(base + " --out " + bvh.string()), 0);
+  const exporter::GltfSummary s = exporter::summarize_gltf(glb.string());
+  EXPECT_EQ(s.joints.size(), 24u);
+  EXPECT_NEAR(s.duration_s, 12.4, 0.1);
+  EXPECT_TRUE(fs::exists(f.dir / "d.bin"));
+  EXPECT_EQ(motion::read_bvh(bvh.string()).skeleton.joints(), 24);
+}
+
+TEST(GenerateCommand, BadInputFailsAndWritesNothing) {
+  const Fixture& f = fixture();
+  const fs::path out = f.dir / "never.glb";
+  // Silence: no beats, no file.
+  const fs::path quiet = f.dir / "quiet.wav";
+  audio::write_audio(quiet.string(), std::vector<float>(22050 * 5, 0.0f), 22050);
+  EXPECT_NE(run("generate " + quiet.string() + " --model " + f.model.string() + " --out " + out.string()), 0);
+  // Missing music, a model that is not a checkpoint, an output folder that does not exist.
+  EXPECT_NE(run("generate " + (f.dir / "missing.wav").string() + " --model " + f.model.string() + " --out " + out.string()), 0);
+  EXPECT_NE(run("generate " + f.song.string() + " --model " + f.song.string() + " --out " + out.string()), 0);
+  EXPECT_NE(run("generate " + f.song.string() + " --model " + f.model.string() + " --out " + (f.dir / "no/such/dir/x.glb").string()), 0);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace dancenet
