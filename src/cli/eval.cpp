@@ -1,15 +1,24 @@
-// `dancenet eval --motions DIR --reference DIR [--json]`: scores dances made elsewhere (our
-// JSON, PhantomDance JSON, AIST++ pkl, BVH) against ground-truth files of the same names and
-// prints the Table-1-style table of the eval module (docs/eval.md), or DESIGN.md's JSON.
+// `dancenet eval (--model FILE | --motions DIR) (--data CACHE [--split test] | --reference DIR)
+// [--json]`: scores dances against ground truth and prints the Table-1-style table of the eval
+// module (docs/eval.md), or DESIGN.md's JSON.
+// - --model with --data: generates a dance for every song of the cache's split from its
+//   cached features and beats, and scores it against the song's ground truth (the cached
+//   key poses and curves, evaluated at the dance's frame rate).
+// - --motions with --data: dances made elsewhere (our JSON, PhantomDance JSON, AIST++ pkl,
+//   BVH), one file per song named after it, against the same ground truth.
+// - --motions with --reference: against ground-truth files of the same names.
 // The music beats of each song come from the `beats` field of its ground-truth (else its
 // generated) JSON file; a generated dance at another frame rate is resampled to its ground
 // truth's.
 #include "cli/command.hpp"
 
+#include "dancenet/data/cache.hpp"
+#include "dancenet/data/dance.hpp"
 #include "dancenet/eval/evaluate.hpp"
 #include "dancenet/eval/from_motion.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
+#include "dancenet/motion/skeleton.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -46,21 +55,15 @@ std::map<std::string, fs::path> motion_files(const std::string& dir, const char*
 }
 
 struct Options {
-  std::string motions, reference, ba = "fact", npss = "power";
+  std::string model, data, split = "test", motions, reference, ba = "fact", npss = "power";
   bool json = false, slip = false, baselines = false;
   double kinetic_frame_time = 1.0 / 30.0;
 };
 
-int run(const Options& o) {
-  eval::EvalOptions options;
-  options.beat_align = eval::beat_align_variant(o.ba);
-  options.npss_spectrum = o.npss == "reference" ? eval::NpssSpectrum::kReferenceRealPart : eval::NpssSpectrum::kPower;
-  options.features.kinetic.acceleration_slip = o.slip;
-  options.features.kinetic.frame_time = o.kinetic_frame_time;
-
+// --motions DIR --reference DIR: files paired by name.
+void folder_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::vector<eval::Sequence>& truth) {
   const auto generated_files = motion_files(o.motions, "--motions");
   const auto reference_files = motion_files(o.reference, "--reference");
-  std::vector<eval::Sequence> generated, truth;
   for (const auto& [stem, path] : generated_files) {
     const auto ref = reference_files.find(stem);
     if (ref == reference_files.end())
@@ -78,6 +81,60 @@ int run(const Options& o) {
     generated.push_back(std::move(g));
     truth.push_back(std::move(r));
   }
+}
+
+// --data CACHE: the ground truth of every song of the split, and either a dance generated
+// by --model from the song's cached features or the --motions file named after the song.
+void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::vector<eval::Sequence>& truth) {
+  const data::Cache cache = data::Cache::open(o.data);
+  const data::Split split = o.split == "train" ? data::Split::kTrain : data::Split::kTest;
+  std::unique_ptr<model::Checkpoint> ckpt;
+  if (!o.model.empty()) ckpt = std::make_unique<model::Checkpoint>(model::load_checkpoint(o.model));
+  const auto files = o.model.empty() ? motion_files(o.motions, "--motions") : std::map<std::string, fs::path>{};
+  for (int i = 0; i < cache.num_songs(); ++i) {
+    const data::SongView s = cache.song(i);
+    if (s.split != split) continue;
+    const std::vector<double> beats(s.beat_times, s.beat_times + s.beats);
+    motion::Motion real = motion::curves_to_motion(data::curves_from_layout(s.key_poses, s.curves, beats, beats.back()),
+                                                   motion::smpl_skeleton(), s.fps);
+    real.beats = beats;
+    motion::Motion made;
+    if (ckpt) {
+      const audio::Matrix bf = Eigen::Map<const audio::Matrix>(s.beat_features, s.beats, data::kFeatureDim);
+      const audio::Matrix inf = Eigen::Map<const audio::Matrix>(s.interval_features, s.intervals, cache.interval_dim());
+      data::DanceOptions opt;
+      opt.fps = s.fps;
+      made = data::generate_dance(*ckpt, bf, inf, beats, beats.back(), opt).motion;
+    } else {
+      const auto f = files.find(s.name);
+      if (f == files.end()) throw std::runtime_error(o.motions + ": no dance for song '" + s.name + "' of " + o.data);
+      made = motion::read_motion(f->second.string());
+      if (made.fps != real.fps) made = motion::resample(made, real.fps);
+    }
+    eval::Sequence g = eval::sequence_from_motion(made, s.name);
+    eval::Sequence r = eval::sequence_from_motion(real, s.name);
+    g.beats = r.beats;
+    generated.push_back(std::move(g));
+    truth.push_back(std::move(r));
+  }
+  if (truth.size() < 2)
+    throw std::runtime_error(o.data + ": the " + o.split + " split has " + std::to_string(truth.size()) +
+                             " song(s); scoring needs at least 2");
+}
+
+int run(const Options& o) {
+  eval::EvalOptions options;
+  options.beat_align = eval::beat_align_variant(o.ba);
+  options.npss_spectrum = o.npss == "reference" ? eval::NpssSpectrum::kReferenceRealPart : eval::NpssSpectrum::kPower;
+  options.features.kinetic.acceleration_slip = o.slip;
+  options.features.kinetic.frame_time = o.kinetic_frame_time;
+
+  std::vector<eval::Sequence> generated, truth;
+  if (!o.data.empty()) {
+    cache_pairs(o, generated, truth);
+  } else {
+    folder_pairs(o, generated, truth);
+  }
   eval::EvalTable table = eval::evaluate(generated, truth, options);
   if (o.baselines) eval::add_baselines(table, truth);
   if (o.json) {
@@ -93,8 +150,18 @@ const Command command{
     "eval", "Score dances against ground truth: NPSS, PFD, VFD, PVar, BC, BA, FID_k/g, Div_k/g, PFC", kEval,
     [](CLI::App& sub) -> Runner {
       auto o = std::make_shared<Options>();
-      sub.add_option("--motions", o->motions, "Folder of generated dances (.json, .pkl, .bvh)")->required();
-      sub.add_option("--reference", o->reference, "Folder of ground-truth dances with the same file names")->required();
+      auto* model = sub.add_option("--model", o->model, "Model checkpoint: generate a dance for every song of --data");
+      auto* motions = sub.add_option("--motions", o->motions, "Folder of generated dances (.json, .pkl, .bvh)");
+      auto* data = sub.add_option("--data", o->data, "Prepared cache whose songs are the ground truth");
+      auto* reference = sub.add_option("--reference", o->reference, "Folder of ground-truth dances with the same file names");
+      sub.add_option("--split", o->split, "Cache split to score")->check(CLI::IsMember({"test", "train"}));
+      model->excludes(motions)->needs(data);
+      data->excludes(reference);
+      reference->needs(motions);
+      sub.callback([model, motions, data, reference] {
+        if (!*model && !*motions) throw CLI::ValidationError("eval", "give --model FILE or --motions DIR");
+        if (!*data && !*reference) throw CLI::ValidationError("eval", "give --data CACHE or --reference DIR");
+      });
       sub.add_flag("--json", o->json, "Print one JSON object");
       sub.add_option("--ba", o->ba, "Beat alignment variant")->check(CLI::IsMember({"fact", "bailando"}));
       sub.add_option("--npss", o->npss, "NPSS spectrum: power (|F|^2) or reference (Re(F)^2, the published code)")

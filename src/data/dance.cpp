@@ -92,36 +92,12 @@ Eigen::VectorXf start_pose_for_seed(uint64_t seed) {
   return motion::to_pose_vectors(m).row(0).transpose();
 }
 
-Dance generate_dance(const model::Checkpoint& ckpt, const audio::Analysis& song,
-                     const audio::BeatTrack& track, const DanceOptions& opt) {
-  const std::vector<double>& beats = track.beats;
+motion::CurveFit curves_from_layout(const float* key, const float* cur, const std::vector<double>& beats,
+                                    double duration_s) {
   const int L = int(beats.size());
-  if (L < 2) throw std::runtime_error("the song has " + std::to_string(L) + " beat(s): a dance needs at least 2");
-  if (!(opt.fps > 0 && opt.fps <= 240)) throw std::runtime_error("fps must be in (0, 240]");
-  const model::StageModel& s1 = ckpt.stage(1);
-  const model::StageModel& s2 = ckpt.stage(2);
-  const int S = s2.config().interval_subwindows;
-
-  Eigen::VectorXf start = opt.start_pose ? *opt.start_pose : start_pose_for_seed(opt.seed);
-  if (start.size() != kPoseDim) throw std::runtime_error("start pose must have " + std::to_string(kPoseDim) + " numbers");
-
-  // Stage 1: one key pose per beat.
-  core::NoGradGuard no_grad;
-  Tensor music1 = standardised(audio::beat_features(song.frames, beats), stats_of(ckpt, 1), "stage-1 feature");
-  Tensor start1 = Tensor::from_vector(std::vector<float>(start.data(), start.data() + kPoseDim), {1, kJoints, kChannels});
-  Tensor keys = model::generate(s1, music1, start1).output.reshape({1, L, kJoints, kChannels});
-  normalise_key_poses(keys.data(), L);
-
-  // Stage 2: the curves of the L − 1 intervals, with the key poses at their ends.
-  Tensor music2 = standardised(audio::interval_features(song.frames, beats, S), stats_of(ckpt, 2), "stage-2 feature");
-  Tensor curves = model::generate(s2, music2, keys).output;  // [1, L−1, 24, 56]
-
-  Dance d;
-  d.tempo_bpm = track.tempo_bpm;
-  const float* key = keys.data();
-  const float* cur = curves.data();
   const int P = kJoints * kChannels;
-  if (beats.front() > 1e-3) d.curves.intervals.push_back(hold(key, 0.0, beats.front()));
+  motion::CurveFit fit;
+  if (beats.front() > 1e-3) fit.intervals.push_back(hold(key, 0.0, beats.front()));
   for (int m = 0; m + 1 < L; ++m) {
     motion::CurveInterval in{beats[m], beats[m + 1], std::vector<motion::HermiteCurve>(P)};
     for (int c = 0; c < P; ++c) {
@@ -136,13 +112,55 @@ Dance generate_dance(const model::Checkpoint& ckpt, const audio::Analysis& song,
       cv.p3 = k8[3];
       cv.s1 = k8[4]; cv.s2 = k8[5]; cv.s3 = k8[6]; cv.s4 = k8[7];
     }
-    d.curves.intervals.push_back(std::move(in));
+    fit.intervals.push_back(std::move(in));
   }
-  const double end = std::max(song.duration(), beats.back());
-  if (end - beats.back() > 1e-3) d.curves.intervals.push_back(hold(key + size_t(L - 1) * P, beats.back(), end));
+  const double end = std::max(duration_s, beats.back());
+  if (end - beats.back() > 1e-3) fit.intervals.push_back(hold(key + size_t(L - 1) * P, beats.back(), end));
+  return fit;
+}
 
+Dance generate_dance(const model::Checkpoint& ckpt, const audio::Matrix& beat_features,
+                     const audio::Matrix& interval_features, const std::vector<double>& beats,
+                     double duration_s, const DanceOptions& opt) {
+  const int L = int(beats.size());
+  if (L < 2) throw std::runtime_error("the song has " + std::to_string(L) + " beat(s): a dance needs at least 2");
+  if (beat_features.rows() != L || interval_features.rows() != L - 1)
+    throw std::runtime_error("features for " + std::to_string(beat_features.rows()) + " beats and " +
+                             std::to_string(interval_features.rows()) + " intervals do not match " +
+                             std::to_string(L) + " beats");
+  if (!(opt.fps > 0 && opt.fps <= 240)) throw std::runtime_error("fps must be in (0, 240]");
+  const model::StageModel& s1 = ckpt.stage(1);
+  const model::StageModel& s2 = ckpt.stage(2);
+
+  Eigen::VectorXf start = opt.start_pose ? *opt.start_pose : start_pose_for_seed(opt.seed);
+  if (start.size() != kPoseDim) throw std::runtime_error("start pose must have " + std::to_string(kPoseDim) + " numbers");
+
+  // Stage 1: one key pose per beat.
+  core::NoGradGuard no_grad;
+  Tensor music1 = standardised(beat_features, stats_of(ckpt, 1), "stage-1 feature");
+  Tensor start1 = Tensor::from_vector(std::vector<float>(start.data(), start.data() + kPoseDim), {1, kJoints, kChannels});
+  Tensor keys = model::generate(s1, music1, start1).output.reshape({1, L, kJoints, kChannels});
+  normalise_key_poses(keys.data(), L);
+
+  // Stage 2: the curves of the L − 1 intervals, with the key poses at their ends.
+  Tensor music2 = standardised(interval_features, stats_of(ckpt, 2), "stage-2 feature");
+  Tensor curves = model::generate(s2, music2, keys).output;  // [1, L−1, 24, 56]
+
+  Dance d;
+  d.curves = curves_from_layout(keys.data(), curves.data(), beats, duration_s);
   d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), opt.fps);
   d.motion.beats = beats;
+  return d;
+}
+
+Dance generate_dance(const model::Checkpoint& ckpt, const audio::Analysis& song, const audio::BeatTrack& track,
+                     const DanceOptions& opt) {
+  if (track.beats.size() < 2)
+    throw std::runtime_error("the song has " + std::to_string(track.beats.size()) + " beat(s): a dance needs at least 2");
+  const int S = ckpt.stage(2).config().interval_subwindows;
+  Dance d = generate_dance(ckpt, audio::beat_features(song.frames, track.beats),
+                           audio::interval_features(song.frames, track.beats, S), track.beats, song.duration(), opt);
+  d.tempo_bpm = track.tempo_bpm;
   return d;
 }
 

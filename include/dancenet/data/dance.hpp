@@ -43,4 +43,18 @@ Eigen::VectorXf start_pose_for_seed(uint64_t seed);
 Dance generate_dance(const model::Checkpoint& model, const audio::Analysis& song,
                      const audio::BeatTrack& beats, const DanceOptions& options = {});
 
+// The same from features computed already (e.g. a prepared cache's song): raw, not
+// standardised, per-beat features L×52 and per-interval features (L−1)×(S·52) at `beats`;
+// the dance runs from 0 to `duration_s`.
+Dance generate_dance(const model::Checkpoint& model, const audio::Matrix& beat_features,
+                     const audio::Matrix& interval_features, const std::vector<double>& beats,
+                     double duration_s, const DanceOptions& options = {});
+
+// Key poses (L × 168 pose vectors) at `beats` and curve numbers ((L−1) × 1344, the cache's
+// layout) → curves from 0 to `duration_s`: the key poses held before the first beat and
+// after the last, inner knots clamped to 0 < u2 < u3 < 1. Used for generated dances and for
+// a cache's ground truth alike.
+motion::CurveFit curves_from_layout(const float* key_poses, const float* curves,
+                                    const std::vector<double>& beats, double duration_s);
+
 }  // namespace dancenet::data
