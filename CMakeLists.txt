@@ -21,7 +21,9 @@ option(DANCENET_NATIVE "Optimise for the building machine's CPU (-march=native)"
 option(DANCENET_TESTS "Build the GoogleTest suites" ON)
 option(DANCENET_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 
-add_compile_options(-Wall -Wextra -Wno-sign-compare)
+# -Wno-maybe-uninitialized: GCC 12 reports false positives inside Eigen's AVX-512 intrinsics
+# (thousands of lines per build) that would bury real warnings.
+add_compile_options(-Wall -Wextra -Wno-sign-compare -Wno-maybe-uninitialized)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
 endif()
