@@ -1,25 +1,47 @@
-// Putting a dance on another skeleton (BVH mocap: CMU, Mixamo, Bandai, ...) onto the SMPL
-// skeleton the model trains on.
+// Putting a dance on another skeleton (BVH mocap: CMU/DAZ, Reallusion CC, Mixamo, Bandai,
+// ...) onto the SMPL skeleton the model trains on, taking the source's rest pose into
+// account.
 //
-// The simple transfer that training pairs need, not a general retargeter: each SMPL joint
-// takes the WORLD rotation of the source joint motion::smpl_joint_map names for it (a joint
-// with no counterpart takes its parent's, i.e. a zero local rotation), the pelvis takes the
-// source root's position, and the local rotations follow from the world ones. That is
-// right when the source's rest pose is a T-pose with bones pointing as SMPL's do (most
-// mocap BVH); an A-pose rest shows up as arms held lower by the rest-pose difference.
-// docs/data.md lists what was checked.
+// Joints are paired by name (motion::smpl_joint_map). A BVH rest pose (all rotations zero)
+// is whatever its OFFSETs draw: a T-pose, an A-pose, or a rig whose bones point along other
+// axes than SMPL's. So each mapped SMPL joint j gets a constant rest correction C_j that
+// carries SMPL's rest bones onto the source's rest bones:
+//   - primary direction: from j to its next mapped SMPL descendant along its bone chain
+//     (the Pelvis and Spine3 use Spine1 and Neck) — SMPL's vs the source's, from the OFFSETs;
+//   - a second direction fixes the twist about that bone: the body's left-right axis
+//     (R_Hip→L_Hip for pelvis, spine and legs; R_Shoulder→L_Shoulder for Spine3, neck and
+//     head) or its up axis (Pelvis→Neck for collars and arms). C_j maps SMPL's (primary,
+//     second) frame onto the source's exactly along the primary and as closely as possible
+//     for the second; a missing or (near) parallel second direction leaves the shortest
+//     rotation. A mapped joint with no mapped descendant (Head, hands, toes) takes its
+//     nearest mapped ancestor's correction.
+// Per frame, with world rotations: R_smpl(j,t) = R_src(map[j],t) · C_j, so at the source's
+// rest pose SMPL's bones point where the source's do, and afterwards every mapped bone turns
+// with its source joint. An unmapped SMPL joint keeps a zero local rotation. Local rotations
+// follow (motion::world_to_local). The root takes the source pelvis's world position scaled
+// by SMPL's leg length over the source's (hip→knee→ankle at rest, both legs; 1 when the legs
+// are not mapped), so feet stay on a floor at y = 0.
+//
+// Limits: a source bone that bends between two mapped joints (an unmapped middle spine joint
+// that rotates) is followed only through the mapped joint's rotation; SMPL's fixed branch
+// offsets (pelvis→hips, Spine3→collars) keep SMPL's proportions, not the source's. Measured
+// figures: docs/data.md.
 #pragma once
 
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
-
+#include <vector>
 
 namespace dancenet::data {
 
 // Throws std::runtime_error naming `what` when the pelvis or fewer than 12 of the 24 SMPL
 // joints are found in the source skeleton. A motion already on 24 SMPL-named joints is
-// returned unchanged.
+// returned unchanged. Fps and beats are kept.
 motion::Motion retarget_to_smpl(const motion::Motion& source, const std::string& what);
+
+// The constant rest corrections C_j (24, world frame) that retarget_to_smpl uses for
+// `source` with joint map `map` (motion::smpl_joint_map); identity for unmapped joints.
+std::vector<Eigen::Quaternionf> rest_corrections(const motion::Skeleton& source, const std::vector<int>& map);
 
 }  // namespace dancenet::data
