@@ -139,6 +139,7 @@ TEST(Retarget, RealClipsStandAndFollowTheSourceBones) {
     ASSERT_EQ(T, src.frames());
     const motion::WorldPose ws = motion::forward_kinematics(src), wo = motion::forward_kinematics(out);
     int head_up = 0, feet_down = 0, src_head_up = 0, src_feet_down = 0, chain_n = 0;
+    double pelvis_height = 0, src_pelvis_height = 0;
     float src_head_when_down = -1;  // highest source head (over its pelvis, m) where SMPL's is not above
     double chain_sq = 0;
     float chain_max = 0;
@@ -147,6 +148,7 @@ TEST(Retarget, RealClipsStandAndFollowTheSourceBones) {
       auto p = [&](int j) { return wo.positions[size_t(t) * J + j]; };
       auto s = [&](int j) { return ws.positions[size_t(t) * Js + map[j]]; };
       head_up += p(15).y() > p(0).y();
+      pelvis_height += p(0).y() / T, src_pelvis_height += s(0).y() / T;
       if (p(15).y() <= p(0).y()) src_head_when_down = std::max(src_head_when_down, s(15).y() - s(0).y());
       feet_down += p(10).y() < p(0).y() && p(11).y() < p(0).y();
       src_head_up += s(15).y() > s(0).y();
@@ -170,9 +172,10 @@ TEST(Retarget, RealClipsStandAndFollowTheSourceBones) {
       branch_spread = std::max(branch_spread, std::sqrt(std::max(0.0, branch_sq[j] / T - m * m)));
     }
     std::printf("[retarget] %-36s %4d frames: head above pelvis %5.1f%% (source %5.1f%%), feet below %5.1f%% "
-                "(source %5.1f%%), chain bones RMS %.2f° max %.1f°, branch bones offset <= %.1f° spread <= %.2f°, source head where SMPL's is down <= %.2f m\n",
+                "(source %5.1f%%), chain bones RMS %.2f° max %.1f°, branch bones offset <= %.1f° spread <= %.2f°, source head where SMPL's is down <= %.2f m, mean pelvis height %.2f m (source %.2f m)\n",
                 c.file, T, 100.0 * head_up / T, 100.0 * src_head_up / T, 100.0 * feet_down / T,
-                100.0 * src_feet_down / T, chain_rms, chain_max, branch_mean, branch_spread, src_head_when_down);
+                100.0 * src_feet_down / T, chain_rms, chain_max, branch_mean, branch_spread, src_head_when_down,
+                pelvis_height, src_pelvis_height);
     EXPECT_GE(head_up, src_head_up - T / 50) << c.file;
     EXPECT_LT(src_head_when_down, 0.2f) << c.file << ": SMPL's head dropped where the source's was well above the pelvis";
     EXPECT_GE(head_up, 0.95 * T) << c.file;
