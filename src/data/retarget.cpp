@@ -66,6 +66,32 @@ float leg_length(const std::vector<Eigen::Vector3f>& rest, int hip, int knee, in
   return (rest[knee] - rest[hip]).norm() + (rest[ankle] - rest[knee]).norm();
 }
 
+// The next mapped SMPL joint along j's chain, or -1.
+int next_mapped(const motion::Skeleton& smpl, const std::vector<int>& map, int j) {
+  int d = chain_child(smpl, j);
+  while (d >= 0 && map[d] < 0) d = chain_child(smpl, d);
+  return d;
+}
+
+// The source joint whose rotation drives SMPL joint j: the source parent of the next mapped
+// joint's counterpart when that lies between the two (Reallusion's NeckTwist02 between
+// NeckTwist01 and Head carries the last stretch of the neck), else map[j] itself. The
+// pelvis keeps map[0]: its legs hang from it.
+std::vector<int> drivers(const motion::Skeleton& smpl, const motion::Skeleton& source, const std::vector<int>& map) {
+  std::vector<int> drv(map);
+  for (int j = 1; j < smpl.joints(); ++j) {
+    const int d = map[j] >= 0 ? next_mapped(smpl, map, j) : -1;
+    if (d < 0) continue;
+    const int last = source.parents[map[d]];
+    for (int a = last; a >= 0; a = source.parents[a])
+      if (a == map[j]) {
+        drv[j] = last;
+        break;
+      }
+  }
+  return drv;
+}
+
 }  // namespace
 
 std::vector<Eigen::Quaternionf> rest_corrections(const motion::Skeleton& source, const std::vector<int>& map) {
@@ -76,8 +102,7 @@ std::vector<Eigen::Quaternionf> rest_corrections(const motion::Skeleton& source,
   std::vector<bool> set(J, false);
   for (int j = 0; j < J; ++j) {
     if (map[j] < 0) continue;
-    int d = chain_child(smpl, j);
-    while (d >= 0 && map[d] < 0) d = chain_child(smpl, d);
+    const int d = next_mapped(smpl, map, j);
     const Eigen::Vector3f a1 = rs[d >= 0 ? d : 0] - rs[j], b1 = d >= 0 ? Eigen::Vector3f(rt[map[d]] - rt[map[j]]) : Eigen::Vector3f::Zero();
     if (d < 0 || a1.norm() < 1e-6f || b1.norm() < 1e-6f) {  // no bone to align: inherit
       for (int p = smpl.parents[j]; p >= 0; p = smpl.parents[p])
@@ -106,6 +131,7 @@ motion::Motion retarget_to_smpl(const motion::Motion& source, const std::string&
     throw std::runtime_error(what + ": only " + std::to_string(found) +
                              " of the 24 SMPL joints (pelvis first) were recognised in the skeleton's joint names");
   const std::vector<Eigen::Quaternionf> corr = rest_corrections(source.skeleton, map);
+  const std::vector<int> drv = drivers(smpl, source.skeleton, map);
 
   float scale = 1.0f;
   if (map[kLHip] >= 0 && map[kLKnee] >= 0 && map[kLAnkle] >= 0 && map[kRHip] >= 0 && map[kRKnee] >= 0 &&
@@ -127,7 +153,7 @@ motion::Motion retarget_to_smpl(const motion::Motion& source, const std::string&
   for (int t = 0; t < T; ++t) {
     for (int j = 0; j < J; ++j) {
       const int p = smpl.parents[j];
-      world[size_t(t) * J + j] = map[j] >= 0 ? src.rotations[size_t(t) * Js + map[j]] * corr[j]
+      world[size_t(t) * J + j] = map[j] >= 0 ? src.rotations[size_t(t) * Js + drv[j]] * corr[j]
                                              : (p >= 0 ? world[size_t(t) * J + p] : Eigen::Quaternionf::Identity());
     }
     out.root_positions[t] = scale * src.positions[size_t(t) * Js + map[0]];

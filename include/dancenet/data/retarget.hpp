@@ -15,15 +15,20 @@
 //     for the second; a missing or (near) parallel second direction leaves the shortest
 //     rotation. A mapped joint with no mapped descendant (Head, hands, toes) takes its
 //     nearest mapped ancestor's correction.
-// Per frame, with world rotations: R_smpl(j,t) = R_src(map[j],t) · C_j, so at the source's
+// Per frame, with world rotations: R_smpl(j,t) = R_src(drv[j],t) · C_j, so at the source's
 // rest pose SMPL's bones point where the source's do, and afterwards every mapped bone turns
-// with its source joint. An unmapped SMPL joint keeps a zero local rotation. Local rotations
+// with its source joint. The driver drv[j] is map[j], or, when the source has extra joints
+// between map[j] and the next mapped joint (Reallusion's NeckTwist02 between NeckTwist01 and
+// Head), the last of them, whose rotation carries the bone's final stretch (not for the
+// pelvis, whose legs hang from it). An unmapped SMPL joint keeps a zero local rotation. Local rotations
 // follow (motion::world_to_local). The root takes the source pelvis's world position scaled
 // by SMPL's leg length over the source's (hip→knee→ankle at rest, both legs; 1 when the legs
 // are not mapped), so feet stay on a floor at y = 0.
 //
-// Limits: a source bone that bends between two mapped joints (an unmapped middle spine joint
-// that rotates) is followed only through the mapped joint's rotation; SMPL's fixed branch
+// Limits: a source bone that bends at several extra joints between two mapped ones is
+// followed only through one rotation; a rig whose spine and legs hang from two different
+// rotating root joints (Reallusion's Hip and Pelvis) has SMPL's spine base follow the legs'
+// one; SMPL's fixed branch
 // offsets (pelvis→hips, Spine3→collars) keep SMPL's proportions, not the source's. Measured
 // figures: docs/data.md.
 #pragma once
