@@ -80,7 +80,14 @@ TEST(Retarget, RecoversTheDanceFromARigWithAnotherRestPose) {
   rest[18] = AngleAxisf(0.4f, Vector3f::UnitY());
   rest[1] = AngleAxisf(0.6f, Vector3f::UnitY());
   const float k = 1.3f;
-  const motion::Motion out = retarget_to_smpl(rig_playing(dance, rest, k), "rig");
+  const motion::Motion rig = rig_playing(dance, rest, k);
+  // The pelvis's two directions are rigid in it, so its correction is its rest rotation.
+  std::vector<Quaternionf> rest_world(J);
+  std::vector<Vector3f> rest_pos(J);
+  motion::forward_kinematics_frame(smpl, Vector3f::Zero(), rest.data(), rest_pos.data(), rest_world.data());
+  const std::vector<Quaternionf> corr = rest_corrections(rig.skeleton, motion::smpl_joint_map(rig.skeleton));
+  EXPECT_LT(corr[0].angularDistance(rest_world[0]), 1e-4f);
+  const motion::Motion out = retarget_to_smpl(rig, "rig");
   ASSERT_EQ(out.skeleton.names, smpl.names);
   ASSERT_EQ(out.frames(), T);
   const motion::WorldPose a = motion::forward_kinematics(dance), b = motion::forward_kinematics(out);
