@@ -102,13 +102,25 @@ TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions
   return est;
 }
 
-namespace {
-
-// Ellis's dynamic programme at a fixed period (frames): the beat frames, trimmed of weak
-// beats at both ends when opt.trim. `onset` is divided by `sd` (the penalty's units).
-std::vector<int> dynamic_programme(const std::vector<float>& onset, double sd, double period,
-                                   const BeatOptions& opt) {
+BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
+  const std::vector<float>& accent = accent_in.size() == onset.size() ? accent_in : onset;
+  BeatTrack out;
   const int T = int(onset.size());
+  if (T < 4) return out;
+  // Normalise by the standard deviation (the DP's penalty is in these units).
+  double mean = std::accumulate(onset.begin(), onset.end(), 0.0) / T, var = 0;
+  for (float v : onset) var += (v - mean) * (v - mean);
+  const double sd = std::sqrt(var / (T - 1));
+  if (!(sd > 1e-9)) return out;
+  // A flat envelope has no beat: a held chord's ripple (window phase against the partials)
+  // stays near 0.2 dB at its 90th percentile, music with onsets reaches several dB.
+  std::vector<float> sorted = onset;
+  std::nth_element(sorted.begin(), sorted.begin() + size_t(0.9 * T), sorted.end());
+  if (!(sorted[size_t(0.9 * T)] > opt.min_onset_p90)) return out;
+  TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
+  if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
+
+  const double period = 60.0 * kFrameRate / tempo.bpm;
   const int p = std::max(1, int(std::lround(period)));
   // Local score: onsets smoothed with a Gaussian of σ = period/32 (Ellis; librosa).
   std::vector<double> local(T, 0.0);
@@ -126,6 +138,7 @@ std::vector<int> dynamic_programme(const std::vector<float>& onset, double sd, d
   }
   const double local_max = *std::max_element(local.begin(), local.end());
 
+  // The dynamic programme.
   const int back_far = int(std::lround(2 * period)), back_near = std::max(1, int(std::lround(period / 2)));
   std::vector<double> penalty(back_far + 1, 0.0);
   for (int d = back_near; d <= back_far; ++d) penalty[d] = -opt.tightness * std::pow(std::log(d / period), 2);
@@ -157,7 +170,7 @@ std::vector<int> dynamic_programme(const std::vector<float>& onset, double sd, d
     bool left = t == 0 || cum[t] > cum[t - 1], right = t == T - 1 || cum[t] >= cum[t + 1];
     if (left && right) maxima.push_back(t);
   }
-  if (maxima.empty()) return {};
+  if (maxima.empty()) return out;
   std::vector<double> mvals;
   for (int t : maxima) mvals.push_back(cum[t]);
   std::nth_element(mvals.begin(), mvals.begin() + mvals.size() / 2, mvals.end());
@@ -169,7 +182,7 @@ std::vector<int> dynamic_programme(const std::vector<float>& onset, double sd, d
   int last = -1;
   for (int t : maxima)
     if (2 * cum[t] > median) last = t;
-  if (last < 0) return {};
+  if (last < 0) return out;
 
   std::vector<int> beats;
   for (int b = last; b >= 0; b = backlink[b]) beats.push_back(b);
@@ -192,70 +205,26 @@ std::vector<int> dynamic_programme(const std::vector<float>& onset, double sd, d
     while (hi >= lo && smooth[hi] <= threshold) --hi;
     beats = std::vector<int>(beats.begin() + lo, beats.begin() + hi + 1);
   }
-  return beats;
-}
-
-// Peak of the accent envelope within ±2 frames (±46 ms) of frame t.
-double accent_peak(const std::vector<float>& accent, int t) {
-  float peak = 0;
-  for (int k = -2; k <= 2; ++k)
-    if (t + k >= 0 && t + k < int(accent.size())) peak = std::max(peak, accent[t + k]);
-  return peak;
-}
-
-}  // namespace
-
-BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
-  const bool has_accent = accent_in.size() == onset.size();
-  const std::vector<float>& accent = has_accent ? accent_in : onset;
-  BeatTrack out;
-  const int T = int(onset.size());
-  if (T < 4) return out;
-  // Normalise by the standard deviation (the DP's penalty is in these units).
-  double mean = std::accumulate(onset.begin(), onset.end(), 0.0) / T, var = 0;
-  for (float v : onset) var += (v - mean) * (v - mean);
-  const double sd = std::sqrt(var / (T - 1));
-  if (!(sd > 1e-9)) return out;
-  // A flat envelope has no beat: a held chord's ripple (window phase against the partials)
-  // stays near 0.2 dB at its 90th percentile, music with onsets reaches several dB.
-  std::vector<float> sorted = onset;
-  std::nth_element(sorted.begin(), sorted.begin() + size_t(0.9 * T), sorted.end());
-  if (!(sorted[size_t(0.9 * T)] > opt.min_onset_p90)) return out;
-  TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
-  if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
-
-  const double period = 60.0 * kFrameRate / tempo.bpm;
-  std::vector<int> beats = dynamic_programme(onset, sd, period, opt);
   double bpm = tempo.bpm;
-  if (int(beats.size()) >= 8) {
-    // Octave checks on the accent envelope (low bands: kick, snare, bass).
-    // Subdivision: when every other beat is much weaker than its neighbours the tracker
-    // is following a subdivision (eighth-note hi-hats at a slow tempo); keep the strong
-    // beats at half the tempo.
+  if (int(beats.size()) >= 8 && bpm / 2 >= opt.tempo.min_bpm) {
+    // Subdivision check: when every other beat is much weaker than its neighbours the
+    // tracker is following a subdivision (eighth-note hi-hats at a slow tempo); keep the
+    // strong beats at half the tempo.
     double sum[2] = {0, 0};
     int count[2] = {0, 0};
-    double between = 0;
     for (size_t i = 0; i < beats.size(); ++i) {
-      sum[i % 2] += accent_peak(accent, beats[i]);
+      float peak = 0;
+      for (int k = -2; k <= 2; ++k)
+        if (beats[i] + k >= 0 && beats[i] + k < T) peak = std::max(peak, accent[beats[i] + k]);
+      sum[i % 2] += peak;
       ++count[i % 2];
-      if (i + 1 < beats.size()) between += accent_peak(accent, (beats[i] + beats[i + 1]) / 2);
     }
     const double even = sum[0] / count[0], odd = sum[1] / count[1];
-    const double on = (sum[0] + sum[1]) / beats.size(), off = between / (beats.size() - 1);
-    if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
+    if (std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
       std::vector<int> strong;
       for (size_t i = even >= odd ? 0 : 1; i < beats.size(); i += 2) strong.push_back(beats[i]);
       beats = std::move(strong);
       bpm /= 2;
-    } else if (has_accent && off >= opt.double_ratio * on && 2 * bpm <= std::min(opt.tempo.max_bpm, 2 * opt.tempo.prior_bpm)) {
-      // The mirror case: the low bands hit halfway between the beats at least half as hard
-      // as on them (snare and bass on every other "beat" of a fast song whose kick/snare
-      // alternation was read as one slow beat): those midpoints are beats, not a
-      // subdivision, because hi-hat subdivisions sit above the accent bands. Only with a
-      // real low-band accent (the full-band onset would count the hats), and at most one
-      // octave above the prior's centre (faster tactus rates are rare).
-      std::vector<int> doubled = dynamic_programme(onset, sd, period / 2, opt);
-      if (doubled.size() >= beats.size()) beats = std::move(doubled), bpm *= 2;
     }
   }
   out.tempo_bpm = beats.empty() ? 0.0 : bpm;

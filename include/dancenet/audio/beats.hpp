@@ -39,11 +39,6 @@ struct BeatOptions {
   // accent envelope) means a subdivision was tracked: the strong beats are kept at half
   // the tempo.
   double subdivision_ratio = 0.35;
-  // The mirror check: when the accent halfway between the tracked beats reaches this
-  // fraction of the accent on them (mean peaks), the midpoints are beats too and the song
-  // is re-tracked at twice the tempo (only up to min(max_bpm, 2·prior_bpm), and only when
-  // track_beats is given the accent envelope).
-  double double_ratio = 0.5;
 };
 
 struct BeatTrack {
@@ -57,12 +52,11 @@ struct BeatTrack {
 // between 2 and 1/2 periods back, penalised by −tightness·log(Δ/period)²; the path is
 // backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
 // below half the RMS of the beats' onsets are removed from both ends; then the subdivision
-// check (BeatOptions::subdivision_ratio) may halve the tempo, or the midpoint check
-// (BeatOptions::double_ratio) double it. A silent or beatless
+// check (BeatOptions::subdivision_ratio) may halve the tempo. A silent or beatless
 // envelope gives no beats and tempo 0.
-// `accent` (optional, same length as `onset`): the envelope the octave checks read,
+// `accent` (optional, same length as `onset`): the envelope the subdivision check reads,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
-// subdivisions do not); empty: the onset envelope itself, and no doubling.
+// subdivisions do not); empty: the onset envelope itself.
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {},
                       const std::vector<float>& accent = {});
 
