@@ -7,20 +7,10 @@
 
 #include <cstring>
 
+#include "axis_split.hpp"
+
 namespace dancenet::core {
 namespace {
-
-// View of a tensor as [outer, n, inner] around `axis`.
-struct AxisSplit {
-  int64_t outer = 1, n = 1, inner = 1;
-};
-AxisSplit split_at(const Shape& s, int axis) {
-  AxisSplit r;
-  for (int i = 0; i < axis; ++i) r.outer *= s[i];
-  r.n = s[axis];
-  for (size_t i = axis + 1; i < s.size(); ++i) r.inner *= s[i];
-  return r;
-}
 
 Tensor reduce_axis(const Tensor& a, int axis_in, bool keepdim, bool average, const char* name) {
   const int axis = normalize_axis(axis_in, a.shape(), name);

@@ -10,20 +10,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "axis_split.hpp"
+
 namespace dancenet::core {
 namespace {
-
-// [outer, n, inner] around `axis`.
-struct AxisSplit {
-  int64_t outer = 1, n = 1, inner = 1;
-};
-AxisSplit split_at(const Shape& s, int axis) {
-  AxisSplit r;
-  for (int i = 0; i < axis; ++i) r.outer *= s[i];
-  r.n = s[axis];
-  for (size_t i = axis + 1; i < s.size(); ++i) r.inner *= s[i];
-  return r;
-}
 
 // Visits the output of a two-axis transpose in row-major order with the matching input
 // offset: fn(out_index, in_index).
