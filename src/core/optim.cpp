@@ -45,6 +45,26 @@ void Adam::step() {
   }
 }
 
+double Adam::clip_grad_norm(double max_norm) {
+  double sq = 0;
+  for (const Slot& s : slots_) {
+    const Tensor g = s.param.grad();
+    if (!g.defined()) continue;
+    const float* pg = g.data();
+    for (int64_t i = 0; i < g.numel(); ++i) sq += double(pg[i]) * pg[i];
+  }
+  const double norm = std::sqrt(sq);
+  if (!(norm > max_norm) || !std::isfinite(norm)) return norm;
+  const float scale = static_cast<float>(max_norm / (norm + 1e-6));
+  for (Slot& s : slots_) {
+    Tensor g = s.param.grad();
+    if (!g.defined()) continue;
+    float* pg = g.data();
+    for (int64_t i = 0; i < g.numel(); ++i) pg[i] *= scale;
+  }
+  return norm;
+}
+
 void Adam::zero_grad() {
   for (Slot& s : slots_) s.param.zero_grad();
 }

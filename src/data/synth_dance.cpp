@@ -20,19 +20,18 @@ struct Grammar {
   float bounce_deg;      // knee bend added on every beat (down on the beat)
   float nod_deg;         // head nod added on every beat
   double jump_prob;      // chance that a jump move is danced with a jump (high-energy sections)
-  double hold_prob;      // chance that a hit is followed by a held beat (overshoot and settle)
-  double alternate_prob; // chance that a weak beat mirrors the previous move (left, right, ...)
-  double two_bar_prob;   // chance that a section's phrases are two bars long instead of one
+  double hold_prob;      // chance that a song holds its hits for a beat (overshoot and settle)
+  double alternate_prob; // chance that a song answers a move with its mirror image (left, right)
 };
 
 const Grammar& grammar(Style style) {
   static const Grammar g[kStyleCount] = {
-      {14, 6, 0.35, 0.5, 0.5, 0.5},   // house: bouncy, jumps
-      {12, 10, 0.0, 0.6, 0.5, 0.4},   // hip-hop: low bounce, head nods, hits and holds
-      {8, 12, 0.5, 0.5, 0.4, 0.5},    // pop/rock: head banging, jumps
-      {0, 0, 0.0, 0.0, 0.3, 1.0},     // waltz: rise and fall is in the poses; six-beat phrases
-      {6, 0, 0.0, 0.4, 0.6, 0.5},     // latin: small bounce, hips alternate
-      {0, 0, 0.0, 0.3, 0.3, 0.6},     // ballad: no bounce
+      {14, 6, 0.35, 0.5, 0.5},   // house: bouncy, jumps
+      {12, 10, 0.0, 0.6, 0.5},   // hip-hop: low bounce, head nods, hits and holds
+      {8, 12, 0.5, 0.5, 0.4},    // pop/rock: head banging, jumps
+      {0, 0, 0.0, 0.0, 0.3},     // waltz: rise and fall is in the poses
+      {6, 0, 0.0, 0.4, 0.6},     // latin: small bounce, hips alternate
+      {0, 0, 0.0, 0.3, 0.3},     // ballad: no bounce
   };
   return g[static_cast<int>(style)];
 }
@@ -43,39 +42,54 @@ struct BeatMove {
   bool hold = false;  // keep the previous beat's pose (settling a hit)
 };
 
+// Picks the move of every beat. The dance follows the music the way a choreographer's
+// does, so a model can learn it from the music: the bar's chord (its pitch class, audible
+// in the bass and the chroma) picks the downbeat's move and the weak beats' moves from the
+// style's vocabulary; odd bars of a section dance the mirror image (A, mirror(A), ...).
+// Each song also has two habits drawn once, so they are consistent within the song:
+// holding a hit for a beat, and answering a move with its mirror image on the next beat.
+// Repeated sections therefore repeat their dance, and the same chord in two songs of a
+// style brings the same move.
 class Choreographer {
  public:
   Choreographer(const SongPlan& plan, SynthRng& rng)
-      : plan_(plan), rng_(rng), moves_(style_moves(plan.style)), g_(grammar(plan.style)) {
+      : plan_(plan), moves_(style_moves(plan.style)), g_(grammar(plan.style)) {
     for (int i = 1; i < int(moves_.size()); ++i) (moves_[i].strong ? strong_ : weak_).push_back(i);
+    holds_ = rng.chance(g_.hold_prob);
+    alternates_ = rng.chance(g_.alternate_prob);
   }
 
-  // One move per beat. Each section name has its own pair of phrases (A, B), danced as
-  // A, mirror(A), A, B, ... so repeated sections repeat their dance.
-  std::vector<BeatMove> run() {
+  std::vector<BeatMove> run() const {
     std::vector<BeatMove> out(plan_.beats.size());
-    std::map<std::string, std::pair<int, std::vector<std::vector<BeatMove>>>> phrases;
-    for (const Section& s : plan_.sections) {
-      auto it = phrases.find(s.name);
-      if (it == phrases.end()) {
-        const int len = plan_.meter * (rng_.chance(g_.two_bar_prob) ? 2 : 1);
-        it = phrases.emplace(s.name, std::make_pair(len, std::vector<std::vector<BeatMove>>{phrase(len), {}})).first;
-        it->second.second[1] = phrase(len);
+    for (int b = 0; b < int(out.size()); ++b) {
+      const int bar = plan_.bar_of_beat(b), i = plan_.beat_in_bar(b);
+      const int pc = chord_pitch_class(bar);
+      const bool mirrored = (bar - plan_.section_of_bar(bar).first_bar) % 2 == 1;
+      const BeatMove* prev = b > 0 ? &out[b - 1] : nullptr;
+      BeatMove& m = out[b];
+      if (i == 0) {
+        m = {strong_[pc % strong_.size()], mirrored, false};
+      } else if (prev && holds_ && moves_[prev->move].hit && !prev->hold) {
+        m = {prev->move, prev->mirrored, true};
+        continue;
+      } else if (prev && alternates_ && !prev->hold && i % 2 == 1 && !symmetric(prev->move)) {
+        m = {prev->move, !prev->mirrored, false};
+      } else {
+        m = {weak_[(pc + i) % weak_.size()], mirrored != (i % 2 == 1), false};
       }
-      const int len = it->second.first;
-      const auto& ab = it->second.second;
-      const int first = s.first_bar * plan_.meter, last = std::min<int>(out.size(), (s.first_bar + s.bars) * plan_.meter);
-      for (int b = first; b < last; ++b) {
-        const int p = (b - first) / len, i = (b - first) % len;
-        BeatMove m = ab[p % 4 == 3 ? 1 : 0][i];
-        if (p % 4 == 1) m.mirrored = !m.mirrored;
-        out[b] = m;
-      }
+      // Every beat but a deliberate hold changes the pose, so the dance moves into each beat.
+      const auto& pool = i == 0 ? strong_ : weak_;
+      for (size_t k = 1; prev && same_pose(m, *prev) && k < pool.size(); ++k)
+        m.move = pool[(std::find(pool.begin(), pool.end(), m.move) - pool.begin() + 1) % pool.size()];
     }
     return out;
   }
 
  private:
+  int chord_pitch_class(int bar) const {
+    const int degree = bar < plan_.bars() ? plan_.bar_chords[bar] : 0;
+    return ((scale_pitch(plan_, degree) % 12) + 12) % 12;
+  }
   // Same pose as `prev` (a symmetric move looks the same mirrored)?
   bool same_pose(const BeatMove& a, const BeatMove& prev) const {
     return a.move == prev.move && (a.mirrored == prev.mirrored || symmetric(a.move));
@@ -88,34 +102,11 @@ class Choreographer {
     return true;
   }
 
-  // Every beat but a deliberate hold changes the pose, so the dance moves into each beat.
-  std::vector<BeatMove> phrase(int len) {
-    std::vector<BeatMove> p(len);
-    for (int i = 0; i < len; ++i) {
-      const BeatMove* prev = i > 0 ? &p[i - 1] : nullptr;
-      if (i % plan_.meter == 0) {
-        p[i] = {strong_[rng_.below(int(strong_.size()))], rng_.chance(0.5), false};
-      } else if (prev && moves_[prev->move].hit && !prev->hold && rng_.chance(g_.hold_prob)) {
-        p[i] = {prev->move, prev->mirrored, true};
-        continue;
-      } else if (prev && !prev->hold && !symmetric(prev->move) && rng_.chance(g_.alternate_prob)) {
-        p[i] = {prev->move, !prev->mirrored, false};
-      } else {
-        p[i] = {weak_[rng_.below(int(weak_.size()))], rng_.chance(0.5), false};
-      }
-      for (int tries = 0; prev && same_pose(p[i], *prev) && tries < 8; ++tries) {
-        const auto& pool = i % plan_.meter == 0 ? strong_ : weak_;
-        p[i] = {pool[rng_.below(int(pool.size()))], rng_.chance(0.5), false};
-      }
-    }
-    return p;
-  }
-
   const SongPlan& plan_;
-  SynthRng& rng_;
   const std::vector<DanceMove>& moves_;
   const Grammar& g_;
   std::vector<int> strong_, weak_;
+  bool holds_ = false, alternates_ = false;
 };
 
 // A key of the channel curves: time, value and slope (per second) of every channel.

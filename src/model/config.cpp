@@ -84,6 +84,12 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
   if (o.contains("gamma")) c.optim.gamma = float(r.number(o, "gamma", "optim."));
   if (o.contains("milestones") && o["milestones"].is_array())
     for (const auto& m : o["milestones"]) c.optim.milestones.push_back(m.get<long>());
+  if (j.contains("train")) {
+    const auto& t = r.at(j, "train", "");
+    if (t.contains("adv_warmup_steps")) c.training.adv_warmup_steps = r.positive_int(t, "adv_warmup_steps", "train.");
+    if (t.contains("grad_clip")) c.training.grad_clip = r.number(t, "grad_clip", "train.");
+    if (!(c.training.grad_clip >= 0)) throw std::runtime_error(source + ": train.grad_clip must be >= 0");
+  }
   return c;
 }
 

@@ -1,6 +1,7 @@
 // Discriminator forward and the GAN losses.
 #include "dancenet/model/discriminator.hpp"
 
+#include "dancenet/core/autograd.hpp"
 #include "dancenet/core/ops.hpp"
 #include "dancenet/model/ops.hpp"
 
@@ -48,12 +49,20 @@ DiscriminatorLoss discriminator_loss(const Discriminator& d, const Tensor& enc, 
 }
 
 GeneratorLoss generator_loss(const Discriminator& d, const Tensor& enc, const Tensor& fake, const Tensor& target,
-                             float lambda, const std::vector<int>& lengths) {
+                             float lambda, const std::vector<int>& lengths, float adv_weight) {
   GeneratorLoss r;
-  r.d_fake = d.judge(fake, d.music_code(enc.detach(), lengths), lengths);
-  r.adv = ops::bce_with_logits(r.d_fake, true);
   r.rec = ops::mse(fake, target, lengths);
-  r.loss = ops::add_scaled(r.adv, r.rec, lambda);
+  if (adv_weight == 0.0f) {
+    core::NoGradGuard no_grad;
+    r.d_fake = d.judge(fake.detach(), d.music_code(enc.detach(), lengths), lengths);
+    r.adv = ops::bce_with_logits(r.d_fake, true);
+  } else {
+    r.d_fake = d.judge(fake, d.music_code(enc.detach(), lengths), lengths);
+    r.adv = ops::bce_with_logits(r.d_fake, true);
+  }
+  r.loss = adv_weight == 0.0f   ? core::mul_scalar(r.rec, lambda)
+           : adv_weight == 1.0f ? ops::add_scaled(r.adv, r.rec, lambda)
+                                : ops::add_scaled(core::mul_scalar(r.adv, adv_weight), r.rec, lambda);
   return r;
 }
 

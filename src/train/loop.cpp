@@ -145,7 +145,10 @@ void TrainingRun::train_stage(int stage, Trainee& trainee, const ExtraValidation
     const std::vector<int> idx = order.batch_at(step);
     const WindowBatch batch = make_batch(cache_, norm, stage, windows, idx);
     const float lr = static_cast<float>(opt_.schedule.lr_at(step));
-    const Losses l = trainee.step(batch, lr);
+    StepOptions so;
+    so.grad_clip = opt_.grad_clip;
+    if (step < opt_.adv_warmup_steps) so.adv_weight = float(step) / float(opt_.adv_warmup_steps);
+    const Losses l = trainee.step(batch, lr, so);
     if (!std::isfinite(l.loss_g) || !std::isfinite(l.loss_d) || !std::isfinite(l.loss_rec)) {
       progress.finish(detail);
       const bool saved = std::filesystem::exists(files_.checkpoint);

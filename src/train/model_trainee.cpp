@@ -80,10 +80,10 @@ ModelTrainee::ModelTrainee(const model::ModelConfig& config, int stage, uint64_t
   opt_d_ = std::make_unique<core::Adam>(model_->discriminator_params, o);
 }
 
-Losses ModelTrainee::step(const WindowBatch& batch, float lr) {
+Losses ModelTrainee::step(const WindowBatch& batch, float lr, const StepOptions& options) {
   opt_g_->set_lr(lr);
   opt_d_->set_lr(lr);
-  const StepLosses l = train_step(*model_, *opt_g_, *opt_d_, to_model_batch(batch, model_->dims()));
+  const StepLosses l = train_step(*model_, *opt_g_, *opt_d_, to_model_batch(batch, model_->dims()), options);
   return {l.loss_g, l.loss_d, l.loss_g_rec};
 }
 

@@ -3,6 +3,8 @@
 
 #include "dancenet/model/discriminator.hpp"
 
+#include <cmath>
+
 namespace dancenet::train {
 namespace {
 
@@ -24,16 +26,25 @@ core::AdamOptions adam_options(const model::ModelConfig& cfg) {
   return o;
 }
 
-StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch) {
+StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch,
+                      const StepOptions& options) {
   StepLosses r;
   const auto out = model.forward(batch.music, batch.dec_in, batch.lengths);
+  // A non-finite loss or gradient norm skips the update, so the weights stay the last good ones.
+  auto update = [&](core::Adam& opt, double loss) {
+    const double norm = opt.clip_grad_norm(options.grad_clip > 0 ? options.grad_clip : HUGE_VAL);
+    if (!std::isfinite(loss) || !std::isfinite(norm)) return false;
+    opt.step();
+    return true;
+  };
+  const auto not_finite = [] { return StepLosses{NAN, NAN, NAN, NAN}; };
 
   set_requires_grad(model.discriminator_params, true);
   opt_d.zero_grad();
   auto dl = model::discriminator_loss(model.disc, out.enc, batch.target, out.fake, batch.lengths);
   r.loss_d = dl.loss.item();
   dl.loss.backward();
-  opt_d.step();
+  if (!update(opt_d, r.loss_d)) return not_finite();
 
   // Frozen D: the adversarial gradient reaches G through the fake poses only, and no D
   // weight gradients are computed.
@@ -43,12 +54,13 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
     ~Frozen() { set_requires_grad(ps, true); }
   } frozen(model.discriminator_params);
   opt_g.zero_grad();
-  auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, model.config().lambda_rec, batch.lengths);
+  auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, model.config().lambda_rec, batch.lengths,
+                                  options.adv_weight);
   r.loss_g = gl.loss.item();
   r.loss_g_adv = gl.adv.item();
   r.loss_g_rec = gl.rec.item();
   gl.loss.backward();
-  opt_g.step();
+  if (!update(opt_g, r.loss_g)) return not_finite();
   return r;
 }
 

@@ -45,6 +45,25 @@ TEST(Adam, SkipsParametersWithoutGradient) {
   EXPECT_EQ(b.data()[0], 1.0f);
 }
 
+TEST(Adam, ClipsTheGlobalGradientNorm) {
+  // Gradients (3, 4) and (12): global norm 13. Clipping to 6.5 halves both; a larger
+  // limit leaves them alone; either way the norm before clipping is returned.
+  Tensor a = Tensor::zeros({2}).requires_grad_(), b = Tensor::zeros({1}).requires_grad_();
+  Adam adam({{"a", a}, {"b", b}}, {});
+  auto backward = [&] {
+    adam.zero_grad();
+    add(sum_all(mul(a, Tensor::from_vector({3, 4}, {2}))), sum_all(mul(b, Tensor::from_vector({12}, {1}))))
+        .backward();
+  };
+  backward();
+  EXPECT_NEAR(adam.clip_grad_norm(20.0), 13.0, 1e-9);
+  EXPECT_FLOAT_EQ(b.grad().data()[0], 12.0f);
+  EXPECT_NEAR(adam.clip_grad_norm(6.5), 13.0, 1e-9);
+  EXPECT_NEAR(a.grad().data()[0], 1.5, 1e-5);
+  EXPECT_NEAR(a.grad().data()[1], 2.0, 1e-5);
+  EXPECT_NEAR(b.grad().data()[0], 6.0, 1e-5);
+}
+
 TEST(Adam, MatchesPyTorchOnTheFixture) {
   SafeTensors f = read_safetensors(DANCENET_TEST_DATA "/core/torch_reference.safetensors");
   ParameterStore store;

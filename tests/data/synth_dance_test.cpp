@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -234,20 +237,48 @@ TEST(SynthDance, DeterministicForASeed) {
   EXPECT_NE(a.frames, c.frames);
 }
 
-TEST(SynthDance, HitsOvershootTheirKeyPose) {
-  // Somewhere a held hit passes beyond its key pose and settles back on the next beat.
-  for (Style st : {Style::House, Style::HipHop}) {
-    SongPlan plan;
-    const Dance d = dance_for(st, 31, 30, &plan);
-    int overshoots = 0;
-    for (size_t b = 1; b + 1 < plan.beats.size(); ++b) {
-      if (d.key_poses[b + 1] != d.key_poses[b] || d.key_poses[b] == d.key_poses[b - 1]) continue;
-      const int f_over = int(std::lround((plan.beats[b] + 0.18 * plan.beat_period()) * 30));
-      const int c = 3 * kLShoulder + 2;  // the left arm's elevation
-      const float delta = d.key_poses[b][c] - d.key_poses[b - 1][c];
-      if (std::abs(delta) < 20) continue;
-      overshoots += (d.frames[f_over][c] - d.key_poses[b][c]) * delta > 0;
+TEST(SynthDance, TheBarsChordPicksTheDownbeatMoveInEverySong) {
+  // What a model can learn from the music: across songs of a style, a chord root's pitch
+  // class always brings the same downbeat move, and more than one move is used.
+  for (Style st : kAllStyles) {
+    std::map<int, int> move_of_pitch_class;
+    std::set<int> used;
+    for (uint64_t seed = 1; seed < 6; ++seed) {
+      SongPlan plan;
+      const Dance d = dance_for(st, seed, 30, &plan);
+      for (size_t b = 0; b < plan.beats.size(); b += plan.meter) {
+        const int pc = scale_pitch(plan, plan.bar_chords[plan.bar_of_beat(int(b))]) % 12;
+        const int m = d.beat_moves[b] < 0 ? -d.beat_moves[b] - 1 : d.beat_moves[b];
+        const auto [it, fresh] = move_of_pitch_class.emplace(pc, m);
+        EXPECT_EQ(it->second, m) << style_name(st) << " seed " << seed << " pitch class " << pc;
+        used.insert(m);
+      }
     }
+    EXPECT_GT(used.size(), 1u) << style_name(st);
+  }
+}
+
+TEST(SynthDance, HitsOvershootTheirKeyPose) {
+  // In songs whose habit is to hold hits, a held hit passes beyond its key pose and settles
+  // back on the next beat. (Holding is a per-song habit, so some songs have none.)
+  for (Style st : {Style::House, Style::HipHop}) {
+    int songs_with_holds = 0, overshoots = 0;
+    for (uint64_t seed = 31; seed < 41; ++seed) {
+      SongPlan plan;
+      const Dance d = dance_for(st, seed, 30, &plan);
+      bool holds = false;
+      for (size_t b = 1; b + 1 < plan.beats.size(); ++b) {
+        if (d.key_poses[b + 1] != d.key_poses[b] || d.key_poses[b] == d.key_poses[b - 1]) continue;
+        holds = true;
+        const int f_over = int(std::lround((plan.beats[b] + 0.18 * plan.beat_period()) * 30));
+        const int c = 3 * kLShoulder + 2;  // the left arm's elevation
+        const float delta = d.key_poses[b][c] - d.key_poses[b - 1][c];
+        if (std::abs(delta) < 20) continue;
+        overshoots += (d.frames[f_over][c] - d.key_poses[b][c]) * delta > 0;
+      }
+      songs_with_holds += holds;
+    }
+    EXPECT_GT(songs_with_holds, 0) << style_name(st);
     EXPECT_GT(overshoots, 0) << style_name(st);
   }
 }

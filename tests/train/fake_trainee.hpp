@@ -20,7 +20,10 @@ class FakeTrainee : public Trainee {
   long nan_at = -1;  // return a NaN loss at this call (0-based), for the guard test
   long calls = 0;
 
-  Losses step(const WindowBatch& b, float lr) override {
+  std::vector<StepOptions> options;  // what the loop asked of each call
+
+  Losses step(const WindowBatch& b, float lr, const StepOptions& o) override {
+    options.push_back(o);
     if (calls++ == nan_at) return {std::numeric_limits<double>::quiet_NaN(), 0, 0};
     std::vector<float> grad(w_.size(), 0.0f);
     const double rec = loss(b, &grad);

@@ -34,6 +34,10 @@ class Adam {
 
   void step();
   void zero_grad();
+  // torch.nn.utils.clip_grad_norm_ over this optimiser's parameters: when the L2 norm of
+  // all gradients together exceeds max_norm, scales them by max_norm / (norm + 1e-6).
+  // Returns the norm before clipping (non-finite when a gradient is), for NaN guards.
+  double clip_grad_norm(double max_norm);
   double lr() const { return options_.lr; }
   void set_lr(double lr) { options_.lr = lr; }
   const AdamOptions& options() const { return options_; }

@@ -1,10 +1,10 @@
 // Synthetic dance on the SMPL skeleton for a song plan.
 //
 // Each style has a vocabulary of key poses (synth_moves.cpp). A style-dependent grammar
-// picks one per beat: phrases of one or two bars (4 or 8 beats in 4/4, 3 or 6 in 3/4),
-// strong moves on downbeats and groove moves between, phrases repeated and mirrored left/
-// right, the same phrases coming back with each repeat of a section (choruses dance
-// alike), amplitudes following the section's energy. In-betweens are cubic Hermite curves
+// picks one per beat from the music: strong moves on downbeats and groove moves between,
+// chosen by the bar's chord, odd bars of a section mirrored left/right, per-song habits of
+// holding hits and answering moves with their mirror image; so repeated sections (every
+// chorus) dance alike, and amplitudes follow the section's energy. In-betweens are cubic Hermite curves
 // per channel that ease in and out of each key pose (so the motion slows into every beat),
 // with anticipation (a knee dip and counter-lean before strong moves) and overshoot on
 // hits (arrive fast, overshoot, settle during the held beat that follows). Root motion:

@@ -36,6 +36,14 @@ struct ModelConfig {
     float lr = 2e-4f, beta1 = 0.5f, beta2 = 0.999f, eps = 1e-8f, gamma = 0.1f;
     std::vector<long> milestones;
   } optim;
+  // Optional "train" block (absent in the reference's configs, whose train_step these
+  // defaults reproduce): the adversarial term's weight ramps linearly from 0 to 1 over the
+  // first adv_warmup_steps of each stage, so the generator learns the poses before the
+  // discriminator can dominate it; gradients are clipped to grad_clip (L2, 0: off).
+  struct {
+    long adv_warmup_steps = 0;
+    double grad_clip = 0.0;
+  } training;
   nlohmann::json json;  // the document it was parsed from (stored in checkpoints)
 
   // Throws std::runtime_error naming `source` and the offending key on a missing key, a

@@ -32,12 +32,14 @@ struct DiscriminatorLoss {
 DiscriminatorLoss discriminator_loss(const Discriminator& d, const Tensor& enc, const Tensor& real,
                                      const Tensor& fake, const std::vector<int>& lengths = {});
 
+// At adv_weight 0 the adversarial term is still reported but records no graph, so the
+// backward pass skips the discriminator entirely.
 struct GeneratorLoss {
-  Tensor loss;       // adv + lambda · rec, scalar [1]
+  Tensor loss;       // adv_weight · adv + lambda · rec, scalar [1]
   Tensor adv, rec;   // BCE(D(fake), 1) and mean((fake − target)²) over valid steps
   Tensor d_fake;     // logits [B]
 };
 GeneratorLoss generator_loss(const Discriminator& d, const Tensor& enc, const Tensor& fake, const Tensor& target,
-                             float lambda, const std::vector<int>& lengths = {});
+                             float lambda, const std::vector<int>& lengths = {}, float adv_weight = 1.0f);
 
 }  // namespace dancenet::model

@@ -19,7 +19,7 @@ class ModelTrainee : public Trainee {
  public:
   // A fresh stage model initialised from `seed`.
   ModelTrainee(const model::ModelConfig& config, int stage, uint64_t seed);
-  Losses step(const WindowBatch& batch, float lr) override;
+  Losses step(const WindowBatch& batch, float lr, const StepOptions& options) override;
   double reconstruction_error(const WindowBatch& batch) override;
   // Parameters under their model names, Adam moments as "<param>.exp_avg"/"<param>.exp_avg_sq",
   // and the optimisers' step counts as "sK.adam_g.steps" / "sK.adam_d.steps".

@@ -26,10 +26,20 @@ struct StepLosses {
   double loss_g_rec = 0;
 };
 
+// What the training schedule changes from step to step; the defaults are the reference's
+// train_step exactly.
+struct StepOptions {
+  float adv_weight = 1.0f;  // weight of the adversarial term in the generator loss; at 0 the
+                            // generator learns from reconstruction alone (D still trains)
+  double grad_clip = 0.0;   // max global gradient norm per network (0: no clipping)
+};
+
 // Adam options from the model config (lr, betas, eps).
 core::AdamOptions adam_options(const model::ModelConfig& cfg);
 
 // opt_g must hold model.generator_params, opt_d model.discriminator_params.
-StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch);
+// Returns non-finite losses, without updating anything, when a loss or gradient is not finite.
+StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch,
+                      const StepOptions& options = {});
 
 }  // namespace dancenet::train

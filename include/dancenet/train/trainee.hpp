@@ -4,6 +4,7 @@
 #pragma once
 
 #include "dancenet/train/batch.hpp"
+#include "dancenet/train/step.hpp"
 
 #include <cstdint>
 #include <map>
@@ -33,7 +34,7 @@ class Trainee {
  public:
   virtual ~Trainee() = default;
   // One iteration at learning rate `lr`: a discriminator update, then a generator update.
-  virtual Losses step(const WindowBatch& batch, float lr) = 0;
+  virtual Losses step(const WindowBatch& batch, float lr, const StepOptions& options) = 0;
   // Mean squared error of the teacher-forced generator output over the unmasked entries,
   // without updating anything.
   virtual double reconstruction_error(const WindowBatch& batch) = 0;
