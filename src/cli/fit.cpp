@@ -110,7 +110,7 @@ const Command command{
         const Eigen::MatrixXf poses = to_pose_vectors(m);
         const std::vector<bool> counted = moving_joints(m);
         nlohmann::json methods = nlohmann::json::object();
-        for (FitMethod method : {FitMethod::kPaper, FitMethod::kLeastSquares, FitMethod::kContinuous}) {
+        for (FitMethod method : kAllFitMethods) {
           const auto t0 = std::chrono::steady_clock::now();
           const CurveFit fit = fit_curves(poses, m.fps, keys, method);
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -13,7 +13,7 @@ const Command command{
     "prepare", "Turn a dataset folder into the training-pair cache", kPrepare, [](CLI::App& sub) -> Runner {
       auto o = std::make_shared<data::PrepareOptions>();
       auto format = std::make_shared<std::string>();
-      auto fit = std::make_shared<std::string>("lsq");
+      auto fit = std::make_shared<std::string>("thirds");
       auto json = std::make_shared<bool>(false);
       sub.add_option("--format", *format, "Dataset layout (docs/data.md)")
           ->required()
@@ -32,16 +32,14 @@ const Command command{
       sub.add_option("--subwindows", o->subwindows, "Feature sub-windows per beat interval (S)")
           ->capture_default_str()
           ->check(CLI::Range(1, 16));
-      sub.add_option("--fit", *fit, "Curve fit: paper, lsq or continuous (docs/motion.md)")
+      sub.add_option("--fit", *fit, "Curve fit of the stage-2 targets: thirds, paper, lsq or continuous (docs/motion.md)")
           ->capture_default_str()
-          ->check(CLI::IsMember({"paper", "lsq", "continuous"}));
+          ->check(CLI::IsMember({"thirds", "paper", "lsq", "continuous"}));
       sub.add_flag("--keep-parts", o->keep_parts, "Keep CACHE.parts/ (per-song results) after success");
       sub.add_flag("--json", *json, "Print the summary as one JSON object");
       return [=] {
         o->format = data::parse_format(*format);
-        o->fit = *fit == "paper" ? data::CurveFitMethod::kPaper
-                 : *fit == "lsq" ? data::CurveFitMethod::kLeastSquares
-                                 : data::CurveFitMethod::kContinuous;
+        o->fit = motion::parse_fit_method(*fit);
         const data::PrepareSummary s = data::prepare_dataset(*o);
         if (*json) {
           std::printf("%s\n", s.to_json().dump().c_str());

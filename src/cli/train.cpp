@@ -41,6 +41,7 @@ int run_training(const TrainArgs& a) {
   o.schedule.base_lr = cfg.optim.lr;
   o.schedule.gamma = cfg.optim.gamma;
   o.schedule.milestones.assign(cfg.optim.milestones.begin(), cfg.optim.milestones.end());
+  o.adv_weight = cfg.training.adv_weight;
   o.adv_warmup_steps = cfg.training.adv_warmup_steps;
   o.grad_clip = cfg.training.grad_clip;
   const nlohmann::json meta = {

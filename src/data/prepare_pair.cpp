@@ -20,15 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-motion::FitMethod to_motion(CurveFitMethod m) {
-  switch (m) {
-    case CurveFitMethod::kPaper: return motion::FitMethod::kPaper;
-    case CurveFitMethod::kLeastSquares: return motion::FitMethod::kLeastSquares;
-    case CurveFitMethod::kContinuous: return motion::FitMethod::kContinuous;
-  }
-  return motion::FitMethod::kLeastSquares;
-}
-
 motion::Motion read_dance(Format format, const std::string& path) {
   switch (format) {
     case Format::kPhantomDance:
@@ -118,7 +109,7 @@ SongData prepare_pair(const PairSource& pair, const PrepareOptions& o) {
   for (int key : keys)
     for (int c = 0; c < kPoseDim; ++c) s.key_poses.push_back(poses(key, c));
 
-  const motion::CurveFit fit = motion::fit_curves(poses, dance.fps, keys, to_motion(o.fit));
+  const motion::CurveFit fit = motion::fit_curves(poses, dance.fps, keys, o.fit);
   if (fit.intervals.size() != keys.size() - 1 || fit.parameters() != kPoseDim)
     throw std::runtime_error(motion_path + ": curve fit returned an unexpected shape");
   // Parameter p = joint·7 + channel, 8 numbers each: p·8 + k = joint·56 + channel·8 + k.

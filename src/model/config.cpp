@@ -86,7 +86,14 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
     for (const auto& m : o["milestones"]) c.optim.milestones.push_back(m.get<long>());
   if (j.contains("train")) {
     const auto& t = r.at(j, "train", "");
-    if (t.contains("adv_warmup_steps")) c.training.adv_warmup_steps = r.positive_int(t, "adv_warmup_steps", "train.");
+    if (t.contains("adv_warmup_steps")) {
+      const auto& w = t["adv_warmup_steps"];
+      if (!w.is_number_integer() || w.get<long>() < 0)
+        throw std::runtime_error(source + ": 'train.adv_warmup_steps' must be a non-negative integer");
+      c.training.adv_warmup_steps = w.get<long>();
+    }
+    if (t.contains("adv_weight")) c.training.adv_weight = r.number(t, "adv_weight", "train.");
+    if (!(c.training.adv_weight >= 0)) throw std::runtime_error(source + ": train.adv_weight must be >= 0");
     if (t.contains("grad_clip")) c.training.grad_clip = r.number(t, "grad_clip", "train.");
     if (!(c.training.grad_clip >= 0)) throw std::runtime_error(source + ": train.grad_clip must be >= 0");
   }

@@ -215,6 +215,30 @@ void lsq_search(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInter
   }
 }
 
+// Knots at thirds for every curve of interval rows [a, a+N]: one design matrix for all
+// curves, one ridge solve with the frames nearest the knots (and their slopes) as anchor.
+void thirds_fit(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInterval& in) {
+  const int C = static_cast<int>(x.cols());
+  Eigen::MatrixXf A, y(N - 1, C), theta0(6, C), theta;
+  Eigen::VectorXf c1, c4;
+  lsq_design(N, 1.0f / 3, 2.0f / 3, A, c1, c4);
+  for (int k = 1; k < N; ++k) y.row(k - 1) = x.row(a + k) - c1(k - 1) * x.row(a) - c4(k - 1) * x.row(a + N);
+  const int i = std::max(1, int(std::lround(N / 3.0))), j = std::min(N - 1, std::max(i + 1, int(std::lround(2 * N / 3.0))));
+  theta0.row(0) = x.row(a + i);
+  theta0.row(1) = x.row(a + j);
+  theta0.row(2) = m.row(a) * N;
+  theta0.row(3) = m.row(a + i) * N;
+  theta0.row(4) = m.row(a + j) * N;
+  theta0.row(5) = m.row(a + N) * N;
+  ridge_solve(A, y, theta0, theta);
+  for (int c = 0; c < C; ++c) {
+    HermiteCurve& h = in.curves[c];
+    h.u2 = 1.0f / 3, h.u3 = 2.0f / 3;
+    h.p2 = theta(0, c), h.p3 = theta(1, c);
+    h.s1 = theta(2, c), h.s2 = theta(3, c), h.s3 = theta(4, c), h.s4 = theta(5, c);
+  }
+}
+
 }  // namespace
 
 CurveFit fit_curves(const Eigen::MatrixXf& poses, float fps, const std::vector<int>& keys, FitMethod method) {
@@ -248,6 +272,8 @@ CurveFit fit_curves(const Eigen::MatrixXf& poses, float fps, const std::vector<i
         h.p2 = x(a + bi[c], c), h.p3 = x(a + bj[c], c);
         h.s1 = m(a, c) * N, h.s2 = m(a + bi[c], c) * N, h.s3 = m(a + bj[c], c) * N, h.s4 = m(a + N, c) * N;
       }
+    } else if (method == FitMethod::kThirds) {
+      thirds_fit(x, m, a, N, in);
     } else {
       lsq_search(x, m, a, N, in);
       if (method == FitMethod::kContinuous)

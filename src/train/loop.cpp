@@ -147,7 +147,8 @@ void TrainingRun::train_stage(int stage, Trainee& trainee, const ExtraValidation
     const float lr = static_cast<float>(opt_.schedule.lr_at(step));
     StepOptions so;
     so.grad_clip = opt_.grad_clip;
-    if (step < opt_.adv_warmup_steps) so.adv_weight = float(step) / float(opt_.adv_warmup_steps);
+    so.adv_weight = float(opt_.adv_weight);
+    if (step < opt_.adv_warmup_steps) so.adv_weight *= float(step) / float(opt_.adv_warmup_steps);
     const Losses l = trainee.step(batch, lr, so);
     if (!std::isfinite(l.loss_g) || !std::isfinite(l.loss_d) || !std::isfinite(l.loss_rec)) {
       progress.finish(detail);

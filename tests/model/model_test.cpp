@@ -216,6 +216,20 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   j["parents"][3] = 5;
   EXPECT_THROW(StageModel(ModelConfig::from_json(j), 1), std::runtime_error);
   EXPECT_THROW(config("tiny").dims(3), std::runtime_error);
+  // The optional training block: defaults are the reference's train_step; bad values throw.
+  EXPECT_EQ(config("tiny").training.adv_weight, 1.0);
+  EXPECT_EQ(config("tiny").training.adv_warmup_steps, 0);
+  j = config("tiny").json;
+  j["train"] = {{"adv_weight", 0.25}, {"adv_warmup_steps", 0}, {"grad_clip", 2.0}};
+  const ModelConfig t = ModelConfig::from_json(j);
+  EXPECT_EQ(t.training.adv_weight, 0.25);
+  EXPECT_EQ(t.training.grad_clip, 2.0);
+  for (auto [key, value] : {std::pair<const char*, double>{"adv_weight", -1}, {"adv_warmup_steps", -3},
+                            {"grad_clip", -0.5}}) {
+    j = config("tiny").json;
+    j["train"] = {{key, value}};
+    EXPECT_THROW(ModelConfig::from_json(j), std::runtime_error) << key;
+  }
 }
 
 }  // namespace

@@ -123,6 +123,43 @@ TEST(HermiteFit, ImprovedMethodsAreNeverWorseAndKeepTheKnotOrder) {
   EXPECT_LE(e_cont, e_lsq);
 }
 
+TEST(HermiteFit, ThirdsKeepsTheKnotsFixedAndIsExactOnACubic) {
+  // One cubic per interval is a 4-knot Hermite curve for any knots, so the least-squares
+  // fit at thirds reproduces it; on smooth motion it is no worse than the paper's method
+  // by much, and its knots never move (the property that makes it a learnable target).
+  const int T = 40;
+  Eigen::MatrixXf x(T, 2);
+  for (int t = 0; t < T; ++t) {
+    const double u = t / double(T - 1);
+    x(t, 0) = float(0.3 + 1.2 * u - 2.5 * u * u + 1.7 * u * u * u);
+    x(t, 1) = float(std::sin(3 * u));
+  }
+  const CurveFit fit = fit_curves(x, 30, {0, T - 1}, FitMethod::kThirds);
+  const HermiteCurve& h = fit.intervals[0].curves[0];
+  EXPECT_FLOAT_EQ(h.u2, 1.0f / 3);
+  EXPECT_FLOAT_EQ(h.u3, 2.0f / 3);
+  EXPECT_LT(curve_error(h, x, 0, T - 1, 0), 1e-8);
+
+  const Motion m = testing::smooth_motion(smpl_skeleton(), 70, 30, 10, 2.0f);
+  const Eigen::MatrixXf y = to_pose_vectors(m);
+  const std::vector<int> keys = {0, 3, 20, 40, 69};  // includes the shortest interval (N = 3)
+  const CurveFit thirds = fit_curves(y, 30, keys, FitMethod::kThirds);
+  const CurveFit paper = fit_curves(y, 30, keys, FitMethod::kPaper);
+  double e_thirds = 0, e_paper = 0;
+  for (size_t iv = 0; iv + 1 < keys.size(); ++iv)
+    for (int c = 0; c < 168; ++c) {
+      const HermiteCurve& k = thirds.intervals[iv].curves[c];
+      ASSERT_TRUE(std::isfinite(k.p2) && std::isfinite(k.s1) && std::isfinite(k.s4)) << iv << " " << c;
+      EXPECT_FLOAT_EQ(k.u2, 1.0f / 3);
+      e_thirds += curve_error(k, y, keys[iv], keys[iv + 1] - keys[iv], c);
+      e_paper += curve_error(paper.intervals[iv].curves[c], y, keys[iv], keys[iv + 1] - keys[iv], c);
+    }
+  EXPECT_LT(e_thirds, 1.5 * e_paper);
+  EXPECT_EQ(parse_fit_method("thirds"), FitMethod::kThirds);
+  for (FitMethod f : kAllFitMethods) EXPECT_EQ(parse_fit_method(fit_method_name(f)), f);
+  EXPECT_THROW(parse_fit_method("cubic"), std::invalid_argument);
+}
+
 TEST(HermiteFit, CurvesBecomeMotionWithSmallError) {
   const Motion m = testing::smooth_motion(smpl_skeleton(), 91, 30, 12, 1.0f);
   const Eigen::MatrixXf x = to_pose_vectors(m);

@@ -36,7 +36,7 @@ const std::string& tiny_cache() {
     po.out = dir + "/synth.cache";
     po.window = {16, 8};
     po.test_fraction = 0.25;
-    po.fit = data::CurveFitMethod::kPaper;
+    po.fit = motion::FitMethod::kPaper;
     po.progress = data::Progress::Mode::kSilent;
     data::prepare_dataset(po);
     return po.out;

@@ -71,12 +71,13 @@ TEST(Loop, AdversarialWeightRampsUpAndClippingIsPassedOn) {
   const data::Cache cache = data::Cache::open(testing::fake_cache(dir));
   FakeTrainee s1(1, 52, 168);
   LoopOptions o = quiet(12);
+  o.adv_weight = 0.5;
   o.adv_warmup_steps = 8;
   o.grad_clip = 2.5;
   TrainingRun(dir + "/run", cache, o, {}).run({1}, {{1, &s1}}, false);
   ASSERT_EQ(s1.options.size(), 12u);
   for (int k = 0; k < 12; ++k) {
-    EXPECT_FLOAT_EQ(s1.options[k].adv_weight, k < 8 ? k / 8.0f : 1.0f) << "step " << k;
+    EXPECT_FLOAT_EQ(s1.options[k].adv_weight, k < 8 ? 0.5f * k / 8.0f : 0.5f) << "step " << k;
     EXPECT_EQ(s1.options[k].grad_clip, 2.5);
   }
 }

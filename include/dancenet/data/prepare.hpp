@@ -17,13 +17,12 @@
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/discover.hpp"
 #include "dancenet/data/progress.hpp"
+#include "dancenet/motion/hermite.hpp"
 
 #include <string>
 #include <vector>
 
 namespace dancenet::data {
-
-enum class CurveFitMethod { kPaper, kLeastSquares, kContinuous };
 
 struct PrepareOptions {
   Format format = Format::kSynth;
@@ -31,7 +30,7 @@ struct PrepareOptions {
   WindowSpec window;
   double test_fraction = 0.1;
   int subwindows = 4;
-  CurveFitMethod fit = CurveFitMethod::kLeastSquares;
+  motion::FitMethod fit = motion::FitMethod::kThirds;  // the curve targets (motion/hermite.hpp)
   // The music may end this much before the dance ends (decoder padding, rounding); a
   // shorter music file is a mismatched pair.
   double length_tolerance_s = 0.5;

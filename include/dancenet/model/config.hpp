@@ -37,10 +37,11 @@ struct ModelConfig {
     std::vector<long> milestones;
   } optim;
   // Optional "train" block (absent in the reference's configs, whose train_step these
-  // defaults reproduce): the adversarial term's weight ramps linearly from 0 to 1 over the
-  // first adv_warmup_steps of each stage, so the generator learns the poses before the
-  // discriminator can dominate it; gradients are clipped to grad_clip (L2, 0: off).
+  // defaults reproduce): the adversarial term's weight ramps linearly from 0 to adv_weight
+  // over the first adv_warmup_steps of each stage, so the generator learns the poses before
+  // the discriminator can dominate it; gradients are clipped to grad_clip (L2, 0: off).
   struct {
+    double adv_weight = 1.0;
     long adv_warmup_steps = 0;
     double grad_clip = 0.0;
   } training;

@@ -68,8 +68,17 @@ std::array<HermiteSegment, 3> hermite_segments(const HermiteCurve& curve, double
 // - kContinuous: kLeastSquares, then u2, u3 leave the frame grid: a pattern search per
 //   curve (steps from half a frame down to 1/16 frame) re-solving the least-squares values
 //   and slopes at each trial. Never worse than kLeastSquares on the frames.
-enum class FitMethod { kPaper, kLeastSquares, kContinuous };
-const char* fit_method_name(FitMethod method);  // "paper", "lsq", "continuous"
+// - kThirds: knots fixed at u2 = 1/3, u3 = 2/3, values and slopes the least-squares optimum
+//   over the frames (the same ridge). A little less exact than kLeastSquares, but every
+//   number is a smooth, unique function of the motion (the searched methods' knots jump
+//   between frame pairs that fit almost equally well), which makes these the targets a
+//   network can learn: `prepare` writes them by default.
+enum class FitMethod { kPaper, kLeastSquares, kContinuous, kThirds };
+inline constexpr FitMethod kAllFitMethods[] = {FitMethod::kPaper, FitMethod::kLeastSquares, FitMethod::kContinuous,
+                                               FitMethod::kThirds};
+const char* fit_method_name(FitMethod method);  // "paper", "lsq", "continuous", "thirds"
+// The inverse of fit_method_name; throws std::invalid_argument naming the accepted names.
+FitMethod parse_fit_method(const std::string& name);
 
 // Fits curves to pose vectors (T × C, one frame per row, e.g. to_pose_vectors) between
 // the key frames `keys` (strictly increasing frame indices, each interval at least 3

@@ -34,7 +34,8 @@ struct LoopOptions {
   int validate_every = 200;   // validation on the test split (and at the end)
   int checkpoint_every = 200; // a checkpoint (and at the end)
   core::StepLR schedule{2e-4, 0.1, {}};  // lr · gamma^(milestones passed), per stage step
-  long adv_warmup_steps = 0;  // adversarial weight (step+1)/warmup until it reaches 1 (config "train")
+  double adv_weight = 1.0;    // the adversarial term's weight after the warm-up (config "train")
+  long adv_warmup_steps = 0;  // the weight ramps as adv_weight · step / warmup until then
   double grad_clip = 0.0;     // global gradient-norm limit per network, 0: none
   data::Progress::Mode progress = data::Progress::Mode::kAuto;
   double line_interval_s = 10.0;  // plain progress lines: at most one per this many seconds
