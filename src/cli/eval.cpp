@@ -1,5 +1,5 @@
 // `dancenet eval (--model FILE | --motions DIR) (--data CACHE [--split test] | --reference DIR)
-// [--json]`: scores dances against ground truth and prints the Table-1-style table of the eval
+// [--vocabulary FILE] [--json]`: scores dances against ground truth and prints the Table-1-style table of the eval
 // module (docs/eval.md), or DESIGN.md's JSON.
 // - --model with --data: generates a dance for every song of the cache's split from its
 //   cached features and beats, and scores it against the song's ground truth (the cached
@@ -9,13 +9,15 @@
 // - --motions with --reference: against ground-truth files of the same names.
 // The music beats of each song come from the `beats` field of its ground-truth (else its
 // generated) JSON file; a generated dance at another frame rate is resampled to its ground
-// truth's.
+// truth's. --vocabulary adds the nearest-style accuracy (eval/style.hpp) of the generated
+// dances and of the ground truth against the songs' style labels (synthetic caches).
 #include "cli/command.hpp"
 
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/dance.hpp"
 #include "dancenet/eval/evaluate.hpp"
 #include "dancenet/eval/from_motion.hpp"
+#include "dancenet/eval/style.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -55,7 +57,7 @@ std::map<std::string, fs::path> motion_files(const std::string& dir, const char*
 }
 
 struct Options {
-  std::string model, data, split = "test", motions, reference, ba = "fact", npss = "power";
+  std::string model, data, split = "test", motions, reference, ba = "fact", npss = "power", vocabulary;
   bool json = false, slip = false, baselines = false;
   double kinetic_frame_time = 1.0 / 30.0;
 };
@@ -85,7 +87,8 @@ void folder_pairs(const Options& o, std::vector<eval::Sequence>& generated, std:
 
 // --data CACHE: the ground truth of every song of the split, and either a dance generated
 // by --model from the song's cached features or the --motions file named after the song.
-void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::vector<eval::Sequence>& truth) {
+void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::vector<eval::Sequence>& truth,
+                 std::vector<std::string>& styles) {
   const data::Cache cache = data::Cache::open(o.data);
   const data::Split split = o.split == "train" ? data::Split::kTrain : data::Split::kTest;
   std::unique_ptr<model::Checkpoint> ckpt;
@@ -116,10 +119,29 @@ void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::
     g.beats = r.beats;
     generated.push_back(std::move(g));
     truth.push_back(std::move(r));
+    styles.push_back(s.style);
   }
   if (truth.size() < 2)
     throw std::runtime_error(o.data + ": the " + o.split + " split has " + std::to_string(truth.size()) +
                              " song(s); scoring needs at least 2");
+}
+
+// --vocabulary: the nearest-style check (eval/style.hpp) of every generated dance and of
+// its ground truth, against the song's style label.
+nlohmann::json style_accuracy(const Options& o, const std::vector<eval::Sequence>& generated,
+                              const std::vector<eval::Sequence>& truth, const std::vector<std::string>& styles) {
+  const eval::StyleVocabulary vocabulary = eval::read_style_vocabulary(o.vocabulary);
+  int made = 0, real = 0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    if (styles[i].empty())
+      throw std::runtime_error(o.data + ": song '" + truth[i].name + "' has no style label for --vocabulary");
+    if (!vocabulary.styles.count(styles[i]))
+      throw std::runtime_error(o.vocabulary + ": no style '" + styles[i] + "' (the style of song '" + truth[i].name + "')");
+    made += eval::nearest_style(eval::key_poses_at_beats(generated[i]), vocabulary) == styles[i];
+    real += eval::nearest_style(eval::key_poses_at_beats(truth[i]), vocabulary) == styles[i];
+  }
+  const double n = double(truth.size());
+  return {{"generated", made / n}, {"ground_truth", real / n}, {"songs", truth.size()}};
 }
 
 int run(const Options& o) {
@@ -130,18 +152,25 @@ int run(const Options& o) {
   options.features.kinetic.frame_time = o.kinetic_frame_time;
 
   std::vector<eval::Sequence> generated, truth;
+  std::vector<std::string> styles;
   if (!o.data.empty()) {
-    cache_pairs(o, generated, truth);
+    cache_pairs(o, generated, truth, styles);
   } else {
     folder_pairs(o, generated, truth);
   }
   eval::EvalTable table = eval::evaluate(generated, truth, options);
   if (o.baselines) eval::add_baselines(table, truth);
+  const nlohmann::json styled = o.vocabulary.empty() ? nlohmann::json() : style_accuracy(o, generated, truth, styles);
   if (o.json) {
-    std::printf("%s\n", eval::to_json(table).dump().c_str());
+    nlohmann::json out = eval::to_json(table);
+    if (!styled.is_null()) out["style_accuracy"] = styled;
+    std::printf("%s\n", out.dump().c_str());
   } else {
     std::printf("%d songs (BA: %s, NPSS: %s)\n%s", table.songs, o.ba.c_str(),
                 o.npss == "reference" ? "reference real-part" : "|F|^2", eval::format_table(table).c_str());
+    if (!styled.is_null())
+      std::printf("style accuracy (nearest key-pose vocabulary): generated %.3f, ground truth %.3f (%d songs)\n",
+                  styled["generated"].get<double>(), styled["ground_truth"].get<double>(), styled["songs"].get<int>());
   }
   return 0;
 }
@@ -167,6 +196,10 @@ const Command command{
       sub.add_option("--npss", o->npss, "NPSS spectrum: power (|F|^2) or reference (Re(F)^2, the published code)")
           ->check(CLI::IsMember({"power", "reference"}));
       sub.add_flag("--baselines", o->baselines, "Also score the mean-pose and random-key-pose baselines");
+      sub.add_option("--vocabulary", o->vocabulary,
+                     "Style vocabulary JSON (synth's vocabulary.json): report the nearest-style accuracy")
+          ->needs(data)
+          ->check(CLI::ExistingFile);
       sub.add_flag("--acceleration-slip", o->slip, "Kinetic features with the released code's precedence slip");
       sub.add_option("--kinetic-frame-time", o->kinetic_frame_time, "Kinetic features' frame time in s (Bailando: 1/30)")
           ->check(CLI::PositiveNumber);

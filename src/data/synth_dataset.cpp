@@ -73,15 +73,18 @@ json vocabulary_json() {
   json styles = json::object();
   for (Style st : kAllStyles) {
     json moves = json::array();
-    for (const DanceMove& m : style_moves(st)) {
-      json rots = json::array();
-      for (int j = 0; j < kSmplJoints; ++j) {
-        const Eigen::Quaternionf q = joint_rotation(m.pose, j);
-        rots.push_back({q.x(), q.y(), q.z(), q.w()});
+    // Each move as listed and as the grammar also dances it, mirrored left/right.
+    for (const DanceMove& m : style_moves(st))
+      for (bool mirrored : {false, true}) {
+        const PoseChannels pose = mirrored ? mirror_pose(m.pose) : m.pose;
+        json rots = json::array();
+        for (int j = 0; j < kSmplJoints; ++j) {
+          const Eigen::Quaternionf q = joint_rotation(pose, j);
+          rots.push_back({q.x(), q.y(), q.z(), q.w()});
+        }
+        moves.push_back({{"name", m.name}, {"mirrored", mirrored}, {"strong", m.strong},
+                         {"root_offset_m", {pose[kRootX], pose[kRootZ]}}, {"local_rotations", rots}});
       }
-      moves.push_back({{"name", m.name}, {"strong", m.strong}, {"root_offset_m", {m.pose[kRootX], m.pose[kRootZ]}},
-                       {"local_rotations", rots}});
-    }
     styles[style_name(st)] = {{"moves", moves}};
   }
   return {{"frame", "ours: right-handed, +y up, metres; local rotations xyzw, SMPL joint order"},

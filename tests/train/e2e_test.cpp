@@ -136,6 +136,20 @@ TEST(EndToEnd, CommandLineTrainsResumesAndReportsBadInput) {
   for (const auto& l : MetricsLog::read(dir + "/run/metrics.jsonl"))
     if (!l.contains("split")) last = l["step"];
   EXPECT_EQ(last, 6);
+  // Stage 2 on top, then the model scored by `eval` with the nearest-style check.
+  ASSERT_EQ(std::system((common + " --stage 2 --steps 2 --resume 2>/dev/null").c_str()), 0);
+  const std::string vocabulary = fs::path(tiny_cache()).parent_path().string() + "/synth/vocabulary.json";
+  ASSERT_EQ(std::system((bin + " eval --model " + dir + "/run/model.safetensors --data " + tiny_cache() +
+                         " --split train --vocabulary " + vocabulary + " --json >" + dir + "/eval.json 2>/dev/null")
+                            .c_str()),
+            0);
+  const auto scored = nlohmann::json::parse(std::ifstream(dir + "/eval.json"));
+  EXPECT_EQ(scored["style_accuracy"]["songs"], 3);
+  EXPECT_EQ(scored["style_accuracy"]["ground_truth"], 1.0);
+  EXPECT_GE(scored["style_accuracy"]["generated"].get<double>(), 0.0);
+  EXPECT_NE(std::system((bin + " eval --model " + dir + "/run/model.safetensors --data " + tiny_cache() +
+                         " --vocabulary /nonexistent.json 2>/dev/null").c_str()),
+            0);
   const std::string err_file = dir + "/err2.txt";
   EXPECT_NE(std::system((bin + " train --config " + tiny_config() + " --data /nonexistent.cache --out " + dir +
                          "/x 2>" + err_file).c_str()),

@@ -1,0 +1,111 @@
+// The nearest-style check: distances, key poses at beats, the nearest style, the
+// vocabulary reader's errors, and the synthetic vocabulary recognising its own dances.
+#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/eval/from_motion.hpp"
+#include "dancenet/eval/style.hpp"
+#include "eval/test_motions.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace dancenet::eval {
+namespace {
+
+JointRotations rest() { return JointRotations(24, Eigen::Quaterniond::Identity()); }
+
+// The rest pose with joint j bent by `deg` about x.
+JointRotations bent(int j, double deg) {
+  JointRotations p = rest();
+  p[j] = Eigen::Quaterniond(Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitX()));
+  return p;
+}
+
+TEST(Style, DistanceIsTheMeanJointAngleAndIgnoresQuaternionSign) {
+  EXPECT_NEAR(pose_distance_deg(rest(), bent(5, 48)), 2.0, 1e-9);  // 48° on 1 of 24 joints
+  JointRotations flipped = bent(5, 48);
+  flipped[5].coeffs() *= -1;
+  EXPECT_NEAR(pose_distance_deg(bent(5, 48), flipped), 0.0, 1e-6);
+}
+
+TEST(Style, KeyPosesAreTheFramesAtTheBeatsAndTheNearestStyleWins) {
+  Sequence s = testing::static_pose(60);
+  for (int t = 0; t < 60; ++t)
+    for (int j = 0; j < 24; ++j) s.parameters(t, 7 * j + 6) = 1.0;  // identity rotations
+  // Frame 30 bends joint 16 by 60°; beats at 0.5 s (frame 15), 1.0 s (frame 30) and one
+  // outside the dance.
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitX()));
+  s.parameters.block<1, 4>(30, 7 * 16 + 3) << q.x(), q.y(), q.z(), q.w();
+  s.beats = {0.5, 1.0, 9.0};
+  const auto keys = key_poses_at_beats(s);
+  ASSERT_EQ(keys.size(), 2u);
+  EXPECT_NEAR(pose_distance_deg(keys[1], bent(16, 60)), 0.0, 1e-6);
+
+  StyleVocabulary v;
+  v.styles["still"] = {rest()};
+  v.styles["arm"] = {bent(16, 60), bent(17, 60)};
+  std::map<std::string, double> means;
+  EXPECT_EQ(nearest_style({bent(16, 55), bent(17, 70)}, v, &means), "arm");
+  EXPECT_NEAR(means["arm"], (5.0 + 10.0) / 24 / 2, 1e-6);
+  EXPECT_NEAR(pose_distance_deg(keys[0], rest()), 0.0, 1e-6);
+  EXPECT_THROW(nearest_style({}, v), std::runtime_error);
+  s.parameters.resize(0, 0);
+  EXPECT_THROW(key_poses_at_beats(s), std::runtime_error);
+}
+
+TEST(Style, BadVocabulariesGiveOneClearError) {
+  const std::string dir = ::testing::TempDir() + "/style_vocab";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const std::string quat24 = [] {
+    std::string r = "[";
+    for (int j = 0; j < 24; ++j) r += std::string(j ? "," : "") + "[0,0,0,1]";
+    return r + "]";
+  }();
+  EXPECT_EQ(read_style_vocabulary(write("ok.json", R"({"styles":{"a":{"moves":[{"local_rotations":)" + quat24 + "}]}}}"))
+                .styles.at("a")
+                .size(),
+            1u);
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"notjson.json", "{"},
+           {"nostyles.json", R"({"x":1})"},
+           {"nomoves.json", R"({"styles":{"a":{"moves":[]}}})"},
+           {"short.json", R"({"styles":{"a":{"moves":[{"local_rotations":[[0,0,0,1]]}]}}})"},
+           {"notunit.json", R"({"styles":{"a":{"moves":[{"local_rotations":)" +
+                                std::string(quat24).replace(1, 9, "[0,0,0,2]") + "}]}}}"}}) {
+    try {
+      read_style_vocabulary(write(name, text));
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(read_style_vocabulary(dir + "/missing.json"), std::runtime_error);
+}
+
+TEST(Style, TheSyntheticVocabularyRecognisesTheSyntheticDances) {
+  // Ground truth must pass the check it is compared with: every style's dances (their key
+  // poses at the true beats) come out nearest their own style's vocabulary.
+  const std::string dir = ::testing::TempDir() + "/style_synth";
+  std::filesystem::remove_all(dir);
+  data::SynthOptions o;
+  o.songs = 12;
+  o.seconds = 10;
+  o.seed = 3;
+  data::write_synth_dataset(dir, o);
+  const StyleVocabulary v = read_style_vocabulary(dir + "/vocabulary.json");
+  EXPECT_EQ(v.styles.size(), 6u);
+  for (int i = 0; i < o.songs; ++i) {
+    const data::SynthSong song = data::make_synth_song(o, i);
+    Sequence s = sequence_from_motion(song.dance.motion, song.id);
+    s.beats = song.plan.beats;
+    EXPECT_EQ(nearest_style(key_poses_at_beats(s), v), data::style_name(song.plan.style)) << song.id;
+  }
+}
+
+}  // namespace
+}  // namespace dancenet::eval
