@@ -5,7 +5,10 @@
 
 #include "cli/command.hpp"
 
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,6 +29,30 @@ std::map<std::string, Kind>& kinds() {
   static std::map<std::string, Kind> k;
   return k;
 }
+
+}  // namespace
+
+std::optional<ChildRun> run_child(const std::vector<std::string>& args) {
+  std::vector<char*> argv{const_cast<char*>("dancenet")};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) return std::nullopt;
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    if (devnull >= 0) dup2(devnull, STDERR_FILENO);
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return ChildRun{ru.ru_maxrss / 1024.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+}
+
+namespace {
 
 double peak_rss_mb() {
   rusage ru{};

@@ -11,6 +11,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dancenet::cli {
 
@@ -33,5 +34,13 @@ struct BenchKind {
 
 // Median wall time in milliseconds of `repeats` calls of `work` (after one warm-up call).
 double time_median_ms(int repeats, const std::function<void()>& work);
+
+// Runs this binary with `args` (e.g. {"beats", FILE, "--out", OUT}) as a fresh process,
+// stderr discarded, so its memory is measured alone. Peak RSS in MB and wall seconds;
+// nullopt when it could not start or did not exit 0.
+struct ChildRun {
+  double peak_rss_mb = 0, seconds = 0;
+};
+std::optional<ChildRun> run_child(const std::vector<std::string>& args);
 
 }  // namespace dancenet::cli

@@ -2,9 +2,6 @@
 // 44.1 kHz song (a 16-bit WAV), beside tools/audio_reference.py doing the same work in
 // the same invocation; and the peak memory of `dancenet beats` on an hour, in a child process.
 #include <sndfile.h>
-#include <fcntl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -54,26 +51,6 @@ audio::BeatTrack decode_analyse_track(const std::string& path, int* frames = nul
   return audio::track_beats(a.onset, {}, a.accent);
 }
 
-// Runs `dancenet beats HOUR --out OUT` as a fresh process (this binary, so nothing of
-// this process's memory is counted); returns {peak RSS MB, seconds} of that process.
-std::pair<double, double> beats_in_child(const std::string& music, const std::string& out) {
-  auto t0 = std::chrono::steady_clock::now();
-  pid_t pid = fork();
-  if (pid < 0) return {-1, -1};
-  if (pid == 0) {
-    int devnull = open("/dev/null", O_WRONLY);
-    if (devnull >= 0) dup2(devnull, STDERR_FILENO);
-    execl("/proc/self/exe", "dancenet", "beats", music.c_str(), "--out", out.c_str(), (char*)nullptr);
-    _exit(127);
-  }
-  int status = 0;
-  rusage ru{};
-  wait4(pid, &status, 0, &ru);
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return {-1, -1};
-  return {ru.ru_maxrss / 1024.0, s};
-}
-
 const BenchKind kind{
     "features", "decode + features + beats of a 3-minute stereo 44.1 kHz song", [](const BenchOptions& opt) {
       fs::path dir = fs::temp_directory_path() / ("dancenet-bench-features-" + std::to_string(::getpid()));
@@ -93,7 +70,8 @@ const BenchKind kind{
         mono.sample_rate = audio::kSampleRate;
         write_stereo_wav(hour, audio::make_song(mono), 20);
       }
-      auto [hour_mb, hour_s] = beats_in_child(hour, (dir / "hour-beats.txt").string());
+      const auto child = run_child({"beats", hour, "--out", (dir / "hour-beats.txt").string()});
+      const double hour_mb = child ? child->peak_rss_mb : -1, hour_s = child ? child->seconds : -1;
       fs::remove(hour);
 
       audio::SynthSong song = audio::make_song(spec);

@@ -1,6 +1,8 @@
 // `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|bvh|json) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves]`: a song in, a dance out.
 // decode → features → beats → stage 1 (key poses) → stage 2 (curves) → motion → export.
+#include "cli/generate.hpp"
+
 #include "cli/command.hpp"
 
 #include "dancenet/audio/beats.hpp"
@@ -18,20 +20,12 @@
 #include <stdexcept>
 
 namespace dancenet::cli {
-namespace {
 
 namespace fs = std::filesystem;
 
-struct GenerateArgs {
-  std::string music, model, out, start_pose, sampling = "linear";
-  uint64_t seed = 0;
-  int fps = 30;
-};
+std::string default_model_path() { return std::string(DANCENET_SOURCE_DIR) + "/data/default_model.safetensors"; }
 
-// The default model ships in data/ of the source tree the binary was built from.
-std::string default_model() { return std::string(DANCENET_SOURCE_DIR) + "/data/default_model.safetensors"; }
-
-int run_generate(const GenerateArgs& a) {
+GenerateSummary generate_file(const GenerateArgs& a) {
   // Check the output path before the work, so a typo costs nothing.
   const fs::path out(a.out);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
@@ -43,7 +37,7 @@ int run_generate(const GenerateArgs& a) {
   if (beats.beats.size() < 2)
     throw std::runtime_error(a.music + ": no beat found (silence or music without a pulse); nothing written");
 
-  const std::string model_path = a.model.empty() ? default_model() : a.model;
+  const std::string model_path = a.model.empty() ? default_model_path() : a.model;
   if (a.model.empty() && !fs::exists(model_path))
     throw std::runtime_error(model_path + ": the default model is missing; tools/train-default makes it");
   const model::Checkpoint ckpt = model::load_checkpoint(model_path);
@@ -71,8 +65,15 @@ int run_generate(const GenerateArgs& a) {
     eo.gltf.tracks = &tracks;
   }
   exporter::export_motion(a.out, dance.motion, eo);
-  std::fprintf(stderr, "dancenet: %s: %zu beats at %.1f BPM, %d frames at %d fps -> %s\n", a.music.c_str(),
-               beats.beats.size(), beats.tempo_bpm, dance.motion.frames(), a.fps, a.out.c_str());
+  return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames()};
+}
+
+namespace {
+
+int run_generate(const GenerateArgs& a) {
+  const GenerateSummary s = generate_file(a);
+  std::fprintf(stderr, "dancenet: %s: %zu beats at %.1f BPM, %d frames at %d fps -> %s\n", a.music.c_str(), s.beats,
+               s.tempo_bpm, s.frames, a.fps, a.out.c_str());
   return 0;
 }
 
