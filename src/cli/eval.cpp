@@ -60,6 +60,7 @@ struct Options {
   std::string model, data, split = "test", motions, reference, ba = "fact", npss = "power", vocabulary;
   bool json = false, slip = false, baselines = false;
   double kinetic_frame_time = 1.0 / 30.0;
+  float variation = data::DanceOptions{}.variation;
 };
 
 // --motions DIR --reference DIR: files paired by name.
@@ -107,6 +108,7 @@ void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::
       const audio::Matrix inf = Eigen::Map<const audio::Matrix>(s.interval_features, s.intervals, cache.interval_dim());
       data::DanceOptions opt;
       opt.fps = s.fps;
+      opt.variation = o.variation;
       made = data::generate_dance(*ckpt, bf, inf, beats, beats.back(), opt).motion;
     } else {
       const auto f = files.find(s.name);
@@ -195,6 +197,9 @@ const Command command{
       sub.add_option("--ba", o->ba, "Beat alignment variant")->check(CLI::IsMember({"fact", "bailando"}));
       sub.add_option("--npss", o->npss, "NPSS spectrum: power (|F|^2) or reference (Re(F)^2, the published code)")
           ->check(CLI::IsMember({"power", "reference"}));
+      sub.add_option("--variation", o->variation, "With --model: spread of the key-pose sampling (generate's option)")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 3.0));
       sub.add_flag("--baselines", o->baselines, "Also score the mean-pose and random-key-pose baselines");
       sub.add_option("--vocabulary", o->vocabulary,
                      "Style vocabulary JSON (synth's vocabulary.json): report the nearest-style accuracy")

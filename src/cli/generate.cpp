@@ -1,5 +1,5 @@
 // `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|bvh|json) [--seed K]
-// [--fps 30|60] [--start-pose FILE] [--sampling linear|curves]`: a song in, a dance out.
+// [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]`: a song in, a dance out.
 // decode → features → beats → stage 1 (key poses) → stage 2 (curves) → motion → export.
 #include "cli/generate.hpp"
 
@@ -48,6 +48,7 @@ GenerateSummary generate_file(const GenerateArgs& a) {
   data::DanceOptions opt;
   opt.fps = float(a.fps);
   opt.seed = a.seed;
+  opt.variation = a.variation;
   if (!a.start_pose.empty()) {
     const motion::Motion m = motion::read_motion(a.start_pose);
     if (m.skeleton.joints() != 24) throw std::runtime_error(a.start_pose + ": the start pose must be on the SMPL skeleton");
@@ -85,6 +86,9 @@ const Command command{
       sub.add_option("--out", a->out, std::string("Output file: ") + exporter::export_formats())->required();
       sub.add_option("--seed", a->seed, "Seed: different seeds give different dances");
       sub.add_option("--fps", a->fps, "Output frame rate")->check(CLI::IsMember({30, 60}));
+      sub.add_option("--variation", a->variation, "Spread of the key-pose sampling (0: the model's mean dance)")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 3.0));
       sub.add_option("--start-pose", a->start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "glTF keys: linear (per frame) or curves (CUBICSPLINE)")
           ->check(CLI::IsMember({"linear", "curves"}));

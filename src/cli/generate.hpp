@@ -2,6 +2,8 @@
 // decode → features → beats → stage 1 (key poses) → stage 2 (curves) → motion → export.
 #pragma once
 
+#include "dancenet/data/dance.hpp"
+
 #include <cstdint>
 #include <string>
 
@@ -11,6 +13,7 @@ struct GenerateArgs {
   std::string music, model, out, start_pose, sampling = "linear";
   uint64_t seed = 0;
   int fps = 30;
+  float variation = data::DanceOptions{}.variation;
 };
 
 struct GenerateSummary {

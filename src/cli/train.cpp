@@ -72,7 +72,11 @@ int run_training(const TrainArgs& a) {
     model::save_checkpoint(model_path, trained,
                            {{1, as_model_stats(cache.stats("beat_features"))},
                             {2, as_model_stats(cache.stats("interval_features"))}},
-                           {{"data", a.data}, {"steps", std::to_string(run.steps_done(1)) + "," + std::to_string(run.steps_done(2))}});
+                           {{"data", a.data},
+                            {"steps", std::to_string(run.steps_done(1)) + "," + std::to_string(run.steps_done(2))},
+                            // The spread of the dataset's key poses: generation samples around
+                            // the model's predictions at this scale (data/dance.hpp).
+                            {"key_pose_std", nlohmann::json(cache.stats("key_poses").std).dump()}});
     std::printf("%s: the model for generate\n", model_path.c_str());
   }
   std::printf("%s: stage 1 %ld steps, stage 2 %ld steps; metrics %s, plot %s\n", run.files().checkpoint.c_str(),

@@ -10,7 +10,10 @@
 #include "dancenet/motion/pose.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -56,6 +59,40 @@ void normalise_key_poses(float* keys, int L) {
       }
       for (int c = 0; c < 4; ++c) q[c] *= sign / n;
     }
+}
+
+// Stage-1 sampling: a model trained on squared error predicts the mean of what may follow,
+// and fed its own means it settles into a narrow, repetitive dance. Each generated key
+// pose's rotations are therefore drawn around the prediction, with a spread of
+// `variation` times the dataset's per-channel spread (the checkpoint's "key_pose_std"),
+// then renormalised, before the pose is kept and fed back. Positions stay as predicted
+// (the pelvis must not jitter; the others are auxiliary). Seeded: same seed, same dance.
+model::Sampler key_pose_sampler(const model::Checkpoint& ckpt, const DanceOptions& opt) {
+  if (!(opt.variation > 0)) return {};
+  const auto it = ckpt.metadata.find("key_pose_std");
+  if (it == ckpt.metadata.end()) return {};  // a model from before the statistic was stored
+  std::vector<float> sd;
+  try {
+    sd = nlohmann::json::parse(it->second).get<std::vector<float>>();
+  } catch (const std::exception&) {
+    throw std::runtime_error("model: 'key_pose_std' in the metadata is not a list of numbers");
+  }
+  if (sd.size() != size_t(kPoseDim) || !std::all_of(sd.begin(), sd.end(), [](float v) { return std::isfinite(v) && v >= 0; }))
+    throw std::runtime_error("model: 'key_pose_std' must hold " + std::to_string(kPoseDim) + " finite spreads");
+  auto rng = std::make_shared<core::Rng>(opt.seed ^ 0x5eed5a3d1e5ull);
+  return [rng, sd = std::move(sd), v = opt.variation](int, float* out) {
+    for (int j = 0; j < kJoints; ++j) {
+      float* q = out + j * kChannels + 3;
+      float n = 0;
+      for (int c = 0; c < 4; ++c) {
+        q[c] += v * sd[j * kChannels + 3 + c] * rng->normal();
+        n += q[c] * q[c];
+      }
+      n = std::sqrt(n);
+      if (n > 1e-6f)
+        for (int c = 0; c < 4; ++c) q[c] /= n;
+    }
+  };
 }
 
 // A curve that holds one value (before the first beat, after the last).
@@ -139,7 +176,7 @@ Dance generate_dance(const model::Checkpoint& ckpt, const audio::Matrix& beat_fe
   core::NoGradGuard no_grad;
   Tensor music1 = standardised(beat_features, stats_of(ckpt, 1), "stage-1 feature");
   Tensor start1 = Tensor::from_vector(std::vector<float>(start.data(), start.data() + kPoseDim), {1, kJoints, kChannels});
-  Tensor keys = model::generate(s1, music1, start1).output.reshape({1, L, kJoints, kChannels});
+  Tensor keys = model::generate(s1, music1, start1, key_pose_sampler(ckpt, opt)).output.reshape({1, L, kJoints, kChannels});
   normalise_key_poses(keys.data(), L);
 
   // Stage 2: the curves of the L − 1 intervals, with the key poses at their ends.

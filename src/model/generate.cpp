@@ -99,7 +99,7 @@ void IncrementalDecoder::step(const float* in, float* out) {
   ++t_;
 }
 
-Generated generate(const StageModel& model, const Tensor& music, const Tensor& start) {
+Generated generate(const StageModel& model, const Tensor& music, const Tensor& start, const Sampler& sample) {
   core::NoGradGuard no_grad;
   const MoTransDecoder& dec = model.decoder;
   const int J = dec.joints, dout = dec.out, din = dec.dec_in;
@@ -129,6 +129,7 @@ Generated generate(const StageModel& model, const Tensor& music, const Tensor& s
         }
       }
     inc.step(in.data(), out.data());
+    if (sample) sample(t, out.data());
     for (int b = 0; b < B; ++b) {
       std::copy_n(in.data() + size_t(b) * J * din, J * din, g.dec_in.data() + (size_t(b) * L + t) * J * din);
       std::copy_n(out.data() + size_t(b) * J * dout, J * dout, g.output.data() + (size_t(b) * L + t) * J * dout);

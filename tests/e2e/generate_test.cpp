@@ -11,6 +11,7 @@
 #include "dancenet/motion/pose.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -107,6 +108,47 @@ TEST(GenerateDance, SeedsChangeTheDanceAndRepeatExactly) {
   const motion::Motion m = motion::read_motion_json(a.string());
   EXPECT_EQ(m.skeleton.joints(), 24);
   EXPECT_FALSE(m.beats.empty());
+}
+
+TEST(GenerateDance, SamplingSpreadsTheKeyPosesAroundThePrediction) {
+  // A model that carries the dataset's key-pose spread samples around its predictions:
+  // variation 0 is the mean dance, a larger variation moves the rotations further from
+  // it (and never the pelvis position), the same seed repeats; bad metadata is an error.
+  const Fixture& f = fixture();
+  const auto cfg = model::ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json");
+  model::StageModel s1(cfg, 1, 1), s2(cfg, 2, 2);
+  const model::FeatureStats st1{std::vector<float>(52, 0.0f), std::vector<float>(52, 1.0f)};
+  const model::FeatureStats st2{std::vector<float>(208, 0.0f), std::vector<float>(208, 1.0f)};
+  const std::string spread = nlohmann::json(std::vector<float>(168, 0.05f)).dump();
+  const fs::path with = f.dir / "with_spread.safetensors";
+  model::save_checkpoint(with.string(), {&s1, &s2}, {{1, st1}, {2, st2}}, {{"key_pose_std", spread}});
+  const model::Checkpoint ckpt = model::load_checkpoint(with.string());
+  const audio::Analysis song = audio::analyze_file(f.song.string());
+  const audio::BeatTrack beats = audio::track_beats(song.onset, {}, song.accent);
+  auto dance = [&](float variation, uint64_t seed) {
+    data::DanceOptions o;
+    o.variation = variation;
+    o.seed = seed;
+    return data::generate_dance(ckpt, song, beats, o);
+  };
+  const data::Dance mean = dance(0, 1), a = dance(0.5f, 1), b = dance(0.5f, 1), wide = dance(1.5f, 1);
+  auto rotation_gap = [&](const data::Dance& x) {
+    double sum = 0;
+    for (size_t i = 0; i < x.motion.local_rotations.size(); ++i)
+      sum += 1 - std::abs(x.motion.local_rotations[i].dot(mean.motion.local_rotations[i]));
+    return sum;
+  };
+  EXPECT_EQ(a.motion.local_rotations.size(), mean.motion.local_rotations.size());
+  EXPECT_GT(rotation_gap(a), 0.0);
+  EXPECT_GT(rotation_gap(wide), rotation_gap(a));
+  EXPECT_EQ(rotation_gap(a), rotation_gap(b));
+  for (const auto& q : a.motion.local_rotations) ASSERT_NEAR(q.norm(), 1.0f, 1e-4f);
+
+  const fs::path bad = f.dir / "bad_spread.safetensors";
+  model::save_checkpoint(bad.string(), {&s1, &s2}, {{1, st1}, {2, st2}}, {{"key_pose_std", "[1, 2]"}});
+  data::DanceOptions sampled;
+  sampled.variation = 0.5f;
+  EXPECT_THROW(data::generate_dance(model::load_checkpoint(bad.string()), song, beats, sampled), std::runtime_error);
 }
 
 TEST(GenerateCommand, WritesGltfInBothSamplingsAndBvh) {

@@ -144,6 +144,25 @@ TEST(Generate, CachedStepsEqualTheTeacherForcedPassOverTheGeneratedInputs) {
   }
 }
 
+TEST(Generate, ASamplerChangesWhatIsKeptAndFedBack) {
+  // Step t's output shifted by t: the kept output and the next step's input both carry it.
+  StageModel m(config("tiny"), 1, 6);
+  core::Rng rng(4);
+  const int L = 6;
+  const Tensor music = randn(rng, {1, L, 52}), start = randn(rng, {1, 24, 7}, 0.5f);
+  std::vector<int> seen;
+  const Generated g = generate(m, music, start, [&](int t, float* out) {
+    seen.push_back(t);
+    for (int k = 0; k < 24 * 7; ++k) out[k] += float(t);
+  });
+  EXPECT_EQ(seen, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  for (int t = 1; t < L; ++t)
+    for (int k = 0; k < 24 * 7; ++k) ASSERT_EQ(g.dec_in.data()[t * 24 * 7 + k], g.output.data()[(t - 1) * 24 * 7 + k]);
+  const Generated plain = generate(m, music, start);
+  EXPECT_NEAR(g.output.data()[0], plain.output.data()[0], 1e-6f);  // step 0 shifted by 0
+  EXPECT_GT(std::abs(g.output.data()[3 * 24 * 7] - plain.output.data()[3 * 24 * 7]), 0.5f);
+}
+
 TEST(Generate, RejectsWrongStartShapes) {
   StageModel m(config("tiny"), 1);
   EXPECT_THROW(generate(m, Tensor::zeros({1, 5, 52}), Tensor::zeros({1, 24, 6})), std::runtime_error);

@@ -23,7 +23,11 @@ namespace dancenet::data {
 
 struct DanceOptions {
   float fps = 30.0f;                       // output frame rate (30 or 60)
-  uint64_t seed = 0;                       // varies the start pose (and so the dance)
+  uint64_t seed = 0;                       // varies the start pose and the sampling
+  // Spread of the key-pose sampling, in units of the dataset's key-pose spread (0: the
+  // model's mean prediction at every beat). See key_pose_sampler in dance.cpp; README has
+  // the measured trade-off (more varied, less smooth), hence off by default.
+  float variation = 0.0f;
   std::optional<Eigen::VectorXf> start_pose;  // a 168-number pose vector; default: rest pose
 };
 

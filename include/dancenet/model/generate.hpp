@@ -10,6 +10,7 @@
 
 #include "dancenet/model/stage_model.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace dancenet::model {
@@ -39,6 +40,9 @@ struct Generated {
 // Stage 1: `start` is the start pose [B, J, 7]; step t is fed the previous output pose.
 // Stage 2: `start` is the key poses [B, L+1, J, 7]; step m is fed the previous 56 curve
 // numbers (zeros at m = 0) and key poses m and m+1. music [B, L, in_dim].
-Generated generate(const StageModel& model, const Tensor& music, const Tensor& start);
+// `sample(t, out)`, when given, may change step t's output [B, J, out] in place before it
+// is kept and fed back: drawing from a distribution around the model's prediction.
+using Sampler = std::function<void(int step, float* out)>;
+Generated generate(const StageModel& model, const Tensor& music, const Tensor& start, const Sampler& sample = {});
 
 }  // namespace dancenet::model
