@@ -69,8 +69,15 @@ TEST(SynthDataset, WrittenFilesLoadBackAndMatchTheSynthesis) {
   ASSERT_EQ(index["items"].size(), 7u);
   EXPECT_EQ(index["styles"].size(), size_t(kStyleCount));
   const nlohmann::json vocab = nlohmann::json::parse(slurp(dir / "vocabulary.json"));
-  for (Style st : kAllStyles)
-    EXPECT_EQ(vocab["styles"][style_name(st)]["moves"].size(), style_moves(st).size());
+  for (Style st : kAllStyles) {
+    // Every move as listed, then mirrored.
+    const auto& moves = vocab["styles"][style_name(st)]["moves"];
+    ASSERT_EQ(moves.size(), 2 * style_moves(st).size());
+    for (size_t k = 0; k < moves.size(); ++k) {
+      EXPECT_EQ(moves[k]["name"], style_moves(st)[k / 2].name);
+      EXPECT_EQ(moves[k]["mirrored"], k % 2 == 1);
+    }
+  }
 
   for (int i = 0; i < 7; ++i) {
     const nlohmann::json& item = index["items"][i];
