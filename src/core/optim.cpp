@@ -5,6 +5,8 @@
 
 #include "kernels.hpp"
 
+#include <Eigen/Core>
+
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -50,8 +52,8 @@ double Adam::clip_grad_norm(double max_norm) {
   for (const Slot& s : slots_) {
     const Tensor g = s.param.grad();
     if (!g.defined()) continue;
-    const float* pg = g.data();
-    for (int64_t i = 0; i < g.numel(); ++i) sq += double(pg[i]) * pg[i];
+    // Vectorised per tensor in float (a few thousand terms each), summed across in double.
+    sq += double(Eigen::Map<const Eigen::VectorXf>(g.data(), g.numel()).squaredNorm());
   }
   const double norm = std::sqrt(sq);
   if (!(norm > max_norm) || !std::isfinite(norm)) return norm;
@@ -59,8 +61,7 @@ double Adam::clip_grad_norm(double max_norm) {
   for (Slot& s : slots_) {
     Tensor g = s.param.grad();
     if (!g.defined()) continue;
-    float* pg = g.data();
-    for (int64_t i = 0; i < g.numel(); ++i) pg[i] *= scale;
+    Eigen::Map<Eigen::VectorXf>(g.data(), g.numel()) *= scale;
   }
   return norm;
 }
