@@ -1,6 +1,8 @@
 // safetensors reader and writer (see safetensors.hpp for the layout and the checks).
 #include "dancenet/core/safetensors.hpp"
 
+#include "dancenet/core/atomic_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <bit>
@@ -114,25 +116,13 @@ void write_safetensors(const std::string& path, const std::map<std::string, Tens
   std::string h = header.dump();
   h.append((8 - h.size() % 8) % 8, ' ');
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) fail(path, "cannot create " + tmp);
+  write_file_atomically(path, [&](std::ostream& f) {
     const uint64_t n = h.size();
     f.write(reinterpret_cast<const char*>(&n), 8);
     f.write(h.data(), static_cast<std::streamsize>(h.size()));
     for (const auto& [name, t] : tensors)
       f.write(reinterpret_cast<const char*>(t.data()), static_cast<std::streamsize>(t.numel() * 4));
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      fail(path, "write error");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    fail(path, "cannot rename " + tmp + " into place");
-  }
+  });
 }
 
 }  // namespace dancenet::core

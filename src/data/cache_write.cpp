@@ -1,5 +1,5 @@
 // Writing the training-pair cache (layout in cache.hpp).
-#include "dancenet/data/atomic_file.hpp"
+#include "dancenet/core/atomic_file.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/cache_format.hpp"
 
@@ -143,7 +143,7 @@ void write_cache(const std::string& path, const CacheContents& c) {
   prelude.header_bytes = text.size();
   prelude.data_bytes = data.bytes().size();
   prelude.data_hash = fnv1a64(data.bytes().data(), data.bytes().size());
-  write_file_atomically(path, [&](std::ostream& out) {
+  core::write_file_atomically(path, [&](std::ostream& out) {
     out.write(reinterpret_cast<const char*>(&prelude), sizeof prelude);
     out.write(text.data(), text.size());
     out.write(data.bytes().data(), data.bytes().size());

@@ -1,6 +1,6 @@
 // The whole `prepare` run: discovery, resumable per-pair work, assembly (see prepare.hpp).
 #include "dancenet/data/assemble.hpp"
-#include "dancenet/data/atomic_file.hpp"
+#include "dancenet/core/atomic_file.hpp"
 #include "dancenet/data/prepare.hpp"
 
 #include <cstdio>
@@ -109,7 +109,7 @@ PrepareSummary prepare_dataset(const PrepareOptions& o) {
         write_cache(stem + ".part", part);
       } catch (const std::runtime_error& e) {
         reason = e.what();
-        write_file_atomically(stem + ".skip", json{{"fingerprint", print}, {"reason", reason}}.dump());
+        core::write_file_atomically(stem + ".skip", json{{"fingerprint", print}, {"reason", reason}}.dump());
       }
     }
     if (reason.empty()) {

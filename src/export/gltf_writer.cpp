@@ -6,7 +6,7 @@
 // TINYGLTF_IMPLEMENTATION and no stb headers are needed.
 #include "dancenet/export/gltf.hpp"
 
-#include "dancenet/export/atomic_write.hpp"
+#include "dancenet/core/atomic_file.hpp"
 #include "dancenet/export/body_mesh.hpp"
 #include "dancenet/motion/formats.hpp"
 
@@ -326,7 +326,7 @@ void write_gltf(const std::string& path, const Motion& motion, const GltfOptions
   if (ext == ".glb") {
     if (!writer.WriteGltfSceneToStream(&model, out, false, true))
       throw std::runtime_error("cannot write '" + path + "': tinygltf failed to serialise the model");
-    write_files_atomically({{path, out.str()}});
+    core::write_files_atomically({{path, out.str()}});
     return;
   }
   // tinygltf's stream writer embeds buffers as base64; a .gltf gets its buffer as a .bin
@@ -340,7 +340,7 @@ void write_gltf(const std::string& path, const Motion& motion, const GltfOptions
   nlohmann::json json = nlohmann::json::parse(out.str());
   json["buffers"] = nlohmann::json::array(
       {{{"name", "dance"}, {"byteLength", bin.size()}, {"uri", uri_encode(bin_path.filename().string())}}});
-  write_files_atomically({{bin_path.string(), std::string(bin.begin(), bin.end())}, {path, json.dump(2) + "\n"}});
+  core::write_files_atomically({{bin_path.string(), std::string(bin.begin(), bin.end())}, {path, json.dump(2) + "\n"}});
 }
 
 }  // namespace dancenet::exporter

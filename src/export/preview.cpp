@@ -2,7 +2,7 @@
 // orthographically, fill triangles with a z-buffer and Lambert shading, tile the poses.
 #include "dancenet/export/preview.hpp"
 
-#include "dancenet/export/atomic_write.hpp"
+#include "dancenet/core/atomic_file.hpp"
 #include "dancenet/export/body_mesh.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/kinematics.hpp"
@@ -159,7 +159,7 @@ Image render_preview(const motion::Motion& m, const PreviewOptions& o) {
 }
 
 void write_preview_png(const std::string& path, const motion::Motion& motion, const PreviewOptions& options) {
-  write_files_atomically({{path, encode_png(render_preview(motion, options))}});
+  core::write_files_atomically({{path, encode_png(render_preview(motion, options))}});
 }
 
 }  // namespace dancenet::exporter

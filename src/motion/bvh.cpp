@@ -1,6 +1,6 @@
 // BVH reader and writer (Biovision hierarchy + motion). The reader takes any skeleton;
 // see formats.hpp for how it treats position channels.
-#include "atomic_write.hpp"
+#include "dancenet/core/atomic_file.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/quaternion.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -327,7 +327,7 @@ void write_bvh(const std::string& path, const Motion& m) {
     }
     o << "\n";
   }
-  detail::write_file_atomically(path, o.str());
+  core::write_file_atomically(path, o.str());
 }
 
 }  // namespace dancenet::motion

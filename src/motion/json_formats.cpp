@@ -1,5 +1,5 @@
 // PhantomDance motion JSON (Unity frame, world rotations) and our superset of it.
-#include "atomic_write.hpp"
+#include "dancenet/core/atomic_file.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/quaternion.hpp"
@@ -182,7 +182,7 @@ void write_phantomdance(const std::string& path, const Motion& m) {
     rots.push_back(std::move(frame));
   }
   json out = {{"bone_name", m.skeleton.names}, {"root_positions", roots}, {"rotations", rots}};
-  detail::write_file_atomically(path, out.dump());
+  core::write_file_atomically(path, out.dump());
 }
 
 Motion read_motion_json(const std::string& path) {
@@ -252,7 +252,7 @@ void write_motion_json(const std::string& path, const Motion& m) {
   json out = {{"bone_name", m.skeleton.names}, {"root_positions", roots},   {"rotations", rots},
               {"fps", m.fps},                  {"beats", m.beats},          {"parents", m.skeleton.parents},
               {"offsets", offsets},            {"local_rotations", locals}, {"joint_positions", joints}};
-  detail::write_file_atomically(path, out.dump());
+  core::write_file_atomically(path, out.dump());
 }
 
 }  // namespace dancenet::motion

@@ -1,7 +1,7 @@
 // The metrics.jsonl log (see metrics.hpp).
 #include "dancenet/train/metrics.hpp"
 
-#include "dancenet/data/atomic_file.hpp"
+#include "dancenet/core/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -43,7 +43,7 @@ void MetricsLog::truncate_after(const std::string& path, const std::map<int, lon
     const auto it = done.find(j.value("stage", 0));
     if (it != done.end() && j.value("step", 0L) <= it->second) kept += j.dump() + "\n";
   }
-  data::write_file_atomically(path, kept);
+  core::write_file_atomically(path, kept);
 }
 
 }  // namespace dancenet::train

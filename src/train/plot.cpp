@@ -2,7 +2,7 @@
 // line chart from C++ without pulling in a GUI toolkit; the picture needs only polylines.
 #include "dancenet/train/plot.hpp"
 
-#include "dancenet/data/atomic_file.hpp"
+#include "dancenet/core/atomic_file.hpp"
 #include "dancenet/train/metrics.hpp"
 
 #include <algorithm>
@@ -104,7 +104,7 @@ std::string loss_curve_svg(const std::vector<nlohmann::json>& metrics) {
 }
 
 void write_loss_curve(const std::string& metrics_path, const std::string& svg_path) {
-  data::write_file_atomically(svg_path, loss_curve_svg(MetricsLog::read(metrics_path)));
+  core::write_file_atomically(svg_path, loss_curve_svg(MetricsLog::read(metrics_path)));
 }
 
 }  // namespace dancenet::train

@@ -30,7 +30,7 @@ struct PreviewOptions {
 // sizes outside 16..4096 pixels, or frame indices outside the motion.
 Image render_preview(const motion::Motion& motion, const PreviewOptions& options = {});
 
-// render_preview, written as PNG to `path`, atomically (write_files_atomically).
+// render_preview, written as PNG to `path`, atomically (core::write_files_atomically).
 void write_preview_png(const std::string& path, const motion::Motion& motion, const PreviewOptions& options = {});
 
 }  // namespace dancenet::exporter
