@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 namespace dancenet::train {
 namespace {
@@ -119,6 +120,26 @@ TEST(EndToEnd, ModelResumeIsBitIdentical) {
   ModelTrainee c(cfg, 1, 3);
   TrainingRun(dir + "/two", cache, o, {}).run({1}, {{1, &c}}, true);
   EXPECT_EQ(a.state(), c.state());
+}
+
+TEST(EndToEnd, ANonFiniteLossLeavesTheWeightsAndSkipsTheUpdate) {
+  // A NaN in the targets makes both losses NaN: the step reports it and changes nothing,
+  // so the NaN guard of the loop stops on weights that are still the last good ones.
+  const data::Cache cache = data::Cache::open(tiny_cache());
+  const model::ModelConfig cfg = model::ModelConfig::load(tiny_config());
+  const auto windows = split_windows(cache, data::Split::kTrain);
+  const std::vector<int> rows = {0, 1};
+  WindowBatch b = make_batch(cache, FeatureNorm::from_cache(cache), 1, windows, rows);
+  ModelTrainee t(cfg, 1, 4);
+  StepOptions clipped;
+  clipped.grad_clip = 0.5;
+  const Losses good = t.step(b, 1e-3f, clipped);
+  EXPECT_TRUE(std::isfinite(good.loss_g) && std::isfinite(good.loss_d));
+  const State before = t.state();
+  b.target[3] = std::numeric_limits<float>::quiet_NaN();
+  const Losses bad = t.step(b, 1e-3f, clipped);
+  EXPECT_FALSE(std::isfinite(bad.loss_g) && std::isfinite(bad.loss_d));
+  EXPECT_EQ(t.state(), before);
 }
 
 TEST(EndToEnd, CommandLineTrainsResumesAndReportsBadInput) {
