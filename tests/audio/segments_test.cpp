@@ -51,45 +51,5 @@ TEST(Segments, IntervalFeaturesSplitEachIntervalIntoSubWindows) {
   EXPECT_THROW(interval_features(f, beats, 0), std::invalid_argument);
 }
 
-TEST(Segments, StatsMatchTheDirectComputationAndRoundTripJson) {
-  std::mt19937 rng(2);
-  std::normal_distribution<float> n(3.0f, 2.0f);
-  Matrix a(300, 5), b(200, 5);
-  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = n(rng);
-  for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = n(rng) * 0.5f + 1.0f;
-  b.col(4).setConstant(7.0f);
-  a.col(4).setConstant(7.0f);
-  FeatureStats s(5);
-  s.add(a);
-  s.add(b);
-  Matrix all(500, 5);
-  all << a, b;
-  for (int c = 0; c < 5; ++c) {
-    double mean = all.col(c).cast<double>().mean();
-    double var = (all.col(c).cast<double>().array() - mean).square().mean();
-    EXPECT_NEAR(s.mean()[c], mean, 1e-5);
-    if (c < 4) EXPECT_NEAR(s.std()[c], std::sqrt(var), 1e-5);
-  }
-  EXPECT_EQ(s.std()[4], 1.0f);  // constant column passes through
-  Matrix z = s.standardize(all);
-  EXPECT_NEAR(z.col(0).mean(), 0.0, 1e-4);
-  EXPECT_NEAR(z(0, 4), 0.0, 1e-6);
-
-  FeatureStats back = FeatureStats::from_json(nlohmann::json::parse(s.to_json().dump()));
-  EXPECT_EQ(back.count(), 500);
-  for (int c = 0; c < 5; ++c) {
-    EXPECT_FLOAT_EQ(back.mean()[c], s.mean()[c]);
-    EXPECT_FLOAT_EQ(back.std()[c], s.std()[c]);
-  }
-  EXPECT_THROW(s.add(Matrix::Zero(3, 4)), std::runtime_error);
-  EXPECT_THROW(FeatureStats::from_json({{"dim", 2}}), std::runtime_error);
-  nlohmann::json bad = s.to_json();
-  bad["m2"] = {1.0, 2.0};
-  EXPECT_THROW(FeatureStats::from_json(bad), std::runtime_error);
-  bad = s.to_json();
-  bad["mean"][0] = "x";
-  EXPECT_THROW(FeatureStats::from_json(bad), std::runtime_error);
-}
-
 }  // namespace
 }  // namespace dancenet::audio

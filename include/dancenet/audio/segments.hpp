@@ -1,8 +1,6 @@
-// Features pooled per beat (stage 1) and per beat interval (stage 2), and the dataset
-// statistics that standardise them.
+// Features pooled per beat (stage 1) and per beat interval (stage 2). The dataset
+// statistics that standardise them are the data module's (data/stats.hpp).
 #pragma once
-
-#include <nlohmann/json.hpp>
 
 #include <vector>
 
@@ -26,33 +24,5 @@ Matrix beat_features(const Matrix& frames, const std::vector<double>& beats);
 // are concatenated in time order. Fewer than 2 beats: 0 × (S·D).
 Matrix interval_features(const Matrix& frames, const std::vector<double>& beats,
                          int sub_windows = kDefaultSubWindows);
-
-// Mean and standard deviation of each column over a dataset's feature rows, for
-// standardising model inputs: x' = (x − mean) / std. Accumulated in double precision
-// (Chan's parallel update), so rows can be added song by song.
-class FeatureStats {
- public:
-  FeatureStats() = default;
-  explicit FeatureStats(int dim);
-
-  void add(const Matrix& rows);     // rows.cols() must equal dim()
-  void merge(const FeatureStats& other);
-  int dim() const { return int(mean_.size()); }
-  long long count() const { return count_; }
-  std::vector<float> mean() const;
-  // Population standard deviation; columns with std < 1e-6 report 1 so that constant
-  // columns pass through standardisation unchanged.
-  std::vector<float> std() const;
-  Matrix standardize(const Matrix& rows) const;
-
-  // {"dim", "count", "mean": [...], "std": [...], "m2": [...]}; from_json checks shapes
-  // and finiteness and throws std::runtime_error naming the problem.
-  nlohmann::json to_json() const;
-  static FeatureStats from_json(const nlohmann::json& j);
-
- private:
-  long long count_ = 0;
-  std::vector<double> mean_, m2_;
-};
 
 }  // namespace dancenet::audio
