@@ -1,25 +1,19 @@
 // The nearest-style check (see style.hpp).
 #include "dancenet/eval/style.hpp"
 
+#include "dancenet/core/json_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 
 namespace dancenet::eval {
 
 StyleVocabulary read_style_vocabulary(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open style vocabulary");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    throw std::runtime_error(path + ": style vocabulary is not valid JSON");
-  }
+  const nlohmann::json j = core::read_json_file(path, "style vocabulary");
   if (!j.is_object() || !j.contains("styles") || !j["styles"].is_object() || j["styles"].empty())
     throw std::runtime_error(path + ": style vocabulary has no 'styles' object");
   StyleVocabulary v;

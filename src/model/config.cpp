@@ -1,7 +1,8 @@
 // Parsing and validation of model configs.
 #include "dancenet/model/config.hpp"
 
-#include <fstream>
+#include "dancenet/core/json_file.hpp"
+
 #include <stdexcept>
 
 namespace dancenet::model {
@@ -101,15 +102,7 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
 }
 
 ModelConfig ModelConfig::load(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open config");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(f);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
-  }
-  return from_json(j, path);
+  return from_json(core::read_json_file(path, "config"), path);
 }
 
 const StageDims& ModelConfig::dims(int stage) const {

@@ -60,9 +60,8 @@ GeneratorLoss generator_loss(const Discriminator& d, const Tensor& enc, const Te
     r.d_fake = d.judge(fake, d.music_code(enc.detach(), lengths), lengths);
     r.adv = ops::bce_with_logits(r.d_fake, true);
   }
-  r.loss = adv_weight == 0.0f   ? core::mul_scalar(r.rec, lambda)
-           : adv_weight == 1.0f ? ops::add_scaled(r.adv, r.rec, lambda)
-                                : ops::add_scaled(core::mul_scalar(r.adv, adv_weight), r.rec, lambda);
+  r.loss = adv_weight == 0.0f ? core::mul_scalar(r.rec, lambda)
+                              : ops::add_scaled(core::mul_scalar(r.adv, adv_weight), r.rec, lambda);
   return r;
 }
 

@@ -1,5 +1,6 @@
 // PhantomDance motion JSON (Unity frame, world rotations) and our superset of it.
 #include "dancenet/core/atomic_file.hpp"
+#include "dancenet/core/json_file.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/quaternion.hpp"
@@ -10,8 +11,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace dancenet::motion {
@@ -20,20 +19,6 @@ namespace {
 using nlohmann::json;
 
 constexpr size_t kMaxFrames = 10'000'000;  // ~46 hours at 60 fps: anything above is corrupt
-
-json parse_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  if (text.empty()) throw std::runtime_error(path + ": empty file");
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-}
 
 const json& field(const json& j, const char* name, const std::string& path) {
   if (!j.is_object()) throw std::runtime_error(path + ": top level is not a JSON object");
@@ -148,7 +133,7 @@ std::vector<std::string> names_of(const json& j, const std::string& path) {
 }  // namespace
 
 Motion read_phantomdance(const std::string& path) {
-  const json j = parse_file(path);
+  const json j = core::read_json_file(path, "motion file");
   const auto names = names_of(j, path);
   const Skeleton& smpl = smpl_skeleton();
   const auto map = match_bones(names, smpl, path);
@@ -186,7 +171,7 @@ void write_phantomdance(const std::string& path, const Motion& m) {
 }
 
 Motion read_motion_json(const std::string& path) {
-  const json j = parse_file(path);
+  const json j = core::read_json_file(path, "motion file");
   const auto names = names_of(j, path);
   Motion m;
   m.fps = number(field(j, "fps", path), path, "fps");

@@ -1,10 +1,11 @@
 // Skeleton loading, validation and name lookup.
 #include "dancenet/motion/skeleton.hpp"
 
+#include "dancenet/core/json_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <stdexcept>
 
@@ -45,14 +46,7 @@ std::vector<std::vector<int>> children(const Skeleton& s) {
 }
 
 Skeleton load_skeleton(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open skeleton file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json j = core::read_json_file(path, "skeleton file");
   Skeleton s;
   try {
     s.names = j.at("joints").get<std::vector<std::string>>();
