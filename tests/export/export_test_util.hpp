@@ -6,6 +6,7 @@
 #include "dancenet/motion/motion.hpp"
 #include "dancenet/motion/quaternion.hpp"
 #include "dancenet/motion/skeleton.hpp"
+#include "motion/test_util.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -19,26 +20,7 @@ namespace dancenet::exporter::testing {
 // A dance-like motion: every joint turns about its own random axis by a sinusoid of up to
 // `amplitude` radians, the pelvis bobs and walks a circle.
 inline motion::Motion smooth_motion(int frames, float fps, unsigned seed, float amplitude = 0.7f) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> n(0, 1);
-  std::uniform_real_distribution<float> u(0.3f, 2.0f);
-  motion::Motion m;
-  m.skeleton = motion::smpl_skeleton();
-  m.fps = fps;
-  const int J = m.skeleton.joints();
-  std::vector<Eigen::Vector3f> axes(J);
-  std::vector<float> freq(J), phase(J);
-  for (int j = 0; j < J; ++j) {
-    axes[j] = Eigen::Vector3f(n(rng), n(rng), n(rng)).normalized();
-    freq[j] = u(rng);
-    phase[j] = 3 * u(rng);
-  }
-  for (int t = 0; t < frames; ++t) {
-    const float time = t / fps;
-    m.root_positions.emplace_back(0.4f * std::sin(time), 0.95f + 0.05f * std::sin(4 * time), 0.4f * std::cos(time));
-    for (int j = 0; j < J; ++j)
-      m.local_rotations.push_back(motion::from_axis_angle(axes[j] * amplitude * std::sin(freq[j] * time * 6.28f + phase[j])));
-  }
+  motion::Motion m = motion::testing::smooth_motion(motion::smpl_skeleton(), frames, fps, seed, amplitude);
   for (double b = 0; b < m.duration(); b += 0.5) m.beats.push_back(b);
   return m;
 }
