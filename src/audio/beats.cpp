@@ -102,43 +102,21 @@ TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions
   return est;
 }
 
-BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
-  const std::vector<float>& accent = accent_in.size() == onset.size() ? accent_in : onset;
-  BeatTrack out;
-  const int T = int(onset.size());
-  if (T < 4) return out;
-  // Normalise by the standard deviation (the DP's penalty is in these units).
-  double mean = std::accumulate(onset.begin(), onset.end(), 0.0) / T, var = 0;
-  for (float v : onset) var += (v - mean) * (v - mean);
-  const double sd = std::sqrt(var / (T - 1));
-  if (!(sd > 1e-9)) return out;
-  // A flat envelope has no beat: a held chord's ripple (window phase against the partials)
-  // stays near 0.2 dB at its 90th percentile, music with onsets reaches several dB.
-  std::vector<float> sorted = onset;
-  std::nth_element(sorted.begin(), sorted.begin() + size_t(0.9 * T), sorted.end());
-  if (!(sorted[size_t(0.9 * T)] > opt.min_onset_p90)) return out;
-  TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
-  if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
+namespace {
 
-  const double period = 60.0 * kFrameRate / tempo.bpm;
+// Ellis's dynamic programme at a fixed period (frames) over the sd-normalised onset
+// envelope: returns the beat frames, trimmed of weak beats at either end when `trim`.
+std::vector<int> track_at_period(const std::vector<double>& onset, double period, const BeatOptions& opt) {
+  const int T = int(onset.size());
   const int p = std::max(1, int(std::lround(period)));
   // Local score: onsets smoothed with a Gaussian of σ = period/32 (Ellis; librosa).
-  std::vector<double> local(T, 0.0);
-  {
-    std::vector<double> g(2 * p + 1);
-    for (int k = -p; k <= p; ++k) g[k + p] = std::exp(-0.5 * std::pow(k * 32.0 / period, 2));
-    for (int t = 0; t < T; ++t) {
-      double s = 0;
-      for (int k = -p; k <= p; ++k) {
-        int i = t + k;
-        if (i >= 0 && i < T) s += g[k + p] * onset[i] / sd;
-      }
-      local[t] = s;
-    }
-  }
+  std::vector<double> g(2 * p + 1), local(T, 0.0);
+  for (int k = -p; k <= p; ++k) g[k + p] = std::exp(-0.5 * std::pow(k * 32.0 / period, 2));
+  for (int t = 0; t < T; ++t)
+    for (int k = -p; k <= p; ++k)
+      if (t + k >= 0 && t + k < T) local[t] += g[k + p] * onset[t + k];
   const double local_max = *std::max_element(local.begin(), local.end());
 
-  // The dynamic programme.
   const int back_far = int(std::lround(2 * period)), back_near = std::max(1, int(std::lround(period / 2)));
   std::vector<double> penalty(back_far + 1, 0.0);
   for (int d = back_near; d <= back_far; ++d) penalty[d] = -opt.tightness * std::pow(std::log(d / period), 2);
@@ -170,7 +148,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
     bool left = t == 0 || cum[t] > cum[t - 1], right = t == T - 1 || cum[t] >= cum[t + 1];
     if (left && right) maxima.push_back(t);
   }
-  if (maxima.empty()) return out;
+  if (maxima.empty()) return {};
   std::vector<double> mvals;
   for (int t : maxima) mvals.push_back(cum[t]);
   std::nth_element(mvals.begin(), mvals.begin() + mvals.size() / 2, mvals.end());
@@ -182,47 +160,91 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   int last = -1;
   for (int t : maxima)
     if (2 * cum[t] > median) last = t;
-  if (last < 0) return out;
+  if (last < 0) return {};
 
   std::vector<int> beats;
   for (int b = last; b >= 0; b = backlink[b]) beats.push_back(b);
   std::reverse(beats.begin(), beats.end());
+  if (!opt.trim || beats.empty()) return beats;
+  // Onset strength at the beats, smoothed over neighbouring beats with a 5-point Hann
+  // window; weak beats at either end (below half the RMS) are dropped.
+  const double h[5] = {0.0, 0.5, 1.0, 0.5, 0.0};
+  const int n = int(beats.size());
+  std::vector<double> smooth(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = -2; k <= 2; ++k)
+      if (i + k >= 0 && i + k < n) smooth[i] += h[k + 2] * local[beats[i + k]];
+  double ms = 0;
+  for (double v : smooth) ms += v * v;
+  const double threshold = 0.5 * std::sqrt(ms / n);
+  int lo = 0, hi = n - 1;
+  while (lo < n && smooth[lo] <= threshold) ++lo;
+  while (hi >= lo && smooth[hi] <= threshold) --hi;
+  return std::vector<int>(beats.begin() + lo, beats.begin() + hi + 1);
+}
 
-  if (opt.trim && !beats.empty()) {
-    // Onset strength at the beats, smoothed over neighbouring beats with a 5-point Hann
-    // window; weak beats at either end (below half the RMS) are dropped.
-    const double h[5] = {0.0, 0.5, 1.0, 0.5, 0.0};
-    const int n = int(beats.size());
-    std::vector<double> smooth(n, 0.0);
-    for (int i = 0; i < n; ++i)
-      for (int k = -2; k <= 2; ++k)
-        if (i + k >= 0 && i + k < n) smooth[i] += h[k + 2] * local[beats[i + k]];
-    double ms = 0;
-    for (double v : smooth) ms += v * v;
-    const double threshold = 0.5 * std::sqrt(ms / n);
-    int lo = 0, hi = n - 1;
-    while (lo < n && smooth[lo] <= threshold) ++lo;
-    while (hi >= lo && smooth[hi] <= threshold) --hi;
-    beats = std::vector<int>(beats.begin() + lo, beats.begin() + hi + 1);
-  }
+// The envelope's peak within ±2 frames (≈ ±23 ms) of frame t: beats and onsets are
+// a frame or two apart after smoothing and jitter.
+float peak_near(const std::vector<float>& env, int t) {
+  float peak = 0;
+  for (int k = -2; k <= 2; ++k)
+    if (t + k >= 0 && t + k < int(env.size())) peak = std::max(peak, env[t + k]);
+  return peak;
+}
+
+}  // namespace
+
+BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
+  const std::vector<float>& accent = accent_in.size() == onset.size() ? accent_in : onset;
+  BeatTrack out;
+  const int T = int(onset.size());
+  if (T < 4) return out;
+  // Normalise by the standard deviation (the DP's penalty is in these units).
+  double mean = std::accumulate(onset.begin(), onset.end(), 0.0) / T, var = 0;
+  for (float v : onset) var += (v - mean) * (v - mean);
+  const double sd = std::sqrt(var / (T - 1));
+  if (!(sd > 1e-9)) return out;
+  // A flat envelope has no beat: a held chord's ripple (window phase against the partials)
+  // stays near 0.2 dB at its 90th percentile, music with onsets reaches several dB.
+  std::vector<float> sorted = onset;
+  std::nth_element(sorted.begin(), sorted.begin() + size_t(0.9 * T), sorted.end());
+  if (!(sorted[size_t(0.9 * T)] > opt.min_onset_p90)) return out;
+  TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
+  if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
+
+  std::vector<double> normalised(T);
+  for (int t = 0; t < T; ++t) normalised[t] = onset[t] / sd;
   double bpm = tempo.bpm;
-  if (int(beats.size()) >= 8 && bpm / 2 >= opt.tempo.min_bpm) {
-    // Subdivision check: when every other beat is much weaker than its neighbours the
-    // tracker is following a subdivision (eighth-note hi-hats at a slow tempo); keep the
-    // strong beats at half the tempo.
-    double sum[2] = {0, 0};
-    int count[2] = {0, 0};
-    for (size_t i = 0; i < beats.size(); ++i) {
-      float peak = 0;
-      for (int k = -2; k <= 2; ++k)
-        if (beats[i] + k >= 0 && beats[i] + k < T) peak = std::max(peak, accent[beats[i] + k]);
-      sum[i % 2] += peak;
-      ++count[i % 2];
+  std::vector<int> beats = track_at_period(normalised, 60.0 * kFrameRate / bpm, opt);
+
+  // Tempo octave checks on the accent envelope (low bands: kick, snare, bass) at the
+  // tracked beats, at the points halfway between them, and at every other beat.
+  const int n = int(beats.size());
+  if (n >= 8) {
+    double on_beat = 0, alternate[2] = {0, 0};
+    std::vector<float> halfway;
+    for (int i = 0; i < n; ++i) {
+      const float peak = peak_near(accent, beats[i]);
+      on_beat += peak;
+      alternate[i % 2] += peak;
+      if (i + 1 < n) halfway.push_back(peak_near(accent, (beats[i] + beats[i + 1]) / 2));
     }
-    const double even = sum[0] / count[0], odd = sum[1] / count[1];
-    if (std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
+    on_beat /= n;
+    const double even = alternate[0] / ((n + 1) / 2), odd = alternate[1] / (n / 2);
+    // The lower quartile: strong events at only some halfway points (a syncopated snare,
+    // dembow's off-beat hits) are rhythm at the tracked tempo, not skipped beats.
+    std::nth_element(halfway.begin(), halfway.begin() + halfway.size() / 4, halfway.end());
+    const double halfway_low = halfway[halfway.size() / 4];
+    if (2 * bpm <= opt.max_doubled_bpm && halfway_low >= opt.halfway_ratio * on_beat) {
+      // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes)
+      // are as strong as the tracked ones. Track again at twice the tempo.
+      bpm *= 2;
+      beats = track_at_period(normalised, 60.0 * kFrameRate / bpm, opt);
+    } else if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
+      // Every other beat much weaker than its neighbours: the tracker is following a
+      // subdivision (eighth-note hi-hats at a slow tempo); keep the strong beats.
       std::vector<int> strong;
-      for (size_t i = even >= odd ? 0 : 1; i < beats.size(); i += 2) strong.push_back(beats[i]);
+      for (int i = even >= odd ? 0 : 1; i < n; i += 2) strong.push_back(beats[i]);
       beats = std::move(strong);
       bpm /= 2;
     }
@@ -231,6 +253,10 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   out.frames = beats;
   for (int b : beats) out.beats.push_back(frame_time(b));
   return out;
+}
+
+BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
+  return track_beats(analysis.onset, opt, analysis.accent);
 }
 
 double beat_f_measure(const std::vector<double>& reference, const std::vector<double>& estimated,

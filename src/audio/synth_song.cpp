@@ -116,18 +116,28 @@ SynthSong make_song(const SongSpec& spec) {
     auto jitter = [&] { return r.uniform(-0.004, 0.004); };
     auto vel = [&] { return r.uniform(0.85, 1.0); };
     const double root = key + roots[chord_index];
-    if (bar == 4) {
-      if (pos == 0 || pos == 2) r.kick(t0 + jitter(), 0.9 * vel());
-      if (pos == 1 || pos == 3) r.snare(t0 + jitter(), 0.8 * vel());
-      if (pos == 2 && (i / bar) % 2 == 1) r.kick(t0 + spec.swing * beat + jitter(), 0.6 * vel());
-    } else {
+    const double bass_hz = midi_hz(root - 12 + (pos % 2 ? 7 : 0));  // root, fifth on weak beats
+    auto eighth = [&] { return t0 + spec.swing * beat + jitter(); };
+    if (bar == 3) {
       if (pos == 0) r.kick(t0 + jitter(), 0.9 * vel());
       else r.snare(t0 + jitter(), 0.55 * vel());
+    } else if (spec.groove == Groove::kBackbeat || spec.groove == Groove::kDrivingEighths) {
+      if (pos == 0 || pos == 2) r.kick(t0 + jitter(), 0.9 * vel());
+      if (pos == 1 || pos == 3) r.snare(t0 + jitter(), 0.8 * vel());
+      if (pos == 2 && (i / bar) % 2 == 1) r.kick(eighth(), 0.6 * vel());
+    } else {
+      r.kick(t0 + jitter(), 0.9 * vel());
+      if (spec.groove == Groove::kFourOnFloor && pos % 2 == 1) r.snare(t0 + jitter(), 0.6 * vel());
+      if (spec.groove == Groove::kDembow)
+        r.snare(t0 + (pos % 2 == 0 ? 0.75 : 0.5) * beat + jitter(), 0.7 * vel());
     }
     r.hihat(t0 + jitter(), 0.6 * vel());
-    r.hihat(t0 + spec.swing * beat + jitter(), 0.35 * vel());
-    // Bass on every beat (root, fifth on the weak beats), chords at each bar start.
-    r.bass(t0 + jitter(), 0.9 * beat, midi_hz(root - 12 + (pos % 2 ? 7 : 0)), 0.35 * vel());
+    r.hihat(eighth(), 0.35 * vel());
+    const double note = spec.groove == Groove::kDrivingEighths ? 0.45 * beat : 0.9 * beat;
+    if (spec.groove != Groove::kFourOnFloor || bar == 3) r.bass(t0 + jitter(), note, bass_hz, 0.35 * vel());
+    if ((spec.groove == Groove::kFourOnFloor || spec.groove == Groove::kDrivingEighths) && bar == 4)
+      r.bass(eighth(), note, bass_hz, 0.35 * vel());
+    // Chords at each bar start.
     if (pos == 0) {
       std::vector<double> f = {midi_hz(root + 12), midi_hz(root + 12 + (minor[chord_index] ? 3 : 4)),
                                midi_hz(root + 19)};

@@ -20,7 +20,7 @@ struct Args {
 
 int run(const Args& a) {
   audio::Analysis an = audio::analyze_file(a.music);
-  audio::BeatTrack bt = audio::track_beats(an.onset, {}, an.accent);
+  audio::BeatTrack bt = audio::track_beats(an);
   if (bt.beats.empty())
     std::fprintf(stderr, "dancenet: warning: %s: no beat found (silence, or no steady pulse)\n", a.music.c_str());
   std::string text;

@@ -48,7 +48,7 @@ void write_stereo_wav(const std::string& path, const audio::SynthSong& song, int
 audio::BeatTrack decode_analyse_track(const std::string& path, int* frames = nullptr) {
   audio::Analysis a = audio::analyze_file(path);
   if (frames) *frames = a.num_frames();
-  return audio::track_beats(a.onset, {}, a.accent);
+  return audio::track_beats(a);
 }
 
 const BenchKind kind{

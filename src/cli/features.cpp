@@ -27,7 +27,7 @@ nlohmann::json matrix_json(const audio::Matrix& m) {
 
 int run(const Args& a) {
   audio::Analysis an = audio::analyze_file(a.music);
-  audio::BeatTrack bt = audio::track_beats(an.onset, {}, an.accent);
+  audio::BeatTrack bt = audio::track_beats(an);
   if (bt.beats.empty())
     std::fprintf(stderr, "dancenet: warning: %s: no beat found; beat and interval features are empty\n",
                  a.music.c_str());

@@ -96,7 +96,7 @@ const Command command{
         std::vector<double> times;
         if (!o->music.empty()) {
           const audio::Analysis a = audio::analyze_file(o->music);
-          times = audio::track_beats(a.onset, {}, a.accent).beats;
+          times = audio::track_beats(a).beats;
           if (times.size() < 2) throw std::runtime_error(o->music + ": fewer than 2 beats found in the music");
         } else if (!o->beats.empty()) {
           times = read_beats(o->beats);

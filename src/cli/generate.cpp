@@ -33,7 +33,7 @@ GenerateSummary generate_file(const GenerateArgs& a) {
   const exporter::Sampling sampling = exporter::parse_sampling(a.sampling);
 
   const audio::Analysis song = audio::analyze_file(a.music);
-  const audio::BeatTrack beats = audio::track_beats(song.onset, {}, song.accent);
+  const audio::BeatTrack beats = audio::track_beats(song);
   if (beats.beats.size() < 2)
     throw std::runtime_error(a.music + ": no beat found (silence or music without a pulse); nothing written");
 

@@ -82,7 +82,7 @@ SongData prepare_pair(const PairSource& pair, const PrepareOptions& o) {
                   s.duration_s, pair.motion.c_str());
     throw std::runtime_error(music_path + buf);
   }
-  const audio::BeatTrack track = audio::track_beats(music.onset);
+  const audio::BeatTrack track = audio::track_beats(music);
   if (track.beats.empty()) throw std::runtime_error(music_path + ": no beats found in the music");
   s.tempo_bpm = track.tempo_bpm;
 

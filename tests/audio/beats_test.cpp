@@ -54,22 +54,21 @@ double track(const Case& c, double* tempo = nullptr) {
   s.seed = uint64_t(c.bpm * 10 + c.bar + c.silence * 100 + c.swing * 1000);
   SynthSong song = make_song(s);
   Analysis a = analyze(song.samples);
-  BeatTrack b = track_beats(a.onset, {}, a.accent);
+  BeatTrack b = track_beats(a);
   if (tempo) *tempo = b.tempo_bpm;
   return beat_f_measure(song.beats, b.beats);
 }
 
-// The table of docs/audio.md: every case must reach F ≥ 0.95. (Known miss, not listed:
-// straight or swung 4/4 at 200 BPM without noise is tracked at half tempo, F ≈ 0.67.)
+// The table of docs/audio.md: every case must reach F ≥ 0.95.
 TEST(BeatTracker, SyntheticSongsAcrossTempiMetresAndConditions) {
   const double none = -INFINITY;
   std::vector<Case> cases;
-  for (double bpm : {60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 185})
+  for (double bpm : {60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200})
     cases.push_back({bpm, 4, 0, none, 0.5, "4/4"});
   for (double bpm : {60, 80, 100, 120, 140, 160, 180, 200}) cases.push_back({bpm, 3, 0, none, 0.5, "3/4"});
   for (double bpm : {65, 95, 125, 175}) cases.push_back({bpm, 4, 5.0, none, 0.5, "4/4, 5 s silence first"});
   for (double bpm : {75, 115, 155, 200}) cases.push_back({bpm, 4, 0, -20, 0.5, "4/4, noise -20 dBFS"});
-  for (double bpm : {70, 105, 135, 165}) cases.push_back({bpm, 4, 0, none, 0.667, "4/4, swing 2:1"});
+  for (double bpm : {70, 105, 135, 165, 195}) cases.push_back({bpm, 4, 0, none, 0.667, "4/4, swing 2:1"});
   for (double bpm : {90, 150}) cases.push_back({bpm, 3, 0, none, 0.6, "3/4, swing 0.6"});
   for (double bpm : {60, 120, 180}) cases.push_back({bpm, 4, 2.0, -20, 0.6, "4/4, silence+noise+swing"});
   for (const Case& c : cases) {
@@ -96,7 +95,7 @@ TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
   s.leading_silence = 7.3;
   s.seconds = 20;
   SynthSong song = make_song(s);
-  BeatTrack b = track_beats(analyze(song.samples).onset);
+  BeatTrack b = track_beats(analyze(song.samples));
   ASSERT_FALSE(b.beats.empty());
   EXPECT_NEAR(b.beats.front(), 7.3, 0.07);  // nothing is placed in the silence
   EXPECT_NEAR(b.beats.back(), song.beats.back(), 0.6);
@@ -105,20 +104,20 @@ TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
 }
 
 TEST(BeatTracker, SilenceNoiseAndSustainedTonesHaveNoBeats) {
-  EXPECT_TRUE(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f)).onset).beats.empty());
-  EXPECT_TRUE(track_beats({}).beats.empty());
+  EXPECT_TRUE(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f))).beats.empty());
+  EXPECT_TRUE(track_beats(std::vector<float>{}).beats.empty());
   std::mt19937 rng(11);
   std::normal_distribution<float> n(0.0f, 0.2f);
   std::vector<float> noise(20 * kSampleRate);
   for (float& v : noise) v = n(rng);
-  BeatTrack b = track_beats(analyze(noise).onset);
+  BeatTrack b = track_beats(analyze(noise));
   EXPECT_TRUE(b.beats.empty()) << b.beats.size() << " beats at " << b.tempo_bpm;
   EXPECT_EQ(b.tempo_bpm, 0.0);
   std::vector<float> chord(20 * kSampleRate);
   for (size_t i = 0; i < chord.size(); ++i)
     for (double f : {261.6, 329.6, 392.0}) chord[i] += float(0.2 * std::sin(2 * M_PI * f * i / kSampleRate));
   Analysis held = analyze(chord);
-  EXPECT_TRUE(track_beats(held.onset, {}, held.accent).beats.empty());
+  EXPECT_TRUE(track_beats(held).beats.empty());
 }
 
 TEST(BeatTracker, TempoEstimateOfAPlainPulse) {

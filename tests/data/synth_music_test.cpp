@@ -169,7 +169,7 @@ TEST(SynthRender, TheProjectsBeatTrackerFindsTheWrittenBeats) {
   for (int i = 0; i < n; ++i) {
     const SynthSong s = make_synth_song(o, i);
     const audio::Analysis a = audio::analyze(s.audio);
-    const audio::BeatTrack bt = audio::track_beats(a.onset, {}, a.accent);
+    const audio::BeatTrack bt = audio::track_beats(a);
     const double f = audio::beat_f_measure(s.plan.beats, bt.beats);
     const double ratio = bt.tempo_bpm / s.plan.tempo_bpm;
     std::printf("  %-8s %5.1f BPM %d/4: tracked %5.1f BPM, beat F %.2f\n", style_name(s.plan.style),

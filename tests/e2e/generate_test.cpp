@@ -69,7 +69,7 @@ TEST(GenerateDance, KeyPosesSitOnTheBeatsAndTheMotionCoversTheSong) {
   const Fixture& f = fixture();
   const model::Checkpoint ckpt = model::load_checkpoint(f.model.string());
   const audio::Analysis a = audio::analyze_file(f.song.string());
-  const audio::BeatTrack beats = audio::track_beats(a.onset, {}, a.accent);
+  const audio::BeatTrack beats = audio::track_beats(a);
   ASSERT_GE(beats.beats.size(), 16u);
   const data::Dance d = data::generate_dance(ckpt, a, beats, {});
 
@@ -124,7 +124,7 @@ TEST(GenerateDance, SamplingSpreadsTheKeyPosesAroundThePrediction) {
   model::save_checkpoint(with.string(), {&s1, &s2}, {{1, st1}, {2, st2}}, {{"key_pose_std", spread}});
   const model::Checkpoint ckpt = model::load_checkpoint(with.string());
   const audio::Analysis song = audio::analyze_file(f.song.string());
-  const audio::BeatTrack beats = audio::track_beats(song.onset, {}, song.accent);
+  const audio::BeatTrack beats = audio::track_beats(song);
   auto dance = [&](float variation, uint64_t seed) {
     data::DanceOptions o;
     o.variation = variation;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "dancenet/audio/features.hpp"
+
 namespace dancenet::audio {
 
 struct TempoOptions {
@@ -39,6 +41,12 @@ struct BeatOptions {
   // accent envelope) means a subdivision was tracked: the strong beats are kept at half
   // the tempo.
   double subdivision_ratio = 0.35;
+  // Accent halfway between the tracked beats (its lower quartile over the song) at least
+  // this fraction of the mean accent on them means fast music was tracked at half tempo (the snare backbeats and bass notes fall
+  // between the tracked beats): the beats are tracked again at twice the tempo, when that
+  // stays at or below max_doubled_bpm.
+  double halfway_ratio = 0.35;
+  double max_doubled_bpm = 205.0;
 };
 
 struct BeatTrack {
@@ -51,14 +59,18 @@ struct BeatTrack {
 // Gaussian of the period's width; each frame's cumulative score adds the best predecessor
 // between 2 and 1/2 periods back, penalised by −tightness·log(Δ/period)²; the path is
 // backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
-// below half the RMS of the beats' onsets are removed from both ends; then the subdivision
-// check (BeatOptions::subdivision_ratio) may halve the tempo. A silent or beatless
+// below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
+// checks may track again at twice the tempo (BeatOptions::halfway_ratio) or keep every
+// other beat at half the tempo (BeatOptions::subdivision_ratio). A silent or beatless
 // envelope gives no beats and tempo 0.
-// `accent` (optional, same length as `onset`): the envelope the subdivision check reads,
+// `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
 // subdivisions do not); empty: the onset envelope itself.
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {},
                       const std::vector<float>& accent = {});
+// The beats of an analysed song: its onset envelope, with its accent envelope for the
+// tempo octave checks. Every caller that has an Analysis should use this form.
+BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt = {});
 
 // mir_eval's beat.f_measure: beats within ±window s of each other are matched one to one
 // (each reference beat to at most one estimate); F = 2PR/(P+R). As in mir_eval, beats

@@ -12,9 +12,19 @@
 
 namespace dancenet::audio {
 
+// The drum and bass pattern of a 4/4 bar (3/4 songs are always a waltz).
+enum class Groove {
+  kBackbeat,      // kick 1 & 3, snare 2 & 4, bass on every beat (pop, rock, funk)
+  kFourOnFloor,   // kick on every beat, clap 2 & 4, bass on the off-beats (house, disco)
+  kDembow,        // kick on every beat, snare on the 4th sixteenth of beat 1 and the 3rd of
+                  // beat 2 in each half bar (reggaeton); bass on every beat
+  kDrivingEighths // the backbeat's drums with the bass on every eighth note (rock)
+};
+
 struct SongSpec {
   double bpm = 120.0;
-  int beats_per_bar = 4;        // 4 (kick 1 & 3, snare 2 & 4) or 3 (waltz: kick 1, snare 2 & 3)
+  int beats_per_bar = 4;        // 4 (see Groove) or 3 (waltz: kick 1, snare 2 & 3)
+  Groove groove = Groove::kBackbeat;
   double seconds = 30.0;        // length of the music (after the leading silence)
   double leading_silence = 0.0; // seconds of silence before the first beat
   double swing = 0.5;           // where the off-beat eighth falls in the beat: 0.5 straight, 0.667 swung
