@@ -141,19 +141,12 @@ def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=320.0):
     return 60 * FPS / period, clarity
 
 
-def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35):
-    onset = np.asarray(onset, dtype=np.float64)
+def track_at(onset, period, tightness):
+    """Ellis's DP at a fixed period (frames) over the sd-normalised envelope, trimmed."""
     T = len(onset)
-    sd = onset.std(ddof=1) if T > 1 else 0
-    if T < 4 or not sd > 1e-9 or not np.partition(onset, int(0.9 * T))[int(0.9 * T)] > min_p90:
-        return 0.0, []
-    bpm, clarity = tempo(onset)
-    if bpm <= 0 or clarity < min_clarity:
-        return 0.0, []
-    period = 60 * FPS / bpm
     p = max(1, int(round(period)))
     g = np.exp(-0.5 * (np.arange(-p, p + 1) * 32.0 / period) ** 2)
-    local = np.convolve(onset / sd, g, mode="same")
+    local = np.convolve(onset, g, mode="same")
     far, near = int(round(2 * period)), max(1, int(round(period / 2)))
     d = np.arange(near, far + 1)
     penalty = -tightness * np.log(d / period) ** 2
@@ -177,7 +170,7 @@ def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivi
     med = np.median(cum[maxima])
     good = maxima[2 * cum[maxima] > med]
     if len(good) == 0:
-        return 0.0, []
+        return np.zeros(0, dtype=int)
     b = [int(good.max())]
     while back[b[-1]] >= 0:
         b.append(int(back[b[-1]]))
@@ -185,11 +178,29 @@ def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivi
     smooth = np.convolve(local[b], [0.0, 0.5, 1.0, 0.5, 0.0], mode="same")
     thr = 0.5 * np.sqrt((smooth ** 2).mean())
     valid = np.flatnonzero(smooth > thr)
-    b = b[valid.min(): valid.max() + 1] if len(valid) else b[:0]
-    if len(b) >= 8 and bpm / 2 >= 30:
-        peaks = np.array([accent[max(0, x - 2): x + 3].max() for x in b])
+    return b[valid.min(): valid.max() + 1] if len(valid) else b[:0]
+
+
+def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
+          halfway=0.3, max_doubled=205.0):
+    onset = np.asarray(onset, dtype=np.float64)
+    T = len(onset)
+    sd = onset.std(ddof=1) if T > 1 else 0
+    if T < 4 or not sd > 1e-9 or not np.partition(onset, int(0.9 * T))[int(0.9 * T)] > min_p90:
+        return 0.0, []
+    bpm, clarity = tempo(onset)
+    if bpm <= 0 or clarity < min_clarity:
+        return 0.0, []
+    b = track_at(onset / sd, 60 * FPS / bpm, tightness)
+    if len(b) >= 8:
+        peak = lambda x: accent[max(0, x - 2): x + 3].max()
+        peaks = np.array([peak(x) for x in b])
+        mid = np.sort([peak((x + y) // 2) for x, y in zip(b[:-1], b[1:])])
         even, odd = peaks[0::2].mean(), peaks[1::2].mean()
-        if min(even, odd) < subdivision * max(even, odd):
+        if 2 * bpm <= max_doubled and mid[len(mid) // 4] >= halfway * peaks.mean():
+            bpm *= 2
+            b = track_at(onset / sd, 60 * FPS / bpm, tightness)
+        elif bpm / 2 >= 30 and min(even, odd) < subdivision * max(even, odd):
             b = b[0::2] if even >= odd else b[1::2]
             bpm /= 2
     return (bpm if len(b) else 0.0), (b * HOP / SR).tolist()

@@ -89,6 +89,38 @@ TEST(BeatTracker, NoHalfOrDoubleTempoAt70And170) {
     }
 }
 
+// The tempo octave check in both directions, over several renderings (seeds) of each song:
+// fast backbeat music first tracked at half tempo is tracked again at full tempo, and
+// music near 100 BPM, whose halfway points carry only hi-hats, is not doubled.
+TEST(BeatTracker, FastMusicIsNotTrackedAtHalfTempoAndSlowMusicIsNotDoubled) {
+  for (double bpm : {95.0, 100.0, 180.0, 190.0, 200.0})
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+      SongSpec s;
+      s.bpm = bpm;
+      s.seconds = 20;
+      s.seed = 5000 + seed;
+      SynthSong song = make_song(s);
+      BeatTrack b = track_beats(analyze(song.samples));
+      EXPECT_NEAR(b.tempo_bpm, bpm, 0.03 * bpm) << "seed " << seed;
+      EXPECT_GE(beat_f_measure(song.beats, b.beats), 0.95) << bpm << " BPM, seed " << seed;
+    }
+}
+
+// Grooves other than the backbeat (docs/audio.md has the full table, with the misses).
+TEST(BeatTracker, FourOnTheFloorAndDrivingEighthsAtDanceTempi) {
+  for (Groove g : {Groove::kFourOnFloor, Groove::kDrivingEighths})
+    for (double bpm : {120.0, 128.0, 140.0, 160.0, 175.0}) {
+      SongSpec s;
+      s.bpm = bpm;
+      s.groove = g;
+      s.seconds = 20;
+      s.seed = uint64_t(bpm);
+      SynthSong song = make_song(s);
+      const double f = beat_f_measure(song.beats, track_beats(analyze(song.samples)).beats);
+      EXPECT_GE(f, 0.95) << int(g) << " at " << bpm << " BPM";
+    }
+}
+
 TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
   SongSpec s;
   s.bpm = 128;

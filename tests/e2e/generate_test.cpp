@@ -93,7 +93,9 @@ TEST(GenerateDance, KeyPosesSitOnTheBeatsAndTheMotionCoversTheSong) {
   // The pose at a beat frame is the key pose (to the frame grid's rounding of the time).
   const Eigen::MatrixXf poses = motion::to_pose_vectors(d.motion);
   const int k = int(std::lround(beats.beats[5] * 30));
-  if (std::abs(k / 30.0 - beats.beats[5]) < 1e-3) EXPECT_NEAR(poses(k, 1), iv[6].curves[1].p1, 1e-3);
+  if (std::abs(k / 30.0 - beats.beats[5]) < 1e-3) {
+    EXPECT_NEAR(poses(k, 1), iv[6].curves[1].p1, 1e-3);
+  }
 }
 
 TEST(GenerateDance, SeedsChangeTheDanceAndRepeatExactly) {
