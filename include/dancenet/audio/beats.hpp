@@ -45,7 +45,7 @@ struct BeatOptions {
   // this fraction of the mean accent on them means fast music was tracked at half tempo (the snare backbeats and bass notes fall
   // between the tracked beats): the beats are tracked again at twice the tempo, when that
   // stays at or below max_doubled_bpm.
-  double halfway_ratio = 0.3;
+  double halfway_ratio = 0.35;
   double max_doubled_bpm = 205.0;
 };
 
