@@ -48,6 +48,7 @@ const char* fit_method_name(FitMethod m) {
     case FitMethod::kLeastSquares: return "lsq";
     case FitMethod::kContinuous: return "continuous";
     case FitMethod::kThirds: return "thirds";
+    case FitMethod::kJoint: return "joint";
   }
   return "?";
 }
@@ -55,7 +56,7 @@ const char* fit_method_name(FitMethod m) {
 FitMethod parse_fit_method(const std::string& name) {
   for (FitMethod m : kAllFitMethods)
     if (name == fit_method_name(m)) return m;
-  throw std::invalid_argument("unknown curve fit '" + name + "' (paper, lsq, continuous or thirds)");
+  throw std::invalid_argument("unknown curve fit '" + name + "' (paper, lsq, continuous, joint or thirds)");
 }
 
 std::vector<int> key_frames(const std::vector<double>& times, float fps, int frames, int min_gap) {

@@ -1,7 +1,8 @@
-// Fitting the 4-knot Hermite curves to frames: the paper's method and the least-squares
-// improvement (hermite.hpp describes both). Work is in frame units inside an interval of N
-// frames (knot frames 0 < i < j < N); stored slopes are per unit of u (× N).
-#include "dancenet/motion/hermite.hpp"
+// Fitting the 4-knot Hermite curves to frames: the paper's method and its least-squares
+// improvements (hermite.hpp describes them; the joint method's key-value solve is in
+// hermite_joint.cpp). Work is in frame units inside an interval of N frames (knot frames
+// 0 < i < j < N); stored slopes are per unit of u (× N).
+#include "hermite_fit_internal.hpp"
 
 #include <Eigen/Dense>
 
@@ -14,16 +15,9 @@
 namespace dancenet::motion {
 namespace {
 
-using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-struct Basis {
-  float h00, h10, h01, h11;  // h10, h11 already multiplied by the segment length
-};
-
-inline Basis basis(float tau, float len) {
-  const float t2 = tau * tau, t3 = t2 * tau;
-  return {2 * t3 - 3 * t2 + 1, (t3 - 2 * t2 + tau) * len, -2 * t3 + 3 * t2, (t3 - t2) * len};
-}
+using detail::Basis;
+using detail::basis;
+using detail::RowMatrix;
 
 // Central finite-difference slopes per frame (one-sided at the motion's ends).
 RowMatrix frame_slopes(const RowMatrix& x) {
@@ -77,9 +71,10 @@ void paper_knots(const RowMatrix& x, const RowMatrix& m, int a, int N, std::vect
     }
 }
 
-// For knots at u2 = ui, u3 = uj of an N-frame interval: the design matrix A ((N−1) × 6) of
-// the in-between frames over θ = (p2, p3, s1, s2, s3, s4) (slopes per unit u), and the
-// weights of the fixed key values p1 (c1) and p4 (c4).
+}  // namespace
+
+namespace detail {
+
 void lsq_design(int N, float ui, float uj, Eigen::MatrixXf& A, Eigen::VectorXf& c1, Eigen::VectorXf& c4) {
   A.setZero(N - 1, 6);
   c1.setZero(N - 1);
@@ -100,19 +95,18 @@ void lsq_design(int N, float ui, float uj, Eigen::MatrixXf& A, Eigen::VectorXf& 
   }
 }
 
-// Ridge-anchored least squares: θ minimising |Aθ − y|² + λ|θ − θ0|² (λ tiny, relative to
-// AᵀA, so it only decides directions the frames leave free); returns |Aθ − y|².
+double ridge_weight(double trace_AtA) { return 1e-5 * trace_AtA / 6 + 1e-12; }
+
+// Ridge-anchored least squares: θ minimising |Aθ − y|² + λ|θ − θ0|²; returns |Aθ − y|².
 template <class Y, class T0, class T>
 Eigen::RowVectorXf ridge_solve(const Eigen::MatrixXf& A, const Y& y, const T0& theta0, T& theta) {
   Eigen::Matrix<float, 6, 6> G = A.transpose() * A;
-  const float lambda = 1e-5f * G.trace() / 6 + 1e-12f;
+  const float lambda = static_cast<float>(ridge_weight(G.trace()));
   G.diagonal().array() += lambda;
   theta = G.ldlt().solve(A.transpose() * y + lambda * theta0);
   return (A * theta - y).colwise().squaredNorm();
 }
 
-// Continuous knot positions for one curve: a pattern search on (u2, u3) from the best frame
-// pair, re-solving the least-squares values and slopes at every trial; keeps the best.
 void refine_knots(int N, const Eigen::VectorXf& x, HermiteCurve& h) {
   Eigen::MatrixXf A;
   Eigen::VectorXf c1, c4, theta;
@@ -120,7 +114,7 @@ void refine_knots(int N, const Eigen::VectorXf& x, HermiteCurve& h) {
   anchor << h.p2, h.p3, h.s1, h.s2, h.s3, h.s4;
   auto solve = [&](float u2, float u3, Eigen::VectorXf& th) {
     lsq_design(N, u2, u3, A, c1, c4);
-    const Eigen::VectorXf y = x.segment(1, N - 1) - c1 * x(0) - c4 * x(N);
+    const Eigen::VectorXf y = x.segment(1, N - 1) - c1 * h.p1 - c4 * h.p4;
     return ridge_solve(A, y, anchor, th)(0);
   };
   Eigen::VectorXf best_theta = anchor;
@@ -143,6 +137,10 @@ void refine_knots(int N, const Eigen::VectorXf& x, HermiteCurve& h) {
   h.p2 = best_theta(0), h.p3 = best_theta(1);
   h.s1 = best_theta(2), h.s2 = best_theta(3), h.s3 = best_theta(4), h.s4 = best_theta(5);
 }
+
+}  // namespace detail
+
+namespace {
 
 // The least-squares method's exhaustive search on interval rows [a, a+N]. For each frame
 // pair the design matrix A is shared by all curves and has at most 4 non-zeros per row, so
@@ -188,7 +186,7 @@ void lsq_search(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInter
           yy[c] += v * v;
         }
       }
-      const double lambda = 1e-5 * G.trace() / 6 + 1e-12;
+      const double lambda = detail::ridge_weight(G.trace());
       Eigen::Matrix<double, 6, 6> Gr = G;
       Gr.diagonal().array() += lambda;
       const Eigen::Matrix<double, 6, 6> Ginv = Gr.llt().solve(Eigen::Matrix<double, 6, 6>::Identity());
@@ -221,7 +219,7 @@ void thirds_fit(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInter
   const int C = static_cast<int>(x.cols());
   Eigen::MatrixXf A, y(N - 1, C), theta0(6, C), theta;
   Eigen::VectorXf c1, c4;
-  lsq_design(N, 1.0f / 3, 2.0f / 3, A, c1, c4);
+  detail::lsq_design(N, 1.0f / 3, 2.0f / 3, A, c1, c4);
   for (int k = 1; k < N; ++k) y.row(k - 1) = x.row(a + k) - c1(k - 1) * x.row(a) - c4(k - 1) * x.row(a + N);
   const int i = std::max(1, int(std::lround(N / 3.0))), j = std::min(N - 1, std::max(i + 1, int(std::lround(2 * N / 3.0))));
   theta0.row(0) = x.row(a + i);
@@ -230,7 +228,7 @@ void thirds_fit(const RowMatrix& x, const RowMatrix& m, int a, int N, CurveInter
   theta0.row(3) = m.row(a + i) * N;
   theta0.row(4) = m.row(a + j) * N;
   theta0.row(5) = m.row(a + N) * N;
-  ridge_solve(A, y, theta0, theta);
+  detail::ridge_solve(A, y, theta0, theta);
   for (int c = 0; c < C; ++c) {
     HermiteCurve& h = in.curves[c];
     h.u2 = 1.0f / 3, h.u3 = 2.0f / 3;
@@ -276,10 +274,21 @@ CurveFit fit_curves(const Eigen::MatrixXf& poses, float fps, const std::vector<i
       thirds_fit(x, m, a, N, in);
     } else {
       lsq_search(x, m, a, N, in);
-      if (method == FitMethod::kContinuous)
-        for (int c = 0; c < C; ++c) refine_knots(N, x.block(a, c, N + 1, 1), in.curves[c]);
+      if (method != FitMethod::kLeastSquares)
+        for (int c = 0; c < C; ++c) detail::refine_knots(N, x.block(a, c, N + 1, 1), in.curves[c]);
     }
     fit.intervals.push_back(std::move(in));
+  }
+  if (method == FitMethod::kJoint) {
+    // Key values refitted with the continuous knots, then the knots searched again around
+    // their place for the new key values, then the key values once more. Each step only
+    // lowers the error; more rounds gained under 0.5 % on the real clips.
+    for (int c = 0; c < C; ++c) detail::refit_key_values(x, keys, c, fit);
+    for (size_t k = 0; k + 1 < keys.size(); ++k) {
+      const int a = keys[k], N = keys[k + 1] - keys[k];
+      for (int c = 0; c < C; ++c) detail::refine_knots(N, x.block(a, c, N + 1, 1), fit.intervals[k].curves[c]);
+    }
+    for (int c = 0; c < C; ++c) detail::refit_key_values(x, keys, c, fit);
   }
   return fit;
 }

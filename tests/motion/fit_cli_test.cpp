@@ -39,13 +39,15 @@ TEST(FitCli, ReportsEveryMethodInDesignJson) {
   EXPECT_EQ(j["fps"], 30.0);
   EXPECT_EQ(j["intervals"], 8);
   EXPECT_EQ(j["moving_joints"], 24);
-  for (const char* name : {"paper", "lsq", "continuous"})
+  for (const char* name : {"paper", "lsq", "continuous", "joint", "thirds"})
     for (const char* k : {"rot_rms_deg", "rot_max_deg", "pos_rms_cm", "pos_max_cm", "seconds"})
       EXPECT_TRUE(j["methods"][name][k].is_number()) << name << " " << k;
   const double paper = j["methods"]["paper"]["rot_rms_deg"], lsq = j["methods"]["lsq"]["rot_rms_deg"];
   EXPECT_GT(paper, 0);
   EXPECT_LT(lsq, paper);
   EXPECT_LE(j["methods"]["continuous"]["rot_rms_deg"].get<double>(), lsq * 1.001);
+  EXPECT_LE(j["methods"]["joint"]["rot_rms_deg"].get<double>(),
+            j["methods"]["continuous"]["rot_rms_deg"].get<double>() * 1.001);
 
   // --beats: one time per line; the same keys give the same figures.
   {

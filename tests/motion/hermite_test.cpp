@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace dancenet::motion {
 namespace {
@@ -121,6 +122,98 @@ TEST(HermiteFit, ImprovedMethodsAreNeverWorseAndKeepTheKnotOrder) {
   }
   EXPECT_LT(e_lsq, 0.7 * e_paper);
   EXPECT_LE(e_cont, e_lsq);
+}
+
+// Squared error of curve c over every frame from the first key to the last (each key frame
+// once), the quantity the joint method minimises.
+double whole_error(const CurveFit& fit, const Eigen::MatrixXf& x, const std::vector<int>& keys, int c) {
+  double e = 0;
+  for (size_t iv = 0; iv + 1 < keys.size(); ++iv) {
+    const int a = keys[iv], N = keys[iv + 1] - a;
+    e += curve_error(fit.intervals[iv].curves[c], x, a, N, c) - std::pow(fit.intervals[iv].curves[c](1) - x(a + N, c), 2);
+  }
+  return e + std::pow(fit.intervals.back().curves[c](1) - x(keys.back(), c), 2);
+}
+
+// Smooth motion plus white noise on every pose-vector number (mocap jitter).
+Eigen::MatrixXf noisy_poses(int frames, unsigned seed, float sigma) {
+  Eigen::MatrixXf x = to_pose_vectors(testing::smooth_motion(smpl_skeleton(), frames, 30, seed, 1.5f));
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> n(0, sigma);
+  for (int i = 0; i < x.size(); ++i) x.data()[i] += n(rng);
+  return x;
+}
+
+TEST(HermiteFit, JointSharesRefittedKeysAndIsNeverWorseThanContinuous) {
+  const Eigen::MatrixXf x = noisy_poses(80, 31, 0.02f);
+  const std::vector<int> keys = {0, 4, 19, 34, 49, 64, 79};  // includes a short interval (N = 4)
+  const CurveFit cont = fit_curves(x, 30, keys, FitMethod::kContinuous);
+  const CurveFit joint = fit_curves(x, 30, keys, FitMethod::kJoint);
+  ASSERT_EQ(joint.intervals.size(), keys.size() - 1);
+  double e_cont = 0, e_joint = 0;
+  int moved = 0;
+  for (int c = 0; c < 168; ++c) {
+    const double ec = whole_error(cont, x, keys, c), ej = whole_error(joint, x, keys, c);
+    EXPECT_LE(ej, ec * (1 + 1e-4) + 1e-9) << c;
+    e_cont += ec, e_joint += ej;
+    for (size_t iv = 0; iv + 1 < keys.size(); ++iv) {
+      const HermiteCurve& h = joint.intervals[iv].curves[c];
+      EXPECT_GT(h.u2, 0);
+      EXPECT_GT(h.u3, h.u2);
+      EXPECT_LT(h.u3, 1);
+      // One key pose per key: the value that ends an interval starts the next.
+      if (iv + 2 < keys.size()) EXPECT_EQ(h.p4, joint.intervals[iv + 1].curves[c].p1);
+      moved += std::abs(h.p1 - x(keys[iv], c)) > 1e-3f;
+    }
+  }
+  EXPECT_GT(moved, 168 * 3);  // the key values are fitted, not copied from the key frames
+  EXPECT_LT(e_joint, 0.985 * e_cont);  // 0.979 here: white noise leaves the key frames little to win
+  // Downstream: the curves still become motion (renormalised), and its error drops too.
+  const Motion m = from_pose_vectors(x, smpl_skeleton(), 30);
+  const std::vector<bool> all(24, true);
+  const FitError fc = fit_error(m, 0, curves_to_motion(cont, m.skeleton, 30), all);
+  const FitError fj = fit_error(m, 0, curves_to_motion(joint, m.skeleton, 30), all);
+  EXPECT_LT(fj.rot_rms_deg, fc.rot_rms_deg);
+}
+
+TEST(HermiteFit, JointValuesAreTheLeastSquaresOptimumForItsKnots) {
+  // With the knots held, a curve is linear in its key values and each interval's
+  // (p2, p3, s1..s4): column j of the design is the curve with parameter j at 1, the rest
+  // at 0. A dense solve of that system must match the joint method's banded one.
+  const Eigen::MatrixXf x = noisy_poses(61, 32, 0.01f);
+  const std::vector<int> keys = {0, 12, 30, 45, 60};
+  const CurveFit joint = fit_curves(x, 30, keys, FitMethod::kJoint);
+  const int K = static_cast<int>(keys.size()) - 1, n = K + 1 + 6 * K, T = keys.back() + 1;
+  for (int c : {3, 40, 101}) {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(T, n);
+    for (int k = 0; k < K; ++k) {
+      const int a = keys[k], N = keys[k + 1] - a;
+      for (int j = 0; j < 8; ++j) {
+        HermiteCurve h = joint.intervals[k].curves[c];
+        float* p[8] = {&h.p1, &h.p4, &h.p2, &h.p3, &h.s1, &h.s2, &h.s3, &h.s4};
+        for (float* v : p) *v = 0;
+        *p[j] = 1;
+        const int col = j == 0 ? k : j == 1 ? k + 1 : K + 1 + 6 * k + (j - 2);
+        for (int f = (k == 0 ? 0 : 1); f <= N; ++f) A(a + f, col) = h(float(f) / N);
+      }
+    }
+    Eigen::VectorXd y(T);
+    for (int t = 0; t < T; ++t) y(t) = x(t, c);
+    const Eigen::VectorXd theta = A.colPivHouseholderQr().solve(y);
+    const double best = (A * theta - y).squaredNorm(), got = whole_error(joint, x, keys, c);
+    EXPECT_NEAR(got, best, 1e-3 * best + 1e-9) << c;
+    for (int k = 0; k <= K; ++k)
+      EXPECT_NEAR(joint.intervals[std::min(k, K - 1)].curves[c](k == K ? 1.0f : 0.0f), theta(k), 2e-3) << c << " " << k;
+  }
+  // A motion that is one cubic over its whole length is a 4-knot curve in every interval
+  // with any knots: reproduced exactly.
+  Eigen::MatrixXf cubic(61, 1);
+  for (int t = 0; t <= 60; ++t) {
+    const double u = t / 60.0;
+    cubic(t, 0) = float(0.2 - 0.8 * u + 2.1 * u * u - 1.4 * u * u * u);
+  }
+  const CurveFit exact = fit_curves(cubic, 30, keys, FitMethod::kJoint);
+  EXPECT_LT(whole_error(exact, cubic, keys, 0), 1e-9);
 }
 
 TEST(HermiteFit, ThirdsKeepsTheKnotsFixedAndIsExactOnACubic) {

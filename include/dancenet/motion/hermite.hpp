@@ -68,15 +68,23 @@ std::array<HermiteSegment, 3> hermite_segments(const HermiteCurve& curve, double
 // - kContinuous: kLeastSquares, then u2, u3 leave the frame grid: a pattern search per
 //   curve (steps from half a frame down to 1/16 frame) re-solving the least-squares values
 //   and slopes at each trial. Never worse than kLeastSquares on the frames.
+// - kJoint: kContinuous, then the key values are refitted too: per curve, the key value
+//   shared by two intervals (p4 of one = p1 of the next) and every interval's p2, p3, s1..s4
+//   are one least-squares problem over all frames (banded, solved in O(frames)), the knots
+//   searched again around their place for the new key values, and the values solved once
+//   more. The key poses (p1, p4) are then fitted values, no longer the key frames (a
+//   quaternion key is no longer exactly unit; curves_to_motion renormalises). Never worse
+//   than kContinuous over the frames from the first key to the last.
 // - kThirds: knots fixed at u2 = 1/3, u3 = 2/3, values and slopes the least-squares optimum
 //   over the frames (the same ridge). A little less exact than kLeastSquares, but every
 //   number is a smooth, unique function of the motion (the searched methods' knots jump
 //   between frame pairs that fit almost equally well), which makes these the targets a
 //   network can learn: `prepare` writes them by default.
-enum class FitMethod { kPaper, kLeastSquares, kContinuous, kThirds };
+// kJoint comes last so the older methods keep their numbers (prepare keys its cache on them).
+enum class FitMethod { kPaper, kLeastSquares, kContinuous, kThirds, kJoint };
 inline constexpr FitMethod kAllFitMethods[] = {FitMethod::kPaper, FitMethod::kLeastSquares, FitMethod::kContinuous,
-                                               FitMethod::kThirds};
-const char* fit_method_name(FitMethod method);  // "paper", "lsq", "continuous", "thirds"
+                                               FitMethod::kJoint, FitMethod::kThirds};
+const char* fit_method_name(FitMethod method);  // "paper", "lsq", "continuous", "joint", "thirds"
 // The inverse of fit_method_name; throws std::invalid_argument naming the accepted names.
 FitMethod parse_fit_method(const std::string& name);
 
