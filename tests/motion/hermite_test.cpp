@@ -162,7 +162,9 @@ TEST(HermiteFit, JointSharesRefittedKeysAndIsNeverWorseThanContinuous) {
       EXPECT_GT(h.u3, h.u2);
       EXPECT_LT(h.u3, 1);
       // One key pose per key: the value that ends an interval starts the next.
-      if (iv + 2 < keys.size()) EXPECT_EQ(h.p4, joint.intervals[iv + 1].curves[c].p1);
+      if (iv + 2 < keys.size()) {
+        EXPECT_EQ(h.p4, joint.intervals[iv + 1].curves[c].p1);
+      }
       moved += std::abs(h.p1 - x(keys[iv], c)) > 1e-3f;
     }
   }
