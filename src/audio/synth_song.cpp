@@ -91,6 +91,8 @@ double midi_hz(double note) { return 440.0 * std::pow(2.0, (note - 69) / 12.0); 
 
 SynthSong make_song(const SongSpec& spec) {
   if (!(spec.bpm >= 20 && spec.bpm <= 400)) throw std::invalid_argument("make_song: bpm must be in 20..400");
+  if (spec.end_bpm != 0 && !(spec.end_bpm >= 20 && spec.end_bpm <= 400))
+    throw std::invalid_argument("make_song: end_bpm must be 0 (constant tempo) or in 20..400");
   if (spec.beats_per_bar != 3 && spec.beats_per_bar != 4)
     throw std::invalid_argument("make_song: beats_per_bar must be 3 or 4");
   if (!(spec.seconds > 0) || spec.leading_silence < 0 || spec.seconds + spec.leading_silence > 4 * 3600)
@@ -98,7 +100,6 @@ SynthSong make_song(const SongSpec& spec) {
   const int rate = spec.sample_rate;
   const size_t n = size_t(std::ceil((spec.leading_silence + spec.seconds) * rate));
   Renderer r(n, rate, spec.seed);
-  const double beat = 60.0 / spec.bpm;
   const int bar = spec.beats_per_bar;
   // I–V–vi–IV in a random key (MIDI root of the chord, major/minor).
   const int key = 48 + int(r.uniform(0, 12));
@@ -108,8 +109,17 @@ SynthSong make_song(const SongSpec& spec) {
   SynthSong song;
   song.sample_rate = rate;
   const double end = spec.leading_silence + spec.seconds;
+  // The tempo at time t: constant, or ramping linearly from bpm to end_bpm over the music.
+  auto bpm_at = [&](double t) {
+    return spec.end_bpm > 0 ? spec.bpm + (spec.end_bpm - spec.bpm) * (t - spec.leading_silence) / spec.seconds
+                            : spec.bpm;
+  };
+  double ramp_t = spec.leading_silence;
   for (int i = 0;; ++i) {
-    const double t0 = spec.leading_silence + i * beat;
+    // A constant tempo's grid is computed directly, not summed, so it carries no rounding.
+    const double t0 = spec.end_bpm > 0 ? ramp_t : spec.leading_silence + i * 60.0 / spec.bpm;
+    const double beat = 60.0 / bpm_at(t0);
+    ramp_t += beat;
     if (t0 >= end - 0.05) break;
     song.beats.push_back(t0);
     const int pos = i % bar, chord_index = (i / bar) % 4;

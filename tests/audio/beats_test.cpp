@@ -106,6 +106,22 @@ TEST(BeatTracker, FastMusicIsNotTrackedAtHalfTempoAndSlowMusicIsNotDoubled) {
     }
 }
 
+// A live band drifts: tempo ramps of up to ±10 % over 30 s (the DP's tightness lets each
+// beat interval follow the music; only the starting period is global).
+TEST(BeatTracker, FollowsATempoThatDrifts) {
+  for (double from : {90.0, 120.0, 150.0})
+    for (double ratio : {0.9, 0.94, 1.06, 1.1}) {
+      SongSpec s;
+      s.bpm = from;
+      s.end_bpm = from * ratio;
+      s.seconds = 30;
+      s.seed = uint64_t(from * ratio);
+      SynthSong song = make_song(s);
+      const double f = beat_f_measure(song.beats, track_beats(analyze(song.samples)).beats);
+      EXPECT_GE(f, 0.95) << from << " -> " << from * ratio << " BPM";
+    }
+}
+
 // Grooves other than the backbeat (docs/audio.md has the full table, with the misses).
 TEST(BeatTracker, FourOnTheFloorAndDrivingEighthsAtDanceTempi) {
   for (Groove g : {Groove::kFourOnFloor, Groove::kDrivingEighths})

@@ -23,6 +23,8 @@ enum class Groove {
 
 struct SongSpec {
   double bpm = 120.0;
+  double end_bpm = 0.0;         // 0: constant tempo; else the tempo ramps linearly in time from
+                                // bpm at the first beat to end_bpm at the end (a live band's drift)
   int beats_per_bar = 4;        // 4 (see Groove) or 3 (waltz: kick 1, snare 2 & 3)
   Groove groove = Groove::kBackbeat;
   double seconds = 30.0;        // length of the music (after the leading silence)
