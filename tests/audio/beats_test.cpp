@@ -43,20 +43,19 @@ struct Case {
   const char* label;
 };
 
-double track(const Case& c, double* tempo = nullptr) {
-  SongSpec s;
-  s.bpm = c.bpm;
-  s.beats_per_bar = c.bar;
-  s.seconds = 20;
-  s.leading_silence = c.silence;
-  s.noise_db = c.noise_db;
-  s.swing = c.swing;
-  s.seed = uint64_t(c.bpm * 10 + c.bar + c.silence * 100 + c.swing * 1000);
+// Renders the song, tracks its beats and scores them against the true ones.
+double score(const SongSpec& s, double* tempo = nullptr) {
   SynthSong song = make_song(s);
-  Analysis a = analyze(song.samples);
-  BeatTrack b = track_beats(a);
+  BeatTrack b = track_beats(analyze(song.samples));
   if (tempo) *tempo = b.tempo_bpm;
   return beat_f_measure(song.beats, b.beats);
+}
+
+double track(const Case& c, double* tempo = nullptr) {
+  return score({.bpm = c.bpm, .beats_per_bar = c.bar, .seconds = 20, .leading_silence = c.silence,
+                .swing = c.swing, .noise_db = c.noise_db,
+                .seed = uint64_t(c.bpm * 10 + c.bar + c.silence * 100 + c.swing * 1000)},
+               tempo);
 }
 
 // The table of docs/audio.md: every case must reach F ≥ 0.95.
@@ -95,14 +94,10 @@ TEST(BeatTracker, NoHalfOrDoubleTempoAt70And170) {
 TEST(BeatTracker, FastMusicIsNotTrackedAtHalfTempoAndSlowMusicIsNotDoubled) {
   for (double bpm : {95.0, 100.0, 180.0, 190.0, 200.0})
     for (uint64_t seed = 1; seed <= 4; ++seed) {
-      SongSpec s;
-      s.bpm = bpm;
-      s.seconds = 20;
-      s.seed = 5000 + seed;
-      SynthSong song = make_song(s);
-      BeatTrack b = track_beats(analyze(song.samples));
-      EXPECT_NEAR(b.tempo_bpm, bpm, 0.03 * bpm) << "seed " << seed;
-      EXPECT_GE(beat_f_measure(song.beats, b.beats), 0.95) << bpm << " BPM, seed " << seed;
+      double tempo = 0;
+      const double f = score({.bpm = bpm, .seconds = 20, .seed = 5000 + seed}, &tempo);
+      EXPECT_NEAR(tempo, bpm, 0.03 * bpm) << "seed " << seed;
+      EXPECT_GE(f, 0.95) << bpm << " BPM, seed " << seed;
     }
 }
 
@@ -111,13 +106,7 @@ TEST(BeatTracker, FastMusicIsNotTrackedAtHalfTempoAndSlowMusicIsNotDoubled) {
 TEST(BeatTracker, FollowsATempoThatDrifts) {
   for (double from : {90.0, 120.0, 150.0})
     for (double ratio : {0.9, 0.94, 1.06, 1.1}) {
-      SongSpec s;
-      s.bpm = from;
-      s.end_bpm = from * ratio;
-      s.seconds = 30;
-      s.seed = uint64_t(from * ratio);
-      SynthSong song = make_song(s);
-      const double f = beat_f_measure(song.beats, track_beats(analyze(song.samples)).beats);
+      const double f = score({.bpm = from, .end_bpm = from * ratio, .seconds = 30, .seed = uint64_t(from * ratio)});
       EXPECT_GE(f, 0.95) << from << " -> " << from * ratio << " BPM";
     }
 }
@@ -126,23 +115,13 @@ TEST(BeatTracker, FollowsATempoThatDrifts) {
 TEST(BeatTracker, FourOnTheFloorAndDrivingEighthsAtDanceTempi) {
   for (Groove g : {Groove::kFourOnFloor, Groove::kDrivingEighths})
     for (double bpm : {120.0, 128.0, 140.0, 160.0, 175.0}) {
-      SongSpec s;
-      s.bpm = bpm;
-      s.groove = g;
-      s.seconds = 20;
-      s.seed = uint64_t(bpm);
-      SynthSong song = make_song(s);
-      const double f = beat_f_measure(song.beats, track_beats(analyze(song.samples)).beats);
+      const double f = score({.bpm = bpm, .groove = g, .seconds = 20, .seed = uint64_t(bpm)});
       EXPECT_GE(f, 0.95) << int(g) << " at " << bpm << " BPM";
     }
 }
 
 TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
-  SongSpec s;
-  s.bpm = 128;
-  s.leading_silence = 7.3;
-  s.seconds = 20;
-  SynthSong song = make_song(s);
+  SynthSong song = make_song({.bpm = 128, .seconds = 20, .leading_silence = 7.3});
   BeatTrack b = track_beats(analyze(song.samples));
   ASSERT_FALSE(b.beats.empty());
   EXPECT_NEAR(b.beats.front(), 7.3, 0.07);  // nothing is placed in the silence

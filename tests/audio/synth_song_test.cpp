@@ -11,10 +11,7 @@ namespace dancenet::audio {
 namespace {
 
 TEST(SynthSong, BeatGridFollowsTheTempoAndItsRamp) {
-  SongSpec s;
-  s.bpm = 100;
-  s.seconds = 12;
-  s.leading_silence = 1.5;
+  SongSpec s{.bpm = 100, .seconds = 12, .leading_silence = 1.5};
   SynthSong constant = make_song(s);
   ASSERT_EQ(constant.beats.size(), 20u);  // 12 s at 0.6 s per beat
   EXPECT_DOUBLE_EQ(constant.beats[0], 1.5);
