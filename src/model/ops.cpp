@@ -11,10 +11,12 @@
 namespace dancenet::model::ops {
 namespace {
 
-// Saved forward state for a backward; uninitialised (the kernels write every element).
-using Buffer = std::shared_ptr<float[]>;
+// Saved forward state for a backward, uninitialised (the kernels write every element). A
+// core tensor rather than a heap array so that it comes from core's storage cache: a step
+// saves the same sizes every time, and fresh multi-MB heap blocks would fault their pages in.
+using Buffer = Tensor;
 
-Buffer buffer(size_t n) { return Buffer(new float[n]); }
+Buffer buffer(size_t n) { return Tensor::empty({int64_t(n)}); }
 
 bool any_grad(std::initializer_list<const Tensor*> ts) {
   if (!core::grad_enabled()) return false;
@@ -86,8 +88,10 @@ Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b, std::optional<f
                         if (slope) {  // through the activation, read from its output (slope ≥ 0)
                           da = buffer(size_t(n));
                           const float a = *slope;
-                          for (int64_t i = 0; i < n; ++i) da[i] = y.data()[i] > 0 ? grad[i] : a * grad[i];
-                          grad = da.get();
+                          const float* out = y.data();
+                          float* d = da.data();
+                          for (int64_t i = 0; i < n; ++i) d[i] = out[i] > 0 ? grad[i] : a * grad[i];
+                          grad = d;
                         }
                         kernels::joint_linear_backward(s, x.data(), w.data(), grad, grad_ptr(g, 0), grad_ptr(g, 1),
                                                        grad_ptr(g, 2));
@@ -105,11 +109,11 @@ Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, floa
   kernels::NormShape s{J, int(x.numel() / (int64_t(J) * D)), D, eps};
   Tensor y = Tensor::empty(x.shape());
   Buffer mean = buffer(size_t(J) * s.rows), rstd = buffer(size_t(J) * s.rows);
-  kernels::layer_norm_forward(s, x.data(), gamma.data(), beta.data(), y.data(), mean.get(), rstd.get());
+  kernels::layer_norm_forward(s, x.data(), gamma.data(), beta.data(), y.data(), mean.data(), rstd.data());
   if (!any_grad({&x, &gamma, &beta})) return y;
   return core::record(y, "layer_norm", {x, gamma, beta},
                       [s, x = x.detach(), gamma = gamma.detach(), mean, rstd](const Tensor& gy, std::vector<Tensor>& g) {
-                        kernels::layer_norm_backward(s, x.data(), gamma.data(), mean.get(), rstd.get(),
+                        kernels::layer_norm_backward(s, x.data(), gamma.data(), mean.data(), rstd.data(),
                                                      gy.data(), grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2));
                       });
 }
@@ -128,15 +132,15 @@ Tensor lla(const Tensor& q, const Tensor& k, const Tensor& v, const Tensor& kern
   s.key_lengths = lens->empty() ? nullptr : lens->data();
   Tensor out = Tensor::empty(q.shape());
   const bool grad = any_grad({&q, &k, &v, &kernel});
-  Buffer probs = grad ? buffer(size_t(q.dim(0)) * q.dim(1) * kernel.dim(1)) : nullptr;
-  kernels::lla_forward(s, q.data(), k.data(), v.data(), kernel.data(), out.data(), grad ? probs.get() : nullptr);
+  Buffer probs = grad ? buffer(size_t(q.dim(0)) * q.dim(1) * kernel.dim(1)) : Buffer();
+  kernels::lla_forward(s, q.data(), k.data(), v.data(), kernel.data(), out.data(), grad ? probs.data() : nullptr);
   if (!grad) return out;
   return core::record(out, "lla", {q, k, v, kernel},
                       [s, lens, probs, q = q.detach(), k = k.detach(), v = v.detach(), w = kernel.detach()](
                           const Tensor& go, std::vector<Tensor>& g) {
                         kernels::LlaShape sb = s;
                         sb.key_lengths = lens->empty() ? nullptr : lens->data();
-                        kernels::lla_backward(sb, q.data(), k.data(), v.data(), w.data(), probs.get(), go.data(),
+                        kernels::lla_backward(sb, q.data(), k.data(), v.data(), w.data(), probs.data(), go.data(),
                                               grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2), grad_ptr(g, 3));
                       });
 }
@@ -153,11 +157,11 @@ Tensor fkik_block(const Tensor& x, const Tensor& w, const Tensor& b, const Tenso
   Tensor g = Tensor::empty(x.shape());
   const size_t n = size_t(x.numel());
   Buffer z = buffer(n), h = buffer(n), u = buffer(n);
-  kernels::fkik_forward(s, x.data(), w.data(), b.data(), v.data(), c.data(), g.data(), z.get(), h.get(), u.get());
+  kernels::fkik_forward(s, x.data(), w.data(), b.data(), v.data(), c.data(), g.data(), z.data(), h.data(), u.data());
   if (!any_grad({&x, &w, &b, &v, &c})) return g;
   return core::record(g, "fkik_block", {x, w, b, v, c},
                       [s, z, h, u, out = g.detach(), w = w.detach(), v = v.detach()](const Tensor& gg, std::vector<Tensor>& gr) {
-                        kernels::fkik_backward(s, w.data(), v.data(), z.get(), h.get(), u.get(), out.data(),
+                        kernels::fkik_backward(s, w.data(), v.data(), z.data(), h.data(), u.data(), out.data(),
                                                gg.data(), grad_ptr(gr, 0), grad_ptr(gr, 1), grad_ptr(gr, 2),
                                                grad_ptr(gr, 3), grad_ptr(gr, 4));
                       });
@@ -171,13 +175,13 @@ Tensor mha(const Tensor& q, const Tensor& k, const Tensor& v, int heads, const s
   kernels::MhaShape s{B, L, int(q.dim(2)), heads, lens->empty() ? nullptr : lens->data()};
   Tensor out = Tensor::empty(q.shape());
   Buffer probs = buffer(size_t(B) * heads * L * L);
-  kernels::mha_forward(s, q.data(), k.data(), v.data(), out.data(), probs.get());
+  kernels::mha_forward(s, q.data(), k.data(), v.data(), out.data(), probs.data());
   if (!any_grad({&q, &k, &v})) return out;
   return core::record(out, "mha", {q, k, v},
                       [s, lens, probs, q = q.detach(), k = k.detach(), v = v.detach()](const Tensor& go, std::vector<Tensor>& g) {
                         kernels::MhaShape sb = s;
                         sb.key_lengths = lens->empty() ? nullptr : lens->data();
-                        kernels::mha_backward(sb, q.data(), k.data(), v.data(), probs.get(), go.data(),
+                        kernels::mha_backward(sb, q.data(), k.data(), v.data(), probs.data(), go.data(),
                                               grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2));
                       });
 }
@@ -258,12 +262,14 @@ Tensor concat_columns(const Tensor& a, const Tensor& b) {
   }
   if (!any_grad({&a, &b})) return y;
   return core::record(y, "concat_columns", {a, b}, [B, H1, H2](const Tensor& gy, std::vector<Tensor>& g) {
+    float* ga = grad_ptr(g, 0);
+    float* gb = grad_ptr(g, 1);
     for (int r = 0; r < B; ++r) {
       const float* src = gy.data() + long(r) * (H1 + H2);
-      if (g[0].defined())
-        for (int h = 0; h < H1; ++h) g[0].data()[long(r) * H1 + h] += src[h];
-      if (g[1].defined())
-        for (int h = 0; h < H2; ++h) g[1].data()[long(r) * H2 + h] += src[H1 + h];
+      if (ga)
+        for (int h = 0; h < H1; ++h) ga[long(r) * H1 + h] += src[h];
+      if (gb)
+        for (int h = 0; h < H2; ++h) gb[long(r) * H2 + h] += src[H1 + h];
     }
   });
 }
@@ -280,10 +286,11 @@ Tensor concat_rows(const Tensor& a, const Tensor& b) {
   std::copy_n(b.data(), nb, y.data() + na);
   if (!any_grad({&a, &b})) return y;
   return core::record(y, "concat_rows", {a, b}, [na, nb](const Tensor& gy, std::vector<Tensor>& g) {
-    if (g[0].defined())
-      for (int64_t i = 0; i < na; ++i) g[0].data()[i] += gy.data()[i];
-    if (g[1].defined())
-      for (int64_t i = 0; i < nb; ++i) g[1].data()[i] += gy.data()[na + i];
+    const float* src = gy.data();
+    if (float* ga = grad_ptr(g, 0))
+      for (int64_t i = 0; i < na; ++i) ga[i] += src[i];
+    if (float* gb = grad_ptr(g, 1))
+      for (int64_t i = 0; i < nb; ++i) gb[i] += src[na + i];
   });
 }
 
@@ -300,9 +307,11 @@ Tensor bce_with_logits(const Tensor& z, bool real) {
   if (!any_grad({&z})) return y;
   return core::record(y, "bce_with_logits", {z}, [sign, n, z = z.detach()](const Tensor& gy, std::vector<Tensor>& g) {
     const float s = gy.data()[0] / float(n);
+    const float* zp = z.data();
+    float* gz = g[0].data();
     for (int64_t i = 0; i < n; ++i) {
-      const float x = sign * z.data()[i];
-      g[0].data()[i] += s * sign / (1.0f + std::exp(-x));  // d softplus(x)/dx = sigmoid(x)
+      const float x = sign * zp[i];
+      gz[i] += s * sign / (1.0f + std::exp(-x));  // d softplus(x)/dx = sigmoid(x)
     }
   });
 }
@@ -315,10 +324,11 @@ Tensor mse(const Tensor& a, const Tensor& b, const std::vector<int>& lengths) {
   if (lens.empty()) lens.assign(B, L);
   double acc = 0;
   int64_t count = 0;
+  const float *pa = a.data(), *pb = b.data();
   for (int bi = 0; bi < B; ++bi) {
     const int64_t off = int64_t(bi) * L * step, m = int64_t(lens[bi]) * step;
     for (int64_t i = 0; i < m; ++i) {
-      const double d = double(a.data()[off + i]) - b.data()[off + i];
+      const double d = double(pa[off + i]) - pb[off + i];
       acc += d * d;
     }
     count += m;
@@ -328,12 +338,14 @@ Tensor mse(const Tensor& a, const Tensor& b, const std::vector<int>& lengths) {
   return core::record(y, "mse", {a, b}, [B, L, step, lens, count, a = a.detach(), b = b.detach()](
                                             const Tensor& gy, std::vector<Tensor>& g) {
     const float s = 2.0f * gy.data()[0] / float(count);
+    const float *pa = a.data(), *pb = b.data();
+    float *ga = grad_ptr(g, 0), *gb = grad_ptr(g, 1);
     for (int bi = 0; bi < B; ++bi) {
       const int64_t off = int64_t(bi) * L * step, m = int64_t(lens[bi]) * step;
       for (int64_t i = off; i < off + m; ++i) {
-        const float d = s * (a.data()[i] - b.data()[i]);
-        if (g[0].defined()) g[0].data()[i] += d;
-        if (g[1].defined()) g[1].data()[i] -= d;
+        const float d = s * (pa[i] - pb[i]);
+        if (ga) ga[i] += d;
+        if (gb) gb[i] -= d;
       }
     }
   });
