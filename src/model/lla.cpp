@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace dancenet::model::kernels {
 namespace {
@@ -24,10 +23,12 @@ Window window(const LlaShape& s, int b, int i) {
   return {lo, hi};
 }
 
-// Vectorised through Eigen (a plain loop would not be: float reductions need reassociation).
-inline float dot(const float* a, const float* b, int n) { return CVecMap(a, n).dot(CVecMap(b, n)); }
-
-inline void axpy(float c, const float* x, float* y, int n) { VecMap(y, n) += c * CVecMap(x, n); }
+// The in-window keys t ∈ [lo, hi] are contiguous rows of k and v, so each query's scores,
+// output and gradients are small matrix-vector products over that row block: Eigen runs
+// them with the vectors along D and several keys per pass, where one dot/axpy per key
+// paid its call and loop set-up 17 times per query.
+CMatMap rows(const float* base, const Window& w, int D) { return CMatMap(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
+MatMap rows(float* base, const Window& w, int D) { return MatMap(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
 
 }  // namespace
 
@@ -35,7 +36,7 @@ void lla_forward(const LlaShape& s, const float* q, const float* k, const float*
                  const float* w, float* out, float* probs) {
   const int D = s.dim, T = 2 * s.half_window + 1;
   const float scale = 1.0f / std::sqrt(float(D));
-  std::vector<float> p(T);
+  Eigen::VectorXf p(T);
   for (int j = 0; j < s.joints; ++j) {
     const float* wj = w + long(j) * T;
     for (int b = 0; b < s.batch; ++b) {
@@ -44,27 +45,23 @@ void lla_forward(const LlaShape& s, const float* q, const float* k, const float*
       const float* vb = v + seq * s.k_len * D;
       for (int i = 0; i < s.q_len; ++i) {
         const long row = seq * s.q_len + i;
-        const float* qi = q + row * D;
-        float* o = out + row * D;
-        std::fill(o, o + D, 0.0f);
+        Eigen::Map<Eigen::VectorXf> o(out + row * D, D);
         float* pr = probs ? probs + row * T : nullptr;
         if (pr) std::fill(pr, pr + T, 0.0f);
         const Window win = window(s, b, i);
-        if (win.lo > win.hi) continue;
-        const int base = s.half_window - (s.q_offset + i);  // tap = t + base
-        float mx = -INFINITY;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          p[t + base] = dot(qi, kb + long(t) * D, D) * scale;
-          mx = std::max(mx, p[t + base]);
+        if (win.lo > win.hi) {
+          o.setZero();
+          continue;
         }
-        float sum = 0;
-        for (int t = win.lo; t <= win.hi; ++t) sum += (p[t + base] = std::exp(p[t + base] - mx));
-        const float inv = 1.0f / sum;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          const float pt = p[t + base] * inv;
-          if (pr) pr[t + base] = pt;
-          axpy(pt * wj[t + base], vb + long(t) * D, o, D);
-        }
+        const int n = win.hi - win.lo + 1;
+        const int tap0 = win.lo + s.half_window - (s.q_offset + i);  // tap of key lo
+        auto pn = p.head(n);
+        pn.noalias() = rows(kb, win, D) * Eigen::Map<const Eigen::VectorXf>(q + row * D, D);
+        pn = ((pn.array() - pn.maxCoeff()) * scale).exp();
+        pn /= pn.sum();
+        if (pr) Eigen::Map<Eigen::VectorXf>(pr + tap0, n) = pn;
+        pn.array() *= Eigen::Map<const Eigen::ArrayXf>(wj + tap0, n);
+        o.noalias() = rows(vb, win, D).transpose() * pn;
       }
     }
   }
@@ -75,7 +72,7 @@ void lla_backward(const LlaShape& s, const float* q, const float* k, const float
                   float* gv, float* gw) {
   const int D = s.dim, T = 2 * s.half_window + 1;
   const float scale = 1.0f / std::sqrt(float(D));
-  std::vector<float> ds(T);
+  Eigen::VectorXf a(T), ds(T);
   for (int j = 0; j < s.joints; ++j) {
     const float* wj = w + long(j) * T;
     float* gwj = gw ? gw + long(j) * T : nullptr;
@@ -89,27 +86,23 @@ void lla_backward(const LlaShape& s, const float* q, const float* k, const float
         const Window win = window(s, b, i);
         if (win.lo > win.hi) continue;
         const long row = seq * s.q_len + i;
-        const float* qi = q + row * D;
-        const float* go = gout + row * D;
-        const float* pr = probs + row * T;
-        const int base = s.half_window - (s.q_offset + i);
-        // out = Σ p_t w_t v_t: dp_t = w_t (go·v_t); softmax backward ds = p (dp − Σ p dp).
-        float pdp = 0;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          const int o = t + base;
-          const float a = dot(go, vb + long(t) * D, D);
-          if (gwj) gwj[o] += pr[o] * a;
-          ds[o] = wj[o] * a;
-          pdp += pr[o] * ds[o];
-          if (gvb) axpy(pr[o] * wj[o], go, gvb + long(t) * D, D);
-        }
-        float* gqi = gq ? gq + row * D : nullptr;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          const int o = t + base;
-          const float g = pr[o] * (ds[o] - pdp) * scale;
-          if (gqi) axpy(g, kb + long(t) * D, gqi, D);
-          if (gkb) axpy(g, qi, gkb + long(t) * D, D);
-        }
+        const int n = win.hi - win.lo + 1;
+        const int tap0 = win.lo + s.half_window - (s.q_offset + i);
+        Eigen::Map<const Eigen::VectorXf> qi(q + row * D, D), go(gout + row * D, D);
+        const auto pr = Eigen::Map<const Eigen::ArrayXf>(probs + row * T + tap0, n);
+        const auto wt = Eigen::Map<const Eigen::ArrayXf>(wj + tap0, n);
+        // out = Σ p_t w_t v_t: a_t = go·v_t, dp_t = w_t a_t; softmax backward
+        // ds = p (dp − Σ p dp).
+        auto an = a.head(n);
+        auto dn = ds.head(n);
+        an.noalias() = rows(vb, win, D) * go;
+        if (gwj) Eigen::Map<Eigen::ArrayXf>(gwj + tap0, n) += pr * an.array();
+        if (gvb) rows(gvb, win, D).noalias() += (pr * wt).matrix() * go.transpose();
+        dn.array() = wt * an.array();
+        const float pdp = (pr * dn.array()).sum();
+        dn.array() = pr * (dn.array() - pdp) * scale;
+        if (gq) Eigen::Map<Eigen::VectorXf>(gq + row * D, D).noalias() += rows(kb, win, D).transpose() * dn;
+        if (gkb) rows(gkb, win, D).noalias() += dn * qi.transpose();
       }
     }
   }
