@@ -5,6 +5,9 @@
 
 #include "eigen_maps.hpp"
 
+#include "dancenet/core/tensor.hpp"
+
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -86,28 +89,35 @@ void fkik_backward(const FkIkShape& s, const float* w, const float* v, const flo
   const KinematicTree& tree = *s.tree;
   const int N = s.rows, D = s.dim, J = tree.joints();
   const long m = long(N) * D, dd = long(D) * D;
-  std::vector<float> dg(gg, gg + J * m), dh(J * m, 0.0f), da(m), du(m);
-  MatMap DA(da.data(), N, D), DU(du.data(), N, D);
+  // dg, dh: gradients w.r.t. each joint's IK and FK outputs; da, du: one joint's scratch.
+  // Uninitialised core tensors from core's storage cache (a zero-filled heap block per
+  // call cost a memset and page faults): dh_j is assigned by joint j's IK step below before
+  // anything adds to it.
+  core::Tensor dg_t = core::Tensor::empty({J, m}), dh_t = core::Tensor::empty({J, m}),
+               da_t = core::Tensor::empty({m}), du_t = core::Tensor::empty({m});
+  float *dg = dg_t.data(), *dh = dh_t.data();
+  std::copy_n(gg, J * m, dg);
+  MatMap DA(da_t.data(), N, D), DU(du_t.data(), N, D);
   // IK backward, root → leaves: a joint's gradient is complete once its parent is done.
   for (auto [a, e] : tree.levels)
     for (int j = a; j < e; ++j) {
-      act_grad(g + j * m, dg.data() + j * m, da.data(), m, s.slope);
+      act_grad(g + j * m, dg + j * m, da_t.data(), m, s.slope);
       if (gv) MatMap(gv + j * dd, D, D).noalias() += DA.transpose() * CMatMap(u + j * m, N, D);
       if (gc) VecMap(gc + long(j) * D, D) += DA.colwise().sum();
-      DU.noalias() = DA * CMatMap(v + j * dd, D, D);
-      MatMap(dh.data() + j * m, N, D) += DU;
-      for (int ch : tree.children[j]) MatMap(dg.data() + ch * m, N, D) += DU;
+      MatMap DH(dh + j * m, N, D);
+      DH.noalias() = DA * CMatMap(v + j * dd, D, D);
+      for (int ch : tree.children[j]) MatMap(dg + ch * m, N, D) += DH;
     }
   // FK backward, leaves → root.
   for (auto it = tree.levels.rbegin(); it != tree.levels.rend(); ++it)
     for (int j = it->first; j < it->second; ++j) {
-      act_grad(h + j * m, dh.data() + j * m, da.data(), m, s.slope);
+      act_grad(h + j * m, dh + j * m, da_t.data(), m, s.slope);
       if (gw) MatMap(gw + j * dd, D, D).noalias() += DA.transpose() * CMatMap(z + j * m, N, D);
       if (gb) VecMap(gb + long(j) * D, D) += DA.colwise().sum();
       DU.noalias() = DA * CMatMap(w + j * dd, D, D);
       if (gx) MatMap(gx + j * m, N, D) += DU;
       const int p = tree.parents[j];
-      if (p >= 0) MatMap(dh.data() + p * m, N, D) += DU;
+      if (p >= 0) MatMap(dh + p * m, N, D) += DU;
     }
 }
 
