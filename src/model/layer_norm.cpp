@@ -33,29 +33,21 @@ void layer_norm_backward(const NormShape& s, const float* x, const float* gamma,
                          const float* mean, const float* rstd, const float* gy, float* gx,
                          float* ggamma, float* gbeta) {
   const int D = s.dim;
+  // Per row through Eigen arrays, so that the two row sums vectorise (a plain float loop
+  // would not: the compiler may not reassociate the additions).
+  Eigen::ArrayXf xh(D), d(D);
   for (int j = 0; j < s.joints; ++j) {
-    const float* g = gamma + long(j) * D;
+    const auto g = CVecMap(gamma + long(j) * D, D).array();
     for (int n = 0; n < s.rows; ++n) {
       const long r = long(j) * s.rows + n;
-      const float* xr = x + r * D;
-      const float* gyr = gy + r * D;
-      const float m = mean[r], rs = rstd[r];
-      float sum_g = 0, sum_gx = 0;  // Σ dy·γ and Σ dy·γ·x̂
-      for (int i = 0; i < D; ++i) {
-        const float xh = (xr[i] - m) * rs;
-        const float d = gyr[i] * g[i];
-        sum_g += d;
-        sum_gx += d * xh;
-        if (ggamma) ggamma[long(j) * D + i] += gyr[i] * xh;
-        if (gbeta) gbeta[long(j) * D + i] += gyr[i];
-      }
+      const auto dy = CVecMap(gy + r * D, D).array();
+      xh = (CVecMap(x + r * D, D).array() - mean[r]) * rstd[r];
+      if (ggamma) VecMap(ggamma + long(j) * D, D).array() += dy * xh.transpose();
+      if (gbeta) VecMap(gbeta + long(j) * D, D).array() += dy;
       if (gx) {
-        float* gxr = gx + r * D;
-        const float a = sum_g / D, c = sum_gx / D;
-        for (int i = 0; i < D; ++i) {
-          const float xh = (xr[i] - m) * rs;
-          gxr[i] += rs * (gyr[i] * g[i] - a - xh * c);
-        }
+        d = (dy * g).transpose();  // Σ dy·γ and Σ dy·γ·x̂ over the row
+        const float a = d.sum() / D, c = (d * xh).sum() / D;
+        VecMap(gx + r * D, D).array() += rstd[r] * (d - a - xh * c).transpose();
       }
     }
   }
