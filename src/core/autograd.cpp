@@ -41,7 +41,18 @@ Node::~Node() {
   }
 }
 
-Tensor record(Tensor out, const char* op, std::vector<Tensor> inputs, BackwardFn backward) {
+bool take_fresh(Tensor& grad) {
+  TensorImpl* g = grad.impl();
+  if (!g || !g->fresh) return false;
+  g->fresh = false;
+  return true;
+}
+
+void zero_if_fresh(Tensor& grad) {
+  if (take_fresh(grad)) std::memset(grad.data(), 0, sizeof(float) * grad.numel());
+}
+
+Tensor record(Tensor out, const char* op, std::vector<Tensor> inputs, BackwardFn backward, FirstGrad first) {
   if (!g_grad_enabled) return out;
   bool any = false;
   for (const Tensor& t : inputs) any = any || (t.defined() && t.requires_grad());
@@ -56,6 +67,7 @@ Tensor record(Tensor out, const char* op, std::vector<Tensor> inputs, BackwardFn
   node->op = op;
   node->inputs = std::move(inputs);
   node->backward = std::move(backward);
+  node->first = first;
   impl->node = std::move(node);
   return out;
 }
@@ -101,8 +113,13 @@ void Tensor::backward() {
     }
   }
 
+  // A tensor's first gradient buffer starts uninitialised and marked fresh; it is zeroed
+  // before a lambda that only accumulates, or written directly by one that takes it.
   auto ensure_grad = [](TensorImpl& t) {
-    if (!t.grad.defined()) t.grad = Tensor::zeros(t.shape);
+    if (!t.grad.defined()) {
+      t.grad = Tensor::empty(t.shape);
+      t.grad.impl()->fresh = true;
+    }
   };
   if (root->grad.defined()) {
     root->grad.data()[0] += 1.0f;
@@ -121,7 +138,10 @@ void Tensor::backward() {
         grads[i] = in->grad;
       }
     }
+    if (n.first == FirstGrad::zeroed)
+      for (Tensor& g : grads) zero_if_fresh(g);
     if (t.grad.defined()) n.backward(t.grad, grads);
+    for (Tensor& g : grads) zero_if_fresh(g);  // fresh buffers the lambda did not take
     // Free as we go: this node's lambda, its inputs, and the intermediate gradient.
     n.backward = nullptr;
     n.inputs.clear();

@@ -7,11 +7,21 @@
 #include "kernels.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace dancenet::core {
 namespace {
 
 // ---- binary ----------------------------------------------------------------------------
+// out[i] = v(i) for i in [s, e) when overwriting a fresh gradient, else out[i] += v(i).
+template <class V>
+void put_range(float* out, int64_t s, int64_t e, bool overwrite, V v) {
+  if (overwrite)
+    for (int64_t i = s; i < e; ++i) out[i] = v(i);
+  else
+    for (int64_t i = s; i < e; ++i) out[i] += v(i);
+}
+
 // F(a, b) → value; DA(a, b, y) and DB(a, b, y) → the partial derivatives.
 template <class F, class DA, class DB>
 Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB db) {
@@ -43,14 +53,19 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
     const float* pg = g.data();
     float* ga = grads[0].defined() ? grads[0].data() : nullptr;
     float* gb = grads[1].defined() ? grads[1].data() : nullptr;
+    // Fresh gradients (FirstGrad::take_fresh) are written directly on the equal-shape path,
+    // the residual adds of the networks; the broadcasting paths accumulate into zeros.
+    const bool fa = take_fresh(grads[0]), fb = take_fresh(grads[1]);
     if (bc.same) {
       parallel_chunks(bc.numel, [&](int64_t s, int64_t e) {
-        if (ga)
-          for (int64_t i = s; i < e; ++i) ga[i] += pg[i] * da(pa[i], pb[i], py[i]);
-        if (gb)
-          for (int64_t i = s; i < e; ++i) gb[i] += pg[i] * db(pa[i], pb[i], py[i]);
+        if (ga) put_range(ga, s, e, fa, [&](int64_t i) { return pg[i] * da(pa[i], pb[i], py[i]); });
+        if (gb) put_range(gb, s, e, fb, [&](int64_t i) { return pg[i] * db(pa[i], pb[i], py[i]); });
       });
-    } else if (bc.a_period || bc.b_period) {
+      return;
+    }
+    if (fa) std::memset(ga, 0, sizeof(float) * grads[0].numel());
+    if (fb) std::memset(gb, 0, sizeof(float) * grads[1].numel());
+    if (bc.a_period || bc.b_period) {
       // The full-shape operand's gradient in parallel; the periodic one's summed over rows
       // serially (fixed order).
       const bool b_periodic = bc.b_period != 0;
@@ -75,7 +90,7 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
         if (gb) gb[ib] += pg[o] * db(pa[ia], pb[ib], py[o]);
       });
     }
-  });
+  }, FirstGrad::take_fresh);
 }
 
 // ---- unary -----------------------------------------------------------------------------

@@ -25,6 +25,7 @@ struct Node {
   const char* op = "leaf";
   std::vector<Tensor> inputs;  // cleared when the graph is freed
   BackwardFn backward;         // cleared when the graph is freed
+  FirstGrad first = FirstGrad::zeroed;  // how backward takes not-yet-written gradients
   bool released = false;       // backward has run through this node
   uint64_t visit = 0;          // topological-sort epoch mark
   // Tears down long chains iteratively (no recursion depth proportional to graph length).
@@ -39,6 +40,7 @@ struct TensorImpl {
   bool requires_grad = false;  // leaves only; a tensor with a node requires grad implicitly
   std::unique_ptr<Node> node;  // the op that produced this tensor (null for leaves)
   Tensor grad;                 // accumulated gradient (leaves keep it; intermediates drop it)
+  bool fresh = false;          // as a gradient buffer: allocated, no contribution written yet
 };
 
 // A new tensor of `shape` over fresh (uninitialised) storage.

@@ -14,4 +14,14 @@ using CVecMap = Eigen::Map<const Eigen::RowVectorXf>;
 using StridedMap = Eigen::Map<RowMat, 0, Eigen::OuterStride<>>;
 using CStridedMap = Eigen::Map<const RowMat, 0, Eigen::OuterStride<>>;
 
+// dst = src or dst += src (a backward kernel's first or later contribution), without a
+// temporary for products.
+template <class Dst, class Src>
+void store(Dst&& dst, const Src& src, bool overwrite) {
+  if (overwrite)
+    dst.noalias() = src;
+  else
+    dst.noalias() += src;
+}
+
 }  // namespace dancenet::model::kernels

@@ -85,7 +85,7 @@ void fkik_forward(const FkIkShape& s, const float* x, const float* w, const floa
 
 void fkik_backward(const FkIkShape& s, const float* w, const float* v, const float* z,
                    const float* h, const float* u, const float* g, const float* gg, float* gx,
-                   float* gw, float* gb, float* gv, float* gc) {
+                   float* gw, float* gb, float* gv, float* gc, bool overwrite_gx) {
   const KinematicTree& tree = *s.tree;
   const int N = s.rows, D = s.dim, J = tree.joints();
   const long m = long(N) * D, dd = long(D) * D;
@@ -97,7 +97,7 @@ void fkik_backward(const FkIkShape& s, const float* w, const float* v, const flo
                da_t = core::Tensor::empty({m}), du_t = core::Tensor::empty({m});
   float *dg = dg_t.data(), *dh = dh_t.data();
   std::copy_n(gg, J * m, dg);
-  MatMap DA(da_t.data(), N, D), DU(du_t.data(), N, D);
+  MatMap DA(da_t.data(), N, D);
   // IK backward, root → leaves: a joint's gradient is complete once its parent is done.
   for (auto [a, e] : tree.levels)
     for (int j = a; j < e; ++j) {
@@ -114,10 +114,13 @@ void fkik_backward(const FkIkShape& s, const float* w, const float* v, const flo
       act_grad(h + j * m, dh + j * m, da_t.data(), m, s.slope);
       if (gw) MatMap(gw + j * dd, D, D).noalias() += DA.transpose() * CMatMap(z + j * m, N, D);
       if (gb) VecMap(gb + long(j) * D, D) += DA.colwise().sum();
-      DU.noalias() = DA * CMatMap(w + j * dd, D, D);
-      if (gx) MatMap(gx + j * m, N, D) += DU;
+      // The joint's input gradient, computed straight into gx when gx is fresh.
+      const bool direct = gx && overwrite_gx;
+      MatMap DX(direct ? gx + j * m : du_t.data(), N, D);
+      DX.noalias() = DA * CMatMap(w + j * dd, D, D);
+      if (gx && !direct) MatMap(gx + j * m, N, D) += DX;
       const int p = tree.parents[j];
-      if (p >= 0) MatMap(dh + p * m, N, D) += DU;
+      if (p >= 0) MatMap(dh + p * m, N, D) += DX;
     }
 }
 

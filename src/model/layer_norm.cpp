@@ -31,13 +31,16 @@ void layer_norm_forward(const NormShape& s, const float* x, const float* gamma,
 
 void layer_norm_backward(const NormShape& s, const float* x, const float* gamma,
                          const float* mean, const float* rstd, const float* gy, float* gx,
-                         float* ggamma, float* gbeta) {
+                         float* ggamma, float* gbeta, Overwrite overwrite) {
   const int D = s.dim;
   // Per row through Eigen arrays, so that the two row sums vectorise (a plain float loop
   // would not: the compiler may not reassociate the additions).
   Eigen::ArrayXf xh(D), d(D);
   for (int j = 0; j < s.joints; ++j) {
     const auto g = CVecMap(gamma + long(j) * D, D).array();
+    // γ and β gradients sum over rows: a fresh one ([D] per joint) is zeroed first.
+    if (ggamma && overwrite.w) VecMap(ggamma + long(j) * D, D).setZero();
+    if (gbeta && overwrite.b) VecMap(gbeta + long(j) * D, D).setZero();
     for (int n = 0; n < s.rows; ++n) {
       const long r = long(j) * s.rows + n;
       const auto dy = CVecMap(gy + r * D, D).array();
@@ -47,7 +50,11 @@ void layer_norm_backward(const NormShape& s, const float* x, const float* gamma,
       if (gx) {
         d = (dy * g).transpose();  // Σ dy·γ and Σ dy·γ·x̂ over the row
         const float a = d.sum() / D, c = (d * xh).sum() / D;
-        VecMap(gx + r * D, D).array() += rstd[r] * (d - a - xh * c).transpose();
+        auto dx = VecMap(gx + r * D, D).array();
+        if (overwrite.x)
+          dx = rstd[r] * (d - a - xh * c).transpose();
+        else
+          dx += rstd[r] * (d - a - xh * c).transpose();
       }
     }
   }

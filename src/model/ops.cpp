@@ -27,6 +27,12 @@ bool any_grad(std::initializer_list<const Tensor*> ts) {
 
 float* grad_ptr(std::vector<Tensor>& g, size_t i) { return g[i].defined() ? g[i].data() : nullptr; }
 
+// For lambdas recorded with FirstGrad::take_fresh: which of the (input, weight, bias)
+// gradients at positions 0, 1, 2 the kernel must write rather than add to.
+kernels::Overwrite take_fresh3(std::vector<Tensor>& g) {
+  return {core::take_fresh(g[0]), core::take_fresh(g[1]), core::take_fresh(g[2])};
+}
+
 [[noreturn]] void shape_error(const char* op, const std::string& what) {
   throw std::runtime_error(std::string(op) + ": " + what);
 }
@@ -62,8 +68,9 @@ Tensor joint_linear(const Tensor& x, const Tensor& w, const Tensor& b) {
   return core::record(y, "joint_linear", {x, w, b},
                       [s, x = x.detach(), w = w.detach()](const Tensor& gy, std::vector<Tensor>& g) {
                         kernels::joint_linear_backward(s, x.data(), w.data(), gy.data(), grad_ptr(g, 0),
-                                                       grad_ptr(g, 1), grad_ptr(g, 2));
-                      });
+                                                       grad_ptr(g, 1), grad_ptr(g, 2), take_fresh3(g));
+                      },
+                      core::FirstGrad::take_fresh);
 }
 
 Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b, std::optional<float> slope) {
@@ -94,8 +101,9 @@ Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b, std::optional<f
                           grad = d;
                         }
                         kernels::joint_linear_backward(s, x.data(), w.data(), grad, grad_ptr(g, 0), grad_ptr(g, 1),
-                                                       grad_ptr(g, 2));
-                      });
+                                                       grad_ptr(g, 2), take_fresh3(g));
+                      },
+                      core::FirstGrad::take_fresh);
 }
 
 Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, float eps) {
@@ -114,8 +122,10 @@ Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, floa
   return core::record(y, "layer_norm", {x, gamma, beta},
                       [s, x = x.detach(), gamma = gamma.detach(), mean, rstd](const Tensor& gy, std::vector<Tensor>& g) {
                         kernels::layer_norm_backward(s, x.data(), gamma.data(), mean.data(), rstd.data(),
-                                                     gy.data(), grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2));
-                      });
+                                                     gy.data(), grad_ptr(g, 0), grad_ptr(g, 1), grad_ptr(g, 2),
+                                                     take_fresh3(g));
+                      },
+                      core::FirstGrad::take_fresh);
 }
 
 Tensor lla(const Tensor& q, const Tensor& k, const Tensor& v, const Tensor& kernel, int batch,
@@ -161,10 +171,12 @@ Tensor fkik_block(const Tensor& x, const Tensor& w, const Tensor& b, const Tenso
   if (!any_grad({&x, &w, &b, &v, &c})) return g;
   return core::record(g, "fkik_block", {x, w, b, v, c},
                       [s, z, h, u, out = g.detach(), w = w.detach(), v = v.detach()](const Tensor& gg, std::vector<Tensor>& gr) {
+                        for (size_t i = 1; i < gr.size(); ++i) core::zero_if_fresh(gr[i]);  // parameters: small
                         kernels::fkik_backward(s, w.data(), v.data(), z.data(), h.data(), u.data(), out.data(),
                                                gg.data(), grad_ptr(gr, 0), grad_ptr(gr, 1), grad_ptr(gr, 2),
-                                               grad_ptr(gr, 3), grad_ptr(gr, 4));
-                      });
+                                               grad_ptr(gr, 3), grad_ptr(gr, 4), core::take_fresh(gr[0]));
+                      },
+                      core::FirstGrad::take_fresh);
 }
 
 Tensor mha(const Tensor& q, const Tensor& k, const Tensor& v, int heads, const std::vector<int>& lengths) {

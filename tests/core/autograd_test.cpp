@@ -107,5 +107,29 @@ TEST(Autograd, CustomOpsRecordThemselves) {
   EXPECT_EQ(x.grad().to_vector(), (std::vector<float>{6, -2}));
 }
 
+// y = 2x, recorded with FirstGrad::take_fresh; with `touch` false its backward leaves the
+// input's gradient alone.
+Tensor doubled(const Tensor& x, bool touch) {
+  Tensor y = mul_scalar(x.detach(), 2.0f);
+  return record(y, "doubled", {x}, [touch](const Tensor& g, std::vector<Tensor>& grads) {
+    if (!touch) return;
+    const bool fresh = take_fresh(grads[0]);
+    float* gx = grads[0].data();
+    for (int64_t i = 0; i < g.numel(); ++i) gx[i] = (fresh ? 0.0f : gx[i]) + 2.0f * g.data()[i];
+  }, FirstGrad::take_fresh);
+}
+
+TEST(Autograd, FreshGradientsAreWrittenOnceThenAccumulated) {
+  Tensor x = Tensor::from_vector({1, -2}, {2}).requires_grad_();
+  sum_all(add(doubled(x, true), doubled(x, true))).backward();  // the second one adds
+  EXPECT_EQ(x.grad().to_vector(), (std::vector<float>{4, 4}));
+  x.zero_grad();
+  sum_all(add(x, x)).backward();  // one buffer, taken fresh by the first operand only
+  EXPECT_EQ(x.grad().to_vector(), (std::vector<float>{2, 2}));
+  x.zero_grad();
+  sum_all(doubled(x, false)).backward();  // left untaken: zero-filled, not garbage
+  EXPECT_EQ(x.grad().to_vector(), (std::vector<float>{0, 0}));
+}
+
 }  // namespace
 }  // namespace dancenet::core

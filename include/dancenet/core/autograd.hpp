@@ -24,10 +24,27 @@ namespace dancenet::core {
 
 using BackwardFn = std::function<void(const Tensor& grad_out, std::vector<Tensor>& grads)>;
 
+// How a backward lambda receives a gradient buffer that has had no contribution yet.
+//  - zeroed: zero-filled, as the rules above say (the default).
+//  - take_fresh: uninitialised; the lambda calls take_fresh(grads[i]) before it writes
+//    grads[i], and where that returns true OVERWRITES every element (a first contribution
+//    written directly saves the zero fill and a read of the zeros, which matter for the
+//    multi-MB activations of a training step). A buffer the lambda leaves untaken is
+//    zero-filled after it returns.
+enum class FirstGrad { zeroed, take_fresh };
+
 // Attaches a node named `op` to `out` when recording is on and any input requires grad;
 // otherwise returns `out` unchanged. `out` must be a tensor the op just created (not one of
 // the inputs, not a tensor with a node already). The name must be a string literal.
-Tensor record(Tensor out, const char* op, std::vector<Tensor> inputs, BackwardFn backward);
+Tensor record(Tensor out, const char* op, std::vector<Tensor> inputs, BackwardFn backward,
+              FirstGrad first = FirstGrad::zeroed);
+
+// In a lambda recorded with FirstGrad::take_fresh: true when `grad` is still uninitialised
+// (the caller must overwrite all of it), false when it already holds a contribution (add
+// to it). Only the first call for a buffer can return true.
+bool take_fresh(Tensor& grad);
+// take_fresh, and zero-fill the buffer when it was fresh: for code that only accumulates.
+void zero_if_fresh(Tensor& grad);
 
 // Recording is on by default, per thread. Inside a NoGradGuard's scope nothing is recorded.
 struct NoGradGuard {

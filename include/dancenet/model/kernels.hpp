@@ -3,8 +3,9 @@
 // over the kinematic tree, and the encoder's multi-head attention core.
 //
 // Every kernel has a forward and a hand-written backward. Backward functions ACCUMULATE
-// (+=) into the gradient buffers they are given; a null gradient pointer means "not
-// wanted" and skips that work. Layouts are row-major and contiguous; inside the decoder
+// (+=) into the gradient buffers they are given, except those an Overwrite marks (buffers
+// autograd handed over uninitialised, see core::take_fresh); a null gradient pointer
+// means "not wanted" and skips that work. Layouts are row-major and contiguous; inside the decoder
 // activations are joint-major [J, N, D] with N = B·L and row n = b·L + t (see
 // ../shared/reference/README.md). The autograd wrappers live in ops.hpp.
 #pragma once
@@ -13,6 +14,12 @@
 #include <vector>
 
 namespace dancenet::model::kernels {
+
+// Which gradient buffers of a backward kernel are written instead of added to: the input
+// (x), the weight (w) and the bias (b). Default: accumulate into all.
+struct Overwrite {
+  bool x = false, w = false, b = false;
+};
 
 // ---- per-joint linear: y[j] = x[j] · W[j]ᵀ + b[j] -----------------------------------
 // x [J, rows, in] (or [rows, in] shared by all joints when shared_input), W [J, out, in],
@@ -25,7 +32,8 @@ void joint_linear_forward(const JointLinearShape& s, const float* x, const float
                           const float* b, float* y);
 // gx += gy·W (summed over joints when shared), gw += gyᵀ·x, gb += Σ_rows gy.
 void joint_linear_backward(const JointLinearShape& s, const float* x, const float* w,
-                           const float* gy, float* gx, float* gw, float* gb);
+                           const float* gy, float* gx, float* gw, float* gb,
+                           Overwrite overwrite = {});
 
 // ---- layer norm over the last dim, per-joint gamma/beta ------------------------------
 // x, y [J, rows, dim]; gamma, beta [J, dim]; mean, rstd [J, rows] are saved for backward.
@@ -38,7 +46,7 @@ void layer_norm_forward(const NormShape& s, const float* x, const float* gamma,
                         const float* beta, float* y, float* mean, float* rstd);
 void layer_norm_backward(const NormShape& s, const float* x, const float* gamma,
                          const float* mean, const float* rstd, const float* gy, float* gx,
-                         float* ggamma, float* gbeta);
+                         float* ggamma, float* gbeta, Overwrite overwrite = {});
 
 // ---- LLA: local-window attention, one head per joint ---------------------------------
 // q [J, B·q_len, D], k, v [J, B·k_len, D], kernel w [J, 2R+1], out [J, B·q_len, D].
@@ -84,7 +92,7 @@ void fkik_forward(const FkIkShape& s, const float* x, const float* w, const floa
                   const float* v, const float* c, float* g, float* z, float* h, float* u);
 void fkik_backward(const FkIkShape& s, const float* w, const float* v, const float* z,
                    const float* h, const float* u, const float* g, const float* gg, float* gx,
-                   float* gw, float* gb, float* gv, float* gc);
+                   float* gw, float* gb, float* gv, float* gc, bool overwrite_gx = false);
 
 // ---- encoder multi-head attention core (after the q/k/v projections) ------------------
 // q, k, v, out [B, L, d], H heads of d/H; full bidirectional attention over the keys
