@@ -36,13 +36,16 @@ void Adam::step() {
     float* m = s.exp_avg.data();
     float* v = s.exp_avg_sq.data();
     const float* pg = g.data();
+    // Through Eigen arrays: a plain loop calling std::sqrt is not vectorised (sqrt may set
+    // errno), which made this update ~4% of a small-config training step.
+    using Arr = Eigen::Map<Eigen::ArrayXf>;
     parallel_chunks(s.param.numel(), [&](int64_t begin, int64_t end) {
-      for (int64_t i = begin; i < end; ++i) {
-        m[i] = m[i] * b1 + w1 * pg[i];
-        v[i] = v[i] * b2 + w2 * pg[i] * pg[i];
-        const float denom = std::sqrt(v[i]) / bc2_sqrt + eps;
-        p[i] += neg_step * m[i] / denom;
-      }
+      const int64_t n = end - begin;
+      Arr M(m + begin, n), V(v + begin, n), P(p + begin, n);
+      const Eigen::Map<const Eigen::ArrayXf> G(pg + begin, n);
+      M = M * b1 + w1 * G;
+      V = V * b2 + w2 * G * G;
+      P += neg_step * M / (V.sqrt() / bc2_sqrt + eps);
     });
   }
 }
