@@ -94,10 +94,21 @@ std::optional<std::string> run_capture(const std::string& cmd) {
   return pclose(p) == 0 ? std::optional<std::string>(out) : std::nullopt;
 }
 
+// The reference's command parts; owns the temporary folder with the shim. Moving hands the
+// folder over: a copy's destructor deleted the shim before the reference started, and
+// LD_PRELOAD of a missing file silently gives stock torch (≈ 10× slower here).
 struct Reference {
   std::string python = "/usr/bin/python3";
   std::string script, preload, variant;
   fs::path tmp;
+  Reference() = default;
+  Reference(const Reference&) = delete;
+  Reference& operator=(const Reference&) = delete;
+  Reference(Reference&& o) noexcept
+      : python(std::move(o.python)), script(std::move(o.script)), preload(std::move(o.preload)),
+        variant(std::move(o.variant)), tmp(std::move(o.tmp)) {
+    o.tmp.clear();
+  }
   ~Reference() {
     std::error_code ec;
     if (!tmp.empty()) fs::remove_all(tmp, ec);
