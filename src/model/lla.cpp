@@ -24,16 +24,27 @@ Window window(const LlaShape& s, int b, int i) {
 }
 
 // The in-window keys t ∈ [lo, hi] are contiguous rows of k and v, so each query's scores,
-// output and gradients are small matrix-vector products over that row block: Eigen runs
-// them with the vectors along D and several keys per pass, where one dot/axpy per key
-// paid its call and loop set-up 17 times per query.
-CMatMap rows(const float* base, const Window& w, int D) { return CMatMap(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
-MatMap rows(float* base, const Window& w, int D) { return MatMap(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
+// output and gradients are small matrix-vector products over that row block, with the
+// vectors along D. The kernels are compiled for the configs' D = 32 and 64 as well as any
+// D: with D fixed, Eigen unrolls these short products (coefficient-based, `lazyProduct`)
+// instead of entering its general GEMV, whose set-up dominated at 17 keys by 32 floats.
+template <int Dim>
+using Rows = Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, Dim, Eigen::RowMajor>>;
+template <int Dim>
+using CRows = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Dim, Eigen::RowMajor>>;
+template <int Dim>
+using Vec = Eigen::Map<Eigen::Matrix<float, Dim, 1>>;
+template <int Dim>
+using CVec = Eigen::Map<const Eigen::Matrix<float, Dim, 1>>;
 
-}  // namespace
+template <int Dim>
+CRows<Dim> rows(const float* base, const Window& w, int D) { return CRows<Dim>(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
+template <int Dim>
+Rows<Dim> rows(float* base, const Window& w, int D) { return Rows<Dim>(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
 
-void lla_forward(const LlaShape& s, const float* q, const float* k, const float* v,
-                 const float* w, float* out, float* probs) {
+template <int Dim>
+void forward(const LlaShape& s, const float* q, const float* k, const float* v, const float* w,
+             float* out, float* probs) {
   const int D = s.dim, T = 2 * s.half_window + 1;
   const float scale = 1.0f / std::sqrt(float(D));
   Eigen::VectorXf p(T);
@@ -45,7 +56,7 @@ void lla_forward(const LlaShape& s, const float* q, const float* k, const float*
       const float* vb = v + seq * s.k_len * D;
       for (int i = 0; i < s.q_len; ++i) {
         const long row = seq * s.q_len + i;
-        Eigen::Map<Eigen::VectorXf> o(out + row * D, D);
+        Vec<Dim> o(out + row * D, D);
         float* pr = probs ? probs + row * T : nullptr;
         if (pr) std::fill(pr, pr + T, 0.0f);
         const Window win = window(s, b, i);
@@ -56,20 +67,20 @@ void lla_forward(const LlaShape& s, const float* q, const float* k, const float*
         const int n = win.hi - win.lo + 1;
         const int tap0 = win.lo + s.half_window - (s.q_offset + i);  // tap of key lo
         auto pn = p.head(n);
-        pn.noalias() = rows(kb, win, D) * Eigen::Map<const Eigen::VectorXf>(q + row * D, D);
+        pn.noalias() = rows<Dim>(kb, win, D).lazyProduct(CVec<Dim>(q + row * D, D));
         pn = ((pn.array() - pn.maxCoeff()) * scale).exp();
         pn /= pn.sum();
         if (pr) Eigen::Map<Eigen::VectorXf>(pr + tap0, n) = pn;
         pn.array() *= Eigen::Map<const Eigen::ArrayXf>(wj + tap0, n);
-        o.noalias() = rows(vb, win, D).transpose() * pn;
+        o.noalias() = rows<Dim>(vb, win, D).transpose().lazyProduct(pn);
       }
     }
   }
 }
 
-void lla_backward(const LlaShape& s, const float* q, const float* k, const float* v,
-                  const float* w, const float* probs, const float* gout, float* gq, float* gk,
-                  float* gv, float* gw) {
+template <int Dim>
+void backward(const LlaShape& s, const float* q, const float* k, const float* v, const float* w,
+              const float* probs, const float* gout, float* gq, float* gk, float* gv, float* gw) {
   const int D = s.dim, T = 2 * s.half_window + 1;
   const float scale = 1.0f / std::sqrt(float(D));
   Eigen::VectorXf a(T), ds(T);
@@ -88,24 +99,41 @@ void lla_backward(const LlaShape& s, const float* q, const float* k, const float
         const long row = seq * s.q_len + i;
         const int n = win.hi - win.lo + 1;
         const int tap0 = win.lo + s.half_window - (s.q_offset + i);
-        Eigen::Map<const Eigen::VectorXf> qi(q + row * D, D), go(gout + row * D, D);
+        CVec<Dim> qi(q + row * D, D), go(gout + row * D, D);
         const auto pr = Eigen::Map<const Eigen::ArrayXf>(probs + row * T + tap0, n);
         const auto wt = Eigen::Map<const Eigen::ArrayXf>(wj + tap0, n);
         // out = Σ p_t w_t v_t: a_t = go·v_t, dp_t = w_t a_t; softmax backward
         // ds = p (dp − Σ p dp).
         auto an = a.head(n);
         auto dn = ds.head(n);
-        an.noalias() = rows(vb, win, D) * go;
+        an.noalias() = rows<Dim>(vb, win, D).lazyProduct(go);
         if (gwj) Eigen::Map<Eigen::ArrayXf>(gwj + tap0, n) += pr * an.array();
-        if (gvb) rows(gvb, win, D).noalias() += (pr * wt).matrix() * go.transpose();
+        if (gvb) rows<Dim>(gvb, win, D).noalias() += (pr * wt).matrix() * go.transpose();
         dn.array() = wt * an.array();
         const float pdp = (pr * dn.array()).sum();
         dn.array() = pr * (dn.array() - pdp) * scale;
-        if (gq) Eigen::Map<Eigen::VectorXf>(gq + row * D, D).noalias() += rows(kb, win, D).transpose() * dn;
-        if (gkb) rows(gkb, win, D).noalias() += dn * qi.transpose();
+        if (gq) Vec<Dim>(gq + row * D, D).noalias() += rows<Dim>(kb, win, D).transpose().lazyProduct(dn);
+        if (gkb) rows<Dim>(gkb, win, D).noalias() += dn * qi.transpose();
       }
     }
   }
+}
+
+}  // namespace
+
+void lla_forward(const LlaShape& s, const float* q, const float* k, const float* v,
+                 const float* w, float* out, float* probs) {
+  if (s.dim == 32) return forward<32>(s, q, k, v, w, out, probs);
+  if (s.dim == 64) return forward<64>(s, q, k, v, w, out, probs);
+  forward<Eigen::Dynamic>(s, q, k, v, w, out, probs);
+}
+
+void lla_backward(const LlaShape& s, const float* q, const float* k, const float* v,
+                  const float* w, const float* probs, const float* gout, float* gq, float* gk,
+                  float* gv, float* gw) {
+  if (s.dim == 32) return backward<32>(s, q, k, v, w, probs, gout, gq, gk, gv, gw);
+  if (s.dim == 64) return backward<64>(s, q, k, v, w, probs, gout, gq, gk, gv, gw);
+  backward<Eigen::Dynamic>(s, q, k, v, w, probs, gout, gq, gk, gv, gw);
 }
 
 }  // namespace dancenet::model::kernels

@@ -147,10 +147,12 @@ Vec naive_lla(const LlaShape& s, const Vec& q, const Vec& k, const Vec& v, const
 TEST(Lla, WindowFormulaCausalAndNotWithLengths) {
   std::mt19937 rng(3);
   const int lengths[2] = {21, 13};
+  // D = 32 and 64 run the kernels compiled for the configs' sizes, D = 5 the general one.
+  for (int D : {5, 32, 64})
   for (bool causal : {false, true})
     for (const int* lens : {static_cast<const int*>(nullptr), lengths}) {
-      LlaShape s{2, 2, 21, 21, 5, 8, causal, lens, 0};
-      const size_t n = 2 * 2 * 21 * 5;
+      LlaShape s{2, 2, 21, 21, D, 8, causal, lens, 0};
+      const size_t n = 2 * 2 * 21 * D;
       Vec q = randn(n, rng), k = randn(n, rng), v = randn(n, rng), w = randn(2 * 17, rng);
       Vec out(n), probs(2 * 2 * 21 * 17);
       lla_forward(s, q.data(), k.data(), v.data(), w.data(), out.data(), probs.data());
