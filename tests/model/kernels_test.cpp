@@ -88,28 +88,31 @@ TEST(JointLinear, ForwardMatchesLoopsAndBackwardMatchesFiniteDifferences) {
 
 TEST(LayerNorm, PerJointGammaAndBackward) {
   std::mt19937 rng(2);
-  NormShape s{3, 4, 7, 1e-5f};
-  Vec x = randn(3 * 4 * 7, rng, 2.0f), g = randn(3 * 7, rng), b = randn(3 * 7, rng);
-  Vec y(x.size()), mean(12), rstd(12);
-  layer_norm_forward(s, x.data(), g.data(), b.data(), y.data(), mean.data(), rstd.data());
-  for (int j = 0; j < 3; ++j)
-    for (int n = 0; n < 4; ++n) {
-      const float* r = &x[(j * 4 + n) * 7];
-      double m = 0, v = 0;
-      for (int i = 0; i < 7; ++i) m += r[i];
-      m /= 7;
-      for (int i = 0; i < 7; ++i) v += (r[i] - m) * (r[i] - m);
-      v /= 7;
-      for (int i = 0; i < 7; ++i)
-        EXPECT_NEAR(y[(j * 4 + n) * 7 + i], (r[i] - m) / std::sqrt(v + 1e-5) * g[j * 7 + i] + b[j * 7 + i], 1e-5);
-    }
-  check_grads({&x, &g, &b}, y.size(),
-              [&](Vec& out) { layer_norm_forward(s, x.data(), g.data(), b.data(), out.data(), mean.data(), rstd.data()); },
-              [&](const Vec& gy, std::vector<Vec>& gr) {
-                layer_norm_backward(s, x.data(), g.data(), mean.data(), rstd.data(), gy.data(),
-                                    gr[0].data(), gr[1].data(), gr[2].data());
-              },
-              rng);
+  // D = 32 and 64 run the kernels compiled for the configs' sizes, D = 7 the general one.
+  for (int D : {7, 32, 64}) {
+    NormShape s{3, 4, D, 1e-5f};
+    Vec x = randn(3 * 4 * D, rng, 2.0f), g = randn(3 * D, rng), b = randn(3 * D, rng);
+    Vec y(x.size()), mean(12), rstd(12);
+    layer_norm_forward(s, x.data(), g.data(), b.data(), y.data(), mean.data(), rstd.data());
+    for (int j = 0; j < 3; ++j)
+      for (int n = 0; n < 4; ++n) {
+        const float* r = &x[(j * 4 + n) * D];
+        double m = 0, v = 0;
+        for (int i = 0; i < D; ++i) m += r[i];
+        m /= D;
+        for (int i = 0; i < D; ++i) v += (r[i] - m) * (r[i] - m);
+        v /= D;
+        for (int i = 0; i < D; ++i)
+          EXPECT_NEAR(y[(j * 4 + n) * D + i], (r[i] - m) / std::sqrt(v + 1e-5) * g[j * D + i] + b[j * D + i], 1e-5);
+      }
+    check_grads({&x, &g, &b}, y.size(),
+                [&](Vec& out) { layer_norm_forward(s, x.data(), g.data(), b.data(), out.data(), mean.data(), rstd.data()); },
+                [&](const Vec& gy, std::vector<Vec>& gr) {
+                  layer_norm_backward(s, x.data(), g.data(), mean.data(), rstd.data(), gy.data(),
+                                      gr[0].data(), gr[1].data(), gr[2].data());
+                },
+                rng);
+  }
 }
 
 // The window formula written out per query, as in the reference's selftest.
