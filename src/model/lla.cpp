@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace dancenet::model::kernels {
 namespace {
@@ -24,18 +23,31 @@ Window window(const LlaShape& s, int b, int i) {
   return {lo, hi};
 }
 
-// Vectorised through Eigen (a plain loop would not be: float reductions need reassociation).
-inline float dot(const float* a, const float* b, int n) { return CVecMap(a, n).dot(CVecMap(b, n)); }
+// The in-window keys t ∈ [lo, hi] are contiguous rows of k and v, so each query's scores,
+// output and gradients are small matrix-vector products over that row block, with the
+// vectors along D. The kernels are compiled for the configs' D = 32 and 64 as well as any
+// D: with D fixed, Eigen unrolls these short products (coefficient-based, `lazyProduct`)
+// instead of entering its general GEMV, whose set-up dominated at 17 keys by 32 floats.
+template <int Dim>
+using Rows = Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, Dim, Eigen::RowMajor>>;
+template <int Dim>
+using CRows = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Dim, Eigen::RowMajor>>;
+template <int Dim>
+using Vec = Eigen::Map<Eigen::Matrix<float, Dim, 1>>;
+template <int Dim>
+using CVec = Eigen::Map<const Eigen::Matrix<float, Dim, 1>>;
 
-inline void axpy(float c, const float* x, float* y, int n) { VecMap(y, n) += c * CVecMap(x, n); }
+template <int Dim>
+CRows<Dim> rows(const float* base, const Window& w, int D) { return CRows<Dim>(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
+template <int Dim>
+Rows<Dim> rows(float* base, const Window& w, int D) { return Rows<Dim>(base + long(w.lo) * D, w.hi - w.lo + 1, D); }
 
-}  // namespace
-
-void lla_forward(const LlaShape& s, const float* q, const float* k, const float* v,
-                 const float* w, float* out, float* probs) {
+template <int Dim>
+void forward(const LlaShape& s, const float* q, const float* k, const float* v, const float* w,
+             float* out, float* probs) {
   const int D = s.dim, T = 2 * s.half_window + 1;
   const float scale = 1.0f / std::sqrt(float(D));
-  std::vector<float> p(T);
+  Eigen::VectorXf p(T);
   for (int j = 0; j < s.joints; ++j) {
     const float* wj = w + long(j) * T;
     for (int b = 0; b < s.batch; ++b) {
@@ -44,38 +56,34 @@ void lla_forward(const LlaShape& s, const float* q, const float* k, const float*
       const float* vb = v + seq * s.k_len * D;
       for (int i = 0; i < s.q_len; ++i) {
         const long row = seq * s.q_len + i;
-        const float* qi = q + row * D;
-        float* o = out + row * D;
-        std::fill(o, o + D, 0.0f);
+        Vec<Dim> o(out + row * D, D);
         float* pr = probs ? probs + row * T : nullptr;
         if (pr) std::fill(pr, pr + T, 0.0f);
         const Window win = window(s, b, i);
-        if (win.lo > win.hi) continue;
-        const int base = s.half_window - (s.q_offset + i);  // tap = t + base
-        float mx = -INFINITY;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          p[t + base] = dot(qi, kb + long(t) * D, D) * scale;
-          mx = std::max(mx, p[t + base]);
+        if (win.lo > win.hi) {
+          o.setZero();
+          continue;
         }
-        float sum = 0;
-        for (int t = win.lo; t <= win.hi; ++t) sum += (p[t + base] = std::exp(p[t + base] - mx));
-        const float inv = 1.0f / sum;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          const float pt = p[t + base] * inv;
-          if (pr) pr[t + base] = pt;
-          axpy(pt * wj[t + base], vb + long(t) * D, o, D);
-        }
+        const int n = win.hi - win.lo + 1;
+        const int tap0 = win.lo + s.half_window - (s.q_offset + i);  // tap of key lo
+        auto pn = p.head(n);
+        pn.noalias() = rows<Dim>(kb, win, D).lazyProduct(CVec<Dim>(q + row * D, D));
+        pn = ((pn.array() - pn.maxCoeff()) * scale).exp();
+        pn /= pn.sum();
+        if (pr) Eigen::Map<Eigen::VectorXf>(pr + tap0, n) = pn;
+        pn.array() *= Eigen::Map<const Eigen::ArrayXf>(wj + tap0, n);
+        o.noalias() = rows<Dim>(vb, win, D).transpose().lazyProduct(pn);
       }
     }
   }
 }
 
-void lla_backward(const LlaShape& s, const float* q, const float* k, const float* v,
-                  const float* w, const float* probs, const float* gout, float* gq, float* gk,
-                  float* gv, float* gw) {
+template <int Dim>
+void backward(const LlaShape& s, const float* q, const float* k, const float* v, const float* w,
+              const float* probs, const float* gout, float* gq, float* gk, float* gv, float* gw) {
   const int D = s.dim, T = 2 * s.half_window + 1;
   const float scale = 1.0f / std::sqrt(float(D));
-  std::vector<float> ds(T);
+  Eigen::VectorXf a(T), ds(T);
   for (int j = 0; j < s.joints; ++j) {
     const float* wj = w + long(j) * T;
     float* gwj = gw ? gw + long(j) * T : nullptr;
@@ -89,30 +97,43 @@ void lla_backward(const LlaShape& s, const float* q, const float* k, const float
         const Window win = window(s, b, i);
         if (win.lo > win.hi) continue;
         const long row = seq * s.q_len + i;
-        const float* qi = q + row * D;
-        const float* go = gout + row * D;
-        const float* pr = probs + row * T;
-        const int base = s.half_window - (s.q_offset + i);
-        // out = Σ p_t w_t v_t: dp_t = w_t (go·v_t); softmax backward ds = p (dp − Σ p dp).
-        float pdp = 0;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          const int o = t + base;
-          const float a = dot(go, vb + long(t) * D, D);
-          if (gwj) gwj[o] += pr[o] * a;
-          ds[o] = wj[o] * a;
-          pdp += pr[o] * ds[o];
-          if (gvb) axpy(pr[o] * wj[o], go, gvb + long(t) * D, D);
-        }
-        float* gqi = gq ? gq + row * D : nullptr;
-        for (int t = win.lo; t <= win.hi; ++t) {
-          const int o = t + base;
-          const float g = pr[o] * (ds[o] - pdp) * scale;
-          if (gqi) axpy(g, kb + long(t) * D, gqi, D);
-          if (gkb) axpy(g, qi, gkb + long(t) * D, D);
-        }
+        const int n = win.hi - win.lo + 1;
+        const int tap0 = win.lo + s.half_window - (s.q_offset + i);
+        CVec<Dim> qi(q + row * D, D), go(gout + row * D, D);
+        const auto pr = Eigen::Map<const Eigen::ArrayXf>(probs + row * T + tap0, n);
+        const auto wt = Eigen::Map<const Eigen::ArrayXf>(wj + tap0, n);
+        // out = Σ p_t w_t v_t: a_t = go·v_t, dp_t = w_t a_t; softmax backward
+        // ds = p (dp − Σ p dp).
+        auto an = a.head(n);
+        auto dn = ds.head(n);
+        an.noalias() = rows<Dim>(vb, win, D).lazyProduct(go);
+        if (gwj) Eigen::Map<Eigen::ArrayXf>(gwj + tap0, n) += pr * an.array();
+        if (gvb) rows<Dim>(gvb, win, D).noalias() += (pr * wt).matrix() * go.transpose();
+        dn.array() = wt * an.array();
+        const float pdp = (pr * dn.array()).sum();
+        dn.array() = pr * (dn.array() - pdp) * scale;
+        if (gq) Vec<Dim>(gq + row * D, D).noalias() += rows<Dim>(kb, win, D).transpose().lazyProduct(dn);
+        if (gkb) rows<Dim>(gkb, win, D).noalias() += dn * qi.transpose();
       }
     }
   }
+}
+
+}  // namespace
+
+void lla_forward(const LlaShape& s, const float* q, const float* k, const float* v,
+                 const float* w, float* out, float* probs) {
+  if (s.dim == 32) return forward<32>(s, q, k, v, w, out, probs);
+  if (s.dim == 64) return forward<64>(s, q, k, v, w, out, probs);
+  forward<Eigen::Dynamic>(s, q, k, v, w, out, probs);
+}
+
+void lla_backward(const LlaShape& s, const float* q, const float* k, const float* v,
+                  const float* w, const float* probs, const float* gout, float* gq, float* gk,
+                  float* gv, float* gw) {
+  if (s.dim == 32) return backward<32>(s, q, k, v, w, probs, gout, gq, gk, gv, gw);
+  if (s.dim == 64) return backward<64>(s, q, k, v, w, probs, gout, gq, gk, gv, gw);
+  backward<Eigen::Dynamic>(s, q, k, v, w, probs, gout, gq, gk, gv, gw);
 }
 
 }  // namespace dancenet::model::kernels
