@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -35,6 +36,14 @@ struct BvhJoint {
   }
 };
 
+bool same_word(const std::string& a, const char* b) {
+  const size_t n = std::strlen(b);
+  if (a.size() != n) return false;
+  for (size_t k = 0; k < n; ++k)
+    if (std::tolower(static_cast<unsigned char>(a[k])) != std::tolower(static_cast<unsigned char>(b[k]))) return false;
+  return true;
+}
+
 class Tokens {
  public:
   Tokens(const std::string& text, const std::string& path) : s_(text), path_(path) {}
@@ -49,9 +58,30 @@ class Tokens {
     while (i_ < s_.size() && !std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
     return s_.substr(b, i_ - b);
   }
+  // The rest of the line, trimmed: a joint name, which some exporters write with spaces
+  // (3ds Max's "Bip01 L Thigh").
+  std::string line(const char* expecting) {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) ++i_;
+    const size_t b = i_;
+    while (i_ < s_.size() && s_[i_] != '\n' && s_[i_] != '\r') ++i_;
+    size_t e = i_;
+    while (e > b && std::isspace(static_cast<unsigned char>(s_[e - 1]))) --e;
+    if (e == b) throw std::runtime_error(path_ + ": missing " + expecting);
+    return s_.substr(b, e - b);
+  }
+  // Keywords are matched ignoring case ("End site", "MOTION"); a keyword ending in ':' may
+  // be written against its number ("Frames:120").
   void expect(const char* word) {
-    const std::string t = next(word);
-    if (t != word) throw std::runtime_error(path_ + ": expected '" + word + "', found '" + t.substr(0, 40) + "'");
+    skip();
+    const size_t n = std::strlen(word);
+    const bool colon = word[n - 1] == ':';
+    const size_t b = i_;
+    size_t e = b;
+    while (e < s_.size() && !std::isspace(static_cast<unsigned char>(s_[e])) && !(colon && e > b && s_[e - 1] == ':')) ++e;
+    if (e == b) throw std::runtime_error(path_ + ": truncated (expected " + word + ")");
+    if (!same_word(s_.substr(b, e - b), word))
+      throw std::runtime_error(path_ + ": expected '" + word + "', found '" + s_.substr(b, std::min<size_t>(e - b, 40)) + "'");
+    i_ = e;
   }
   float number(const char* what) {
     skip();
@@ -81,7 +111,7 @@ class Tokens {
 Channel parse_channel(const std::string& t, const std::string& path) {
   static const char* names[] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
   for (int c = 0; c < 6; ++c)
-    if (t == names[c]) return static_cast<Channel>(c);
+    if (same_word(t, names[c])) return static_cast<Channel>(c);
   throw std::runtime_error(path + ": unknown channel '" + t.substr(0, 40) + "'");
 }
 
@@ -90,9 +120,15 @@ void parse_joint(Tokens& tok, std::vector<BvhJoint>& joints, int parent, int& ch
   if (depth > 1000) throw std::runtime_error(path + ": hierarchy nested absurdly deep");
   if (joints.size() > 10000) throw std::runtime_error(path + ": absurd joint count");
   BvhJoint j;
-  j.name = tok.next("joint name");
+  j.name = tok.line("joint name");
   j.parent = parent;
-  tok.expect("{");
+  if (j.name.back() == '{') {  // "JOINT name {" on one line
+    j.name.pop_back();
+    while (!j.name.empty() && std::isspace(static_cast<unsigned char>(j.name.back()))) j.name.pop_back();
+    if (j.name.empty()) throw std::runtime_error(path + ": a joint without a name");
+  } else {
+    tok.expect("{");
+  }
   tok.expect("OFFSET");
   for (int k = 0; k < 3; ++k) j.offset[k] = tok.number("OFFSET");
   tok.expect("CHANNELS");
@@ -106,9 +142,9 @@ void parse_joint(Tokens& tok, std::vector<BvhJoint>& joints, int parent, int& ch
   for (;;) {
     const std::string t = tok.next("JOINT, End Site or }");
     if (t == "}") return;
-    if (t == "JOINT") {
+    if (same_word(t, "JOINT")) {
       parse_joint(tok, joints, me, channel_count, path, depth + 1);
-    } else if (t == "End") {
+    } else if (same_word(t, "End")) {
       tok.expect("Site");
       tok.expect("{");
       tok.expect("OFFSET");
@@ -161,7 +197,8 @@ Motion smpl_order_if_smpl(Motion m) {
 }  // namespace
 
 Motion read_bvh(const std::string& path) {
-  const std::string text = read_text(path);
+  std::string text = read_text(path);
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark (Windows tools)
   Tokens tok(text, path);
   tok.expect("HIERARCHY");
   tok.expect("ROOT");

@@ -92,6 +92,30 @@ TEST(Bvh, ChannelsComposeInTheListedOrder) {
   EXPECT_LT((w.positions[3] - Eigen::Vector3f(0.1f, 0.98f, 0)).norm(), 1e-5f);  // frame 1: rest
 }
 
+// What real exporters write beside the textbook layout: a UTF-8 byte-order mark, CRLF line
+// ends and tabs, joint names with spaces (3ds Max's "Bip01 L Thigh"), a brace on the name's
+// line, keywords in other cases, "Frames:2" without a space. It reads as the plain file does.
+TEST(Bvh, ReadsTheVariantsExportersWrite) {
+  const std::string frames = "0 -2 0 90 0 90 0 0 0\n0 -2 0 10 20 30 0 0 0\n";
+  const Motion plain = read_bvh(write_text("plain.bvh", std::string(kTwoJoints) + frames));
+  std::string v = "\xEF\xBB\xBFHIERARCHY\r\nROOT Bip01 Pelvis\r\n{\r\n\tOFFSET 0 100 0\r\n"
+                  "\tCHANNELS 6 XPOSITION yposition Zposition Xrotation Yrotation Zrotation\r\n"
+                  "\tJoint Bip01 L Thigh {\r\n\t\tOFFSET 10 0 0\r\n\t\tCHANNELS 3 Xrotation Yrotation Zrotation\r\n"
+                  "\t\tEnd site\r\n\t\t{\r\n\t\t\tOFFSET 10 0 0\r\n\t\t}\r\n\t}\r\n}\r\n"
+                  "Motion\r\nFrames:2\r\nFrame Time:\t0.0333333\r\n";
+  for (char c : frames) v += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const Motion m = read_bvh(write_text("variants.bvh", v));
+  ASSERT_EQ(m.skeleton.joints(), 2);
+  EXPECT_EQ(m.skeleton.names[0], "Bip01 Pelvis");
+  EXPECT_EQ(m.skeleton.names[1], "Bip01 L Thigh");
+  ASSERT_EQ(m.frames(), 2);
+  EXPECT_EQ(m.fps, 30.0f);
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_LT((m.root_positions[t] - plain.root_positions[t]).norm(), 1e-7f);
+    for (int j = 0; j < 2; ++j) EXPECT_LT(angle_between(m.rotation(t, j), plain.rotation(t, j)), 1e-6f);
+  }
+}
+
 TEST(Bvh, PositionChannelsReplaceWhenTheyMatchTheOffsets) {
   // The channels repeat the OFFSET (100 cm high): they replace it, so the root is at 1 m.
   const std::string p = write_text("replace.bvh", std::string(kTwoJoints) + "0 100 0 0 0 0 0 0 0\n5 101 0 0 0 0 0 0 0\n");
@@ -189,7 +213,7 @@ TEST(Bvh, RandomMutationsNeverCrash) {
         case 2: s.insert(at, 1, "{}-.e9 \n"[rng() % 8]); break;
         default: s.resize(at); break;
       }
-      if (s.empty()) s = "x";
+      if (s.empty()) s.assign(1, 'x');
     }
     const std::string p = write_text("fuzz.bvh", s);
     try {
