@@ -32,6 +32,7 @@ def main():
         ("aistpp_p2.pkl", 2, np.float64, False),
         ("aistpp_p3_f32.pkl", 3, np.float32, False),
         ("aistpp_p4_joints.pkl", 4, np.float64, True),
+        ("aistpp_p5.pkl", 5, np.float32, False),  # numpy's _frombuffer with BYTEARRAY8
     ]
     for name, protocol, dtype, joints in cases:
         p, tr, sc = motion(dtype)
@@ -45,6 +46,8 @@ def main():
          "smpl_trans": trans.astype(">f8")}
     with open(os.path.join(OUT, "aistpp_fortran_be.pkl"), "wb") as f:
         pickle.dump(d, f, protocol=4)
+    with open(os.path.join(OUT, "aistpp_p5_fortran.pkl"), "wb") as f:
+        pickle.dump(d, f, protocol=5)
     with open(os.path.join(OUT, "aistpp_expected.json"), "w") as f:
         json.dump({"frames": T, "poses": poses.tolist(), "positions": (trans / scaling[0]).tolist()}, f)
 

@@ -60,6 +60,8 @@ class Machine {
         case 'B': push_text(Value::kBytes, le(4)); break;
         case 'C': push_text(Value::kBytes, u8()); break;
         case 0x8e: push_text(Value::kBytes, le(8)); break;
+        case 0x96: push_text(Value::kBytes, le(8)); break;  // BYTEARRAY8 (protocol 5 numpy data)
+        case 0x97: case 0x98: fail("out-of-band buffers (pickled with a buffer_callback) are not in the file");
         case 'q': memo_[u8()] = top(); break;
         case 'r': memo_[le(4)] = top(); break;
         case 0x94: memo_[memo_.size()] = top(); break;
@@ -248,6 +250,15 @@ class Machine {
       }
       return v;
     }
+    if (g == "numpy.core.numeric._frombuffer" || g == "numpy._core.numeric._frombuffer") {  // protocol 5
+      const auto& a = args->items;
+      if (a.size() != 4 || a[0]->kind != Value::kBytes || a[1]->kind != Value::kDtype || a[2]->kind != Value::kTuple ||
+          a[3]->kind != Value::kString)
+        fail("bad numpy _frombuffer arguments");
+      auto v = make(Value::kArray);
+      fill(*v, *a[1], shape_of(*a[2]), a[0]->s, a[3]->s == "F");
+      return v;
+    }
     if (g == "numpy.core.multiarray.scalar" || g == "numpy._core.multiarray.scalar") {
       if (args->items.size() != 2 || args->items[0]->kind != Value::kDtype || args->items[1]->kind != Value::kBytes)
         fail("bad numpy scalar");
@@ -270,12 +281,16 @@ class Machine {
     const auto& st = state->items;
     if (st[1]->kind != Value::kTuple || st[2]->kind != Value::kDtype || st[4]->kind != Value::kBytes)
       fail("bad numpy array state");
+    fill(*obj, *st[2], shape_of(*st[1]), st[4]->s, st[3]->kind == Value::kBool && st[3]->i);
+  }
+
+  std::vector<int64_t> shape_of(const Value& tuple) {
     std::vector<int64_t> shape;
-    for (const auto& d : st[1]->items) {
+    for (const auto& d : tuple.items) {
       if (d->kind != Value::kInt || d->i < 0) fail("bad numpy array shape");
       shape.push_back(d->i);
     }
-    fill(*obj, *st[2], shape, st[4]->s, st[3]->kind == Value::kBool && st[3]->i);
+    return shape;
   }
 
   void fill(Value& a, const Value& dtype, std::vector<int64_t> shape, const std::string& raw, bool fortran) {
@@ -293,11 +308,13 @@ class Machine {
     if (raw.size() != n * size)
       fail("numpy array data has " + std::to_string(raw.size()) + " bytes, its shape needs " + std::to_string(n * size));
     const bool swap = dtype.byte_order == '>';
+    const size_t bytes = size == 1 ? 1 : size == 2 ? 2 : size == 4 ? 4 : 8;  // ≤ 8, visibly to the compiler
     std::vector<double> v(n);
     for (size_t k = 0; k < n; ++k) {
       unsigned char buf[8];
-      std::memcpy(buf, raw.data() + k * size, size);
-      if (swap) std::reverse(buf, buf + size);
+      std::memcpy(buf, raw.data() + k * bytes, bytes);
+      if (swap)  // big-endian (a loop: GCC 12 warns falsely about a vectorised std::reverse here)
+        for (size_t a = 0, b = bytes - 1; a < b; ++a, --b) std::swap(buf[a], buf[b]);
       if (kind == 'f') {
         if (size == 4) { float x; std::memcpy(&x, buf, 4); v[k] = x; }
         else { double x; std::memcpy(&x, buf, 8); v[k] = x; }

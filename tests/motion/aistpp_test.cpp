@@ -32,7 +32,8 @@ std::string write_bytes(const std::string& name, const std::string& bytes) {
 TEST(Aistpp, EveryProtocolAndLayoutReadsTheSameMotion) {
   const auto expected = nlohmann::json::parse(std::ifstream(kDir + "aistpp_expected.json"));
   const int T = expected["frames"];
-  for (const char* f : {"aistpp_p2.pkl", "aistpp_p3_f32.pkl", "aistpp_p4_joints.pkl", "aistpp_fortran_be.pkl"}) {
+  for (const char* f : {"aistpp_p2.pkl", "aistpp_p3_f32.pkl", "aistpp_p4_joints.pkl", "aistpp_fortran_be.pkl", "aistpp_p5.pkl",
+                        "aistpp_p5_fortran.pkl"}) {
     SCOPED_TRACE(f);
     const Motion m = read_motion(kDir + f);
     ASSERT_EQ(m.frames(), T);
@@ -99,7 +100,7 @@ TEST(Aistpp, RandomMutationsNeverCrash) {
         case 2: s.insert(at, 1, static_cast<char>(rng())); break;
         default: s[at] = "(.tRb}]qhs\x80\x85"[rng() % 12]; break;
       }
-      if (s.empty()) s = ".";
+      if (s.empty()) s.assign(1, '.');
     }
     const std::string p = write_bytes("fuzz.pkl", s);
     try {
