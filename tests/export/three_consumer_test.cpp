@@ -114,7 +114,8 @@ Pose track_pose(const motion::Skeleton& s, const MotionTracks& tracks, double t)
 
 // The largest differences between three's view and our poses over all times and joints:
 // world positions (in metres, after dividing three's numbers by `unit`) and local rotations
-// (largest quaternion component, either sign; an angle via acos would drown in float rounding). Bones are matched by name; `bones` maps joint → bone.
+// (largest quaternion component, either sign; an angle via acos would drown in float
+// rounding). Bones are matched by name.
 struct Errors {
   double position = 0, rotation = 0;
 };
@@ -153,8 +154,9 @@ void expect_skeleton(const ThreeView& v, const motion::Skeleton& s, double unit,
 
 // Every skinned vertex three reports moves rigidly with its joint as our FK moves it:
 // world = R_j(t) · (bind − bind position of j) + p_j(t). This checks the skin (joints,
-// inverse bind matrices, bind matrix) as three applies it. Returns the largest error, m.
-double skin_error(const ThreeView& v, const motion::Skeleton& s, const std::vector<Pose>& poses) {
+// inverse bind matrices, bind matrix) as three applies it. Returns (and prints) the largest
+// error, m.
+double skin_error(const ThreeView& v, const motion::Skeleton& s, const std::vector<Pose>& poses, const std::string& what) {
   const BodyMesh body = make_body_mesh(s);
   double err = 0;
   int checked = 0;
@@ -168,6 +170,7 @@ double skin_error(const ThreeView& v, const motion::Skeleton& s, const std::vect
         ++checked;
       }
   EXPECT_GT(checked, 100);
+  std::printf("[three.js] %s: skinned vertices within %.2e m\n", what.c_str(), err);
   return err;
 }
 
@@ -203,16 +206,14 @@ TEST(ThreeConsumer, LinearGlbAndGltfPlayTheMotion) {
     report(name.c_str(), e);
     EXPECT_LT(e.position, 1e-5) << name;
     EXPECT_LT(e.rotation, 1e-5) << name;
-    const double skin = skin_error(v, s, want);
-    std::printf("[three.js] %s: skinned vertices within %.2e m\n", name.c_str(), skin);
-    EXPECT_LT(skin, 1e-5) << name;
+    EXPECT_LT(skin_error(v, s, want, name), 1e-5) << name;
   }
 }
 
 TEST(ThreeConsumer, CurvesGlbAndGltfFollowTheHermiteTracksBetweenKeys) {
   // CUBICSPLINE: three scales the stored per-second tangents by the key interval and
   // normalises the quaternions; between keys that is where a wrong tangent convention or a
-  // mis-ordered quaternion would show, so the times avoid the frames and the knots.
+  // mis-ordered quaternion would show, so the times step irregularly, off the frame grid.
   const auto& s = motion::smpl_skeleton();
   const auto tracks = random_tracks(s.joints(), 8, 0.5, 62);
   const auto m = sample_tracks(tracks, 30, 8 * 0.5);
@@ -235,7 +236,7 @@ TEST(ThreeConsumer, CurvesGlbAndGltfFollowTheHermiteTracksBetweenKeys) {
     report(name.c_str(), e);
     EXPECT_LT(e.position, 1e-4) << name;
     EXPECT_LT(e.rotation, 1e-4) << name;
-    EXPECT_LT(skin_error(v, s, want), 1e-4) << name;
+    EXPECT_LT(skin_error(v, s, want, name), 1e-4) << name;
   }
 }
 
