@@ -260,16 +260,17 @@ TEST(ThreeConsumer, BvhPlaysTheMotion) {
   EXPECT_LT(e.rotation, 1e-5);
 }
 
-TEST(ThreeConsumer, GeneratedGlbAndBvhLoadAndAgree) {
-  // The whole CLI path: `dancenet generate` with the shipped model on a short synthetic song.
+TEST(ThreeConsumer, GeneratedGlbBvhAndCurvesLoadAndAgree) {
+  // The whole CLI path: `dancenet generate` with the shipped model on a short synthetic song,
+  // to .glb (both samplings) and .bvh.
   const std::string dir = temp_dir("three_generate");
   audio::SongSpec spec;
   spec.seconds = 6;
   spec.leading_silence = 0.3;
   const audio::SynthSong song = audio::make_song(spec);
   audio::write_audio(dir + "/song.wav", song.samples, song.sample_rate);
-  for (const char* out : {"dance.glb", "dance.bvh"}) {
-    const std::string cmd = std::string(DANCENET_BINARY) + " generate '" + dir + "/song.wav' --out '" + dir + "/" + out + "' 2>&1";
+  for (const std::string out : {"dance.glb", "dance.bvh", "curves.glb --sampling curves"}) {
+    const std::string cmd = std::string(DANCENET_BINARY) + " generate '" + dir + "/song.wav' --out " + dir + "/" + out + " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
   // generate writes floor(seconds·30) + 1 frames at 30 fps.
@@ -278,18 +279,26 @@ TEST(ThreeConsumer, GeneratedGlbAndBvhLoadAndAgree) {
   std::vector<double> times;
   for (double t = 0; t < duration; t += 0.5) times.push_back(t);
   times.push_back(duration);
-  const ThreeView glb = three(dir + "/dance.glb", times), bvh = three(dir + "/dance.bvh", times);
+  const ThreeView glb = three(dir + "/dance.glb", times), bvh = three(dir + "/dance.bvh", times),
+                  curves = three(dir + "/curves.glb", times);
   EXPECT_NEAR(glb.duration(), duration, 1e-5);
   EXPECT_NEAR(bvh.duration(), duration, 1e-5);
-  // The two files of one dance (same song, same default seed) are the same dance in three.
+  EXPECT_NEAR(curves.duration(), duration, 1e-5);
+  // The files of one dance (same song, same default seed) are the same dance in three, at
+  // frames (the times are on the 30 fps grid): BVH, and the model's own curves (CUBICSPLINE).
   const auto& s = motion::smpl_skeleton();
   EXPECT_EQ(glb.names, s.names);
-  double err = 0;
+  EXPECT_EQ(curves.names, s.names);
+  double err = 0, curves_err = 0;
   for (size_t i = 0; i < times.size(); ++i)
-    for (int j = 0; j < s.joints(); ++j)
+    for (int j = 0; j < s.joints(); ++j) {
       err = std::max(err, (glb.position(int(i), j) - bvh.position(int(i), bvh.bone(s.names[j])) / 100).norm());
+      curves_err = std::max(curves_err, (glb.position(int(i), j) - curves.position(int(i), j)).norm());
+    }
   std::printf("[three.js] generated .glb vs .bvh: world positions within %.2e m\n", err);
+  std::printf("[three.js] generated linear vs curves .glb: world positions within %.2e m\n", curves_err);
   EXPECT_LT(err, 1e-4);
+  EXPECT_LT(curves_err, 1e-4);
 }
 
 }  // namespace
