@@ -186,6 +186,23 @@ void report(const char* what, const Errors& e) {
               e.rotation);
 }
 
+// Loads `path` in three and checks what every glTF file must give — the
+// skin's joints in skeleton order, the duration, and bone poses and skinned vertices
+// within `tol` (metres; quaternion components) of `want` at `times`. Returns three's view.
+ThreeView expect_three_plays(const std::string& path, const motion::Skeleton& s, const std::vector<double>& times,
+                             const std::vector<Pose>& want, int skin_stride, double duration, double tol) {
+  const ThreeView v = three(path, times, skin_stride);
+  EXPECT_EQ(v.names, s.names) << path;
+  EXPECT_EQ(v.parents, s.parents) << path;
+  EXPECT_NEAR(v.duration(), duration, 1e-6) << path;
+  const Errors e = compare(v, s, want, 1.0);
+  report(path.substr(path.rfind('/') + 1).c_str(), e);
+  EXPECT_LT(e.position, tol) << path;
+  EXPECT_LT(e.rotation, tol) << path;
+  EXPECT_LT(skin_error(v, s, want, path), tol) << path;
+  return v;
+}
+
 TEST(ThreeConsumer, LinearGlbAndGltfPlayTheMotion) {
   const auto m = smooth_motion(90, 30, 61, 1.2f);
   const auto& s = m.skeleton;
@@ -197,16 +214,8 @@ TEST(ThreeConsumer, LinearGlbAndGltfPlayTheMotion) {
   for (double t : times) want.push_back(motion_pose(m, t));
   for (const std::string name : {"dance.glb", "dance.gltf"}) {
     write_gltf(dir + "/" + name, m);
-    const ThreeView v = three(dir + "/" + name, times, 5);
-    EXPECT_EQ(v.names, s.names) << name;  // the skin's joints, in skeleton order
-    EXPECT_EQ(v.parents, s.parents) << name;
+    const ThreeView v = expect_three_plays(dir + "/" + name, s, times, want, 5, m.duration(), 1e-5);
     expect_skeleton(v, s, 1.0, make_body_mesh(s).bind_root.cast<double>());
-    EXPECT_NEAR(v.duration(), m.duration(), 1e-6) << name;
-    const Errors e = compare(v, s, want, 1.0);
-    report(name.c_str(), e);
-    EXPECT_LT(e.position, 1e-5) << name;
-    EXPECT_LT(e.rotation, 1e-5) << name;
-    EXPECT_LT(skin_error(v, s, want, name), 1e-5) << name;
   }
 }
 
@@ -228,15 +237,7 @@ TEST(ThreeConsumer, CurvesGlbAndGltfFollowTheHermiteTracksBetweenKeys) {
   const std::string dir = temp_dir("three_curves");
   for (const std::string name : {"dance.glb", "dance.gltf"}) {
     write_gltf(dir + "/" + name, m, opt);
-    const ThreeView v = three(dir + "/" + name, times, 9);
-    EXPECT_EQ(v.names, s.names) << name;
-    EXPECT_EQ(v.parents, s.parents) << name;
-    EXPECT_NEAR(v.duration(), 4.0, 1e-6) << name;
-    const Errors e = compare(v, s, want, 1.0);
-    report(name.c_str(), e);
-    EXPECT_LT(e.position, 1e-4) << name;
-    EXPECT_LT(e.rotation, 1e-4) << name;
-    EXPECT_LT(skin_error(v, s, want, name), 1e-4) << name;
+    expect_three_plays(dir + "/" + name, s, times, want, 9, 4.0, 1e-4);
   }
 }
 
