@@ -19,6 +19,8 @@ namespace dancenet::core {
 namespace {
 
 constexpr size_t kAlign = 64;
+
+#if DANCENET_STORAGE_CACHE
 constexpr size_t kMaxCachedBytes = size_t(1) << 30;  // beyond this, freed blocks go back to the OS
 
 struct Cache {
@@ -31,6 +33,7 @@ Cache& cache() {
   static Cache* c = new Cache;  // never destroyed: tensors may be freed during static destruction
   return *c;
 }
+#endif
 
 }  // namespace
 
