@@ -221,15 +221,14 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   // tracked beats, at the points halfway between them, and at every other beat.
   const int n = int(beats.size());
   if (n >= 8) {
-    double on_beat = 0, alternate[2] = {0, 0};
+    double alternate[2] = {0, 0};
     std::vector<float> halfway;
     for (int i = 0; i < n; ++i) {
       const float peak = peak_near(accent, beats[i]);
-      on_beat += peak;
       alternate[i % 2] += peak;
       if (i + 1 < n) halfway.push_back(peak_near(accent, (beats[i] + beats[i + 1]) / 2));
     }
-    on_beat /= n;
+    const double on_beat = (alternate[0] + alternate[1]) / n;
     const double even = alternate[0] / ((n + 1) / 2), odd = alternate[1] / (n / 2);
     // The lower quartile: strong events at only some halfway points (a syncopated snare,
     // dembow's off-beat hits) are rhythm at the tracked tempo, not skipped beats.

@@ -128,25 +128,25 @@ SynthSong make_song(const SongSpec& spec) {
     const double root = key + roots[chord_index];
     const double bass_hz = midi_hz(root - 12 + (pos % 2 ? 7 : 0));  // root, fifth on weak beats
     auto eighth = [&] { return t0 + spec.swing * beat + jitter(); };
+    const Groove groove = bar == 3 ? Groove::kBackbeat : spec.groove;  // 3/4: a waltz's bass
     if (bar == 3) {
       if (pos == 0) r.kick(t0 + jitter(), 0.9 * vel());
       else r.snare(t0 + jitter(), 0.55 * vel());
-    } else if (spec.groove == Groove::kBackbeat || spec.groove == Groove::kDrivingEighths) {
+    } else if (groove == Groove::kBackbeat || groove == Groove::kDrivingEighths) {
       if (pos == 0 || pos == 2) r.kick(t0 + jitter(), 0.9 * vel());
       if (pos == 1 || pos == 3) r.snare(t0 + jitter(), 0.8 * vel());
       if (pos == 2 && (i / bar) % 2 == 1) r.kick(eighth(), 0.6 * vel());
     } else {
       r.kick(t0 + jitter(), 0.9 * vel());
-      if (spec.groove == Groove::kFourOnFloor && pos % 2 == 1) r.snare(t0 + jitter(), 0.6 * vel());
-      if (spec.groove == Groove::kDembow)
+      if (groove == Groove::kFourOnFloor && pos % 2 == 1) r.snare(t0 + jitter(), 0.6 * vel());
+      if (groove == Groove::kDembow)
         r.snare(t0 + (pos % 2 == 0 ? 0.75 : 0.5) * beat + jitter(), 0.7 * vel());
     }
     r.hihat(t0 + jitter(), 0.6 * vel());
     r.hihat(eighth(), 0.35 * vel());
-    const double note = spec.groove == Groove::kDrivingEighths ? 0.45 * beat : 0.9 * beat;
-    if (spec.groove != Groove::kFourOnFloor || bar == 3) r.bass(t0 + jitter(), note, bass_hz, 0.35 * vel());
-    if ((spec.groove == Groove::kFourOnFloor || spec.groove == Groove::kDrivingEighths) && bar == 4)
-      r.bass(eighth(), note, bass_hz, 0.35 * vel());
+    const double note = groove == Groove::kDrivingEighths ? 0.45 * beat : 0.9 * beat;
+    if (groove != Groove::kFourOnFloor) r.bass(t0 + jitter(), note, bass_hz, 0.35 * vel());
+    if (groove == Groove::kFourOnFloor || groove == Groove::kDrivingEighths) r.bass(eighth(), note, bass_hz, 0.35 * vel());
     // Chords at each bar start.
     if (pos == 0) {
       std::vector<double> f = {midi_hz(root + 12), midi_hz(root + 12 + (minor[chord_index] ? 3 : 4)),

@@ -44,6 +44,12 @@ bool same_word(const std::string& a, const char* b) {
   return true;
 }
 
+// s without trailing whitespace.
+std::string trim_right(std::string s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  return s;
+}
+
 class Tokens {
  public:
   Tokens(const std::string& text, const std::string& path) : s_(text), path_(path) {}
@@ -64,10 +70,9 @@ class Tokens {
     while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) ++i_;
     const size_t b = i_;
     while (i_ < s_.size() && s_[i_] != '\n' && s_[i_] != '\r') ++i_;
-    size_t e = i_;
-    while (e > b && std::isspace(static_cast<unsigned char>(s_[e - 1]))) --e;
-    if (e == b) throw std::runtime_error(path_ + ": missing " + expecting);
-    return s_.substr(b, e - b);
+    std::string t = trim_right(s_.substr(b, i_ - b));
+    if (t.empty()) throw std::runtime_error(path_ + ": missing " + expecting);
+    return t;
   }
   // Keywords are matched ignoring case ("End site", "MOTION"); a keyword ending in ':' may
   // be written against its number ("Frames:120").
@@ -123,8 +128,7 @@ void parse_joint(Tokens& tok, std::vector<BvhJoint>& joints, int parent, int& ch
   j.name = tok.line("joint name");
   j.parent = parent;
   if (j.name.back() == '{') {  // "JOINT name {" on one line
-    j.name.pop_back();
-    while (!j.name.empty() && std::isspace(static_cast<unsigned char>(j.name.back()))) j.name.pop_back();
+    j.name = trim_right(j.name.substr(0, j.name.size() - 1));
     if (j.name.empty()) throw std::runtime_error(path + ": a joint without a name");
   } else {
     tok.expect("{");
