@@ -2,6 +2,8 @@
 // writing of audio files.
 #include "dancenet/audio/io.hpp"
 
+#include "dancenet/core/text.hpp"
+
 #include <sndfile.h>
 #include <unistd.h>
 #include <soxr.h>
@@ -166,8 +168,7 @@ Audio load_audio(const std::string& path, int target_rate) {
 
 void write_audio(const std::string& path, const std::vector<float>& mono, int sample_rate) {
   check_rate(path, sample_rate);
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = core::lower_extension(path);
   int format = 0;
   if (ext == ".wav") format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
   else if (ext == ".flac") format = SF_FORMAT_FLAC | SF_FORMAT_PCM_16;

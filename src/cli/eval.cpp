@@ -12,6 +12,7 @@
 // truth's. --vocabulary adds the nearest-style accuracy (eval/style.hpp) of the generated
 // dances and of the ground truth against the songs' style labels (synthetic caches).
 #include "cli/command.hpp"
+#include "dancenet/core/text.hpp"
 
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/dance.hpp"
@@ -35,8 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 
 bool is_motion_file(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = core::lower_extension(p.string());
   return ext == ".json" || ext == ".pkl" || ext == ".bvh";
 }
 

@@ -2,14 +2,13 @@
 // keys, interpolation, mesh size and asset extras; motion files (.bvh/.json/.pkl): joints,
 // frames, fps, duration, beats. Checkpoints join at integration.
 #include "cli/command.hpp"
+#include "dancenet/core/text.hpp"
 
 #include "dancenet/export/gltf.hpp"
 #include "dancenet/motion/formats.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -76,8 +75,7 @@ const Command command{
       sub.add_option("file", *file, "A .glb/.gltf, or a motion file (.bvh, .json, .pkl)")->required();
       sub.add_flag("--json", *json, "Print one JSON object");
       return [=] {
-        std::string ext = std::filesystem::path(*file).extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+        const std::string ext = core::lower_extension(*file);
         nlohmann::json j;
         if (ext == ".glb" || ext == ".gltf") {
           j = gltf_info(*file);

@@ -1,6 +1,8 @@
 // Pairing music and motion files per dataset format (see discover.hpp).
 #include "dancenet/data/discover.hpp"
 
+#include "dancenet/core/text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -45,14 +47,9 @@ std::string aistpp_music_id(const std::string& sequence_name) {
 
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 bool is_audio(const fs::path& p) {
   static const std::set<std::string> ext{".wav", ".flac", ".ogg", ".mp3"};
-  return ext.count(lower(p.extension().string())) > 0;
+  return ext.count(core::lower_extension(p.string())) > 0;
 }
 
 // Every regular file under root (relative paths, sorted, so results never depend on the
@@ -77,7 +74,7 @@ Discovery pair_by_stem(const fs::path& root, const std::string& motion_ext,
   Discovery d;
   std::set<std::string> used, names;
   for (const auto& f : files) {
-    if (lower(f.extension().string()) != motion_ext) continue;
+    if (core::lower_extension(f.string()) != motion_ext) continue;
     const std::string stem = f.stem().string();
     const std::string key = music_key ? music_key(stem) : stem;
     auto it = audio.find(key);

@@ -2,8 +2,9 @@
 // skinned, in the bind pose.
 #include "dancenet/export/body_mesh.hpp"
 
+#include "dancenet/core/text.hpp"
+
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <map>
 #include <string>
@@ -31,9 +32,7 @@ float bone_radius(const std::string& child, float length) {
 }
 
 bool is_head(const std::string& name) {
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  return lower.find("head") != std::string::npos;
+  return core::to_lower(name).find("head") != std::string::npos;
 }
 
 // Appends a triangle, wound so its geometric normal agrees with the vertex normals.

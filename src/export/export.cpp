@@ -1,10 +1,9 @@
 // export_motion: the extension picks the writer.
 #include "dancenet/export/export.hpp"
 
+#include "dancenet/core/text.hpp"
 #include "dancenet/motion/formats.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
@@ -13,8 +12,7 @@ namespace dancenet::exporter {
 const char* export_formats() { return ".glb, .gltf, .bvh, .json, .png"; }
 
 void export_motion(const std::string& path, const motion::Motion& motion, const ExportOptions& options) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = core::lower_extension(path);
   if (ext == ".glb" || ext == ".gltf") return write_gltf(path, motion, options.gltf);
   if (ext == ".bvh") return motion::write_bvh(path, motion);
   if (ext == ".json") return motion::write_motion_json(path, motion);

@@ -7,6 +7,7 @@
 #include "dancenet/export/gltf.hpp"
 
 #include "dancenet/core/atomic_file.hpp"
+#include "dancenet/core/text.hpp"
 #include "dancenet/export/body_mesh.hpp"
 #include "dancenet/motion/formats.hpp"
 
@@ -300,12 +301,6 @@ std::string uri_encode(const std::string& name) {
   return out;
 }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 }  // namespace
 
 Sampling parse_sampling(const std::string& name) {
@@ -317,7 +312,7 @@ Sampling parse_sampling(const std::string& name) {
 const char* sampling_name(Sampling sampling) { return sampling == Sampling::curves ? "curves" : "linear"; }
 
 void write_gltf(const std::string& path, const Motion& motion, const GltfOptions& options) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = core::lower_extension(path);
   if (ext != ".glb" && ext != ".gltf")
     throw std::runtime_error("cannot write '" + path + "': a glTF file name ends in .glb or .gltf");
   tinygltf::Model model = build_model(motion, options);

@@ -1,16 +1,14 @@
 // Dispatch of read_motion by file extension (and, for JSON, by content).
 #include "dancenet/motion/formats.hpp"
+#include "dancenet/core/text.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <stdexcept>
 
 namespace dancenet::motion {
 
 Motion read_motion(const std::string& path) {
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = core::lower_extension(path);
   if (ext == ".json") {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw std::runtime_error(path + ": cannot open");

@@ -4,6 +4,7 @@
 // "mixamorig:", "m_avg_"), with the side taken from a "l"/"r"/"left"/"right" prefix or a
 // "_l"/"_r" suffix. Each SMPL joint lists the stems rigs use for it, most specific first.
 #include "dancenet/motion/formats.hpp"
+#include "dancenet/core/text.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
 #include <cctype>
@@ -16,17 +17,11 @@ struct Key {
   std::string stem;
 };
 
-std::string lower(const std::string& s) {
-  std::string o;
-  for (char c : s) o.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return o;
-}
-
 bool starts(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 bool ends(const std::string& s, const std::string& p) { return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0; }
 
 Key key_of(const std::string& name) {
-  std::string n = lower(name);
+  std::string n = core::to_lower(name);
   for (const char* pre : {"cc_base_", "mixamorig:", "mixamorig_", "m_avg_", "bip01_", "bip01 "})
     if (starts(n, pre)) n = n.substr(std::string(pre).size());
   Key k;
