@@ -5,24 +5,17 @@
 // hierarchy, rest offsets, duration, world positions, local rotations and skinned vertices
 // at the times asked; these tests compare them with our own forward kinematics of the
 // motion (or of the Hermite tracks) at the same times. docs/export.md lists the tolerances.
-#include "dancenet/audio/io.hpp"
-#include "dancenet/audio/synth_song.hpp"
 #include "dancenet/export/body_mesh.hpp"
 #include "dancenet/export/gltf.hpp"
 #include "dancenet/motion/formats.hpp"
-#include "dancenet/motion/kinematics.hpp"
-#include "dancenet/motion/quaternion.hpp"
 
-#include "export/export_test_util.hpp"
+#include "export/consumer_util.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 
 namespace dancenet::exporter {
@@ -61,55 +54,18 @@ ThreeView three(const std::string& path, const std::vector<double>& times, int s
     std::snprintf(buf, sizeof buf, " %.17g", t);
     cmd += buf;
   }
-  cmd += " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot run " + cmd);
-  std::string out;
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
+  const std::string out = run_consumer(cmd, "three-sample.mjs on " + path);
   ThreeView v;
   try {
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("failed");
     v.json = nlohmann::json::parse(out);
   } catch (const std::exception&) {
-    throw std::runtime_error("three-sample.mjs gave no result for " + path + " (run tools/setup): " + out.substr(0, 2000));
+    throw std::runtime_error("three-sample.mjs gave no result for " + path + ": " + out.substr(0, 2000));
   }
   for (const auto& b : v.json["bones"]) {
     v.names.push_back(b["name"]);
     v.parents.push_back(b["parent"]);
   }
   return v;
-}
-
-// World positions and rotations of a pose, by our forward kinematics.
-struct Pose {
-  std::vector<Eigen::Vector3f> positions;
-  std::vector<Eigen::Quaternionf> world, local;
-};
-Pose pose_of(const motion::Skeleton& s, const Eigen::Vector3f& root, std::vector<Eigen::Quaternionf> local) {
-  Pose p;
-  p.local = std::move(local);
-  p.positions.resize(s.joints());
-  p.world.resize(s.joints());
-  motion::forward_kinematics_frame(s, root, p.local.data(), p.positions.data(), p.world.data());
-  return p;
-}
-
-// Frame k of the motion, or the spec's LINEAR reading between frames (lerp, short slerp).
-Pose motion_pose(const motion::Motion& m, double t) {
-  const double f = t * m.fps;
-  const int k = std::min(int(std::floor(f + 1e-9)), m.frames() - 1), k1 = std::min(k + 1, m.frames() - 1);
-  const float a = float(std::clamp(f - k, 0.0, 1.0));
-  std::vector<Eigen::Quaternionf> local(m.skeleton.joints());
-  for (int j = 0; j < m.skeleton.joints(); ++j) local[j] = motion::qslerp(m.rotation(k, j), m.rotation(k1, j), a);
-  return pose_of(m.skeleton, (1 - a) * m.root_positions[k] + a * m.root_positions[k1], local);
-}
-
-Pose track_pose(const motion::Skeleton& s, const MotionTracks& tracks, double t) {
-  std::vector<Eigen::Quaternionf> local(s.joints());
-  for (int j = 0; j < s.joints(); ++j) local[j] = track_rotation(tracks, j, t);
-  const auto& r = tracks.root_position;
-  return pose_of(s, Eigen::Vector3f(float(r[0].value(t)), float(r[1].value(t)), float(r[2].value(t))), local);
 }
 
 // The largest differences between three's view and our poses over all times and joints:
@@ -165,20 +121,13 @@ double skin_error(const ThreeView& v, const motion::Skeleton& s, const std::vect
       for (size_t k = 0; k < part["bind"].size(); ++k) {
         const int j = part["joint"][k];
         const Eigen::Vector3f bind = ThreeView::vec(part["bind"][k]).cast<float>();
-        const Eigen::Vector3f want = poses[i].world[j] * (bind - body.bind_positions[j]) + poses[i].positions[j];
+        const Eigen::Vector3f want = skinned(poses[i], body, j, bind);
         err = std::max(err, (ThreeView::vec(part["positions"][i][k]) - want.cast<double>()).norm());
         ++checked;
       }
   EXPECT_GT(checked, 100);
   std::printf("[three.js] %s: skinned vertices within %.2e m\n", what.c_str(), err);
   return err;
-}
-
-std::vector<double> frame_times(const motion::Motion& m, int step) {
-  std::vector<double> t;
-  for (int k = 0; k < m.frames(); k += step) t.push_back(k / double(m.fps));
-  t.push_back((m.frames() - 1) / double(m.fps));
-  return t;
 }
 
 void report(const char* what, const Errors& e) {
@@ -265,18 +214,7 @@ TEST(ThreeConsumer, GeneratedGlbBvhAndCurvesLoadAndAgree) {
   // The whole CLI path: `dancenet generate` with the shipped model on a short synthetic song,
   // to .glb (both samplings) and .bvh.
   const std::string dir = temp_dir("three_generate");
-  audio::SongSpec spec;
-  spec.seconds = 6;
-  spec.leading_silence = 0.3;
-  const audio::SynthSong song = audio::make_song(spec);
-  audio::write_audio(dir + "/song.wav", song.samples, song.sample_rate);
-  for (const std::string out : {"dance.glb", "dance.bvh", "curves.glb --sampling curves"}) {
-    const std::string cmd = std::string(DANCENET_BINARY) + " generate '" + dir + "/song.wav' --out " + dir + "/" + out + " 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  }
-  // generate writes floor(seconds·30) + 1 frames at 30 fps.
-  const double seconds = double(song.samples.size()) / song.sample_rate;
-  const double duration = std::floor(seconds * 30 + 1e-4) / 30;
+  const double duration = generate_dances(dir, {"dance.glb", "dance.bvh", "curves.glb --sampling curves"});
   std::vector<double> times;
   for (double t = 0; t < duration; t += 0.5) times.push_back(t);
   times.push_back(duration);

@@ -1,0 +1,117 @@
+// What the consumer tests (three.js, Blender) compare a player's numbers with: our forward
+// kinematics of a motion or of Hermite tracks at any time, read the way each player
+// interpolates between frames, the rigid skinning of our body, and running a consumer
+// process or `dancenet generate`.
+#pragma once
+
+#include "dancenet/audio/io.hpp"
+#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/export/body_mesh.hpp"
+#include "dancenet/export/hermite.hpp"
+#include "dancenet/motion/kinematics.hpp"
+#include "dancenet/motion/quaternion.hpp"
+
+#include "export/export_test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dancenet::exporter::testing {
+
+// World positions and rotations of a pose, by our forward kinematics.
+struct Pose {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Quaternionf> world, local;
+};
+inline Pose pose_of(const motion::Skeleton& s, const Eigen::Vector3f& root, std::vector<Eigen::Quaternionf> local) {
+  Pose p;
+  p.local = std::move(local);
+  p.positions.resize(s.joints());
+  p.world.resize(s.joints());
+  motion::forward_kinematics_frame(s, root, p.local.data(), p.positions.data(), p.world.data());
+  return p;
+}
+
+// How a player turns a joint between two frames' rotations: the glTF spec's (and three's,
+// and BVHLoader's) slerp, or Blender's component-wise linear F-curves, normalised when the
+// pose is evaluated (nlerp). Both take the short arc.
+enum class Between { slerp, nlerp };
+
+inline Eigen::Quaternionf interpolate(const Eigen::Quaternionf& a, Eigen::Quaternionf b, float t, Between how) {
+  if (how == Between::slerp) return motion::qslerp(a, b, t);
+  if (a.dot(b) < 0) b.coeffs() = -b.coeffs();
+  return Eigen::Quaternionf((1 - t) * a.coeffs() + t * b.coeffs()).normalized();
+}
+
+// Frame k of the motion at t = k/fps, or its reading between frames (root lerped).
+inline Pose motion_pose(const motion::Motion& m, double t, Between how = Between::slerp) {
+  const double f = t * m.fps;
+  const int k = std::min(int(std::floor(f + 1e-9)), m.frames() - 1), k1 = std::min(k + 1, m.frames() - 1);
+  const float a = float(std::clamp(f - k, 0.0, 1.0));
+  std::vector<Eigen::Quaternionf> local(m.skeleton.joints());
+  for (int j = 0; j < m.skeleton.joints(); ++j) local[j] = interpolate(m.rotation(k, j), m.rotation(k1, j), a, how);
+  return pose_of(m.skeleton, (1 - a) * m.root_positions[k] + a * m.root_positions[k1], local);
+}
+
+inline Pose track_pose(const motion::Skeleton& s, const MotionTracks& tracks, double t) {
+  std::vector<Eigen::Quaternionf> local(s.joints());
+  for (int j = 0; j < s.joints(); ++j) local[j] = track_rotation(tracks, j, t);
+  const auto& r = tracks.root_position;
+  return pose_of(s, Eigen::Vector3f(float(r[0].value(t)), float(r[1].value(t)), float(r[2].value(t))), local);
+}
+
+// Where our rigid skin puts a vertex bound (at `bind`, bind pose) to joint j in pose p:
+// it moves with its joint, world = R_j · (bind − bind position of j) + p_j.
+inline Eigen::Vector3f skinned(const Pose& p, const BodyMesh& body, int j, const Eigen::Vector3f& bind) {
+  return p.world[j] * (bind - body.bind_positions[j]) + p.positions[j];
+}
+
+// Every `step`-th frame time of the motion and the last.
+inline std::vector<double> frame_times(const motion::Motion& m, int step) {
+  std::vector<double> t;
+  for (int k = 0; k < m.frames(); k += step) t.push_back(k / double(m.fps));
+  t.push_back((m.frames() - 1) / double(m.fps));
+  return t;
+}
+
+// Runs a shell command; its exit status and its stdout + stderr. `what` names the consumer
+// in the error when the command cannot start or fails.
+inline std::string run_consumer(const std::string& cmd, const std::string& what) {
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run " + cmd);
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  const int status = pclose(pipe);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(what + " failed (run tools/setup): " + cmd + "\n" +
+                             out.substr(out.size() > 3000 ? out.size() - 3000 : 0));
+  return out;
+}
+
+// `dancenet generate` with the shipped model on a short synthetic song (6 s, seed default)
+// into dir/OUT for each of `outs` ("dance.glb", "curves.glb --sampling curves", ...).
+// Returns the dance's duration: generate writes floor(seconds·30) + 1 frames at 30 fps.
+inline double generate_dances(const std::string& dir, const std::vector<std::string>& outs) {
+  audio::SongSpec spec;
+  spec.seconds = 6;
+  spec.leading_silence = 0.3;
+  const audio::SynthSong song = audio::make_song(spec);
+  audio::write_audio(dir + "/song.wav", song.samples, song.sample_rate);
+  for (const std::string& out : outs) {
+    const std::string cmd = std::string(DANCENET_BINARY) + " generate '" + dir + "/song.wav' --out " + dir + "/" + out + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  const double seconds = double(song.samples.size()) / song.sample_rate;
+  return std::floor(seconds * 30 + 1e-4) / 30;
+}
+
+}  // namespace dancenet::exporter::testing
