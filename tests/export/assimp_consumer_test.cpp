@@ -50,6 +50,7 @@ std::map<std::string, NodeInfo> expect_tree(const nlohmann::json& a, const motio
                                             const Eigen::Vector3d& root_rest) {
   std::map<std::string, NodeInfo> nodes;
   collect(a["rootnode"], "", nodes);
+  double rest_err = 0;
   for (int j = 0; j < s.joints(); ++j) {
     const auto it = nodes.find(s.names[j]);
     EXPECT_NE(it, nodes.end()) << s.names[j];
@@ -58,8 +59,9 @@ std::map<std::string, NodeInfo> expect_tree(const nlohmann::json& a, const motio
       EXPECT_EQ(it->second.parent, s.names[s.parents[j]]) << s.names[j];
     }
     const Eigen::Vector3d want = j == 0 ? root_rest : Eigen::Vector3d(s.offsets[j].cast<double>() * unit);
-    EXPECT_LT((it->second.translation - want).norm(), 1e-5 * unit) << s.names[j];
+    rest_err = std::max(rest_err, (it->second.translation - want).norm() / unit);
   }
+  EXPECT_LT(rest_err, 1e-5) << "rest offsets, m";
   return nodes;
 }
 
@@ -106,6 +108,7 @@ std::pair<double, double> expect_keys(const nlohmann::json& a, const motion::Ske
 void expect_meshes(const nlohmann::json& a, const motion::Skeleton& s, const std::string& what) {
   const BodyMesh body = make_body_mesh(s);
   ASSERT_EQ(a["meshes"].size(), body.parts.size()) << what;
+  double offset_err = 0;
   for (size_t p = 0; p < body.parts.size(); ++p) {
     const auto& mesh = a["meshes"][p];
     EXPECT_EQ(mesh["vertices"].size(), 3 * body.parts[p].positions.size()) << what;
@@ -119,9 +122,10 @@ void expect_meshes(const nlohmann::json& a, const motion::Skeleton& s, const std
         for (int c = 0; c < 4; ++c) m(r, c) = bone["offsetmatrix"][4 * r + c].get<double>();
       Eigen::Matrix4d want = Eigen::Matrix4d::Identity();
       want.topRightCorner<3, 1>() = -body.bind_positions[j].cast<double>();
-      EXPECT_LT((m - want).cwiseAbs().maxCoeff(), 1e-5) << what << ": " << s.names[j];
+      offset_err = std::max(offset_err, (m - want).cwiseAbs().maxCoeff());
     }
   }
+  EXPECT_LT(offset_err, 1e-5) << what << ": bone offset matrices";
 }
 
 TEST(AssimpConsumer, LinearGltfAndBvhKeysAreTheMotion) {

@@ -88,14 +88,17 @@ void expect_armature(const BlenderView& v, const motion::Skeleton& s, const std:
                      double duration, const std::string& interpolation) {
   const std::string what = file_name(v.json["file"]);
   EXPECT_EQ(int(v.names.size()), s.joints()) << what;
+  double rest_err = 0;
+  std::string worst;
   for (int j = 0; j < s.joints(); ++j) {
     const int b = v.bone(s.names[j]);
     ASSERT_GE(b, 0) << what << ": no bone " << s.names[j];
     const int p = v.parents[b];
     EXPECT_EQ(p < 0 ? std::string("-") : v.names[p], s.parents[j] < 0 ? std::string("-") : s.names[s.parents[j]])
         << what << ": " << s.names[j];
-    EXPECT_LT((v.rest(b) - rest[j].cast<double>()).norm(), 1e-5) << what << ": " << s.names[j];
+    if (const double e = (v.rest(b) - rest[j].cast<double>()).norm(); e > rest_err) rest_err = e, worst = s.names[j];
   }
+  EXPECT_LT(rest_err, 1e-5) << what << ": rest head of " << worst;
   EXPECT_NEAR(v.json["keys"][0].get<double>(), 0, 1e-5) << what;
   EXPECT_NEAR(v.json["keys"][1].get<double>(), duration, 1e-5) << what;
   EXPECT_EQ(v.json["interpolation"], nlohmann::json::array({interpolation})) << what;
