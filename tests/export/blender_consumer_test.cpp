@@ -286,8 +286,11 @@ TEST(BlenderConsumer, GeneratedGlbBvhAndCurvesLoadAndAgree) {
   for (double t = 0; t < duration; t += 0.5) frames.push_back(t);
   frames.push_back(duration);
   const tinygltf::Model linear = load_gltf(dir + "/dance.glb"), curves = load_gltf(dir + "/curves.glb");
-  const std::vector<double> keys = common_key_times(curves);
+  // The curves file at its common keys, then every frame (between keys: measured only).
+  std::vector<double> keys = common_key_times(curves);
   ASSERT_GT(keys.size(), 5u);
+  const size_t common = keys.size();
+  for (int k = 0; k / 30.0 <= duration + 1e-9; ++k) keys.push_back(k / 30.0);
   const auto views = blender({{dir + "/dance.glb", frames, 13}, {dir + "/dance.bvh", frames}, {dir + "/curves.glb", keys, 13}}, dir);
   const BlenderView &glb = views[0], &bvh = views[1], &cur = views[2];
   // The linear file as the spec reads it; Blender's BVH of the same dance at the same frames.
@@ -299,11 +302,11 @@ TEST(BlenderConsumer, GeneratedGlbBvhAndCurvesLoadAndAgree) {
   expect_armature(cur, s, rest_heads(s, bind_root), duration, "BEZIER");
   expect_armature(bvh, s, rest_heads(s, Eigen::Vector3f::Zero()), duration, "LINEAR");
   const double e_glb = position_error(glb, s, want, 0, frames.size()), e_bvh = position_error(bvh, s, want, 0, frames.size());
-  const double e_curves = position_error(cur, s, want_curves, 0, keys.size());
-  const double skin = std::max(skin_error(glb, s, want, 0, frames.size()), skin_error(cur, s, want_curves, 0, keys.size()));
+  const double e_curves = position_error(cur, s, want_curves, 0, common);
+  const double skin = std::max(skin_error(glb, s, want, 0, frames.size()), skin_error(cur, s, want_curves, 0, common));
   std::printf("[blender] generated .glb %.2e m, .bvh %.2e m from the .glb's spec reading at frames; curves .glb %.2e m at its "
-              "%zu common keys; skinned vertices %.2e m\n",
-              e_glb, e_bvh, e_curves, keys.size(), skin);
+              "%zu common keys, %.2e m off its curves at frames; skinned vertices %.2e m\n",
+              e_glb, e_bvh, e_curves, common, position_error(cur, s, want_curves, common, keys.size()), skin);
   EXPECT_LT(e_glb, 1e-5);
   EXPECT_LT(e_bvh, 1e-5);
   EXPECT_LT(e_curves, 1e-5);
