@@ -104,7 +104,7 @@ def analyse(y):
 
 
 # ---- tempo and beats (Ellis 2007) --------------------------------------------------------
-def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=320.0):
+def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=205.0):
     win = int(8.0 * FPS)
     T = len(onset)
     hann = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(win) / win)
@@ -182,13 +182,13 @@ def track_at(onset, period, tightness):
 
 
 def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
-          halfway=0.3, max_doubled=205.0):
+          halfway=0.35, swing=2.5, max_bpm=205.0):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
     sd = onset.std(ddof=1) if T > 1 else 0
     if T < 4 or not sd > 1e-9 or not np.partition(onset, int(0.9 * T))[int(0.9 * T)] > min_p90:
         return 0.0, []
-    bpm, clarity = tempo(onset)
+    bpm, clarity = tempo(onset, hi_bpm=max_bpm)
     if bpm <= 0 or clarity < min_clarity:
         return 0.0, []
     b = track_at(onset / sd, 60 * FPS / bpm, tightness)
@@ -197,12 +197,21 @@ def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivi
         peaks = np.array([peak(x) for x in b])
         mid = np.sort([peak((x + y) // 2) for x, y in zip(b[:-1], b[1:])])
         even, odd = peaks[0::2].mean(), peaks[1::2].mean()
-        if 2 * bpm <= max_doubled and mid[len(mid) // 4] >= halfway * peaks.mean():
+        if 2 * bpm <= max_bpm and mid[len(mid) // 4] >= halfway * peaks.mean():
             bpm *= 2
             b = track_at(onset / sd, 60 * FPS / bpm, tightness)
         elif bpm / 2 >= 30 and min(even, odd) < subdivision * max(even, odd):
             b = b[0::2] if even >= odd else b[1::2]
             bpm /= 2
+    if len(b) >= 8:  # swing: on the swung off-beat, the beat is a third of the way on
+        peak = lambda x: accent[max(0, x - 2): x + 3].max() if x < len(accent) else 0.0
+        gap = np.diff(b)
+        on = np.mean([peak(x) for x in b[:-1]])
+        third = np.mean([peak(x + int(np.floor(g / 3 + 0.5))) for x, g in zip(b[:-1], gap)])
+        two = np.mean([peak(x + int(np.floor(2 * g / 3 + 0.5))) for x, g in zip(b[:-1], gap)])
+        if third >= swing * two and third >= 0.1 * on:
+            b = b + np.floor(np.append(gap, gap[-1]) / 3 + 0.5).astype(int)
+            b = b[b < len(accent)]
     return (bpm if len(b) else 0.0), (b * HOP / SR).tolist()
 
 

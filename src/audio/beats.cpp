@@ -1,5 +1,6 @@
 // Tempo estimation (windowed autocorrelation, log-normal prior, Ellis's duple/triple rule),
-// Ellis's dynamic-programming beat tracker, and the beat F-measure.
+// Ellis's dynamic-programming beat tracker with tempo octave and swing checks, and the beat
+// F-measure.
 #include "dancenet/audio/beats.hpp"
 
 #include <algorithm>
@@ -192,6 +193,28 @@ float peak_near(const std::vector<float>& env, int t) {
   return peak;
 }
 
+// The swing check (BeatOptions::swing_ratio): a shuffle's beat is long–short (accents at the
+// beat and two thirds of the way to the next); a tracker on the swung note sees short–long
+// (accents at its beat and a third of the way on), and the true beat is that third.
+void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio) {
+  const int n = int(beats.size());
+  if (n < 8) return;
+  double on = 0, third = 0, two_thirds = 0;
+  for (int i = 0; i + 1 < n; ++i) {
+    const double gap = beats[i + 1] - beats[i];
+    on += peak_near(accent, beats[i]);
+    third += peak_near(accent, beats[i] + int(std::lround(gap / 3)));
+    two_thirds += peak_near(accent, beats[i] + int(std::lround(2 * gap / 3)));
+  }
+  if (third < ratio * two_thirds || third < 0.1 * on) return;
+  const int T = int(accent.size());
+  for (int i = 0; i < n; ++i) {
+    const int gap = i + 1 < n ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1];
+    beats[i] += int(std::lround(gap / 3.0));
+  }
+  while (!beats.empty() && beats.back() >= T) beats.pop_back();
+}
+
 }  // namespace
 
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
@@ -234,7 +257,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
     // dembow's off-beat hits) are rhythm at the tracked tempo, not skipped beats.
     std::nth_element(halfway.begin(), halfway.begin() + halfway.size() / 4, halfway.end());
     const double halfway_low = halfway[halfway.size() / 4];
-    if (2 * bpm <= opt.max_doubled_bpm && halfway_low >= opt.halfway_ratio * on_beat) {
+    if (2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) {
       // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes)
       // are as strong as the tracked ones. Track again at twice the tempo.
       bpm *= 2;
@@ -248,6 +271,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
       bpm /= 2;
     }
   }
+  move_off_swung_offbeat(beats, accent, opt.swing_ratio);
   out.tempo_bpm = beats.empty() ? 0.0 : bpm;
   out.frames = beats;
   for (int b : beats) out.beats.push_back(frame_time(b));

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/synth_song.hpp"
@@ -154,6 +156,48 @@ TEST(BeatTracker, TempoEstimateOfAPlainPulse) {
   TempoEstimate e = estimate_tempo(onset);
   EXPECT_NEAR(e.bpm, 60.0 * kFrameRate / 21, 1.0);
   EXPECT_GT(e.clarity, 0.5);
+}
+
+// An onset envelope of `seconds` with a note at each of `times`: a peak of the given
+// height (in the envelope's dB units, ×5) decaying over four frames, as a struck note's.
+std::vector<float> pulses(const std::vector<std::pair<double, float>>& times, double seconds) {
+  std::vector<float> env(size_t(seconds * kFrameRate), 0.0f);
+  for (auto [t, height] : times)
+    for (int k = 0; k < 4; ++k) {
+      const long f = std::lround(t * kFrameRate) + k;
+      if (f >= 0 && f < long(env.size())) env[f] = std::max(env[f], 5.0f * height * (1.0f - 0.25f * k));
+    }
+  return env;
+}
+
+TEST(BeatTracker, ShuffleWithALouderSwungNoteKeepsTheBeat) {
+  // 120 BPM triplet swing: the beat at k·0.5 s, the swung note two thirds later. Where the
+  // swung note is the louder one the DP locks onto it; the swing check must move the beats
+  // back. Where the beat is louder, the beats must stay.
+  for (float beat_height : {0.2f, 1.0f}) {
+    std::vector<std::pair<double, float>> notes;
+    std::vector<double> truth;
+    for (int k = 0; k < 60; ++k) {
+      truth.push_back(k * 0.5);
+      notes.push_back({k * 0.5, beat_height});
+      notes.push_back({k * 0.5 + 1.0 / 3.0, 1.5f - beat_height});
+    }
+    const std::vector<float> env = pulses(notes, 30.0);
+    BeatTrack b = track_beats(env, {}, env);
+    EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0) << beat_height;
+    EXPECT_GE(beat_f_measure(truth, b.beats), 0.95) << "beat height " << beat_height;
+  }
+}
+
+TEST(BeatTracker, NoBeatFasterThanTheTempoCeiling) {
+  // Even pulses at 240 BPM (straight eighths of 120 BPM): reported at 120, every other pulse.
+  std::vector<std::pair<double, float>> notes;
+  for (int k = 0; k < 120; ++k) notes.push_back({k * 0.25, 1.0f});
+  const std::vector<float> env = pulses(notes, 30.0);
+  BeatTrack b = track_beats(env, {}, env);
+  EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
+  EXPECT_LE(b.tempo_bpm, BeatOptions{}.tempo.max_bpm);
+  for (size_t i = 1; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i] - b.beats[i - 1], 0.5, 0.03);
 }
 
 }  // namespace

@@ -14,7 +14,9 @@ namespace dancenet::audio {
 struct TempoOptions {
   double prior_bpm = 120.0;    // centre of the log-normal tempo prior
   double prior_octaves = 1.0;  // its standard deviation, in octaves
-  double min_bpm = 30.0, max_bpm = 320.0;
+  // The fastest beat reported: above ~205 BPM dancers (and annotators) step at half time, and
+  // what the envelope shows that fast is a subdivision (swung or straight eighths).
+  double min_bpm = 30.0, max_bpm = 205.0;
   double window_s = 8.0;       // local autocorrelation window (librosa's ac_size)
 };
 
@@ -42,11 +44,15 @@ struct BeatOptions {
   // the tempo.
   double subdivision_ratio = 0.35;
   // Accent halfway between the tracked beats (its lower quartile over the song) at least
-  // this fraction of the mean accent on them means fast music was tracked at half tempo (the snare backbeats and bass notes fall
-  // between the tracked beats): the beats are tracked again at twice the tempo, when that
-  // stays at or below max_doubled_bpm.
+  // this fraction of the mean accent on them means fast music was tracked at half tempo (the
+  // snare backbeats and bass notes fall between the tracked beats): the beats are tracked
+  // again at twice the tempo, when that stays at or below tempo.max_bpm.
   double halfway_ratio = 0.35;
-  double max_doubled_bpm = 205.0;
+  // Swing phase: in swung music the long note of each long–short pair starts on the beat, so
+  // accents a third of the way after the tracked beats at least this many times those two
+  // thirds of the way (and at least a tenth of the accent on them) mean the tracker sits on the
+  // swung off-beat: every beat moves a third of its interval later.
+  double swing_ratio = 2.5;
 };
 
 struct BeatTrack {
@@ -61,7 +67,8 @@ struct BeatTrack {
 // backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
 // below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
 // checks may track again at twice the tempo (BeatOptions::halfway_ratio) or keep every
-// other beat at half the tempo (BeatOptions::subdivision_ratio). A silent or beatless
+// other beat at half the tempo (BeatOptions::subdivision_ratio), and the swing check may move
+// the beats off the swung off-beat (BeatOptions::swing_ratio). A silent or beatless
 // envelope gives no beats and tempo 0.
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat

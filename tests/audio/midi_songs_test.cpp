@@ -1,0 +1,71 @@
+// The beat tracker on real compositions with exactly known beats: the 31 MIDI pieces of
+// Debian's openttd-openmsx, rendered with a General MIDI soundfont by tools/midi_songs.py,
+// their beats from each file's own tempo map. Unlike make_song's, these are arrangements
+// people wrote (shuffles, stride piano, marches, 3/4 and 5/4), so they test the tempo octave
+// and phase choices on music the tests were not built around. Figures are in docs/audio.md.
+#include "dancenet/audio/beats.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "audio/test_signals.hpp"
+#include "dancenet/audio/features.hpp"
+
+namespace dancenet::audio {
+namespace {
+
+// The other metrical levels a tapper might choose: twice the tempo, half of it (either
+// phase), and the off-beats.
+std::vector<std::vector<double>> other_levels(const std::vector<double>& beats) {
+  std::vector<double> twice, half0, half1, off;
+  for (size_t i = 0; i < beats.size(); ++i) {
+    (i % 2 ? half1 : half0).push_back(beats[i]);
+    twice.push_back(beats[i]);
+    if (i + 1 < beats.size()) {
+      const double mid = 0.5 * (beats[i] + beats[i + 1]);
+      twice.push_back(mid);
+      off.push_back(mid);
+    }
+  }
+  return {twice, half0, half1, off};
+}
+
+TEST(MidiSongs, BeatsOfRenderedCompositions) {
+  TempDir dir;
+  const std::string cmd = "/usr/bin/python3 " DANCENET_SOURCE_DIR "/tools/midi_songs.py " + dir.path();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " failed (run tools/setup)";
+  std::vector<std::filesystem::path> songs;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    if (e.path().extension() == ".json") songs.push_back(e.path());
+  std::sort(songs.begin(), songs.end());
+  ASSERT_GE(songs.size(), 30u);
+
+  double sum_notated = 0, sum_any = 0;
+  for (const auto& meta : songs) {
+    std::ifstream in(meta);
+    const auto truth = nlohmann::json::parse(in)["beats"].get<std::vector<double>>();
+    std::filesystem::path wav = meta;
+    const BeatTrack b = track_beats(analyze_file(wav.replace_extension(".wav").string()));
+    const double notated = beat_f_measure(truth, b.beats);
+    double any = notated;
+    for (const auto& level : other_levels(truth)) any = std::max(any, beat_f_measure(level, b.beats));
+    sum_notated += notated, sum_any += any;
+    std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f\n", meta.stem().c_str(), b.tempo_bpm, notated, any);
+  }
+  const double n = double(songs.size());
+  std::printf("mean F %.3f, any level %.3f over %zu pieces\n", sum_notated / n, sum_any / n, songs.size());
+  // Before the tempo ceiling and the swing check: 0.654 and 0.782.
+  EXPECT_GE(sum_notated / n, 0.72);
+  EXPECT_GE(sum_any / n, 0.82);
+}
+
+}  // namespace
+}  // namespace dancenet::audio
