@@ -169,11 +169,9 @@ TEST(AssimpConsumer, CurvesGlbKeepsTheKeys) {
   // compared one by one with the file's own (the tests' reader). assjson prints 6
   // significant digits: key times in ms to ~5e-6 s.
   const auto& s = motion::smpl_skeleton();
-  const auto tracks = random_tracks(s.joints(), 8, 0.5, 72);
-  const auto m = sample_tracks(tracks, 30, 8 * 0.5);
-  GltfOptions opt;
-  opt.sampling = Sampling::curves;
-  opt.tracks = &tracks;
+  const CurvesDance dance(8, 0.5, 72);
+  const auto& m = dance.motion;
+  const GltfOptions& opt = dance.options;
   const std::string path = temp_dir("assimp_curves") + "/dance.glb";
   write_gltf(path, m, opt);
   const nlohmann::json a = assimp(path);

@@ -239,11 +239,10 @@ TEST(BlenderConsumer, CurvesGlbAndGltfHoldTheKeys) {
   // are: at the times where every channel has one (the beats), checked tightly; between
   // keys the distance to the dance the tracks describe is only measured.
   const auto& s = motion::smpl_skeleton();
-  const auto tracks = random_tracks(s.joints(), 8, 0.5, 62);
-  const auto m = sample_tracks(tracks, 30, 8 * 0.5);
-  GltfOptions opt;
-  opt.sampling = Sampling::curves;
-  opt.tracks = &tracks;
+  const CurvesDance dance(8, 0.5, 62);
+  const auto& tracks = dance.tracks;
+  const auto& m = dance.motion;
+  const GltfOptions& opt = dance.options;
   const std::string dir = temp_dir("blender_curves");
   write_gltf(dir + "/dance.glb", m, opt);
   write_gltf(dir + "/dance.gltf", m, opt);

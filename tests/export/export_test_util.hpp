@@ -2,6 +2,7 @@
 // skeleton, sampling tracks into frames, and a temporary folder.
 #pragma once
 
+#include "dancenet/export/gltf.hpp"
 #include "dancenet/export/hermite.hpp"
 #include "dancenet/motion/motion.hpp"
 #include "dancenet/motion/quaternion.hpp"
@@ -82,6 +83,23 @@ inline motion::Motion sample_tracks(const MotionTracks& tracks, float fps, doubl
   }
   return m;
 }
+
+// A random dance of Hermite tracks (`intervals` beats of `beat` s, SMPL's joints), sampled at
+// `fps`, with the options that write it as CUBICSPLINE curves. Neither copied nor moved:
+// options.tracks points at tracks.
+struct CurvesDance {
+  CurvesDance(int intervals, double beat, unsigned seed, float fps = 30)
+      : tracks(random_tracks(motion::smpl_skeleton().joints(), intervals, beat, seed)),
+        motion(sample_tracks(tracks, fps, intervals * beat)) {
+    options.sampling = Sampling::curves;
+    options.tracks = &tracks;
+  }
+  CurvesDance(const CurvesDance&) = delete;
+  CurvesDance& operator=(const CurvesDance&) = delete;
+  MotionTracks tracks;
+  motion::Motion motion;
+  GltfOptions options;
+};
 
 // This process's scratch folder, removed when the test program ends.
 inline std::filesystem::path scratch_root() {

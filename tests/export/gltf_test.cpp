@@ -200,12 +200,10 @@ TEST(GltfExport, SkinnedBodyIsAtTheSceneRootWithUnitWeightsAndOutwardNormals) {
 }
 
 TEST(GltfExport, CurvesCarryTheHermiteTracksExactly) {
-  const int J = motion::smpl_skeleton().joints();
-  const auto tracks = random_tracks(J, 6, 0.45, 7);
-  const auto m = sample_tracks(tracks, 30, 6 * 0.45);
-  GltfOptions opt;
-  opt.sampling = Sampling::curves;
-  opt.tracks = &tracks;
+  const CurvesDance dance(6, 0.45, 7);
+  const auto& tracks = dance.tracks;
+  const auto& m = dance.motion;
+  const GltfOptions& opt = dance.options;
   const std::string path = temp_dir("curves") + "/dance.gltf";
   write_gltf(path, m, opt);
   const auto g = load_gltf(path);

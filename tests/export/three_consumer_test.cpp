@@ -173,11 +173,10 @@ TEST(ThreeConsumer, CurvesGlbAndGltfFollowTheHermiteTracksBetweenKeys) {
   // normalises the quaternions; between keys that is where a wrong tangent convention or a
   // mis-ordered quaternion would show, so the times step irregularly, off the frame grid.
   const auto& s = motion::smpl_skeleton();
-  const auto tracks = random_tracks(s.joints(), 8, 0.5, 62);
-  const auto m = sample_tracks(tracks, 30, 8 * 0.5);
-  GltfOptions opt;
-  opt.sampling = Sampling::curves;
-  opt.tracks = &tracks;
+  const CurvesDance dance(8, 0.5, 62);
+  const auto& tracks = dance.tracks;
+  const auto& m = dance.motion;
+  const GltfOptions& opt = dance.options;
   std::vector<double> times;
   for (double t = 0.0123; t < 4.0; t += 0.0517) times.push_back(t);
   times.push_back(4.0);

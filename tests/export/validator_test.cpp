@@ -51,12 +51,9 @@ TEST(GltfValidator, LinearGlbAndGltfHaveNoErrorsOrWarnings) {
 }
 
 TEST(GltfValidator, CurvesGlbAndGltfHaveNoErrorsOrWarnings) {
-  const int J = motion::smpl_skeleton().joints();
-  const auto tracks = random_tracks(J, 8, 0.5, 22);
-  const auto m = sample_tracks(tracks, 60, 8 * 0.5);
-  GltfOptions opt;
-  opt.sampling = Sampling::curves;
-  opt.tracks = &tracks;
+  const CurvesDance dance(8, 0.5, 22, 60);
+  const auto& m = dance.motion;
+  const GltfOptions& opt = dance.options;
   const std::string dir = temp_dir("validator_curves");
   write_gltf(dir + "/dance.glb", m, opt);
   write_gltf(dir + "/dance.gltf", m, opt);
