@@ -225,7 +225,14 @@ Motion read_bvh(const std::string& path) {
                              " channels do not fit in the file");
   std::vector<float> data(T * C);
   for (size_t i = 0; i < data.size(); ++i) data[i] = tok.number("frame data");
-  if (!tok.done()) throw std::runtime_error(path + ": more frame data than the " + std::to_string(T) + " frames declared");
+  // Whole frames after the declared count are an exporter's off-by-one (assimp's test file
+  // Boxing_Toes.bvh declares 3069 frames and holds 3070): the declared frames are kept, as
+  // the header is what every reader agrees on. A partial frame is corruption.
+  size_t extra = 0;
+  for (; !tok.done(); ++extra) tok.number("frame data");
+  if (C == 0 ? extra > 0 : extra % C != 0)
+    throw std::runtime_error(path + ": more frame data than the " + std::to_string(T) +
+                             " frames declared, and not whole frames (" + std::to_string(extra) + " extra values)");
 
   // Position channels: replace or add (one decision per file, see formats.hpp).
   double d_replace = 0, d_add = 0;

@@ -104,6 +104,7 @@ TEST(Bvh, ReadsTheVariantsExportersWrite) {
                   "\t\tEnd site\r\n\t\t{\r\n\t\t\tOFFSET 10 0 0\r\n\t\t}\r\n\t}\r\n}\r\n"
                   "Motion\r\nFrames:2\r\nFrame Time:\t0.0333333\r\n";
   for (char c : frames) v += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  v += "9 9 9 9 9 9 9 9 9\r\n";  // a whole frame past the declared two (an exporter's off-by-one)
   const Motion m = read_bvh(write_text("variants.bvh", v));
   ASSERT_EQ(m.skeleton.joints(), 2);
   EXPECT_EQ(m.skeleton.names[0], "Bip01 Pelvis");
