@@ -126,6 +126,7 @@ TEST(Bvh, PositionChannelsReplaceWhenTheyMatchTheOffsets) {
 }
 
 struct Clip {
+  std::string dir;
   const char* file;
   int frames, joints;
   float fps, min_pelvis_cm, max_pelvis_cm;
@@ -133,14 +134,21 @@ struct Clip {
 
 TEST(Bvh, EveryRealDanceClipLoadsAndReexports) {
   // Figures from ../shared/data/mocap/README.md; joint counts exclude bandai's folded root.
-  const Clip clips[] = {{"cmu_threejs_pirouette.bvh", 592, 43, 120, 60, 100},
-                        {"cmu05_04_iclone.bvh", 600, 100, 60, 80, 125},
-                        {"cmu05_07_iclone.bvh", 596, 100, 60, 80, 125},
-                        {"cmu05_12_iclone.bvh", 677, 100, 60, 80, 125},
-                        {"bandai1_dance-short_normal_001.bvh", 1901, 21, 30, 30, 116}};
+  // Then the BVH files of Debian's assimp-testmodels (tools/setup --tests installs it): two
+  // CMU takes in the units of their conversion (pelvis ~20 "cm"), and a 100 fps boxing take
+  // whose header declares one frame fewer than it holds.
+  const std::string shared = std::string(DANCENET_SHARED_DIR) + "/data/mocap/", assimp = "/usr/share/assimp/models/BVH/";
+  const Clip clips[] = {{shared, "cmu_threejs_pirouette.bvh", 592, 43, 120, 60, 100},
+                        {shared, "cmu05_04_iclone.bvh", 600, 100, 60, 80, 125},
+                        {shared, "cmu05_07_iclone.bvh", 596, 100, 60, 80, 125},
+                        {shared, "cmu05_12_iclone.bvh", 677, 100, 60, 80, 125},
+                        {shared, "bandai1_dance-short_normal_001.bvh", 1901, 21, 30, 30, 116},
+                        {assimp, "01_01.bvh", 2752, 31, 120, 14, 23},
+                        {assimp, "01_03.bvh", 4511, 31, 120, 16, 31},
+                        {assimp, "Boxing_Toes.bvh", 3069, 21, 100, 7, 94}};
   for (const Clip& c : clips) {
     SCOPED_TRACE(c.file);
-    const std::string path = std::string(DANCENET_SHARED_DIR) + "/data/mocap/" + c.file;
+    const std::string path = c.dir + c.file;
     const Motion m = read_motion(path);
     EXPECT_EQ(m.frames(), c.frames);
     EXPECT_EQ(m.skeleton.joints(), c.joints);
