@@ -1,6 +1,6 @@
 // One FK-IK block of the kinematic convolution network: a root→leaves pass then a
 // leaves→root pass, a depth level at a time (each level is a contiguous joint range), one
-// per-joint GEMM each, with the LeakyReLU applied in place.
+// per-joint linear layer each (joint_linear's kernels, LeakyReLU in the GEMM's epilogue).
 #include "dancenet/model/kernels.hpp"
 
 #include "eigen_maps.hpp"
@@ -41,22 +41,9 @@ KinematicTree KinematicTree::from_parents(const std::vector<int>& parents) {
 
 namespace {
 
-void act_inplace(float* y, long n, float slope) {
-  for (long i = 0; i < n; ++i) y[i] = y[i] > 0 ? y[i] : slope * y[i];
-}
-
 // da = gy ⊙ act'(y), with act' read from the activation's output y.
 void act_grad(const float* y, const float* gy, float* da, long n, float slope) {
   for (long i = 0; i < n; ++i) da[i] = y[i] > 0 ? gy[i] : slope * gy[i];
-}
-
-// y = act(x · Wᵀ + b) for one joint.
-void linear_act(const float* x, const float* w, const float* b, float* y, int rows, int D,
-                float slope) {
-  MatMap Y(y, rows, D);
-  Y.rowwise() = CVecMap(b, D);
-  Y.noalias() += CMatMap(x, rows, D) * CMatMap(w, D, D).transpose();
-  act_inplace(y, long(rows) * D, slope);
 }
 
 }  // namespace
@@ -66,20 +53,21 @@ void fkik_forward(const FkIkShape& s, const float* x, const float* w, const floa
   const KinematicTree& tree = *s.tree;
   const int N = s.rows, D = s.dim;
   const long m = long(N) * D, dd = long(D) * D;
+  const JointLinearShape one{1, N, D, D, false};  // one joint's linear layer
   for (auto [a, e] : tree.levels)
     for (int j = a; j < e; ++j) {
       const int p = tree.parents[j];
       MatMap Z(z + j * m, N, D);
       Z = CMatMap(x + j * m, N, D);
       if (p >= 0) Z += CMatMap(h + p * m, N, D);
-      linear_act(z + j * m, w + j * dd, b + long(j) * D, h + j * m, N, D, s.slope);
+      joint_linear_forward(one, z + j * m, w + j * dd, b + long(j) * D, h + j * m, s.slope);
     }
   for (auto it = tree.levels.rbegin(); it != tree.levels.rend(); ++it)
     for (int j = it->first; j < it->second; ++j) {
       MatMap U(u + j * m, N, D);
       U = CMatMap(h + j * m, N, D);
       for (int ch : tree.children[j]) U += CMatMap(g + ch * m, N, D);
-      linear_act(u + j * m, v + j * dd, c + long(j) * D, g + j * m, N, D, s.slope);
+      joint_linear_forward(one, u + j * m, v + j * dd, c + long(j) * D, g + j * m, s.slope);
     }
 }
 
@@ -97,30 +85,31 @@ void fkik_backward(const FkIkShape& s, const float* w, const float* v, const flo
                da_t = core::Tensor::empty({m}), du_t = core::Tensor::empty({m});
   float *dg = dg_t.data(), *dh = dh_t.data();
   std::copy_n(gg, J * m, dg);
-  MatMap DA(da_t.data(), N, D);
+  float *da = da_t.data(), *du = du_t.data();
+  // Each step is one joint's linear-layer backward: the layer's input gradient is written
+  // (overwrite), its weight and bias gradients accumulate over the blocks of the network.
+  const JointLinearShape one{1, N, D, D, false};
+  const Overwrite input_only{true, false, false};
   // IK backward, root → leaves: a joint's gradient is complete once its parent is done.
   for (auto [a, e] : tree.levels)
     for (int j = a; j < e; ++j) {
-      act_grad(g + j * m, dg + j * m, da_t.data(), m, s.slope);
-      if (gv) MatMap(gv + j * dd, D, D).noalias() += DA.transpose() * CMatMap(u + j * m, N, D);
-      if (gc) VecMap(gc + long(j) * D, D) += DA.colwise().sum();
-      MatMap DH(dh + j * m, N, D);
-      DH.noalias() = DA * CMatMap(v + j * dd, D, D);
-      for (int ch : tree.children[j]) MatMap(dg + ch * m, N, D) += DH;
+      act_grad(g + j * m, dg + j * m, da, m, s.slope);
+      joint_linear_backward(one, u + j * m, v + j * dd, da, dh + j * m, gv ? gv + j * dd : nullptr,
+                            gc ? gc + long(j) * D : nullptr, input_only);
+      for (int ch : tree.children[j]) MatMap(dg + ch * m, N, D) += CMatMap(dh + j * m, N, D);
     }
   // FK backward, leaves → root.
   for (auto it = tree.levels.rbegin(); it != tree.levels.rend(); ++it)
     for (int j = it->first; j < it->second; ++j) {
-      act_grad(h + j * m, dh + j * m, da_t.data(), m, s.slope);
-      if (gw) MatMap(gw + j * dd, D, D).noalias() += DA.transpose() * CMatMap(z + j * m, N, D);
-      if (gb) VecMap(gb + long(j) * D, D) += DA.colwise().sum();
+      act_grad(h + j * m, dh + j * m, da, m, s.slope);
       // The joint's input gradient, computed straight into gx when gx is fresh.
       const bool direct = gx && overwrite_gx;
-      MatMap DX(direct ? gx + j * m : du_t.data(), N, D);
-      DX.noalias() = DA * CMatMap(w + j * dd, D, D);
-      if (gx && !direct) MatMap(gx + j * m, N, D) += DX;
+      float* dx = direct ? gx + j * m : du;
+      joint_linear_backward(one, z + j * m, w + j * dd, da, dx, gw ? gw + j * dd : nullptr,
+                            gb ? gb + long(j) * D : nullptr, input_only);
+      if (gx && !direct) MatMap(gx + j * m, N, D) += CMatMap(dx, N, D);
       const int p = tree.parents[j];
-      if (p >= 0) MatMap(dh + p * m, N, D) += DX;
+      if (p >= 0) MatMap(dh + p * m, N, D) += CMatMap(dx, N, D);
     }
 }
 

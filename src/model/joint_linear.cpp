@@ -1,23 +1,21 @@
-// Per-joint linear layers as one GEMM per joint (Eigen), bias folded into the output.
+// Per-joint linear layers, one small_gemm per joint (bias and activation in its epilogue).
 #include "dancenet/model/kernels.hpp"
 
 #include "eigen_maps.hpp"
+#include "small_gemm.hpp"
 
 namespace dancenet::model::kernels {
 
 void joint_linear_forward(const JointLinearShape& s, const float* x, const float* w,
-                          const float* b, float* y) {
+                          const float* b, float* y, std::optional<float> slope) {
   const long xs = s.shared_input ? 0 : long(s.rows) * s.in;
+  // small_gemm streams the rows of B = Wᵀ: one joint's weight transposed at a time.
+  RowMat wt(s.in, s.out);
   for (int j = 0; j < s.joints; ++j) {
-    CMatMap X(x + j * xs, s.rows, s.in);
-    CMatMap W(w + long(j) * s.out * s.in, s.out, s.in);
-    MatMap Y(y + long(j) * s.rows * s.out, s.rows, s.out);
-    if (b) {
-      Y.rowwise() = CVecMap(b + long(j) * s.out, s.out);
-      Y.noalias() += X * W.transpose();
-    } else {
-      Y.noalias() = X * W.transpose();
-    }
+    wt = CMatMap(w + long(j) * s.out * s.in, s.out, s.in).transpose();
+    small_gemm({.m = s.rows, .k = s.in, .n = s.out, .a = x + j * xs, .a_row = s.in, .a_col = 1, .b = wt.data(),
+                .ldb = s.out, .c = y + long(j) * s.rows * s.out, .ldc = s.out, .accumulate = false,
+                .bias = b ? b + long(j) * s.out : nullptr, .slope = slope ? &*slope : nullptr});
   }
 }
 
@@ -25,14 +23,15 @@ void joint_linear_backward(const JointLinearShape& s, const float* x, const floa
                            const float* gy, float* gx, float* gw, float* gb, Overwrite overwrite) {
   const long xs = s.shared_input ? 0 : long(s.rows) * s.in;
   for (int j = 0; j < s.joints; ++j) {
-    CMatMap GY(gy + long(j) * s.rows * s.out, s.rows, s.out);
+    const float* gyj = gy + long(j) * s.rows * s.out;
     if (gx)  // a shared input's gradient is overwritten by joint 0 only, then summed into
-      store(MatMap(gx + j * xs, s.rows, s.in), GY * CMatMap(w + long(j) * s.out * s.in, s.out, s.in),
-            overwrite.x && (j == 0 || !s.shared_input));
-    if (gw)
-      store(MatMap(gw + long(j) * s.out * s.in, s.out, s.in), GY.transpose() * CMatMap(x + j * xs, s.rows, s.in),
-            overwrite.w);
-    if (gb) store(VecMap(gb + long(j) * s.out, s.out), GY.colwise().sum(), overwrite.b);
+      small_gemm({.m = s.rows, .k = s.out, .n = s.in, .a = gyj, .a_row = s.out, .a_col = 1,
+                  .b = w + long(j) * s.out * s.in, .ldb = s.in, .c = gx + j * xs, .ldc = s.in,
+                  .accumulate = !(overwrite.x && (j == 0 || !s.shared_input))});
+    if (gw)  // gyᵀ·x: A = gyᵀ is gy read with swapped strides
+      small_gemm({.m = s.out, .k = s.rows, .n = s.in, .a = gyj, .a_row = 1, .a_col = s.out, .b = x + j * xs,
+                  .ldb = s.in, .c = gw + long(j) * s.out * s.in, .ldc = s.in, .accumulate = !overwrite.w});
+    if (gb) store(VecMap(gb + long(j) * s.out, s.out), CMatMap(gyj, s.rows, s.out).colwise().sum(), overwrite.b);
   }
 }
 

@@ -80,13 +80,8 @@ Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b, std::optional<f
   out_shape.back() = w.dim(0);
   kernels::JointLinearShape s{1, int(x.numel() / w.dim(1)), int(w.dim(1)), int(w.dim(0)), false};
   Tensor y = Tensor::empty(out_shape);
-  kernels::joint_linear_forward(s, x.data(), w.data(), b.data(), y.data());
+  kernels::joint_linear_forward(s, x.data(), w.data(), b.data(), y.data(), slope);
   const int64_t n = y.numel();
-  if (slope) {
-    float* p = y.data();
-    const float a = *slope;
-    for (int64_t i = 0; i < n; ++i) p[i] = p[i] > 0 ? p[i] : a * p[i];
-  }
   if (!any_grad({&x, &w, &b})) return y;
   return core::record(y, slope ? "linear_act" : "linear", {x, w, b},
                       [s, slope, n, x = x.detach(), w = w.detach(), y = y.detach()](const Tensor& gy, std::vector<Tensor>& g) {

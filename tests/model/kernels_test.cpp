@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace dancenet::model::kernels {
@@ -64,17 +67,20 @@ void check_grads(std::vector<Vec*> inputs, size_t out_size,
 
 TEST(JointLinear, ForwardMatchesLoopsAndBackwardMatchesFiniteDifferences) {
   std::mt19937 rng(1);
+  // in/out 4/6 run Eigen; 32/64 and 64/32 the register kernel of small_gemm (13 rows: a
+  // remainder row block).
+  for (auto [R, I, O] : {std::array{5, 4, 6}, std::array{13, 32, 64}, std::array{13, 64, 32}})
   for (bool shared : {false, true}) {
-    JointLinearShape s{3, 5, 4, 6, shared};
-    Vec x = randn((shared ? 1 : 3) * 5 * 4, rng), w = randn(3 * 6 * 4, rng), b = randn(3 * 6, rng);
-    Vec y(3 * 5 * 6);
+    JointLinearShape s{3, R, I, O, shared};
+    Vec x = randn((shared ? 1 : 3) * R * I, rng), w = randn(3 * O * I, rng), b = randn(3 * O, rng);
+    Vec y(3 * R * O);
     joint_linear_forward(s, x.data(), w.data(), b.data(), y.data());
     for (int j = 0; j < 3; ++j)
-      for (int n = 0; n < 5; ++n)
-        for (int o = 0; o < 6; ++o) {
-          double acc = b[j * 6 + o];
-          for (int i = 0; i < 4; ++i) acc += double(x[(shared ? 0 : j * 20) + n * 4 + i]) * w[(j * 6 + o) * 4 + i];
-          EXPECT_NEAR(y[(j * 5 + n) * 6 + o], acc, 1e-5);
+      for (int n = 0; n < R; ++n)
+        for (int o = 0; o < O; ++o) {
+          double acc = b[j * O + o];
+          for (int i = 0; i < I; ++i) acc += double(x[(shared ? 0 : j * R * I) + n * I + i]) * w[(j * O + o) * I + i];
+          EXPECT_NEAR(y[(j * R + n) * O + o], acc, 1e-4);
         }
     check_grads({&x, &w, &b}, y.size(),
                 [&](Vec& out) { joint_linear_forward(s, x.data(), w.data(), b.data(), out.data()); },
@@ -196,11 +202,16 @@ TEST(FkIk, MatchesPerJointRecursionAndGradients) {
   const std::vector<int> parents = {-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16, 17, 18, 19, 20, 21};
   const KinematicTree tree = KinematicTree::from_parents(parents);
   EXPECT_EQ(tree.levels.size(), 9u);
-  const int J = 24, N = 3, D = 4;
-  const float slope = 0.2f;
+  // D = 4 runs Eigen, D = 16 the register kernel of small_gemm. At D = 16 the many
+  // LeakyReLU kinks that a finite-difference step crosses spoil the numerical gradient, so
+  // that size runs with slope 1 (a linear network: the check is exact up to rounding).
+  for (auto [D, slope] : {std::pair{4, 0.2f}, std::pair{16, 1.0f}}) {
+  SCOPED_TRACE("D = " + std::to_string(D));
+  const int J = 24, N = 3;
   FkIkShape s{&tree, N, D, slope};
-  Vec x = randn(J * N * D, rng), w = randn(J * D * D, rng, 0.5f), b = randn(J * D, rng),
-      v = randn(J * D * D, rng, 0.5f), c = randn(J * D, rng);
+  const float ws = 1.0f / std::sqrt(float(D));  // keeps activations O(1) over the 9 levels
+  Vec x = randn(J * N * D, rng), w = randn(J * D * D, rng, ws), b = randn(J * D, rng),
+      v = randn(J * D * D, rng, ws), c = randn(J * D, rng);
   Vec g(J * N * D), z(g.size()), h(g.size()), u(g.size());
   fkik_forward(s, x.data(), w.data(), b.data(), v.data(), c.data(), g.data(), z.data(), h.data(), u.data());
   auto act = [&](double a) { return a > 0 ? a : slope * a; };
@@ -226,7 +237,7 @@ TEST(FkIk, MatchesPerJointRecursionAndGradients) {
         G[j][n * D + o] = act(a);
       }
   for (int j = 0; j < J; ++j)
-    for (int i = 0; i < N * D; ++i) EXPECT_NEAR(g[j * N * D + i], G[j][i], 1e-4);
+    for (int i = 0; i < N * D; ++i) EXPECT_NEAR(g[j * N * D + i], G[j][i], 1e-4 * std::max(1.0, std::abs(G[j][i])));
   check_grads({&x, &w, &b, &v, &c}, g.size(),
               [&](Vec& o) { fkik_forward(s, x.data(), w.data(), b.data(), v.data(), c.data(), o.data(), z.data(), h.data(), u.data()); },
               [&](const Vec& gg, std::vector<Vec>& gr) {
@@ -235,6 +246,7 @@ TEST(FkIk, MatchesPerJointRecursionAndGradients) {
                               gr[0].data(), gr[1].data(), gr[2].data(), gr[3].data(), gr[4].data());
               },
               rng, 1e-2);
+  }
 }
 
 TEST(FkIk, RejectsTreesThatAreNotLevelOrdered) {

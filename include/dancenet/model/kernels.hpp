@@ -10,6 +10,7 @@
 // ../shared/reference/README.md). The autograd wrappers live in ops.hpp.
 #pragma once
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -23,13 +24,14 @@ struct Overwrite {
 
 // ---- per-joint linear: y[j] = x[j] · W[j]ᵀ + b[j] -----------------------------------
 // x [J, rows, in] (or [rows, in] shared by all joints when shared_input), W [J, out, in],
-// b [J, out] (may be null), y [J, rows, out]. J = 1 is an ordinary linear layer.
+// b [J, out] (may be null), y [J, rows, out]. J = 1 is an ordinary linear layer. With a
+// slope, y = LeakyReLU(x·Wᵀ + b), applied as the output is written.
 struct JointLinearShape {
   int joints = 1, rows = 0, in = 0, out = 0;
   bool shared_input = false;
 };
 void joint_linear_forward(const JointLinearShape& s, const float* x, const float* w,
-                          const float* b, float* y);
+                          const float* b, float* y, std::optional<float> slope = std::nullopt);
 // gx += gy·W (summed over joints when shared), gw += gyᵀ·x, gb += Σ_rows gy.
 void joint_linear_backward(const JointLinearShape& s, const float* x, const float* w,
                            const float* gy, float* gx, float* gw, float* gb,
