@@ -91,12 +91,29 @@ void eigen_gemm(const SmallGemm& g) {
 
 void small_gemm(const SmallGemm& g) {
   if (g.m == 0 || g.n == 0) return;
-  switch (g.n % kPacket == 0 ? g.n / kPacket : 0) {
-    case 1: return columns<1>(g);
-    case 2: return columns<2>(g);
-    case 3: return columns<3>(g);
-    case 4: return columns<4>(g);
-    default: return eigen_gemm(g);
+  // Column chunks of up to four packets (B's chunk stays in L1/L2 while the row blocks
+  // stream past it), then the columns short of a packet through Eigen.
+  SmallGemm part = g;
+  int c0 = 0;
+  auto shift_to = [&](int c) {
+    part.b = g.b + c;
+    part.c = g.c + c;
+    part.bias = g.bias ? g.bias + c : nullptr;
+  };
+  for (int packets; (packets = std::min(4, (g.n - c0) / kPacket)) > 0; c0 += packets * kPacket) {
+    shift_to(c0);
+    part.n = packets * kPacket;
+    switch (packets) {
+      case 4: columns<4>(part); break;
+      case 3: columns<3>(part); break;
+      case 2: columns<2>(part); break;
+      default: columns<1>(part); break;
+    }
+  }
+  if (c0 < g.n) {
+    shift_to(c0);
+    part.n = g.n - c0;
+    eigen_gemm(part);
   }
 }
 

@@ -1,5 +1,5 @@
-// small_gemm (src/model/small_gemm.hpp) against a double-precision loop, over the widths
-// that run the register kernel (one to four packets) and those that fall back to Eigen,
+// small_gemm (src/model/small_gemm.hpp) against a double-precision loop, over widths that
+// run the register kernel (one to four packets, several chunks) and those with an Eigen tail,
 // row counts with and without a remainder block, Aᵀ views, accumulation, bias and LeakyReLU.
 #include "model/small_gemm.hpp"
 
@@ -21,7 +21,7 @@ TEST(SmallGemm, MatchesLoopsForEveryWidthAndMode) {
     return v;
   };
   int cases = 0;
-  for (int n : {7, 16, 32, 48, 64, 80})
+  for (int n : {7, 16, 32, 48, 64, 80, 136, 168})
     for (int m : {1, 5, 13, 32})
       for (int k : {3, 32})
         for (int mode = 0; mode < 4; ++mode)  // 0 plain, 1 bias, 2 bias + LeakyReLU, 3 accumulate
@@ -51,7 +51,7 @@ TEST(SmallGemm, MatchesLoopsForEveryWidthAndMode) {
               }
             ++cases;
           }
-  EXPECT_EQ(cases, 6 * 4 * 2 * 4 * 2);
+  EXPECT_EQ(cases, 8 * 4 * 2 * 4 * 2);
 }
 
 }  // namespace
