@@ -1,4 +1,5 @@
-// Per-joint linear layers, one small_gemm per joint (bias and activation in its epilogue).
+// Per-joint linear layers, one small_gemm per joint (bias and activation in its epilogue),
+// or Eigen for a handful of rows.
 #include "dancenet/model/kernels.hpp"
 
 #include "eigen_maps.hpp"
@@ -6,8 +7,35 @@
 
 namespace dancenet::model::kernels {
 
+namespace {
+
+// Below this many rows (generation runs one step: B rows per joint) transposing a joint's
+// weight for small_gemm would cost as much as the product; Eigen multiplies by Wᵀ in place.
+constexpr int kMinRowsForKernel = 16;
+
+void forward_few_rows(const JointLinearShape& s, const float* x, const float* w, const float* b, float* y,
+                      std::optional<float> slope) {
+  const long xs = s.shared_input ? 0 : long(s.rows) * s.in;
+  for (int j = 0; j < s.joints; ++j) {
+    MatMap Y(y + long(j) * s.rows * s.out, s.rows, s.out);
+    if (b)
+      Y.rowwise() = CVecMap(b + long(j) * s.out, s.out);
+    else
+      Y.setZero();
+    Y.noalias() += CMatMap(x + j * xs, s.rows, s.in) * CMatMap(w + long(j) * s.out * s.in, s.out, s.in).transpose();
+  }
+  if (slope) {
+    float* p = y;
+    const float a = *slope;
+    for (long i = 0, n = long(s.joints) * s.rows * s.out; i < n; ++i) p[i] = p[i] > 0 ? p[i] : a * p[i];
+  }
+}
+
+}  // namespace
+
 void joint_linear_forward(const JointLinearShape& s, const float* x, const float* w,
                           const float* b, float* y, std::optional<float> slope) {
+  if (s.rows < kMinRowsForKernel) return forward_few_rows(s, x, w, b, y, slope);
   const long xs = s.shared_input ? 0 : long(s.rows) * s.in;
   // small_gemm streams the rows of B = Wᵀ: one joint's weight transposed at a time.
   RowMat wt(s.in, s.out);

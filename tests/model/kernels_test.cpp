@@ -67,9 +67,9 @@ void check_grads(std::vector<Vec*> inputs, size_t out_size,
 
 TEST(JointLinear, ForwardMatchesLoopsAndBackwardMatchesFiniteDifferences) {
   std::mt19937 rng(1);
-  // in/out 4/6 run Eigen; 32/64 and 64/32 the register kernel of small_gemm (13 rows: a
-  // remainder row block).
-  for (auto [R, I, O] : {std::array{5, 4, 6}, std::array{13, 32, 64}, std::array{13, 64, 32}})
+  // 5 rows run Eigen (few rows); 21 rows of 32/64 and 64/32 the register kernel of
+  // small_gemm, with remainder row blocks.
+  for (auto [R, I, O] : {std::array{5, 4, 6}, std::array{21, 32, 64}, std::array{21, 64, 32}})
   for (bool shared : {false, true}) {
     JointLinearShape s{3, R, I, O, shared};
     Vec x = randn((shared ? 1 : 3) * R * I, rng), w = randn(3 * O * I, rng), b = randn(3 * O, rng);
@@ -207,7 +207,7 @@ TEST(FkIk, MatchesPerJointRecursionAndGradients) {
   // that size runs with slope 1 (a linear network: the check is exact up to rounding).
   for (auto [D, slope] : {std::pair{4, 0.2f}, std::pair{16, 1.0f}}) {
   SCOPED_TRACE("D = " + std::to_string(D));
-  const int J = 24, N = 3;
+  const int J = 24, N = D == 4 ? 3 : 17;  // 17 rows: enough for the kernel's forward path
   FkIkShape s{&tree, N, D, slope};
   const float ws = 1.0f / std::sqrt(float(D));  // keeps activations O(1) over the 9 levels
   Vec x = randn(J * N * D, rng), w = randn(J * D * D, rng, ws), b = randn(J * D, rng),
