@@ -192,8 +192,9 @@ def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivi
     if bpm <= 0 or clarity < min_clarity:
         return 0.0, []
     b = track_at(onset / sd, 60 * FPS / bpm, tightness)
+    # The accent's peak within ±2 frames of frame x (0 past the end), as peak_near in C++.
+    peak = lambda x: accent[max(0, x - 2): x + 3].max() if x < len(accent) else 0.0
     if len(b) >= 8:
-        peak = lambda x: accent[max(0, x - 2): x + 3].max()
         peaks = np.array([peak(x) for x in b])
         mid = np.sort([peak((x + y) // 2) for x, y in zip(b[:-1], b[1:])])
         even, odd = peaks[0::2].mean(), peaks[1::2].mean()
@@ -204,7 +205,6 @@ def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivi
             b = b[0::2] if even >= odd else b[1::2]
             bpm /= 2
     if len(b) >= 8:  # swing: on the swung off-beat, the beat is a third of the way on
-        peak = lambda x: accent[max(0, x - 2): x + 3].max() if x < len(accent) else 0.0
         gap = np.diff(b)
         on = np.mean([peak(x) for x in b[:-1]])
         third = np.mean([peak(x + int(np.floor(g / 3 + 0.5))) for x, g in zip(b[:-1], gap)])

@@ -7,7 +7,6 @@
 #include "kernels.hpp"
 
 #include <cmath>
-#include <cstring>
 
 namespace dancenet::core {
 namespace {
@@ -55,16 +54,16 @@ Tensor binary(const Tensor& a, const Tensor& b, const char* name, F f, DA da, DB
     float* gb = grads[1].defined() ? grads[1].data() : nullptr;
     // Fresh gradients (FirstGrad::take_fresh) are written directly on the equal-shape path,
     // the residual adds of the networks; the broadcasting paths accumulate into zeros.
-    const bool fa = take_fresh(grads[0]), fb = take_fresh(grads[1]);
     if (bc.same) {
+      const bool fa = take_fresh(grads[0]), fb = take_fresh(grads[1]);
       parallel_chunks(bc.numel, [&](int64_t s, int64_t e) {
         if (ga) put_range(ga, s, e, fa, [&](int64_t i) { return pg[i] * da(pa[i], pb[i], py[i]); });
         if (gb) put_range(gb, s, e, fb, [&](int64_t i) { return pg[i] * db(pa[i], pb[i], py[i]); });
       });
       return;
     }
-    if (fa) std::memset(ga, 0, sizeof(float) * grads[0].numel());
-    if (fb) std::memset(gb, 0, sizeof(float) * grads[1].numel());
+    zero_if_fresh(grads[0]);
+    zero_if_fresh(grads[1]);
     if (bc.a_period || bc.b_period) {
       // The full-shape operand's gradient in parallel; the periodic one's summed over rows
       // serially (fixed order).

@@ -4,6 +4,7 @@
 #include "dancenet/model/kernels.hpp"
 
 #include "eigen_maps.hpp"
+#include "leaky_relu.hpp"
 
 #include "dancenet/core/tensor.hpp"
 
@@ -38,15 +39,6 @@ KinematicTree KinematicTree::from_parents(const std::vector<int>& parents) {
   if (parents.empty()) throw std::runtime_error("kinematic tree: no joints");
   return t;
 }
-
-namespace {
-
-// da = gy ⊙ act'(y), with act' read from the activation's output y.
-void act_grad(const float* y, const float* gy, float* da, long n, float slope) {
-  for (long i = 0; i < n; ++i) da[i] = y[i] > 0 ? gy[i] : slope * gy[i];
-}
-
-}  // namespace
 
 void fkik_forward(const FkIkShape& s, const float* x, const float* w, const float* b,
                   const float* v, const float* c, float* g, float* z, float* h, float* u) {
@@ -93,7 +85,7 @@ void fkik_backward(const FkIkShape& s, const float* w, const float* v, const flo
   // IK backward, root → leaves: a joint's gradient is complete once its parent is done.
   for (auto [a, e] : tree.levels)
     for (int j = a; j < e; ++j) {
-      act_grad(g + j * m, dg + j * m, da, m, s.slope);
+      leaky_relu_backward(g + j * m, dg + j * m, da, m, s.slope);
       joint_linear_backward(one, u + j * m, v + j * dd, da, dh + j * m, gv ? gv + j * dd : nullptr,
                             gc ? gc + long(j) * D : nullptr, input_only);
       for (int ch : tree.children[j]) MatMap(dg + ch * m, N, D) += CMatMap(dh + j * m, N, D);
@@ -101,7 +93,7 @@ void fkik_backward(const FkIkShape& s, const float* w, const float* v, const flo
   // FK backward, leaves → root.
   for (auto it = tree.levels.rbegin(); it != tree.levels.rend(); ++it)
     for (int j = it->first; j < it->second; ++j) {
-      act_grad(h + j * m, dh + j * m, da, m, s.slope);
+      leaky_relu_backward(h + j * m, dh + j * m, da, m, s.slope);
       // The joint's input gradient, computed straight into gx when gx is fresh.
       const bool direct = gx && overwrite_gx;
       float* dx = direct ? gx + j * m : du;

@@ -3,6 +3,7 @@
 #include "dancenet/model/kernels.hpp"
 
 #include "eigen_maps.hpp"
+#include "leaky_relu.hpp"
 #include "small_gemm.hpp"
 
 namespace dancenet::model::kernels {
@@ -24,11 +25,7 @@ void forward_few_rows(const JointLinearShape& s, const float* x, const float* w,
       Y.setZero();
     Y.noalias() += CMatMap(x + j * xs, s.rows, s.in) * CMatMap(w + long(j) * s.out * s.in, s.out, s.in).transpose();
   }
-  if (slope) {
-    float* p = y;
-    const float a = *slope;
-    for (long i = 0, n = long(s.joints) * s.rows * s.out; i < n; ++i) p[i] = p[i] > 0 ? p[i] : a * p[i];
-  }
+  if (slope) leaky_relu_inplace(y, long(s.joints) * s.rows * s.out, *slope);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // backward lambda that keeps only the buffers its kernel needs.
 #include "dancenet/model/ops.hpp"
 
+#include "leaky_relu.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -89,11 +91,8 @@ Tensor linear(const Tensor& x, const Tensor& w, const Tensor& b, std::optional<f
                         Buffer da;
                         if (slope) {  // through the activation, read from its output (slope ≥ 0)
                           da = buffer(size_t(n));
-                          const float a = *slope;
-                          const float* out = y.data();
-                          float* d = da.data();
-                          for (int64_t i = 0; i < n; ++i) d[i] = out[i] > 0 ? grad[i] : a * grad[i];
-                          grad = d;
+                          kernels::leaky_relu_backward(y.data(), grad, da.data(), n, *slope);
+                          grad = da.data();
                         }
                         kernels::joint_linear_backward(s, x.data(), w.data(), grad, grad_ptr(g, 0), grad_ptr(g, 1),
                                                        grad_ptr(g, 2), take_fresh3(g));

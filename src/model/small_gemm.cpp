@@ -3,6 +3,7 @@
 #include "small_gemm.hpp"
 
 #include "eigen_maps.hpp"
+#include "leaky_relu.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -78,13 +79,8 @@ void eigen_gemm(const SmallGemm& g) {
     C.noalias() += Eigen::Map<const ColMat, 0, Eigen::OuterStride<>>(g.a, g.m, g.k, Eigen::OuterStride<>(g.a_col)) * B;
   else
     throw std::logic_error("small_gemm: A has neither unit row nor unit column stride");
-  if (g.slope) {  // row by row over raw floats, so that the select vectorises (no branches)
-    const float s = *g.slope;
-    for (int i = 0; i < g.m; ++i) {
-      float* r = g.c + long(i) * g.ldc;
-      for (int j = 0; j < g.n; ++j) r[j] = r[j] > 0 ? r[j] : s * r[j];
-    }
-  }
+  if (g.slope)  // row by row: C's rows are ldc apart
+    for (int i = 0; i < g.m; ++i) leaky_relu_inplace(g.c + long(i) * g.ldc, g.n, *g.slope);
 }
 
 }  // namespace

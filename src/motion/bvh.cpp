@@ -1,6 +1,7 @@
 // BVH reader and writer (Biovision hierarchy + motion). The reader takes any skeleton;
 // see formats.hpp for how it treats position channels.
 #include "dancenet/core/atomic_file.hpp"
+#include "dancenet/core/text.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/quaternion.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -36,13 +37,8 @@ struct BvhJoint {
   }
 };
 
-bool same_word(const std::string& a, const char* b) {
-  const size_t n = std::strlen(b);
-  if (a.size() != n) return false;
-  for (size_t k = 0; k < n; ++k)
-    if (std::tolower(static_cast<unsigned char>(a[k])) != std::tolower(static_cast<unsigned char>(b[k]))) return false;
-  return true;
-}
+// Keywords and channel names match ignoring case ("End site", "XPOSITION").
+bool same_word(const std::string& a, const char* b) { return core::to_lower(a) == core::to_lower(b); }
 
 // s without trailing whitespace.
 std::string trim_right(std::string s) {

@@ -59,8 +59,10 @@ class Machine {
         case 'U': push_text(Value::kBytes, u8()); break;
         case 'B': push_text(Value::kBytes, le(4)); break;
         case 'C': push_text(Value::kBytes, u8()); break;
-        case 0x8e: push_text(Value::kBytes, le(8)); break;
-        case 0x96: push_text(Value::kBytes, le(8)); break;  // BYTEARRAY8 (protocol 5 numpy data)
+        case 0x8e:  // BINBYTES8
+        case 0x96:  // BYTEARRAY8 (protocol 5 numpy data)
+          push_text(Value::kBytes, le(8));
+          break;
         case 0x97: case 0x98: fail("out-of-band buffers (pickled with a buffer_callback) are not in the file");
         case 'q': memo_[u8()] = top(); break;
         case 'r': memo_[le(4)] = top(); break;
