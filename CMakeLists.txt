@@ -52,15 +52,17 @@ find_package(ZLIB REQUIRED)            # PNG previews
 set(DANCENET_EXTERNAL_core   Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::KISSFFT)
 set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
+set(DANCENET_EXTERNAL_synth  Eigen3::Eigen OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_data   OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB)
 
 # Module → the project modules it uses (a module uses only those above it in DESIGN.md).
-set(DANCENET_MODULES core audio motion model data train eval export)
+set(DANCENET_MODULES core audio motion model data synth train eval export)
 set(DANCENET_MODULE_DEPS_audio  core)
 set(DANCENET_MODULE_DEPS_motion core)
 set(DANCENET_MODULE_DEPS_model  core motion)
 set(DANCENET_MODULE_DEPS_data   core audio motion model)
+set(DANCENET_MODULE_DEPS_synth  core audio motion data)
 set(DANCENET_MODULE_DEPS_train  core audio motion model data)
 set(DANCENET_MODULE_DEPS_eval   core audio motion model data)
 set(DANCENET_MODULE_DEPS_export core motion)

@@ -215,7 +215,7 @@ std::vector<float> onset_strength(const Matrix& log_mel, int bands) {
   const int T = int(log_mel.rows());
   // Lag 1 plus one frame of centring delay. librosa delays n_fft/(2·hop) = 2 frames; on
   // drum onsets that puts the envelope's peaks (and so the beats) 27 ms late, one frame
-  // puts them within 5 ms (measured on synth_song drums, see docs/audio.md).
+  // puts them within 5 ms (measured on synth::make_song drums, see docs/audio.md).
   constexpr int kDelay = 2;
   std::vector<float> o(T, 0.0f);
   for (int t = kDelay; t < T; ++t) {

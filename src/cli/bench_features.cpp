@@ -15,7 +15,7 @@
 #include "cli/bench.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 
 namespace dancenet::cli {
 namespace {
@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 // Writes `copies` back-to-back copies of a stereo version of `song` (slightly different
 // left/right mixes) as 16-bit WAV.
-void write_stereo_wav(const std::string& path, const audio::SynthSong& song, int copies) {
+void write_stereo_wav(const std::string& path, const synth::GrooveSong& song, int copies) {
   SF_INFO info{};
   info.samplerate = song.sample_rate;
   info.channels = 2;
@@ -59,22 +59,22 @@ const BenchKind kind{
         fs::path d;
         ~Cleanup() { fs::remove_all(d); }
       } cleanup{dir};
-      audio::SongSpec spec;
+      synth::SongSpec spec;
       spec.bpm = 124;
       spec.seconds = 180;
       spec.sample_rate = 44100;
       // The hour first, as a separate process: a 3-minute song at 22050 Hz written 20 times.
       const std::string hour = (dir / "hour.wav").string();
       {
-        audio::SongSpec mono = spec;
+        synth::SongSpec mono = spec;
         mono.sample_rate = audio::kSampleRate;
-        write_stereo_wav(hour, audio::make_song(mono), 20);
+        write_stereo_wav(hour, synth::make_song(mono), 20);
       }
       const auto child = run_child({"beats", hour, "--out", (dir / "hour-beats.txt").string()});
       const double hour_mb = child ? child->peak_rss_mb : -1, hour_s = child ? child->seconds : -1;
       fs::remove(hour);
 
-      audio::SynthSong song = audio::make_song(spec);
+      synth::GrooveSong song = synth::make_song(spec);
       const std::string wav = (dir / "song.wav").string();
       write_stereo_wav(wav, song, 1);
       audio::BeatTrack bt;

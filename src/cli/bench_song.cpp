@@ -8,7 +8,7 @@
 #include "cli/generate.hpp"
 
 #include "dancenet/audio/io.hpp"
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 
 #include <unistd.h>
 
@@ -21,10 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string write_song(const fs::path& dir, double seconds) {
-  audio::SongSpec spec;
+  synth::SongSpec spec;
   spec.bpm = 120;
   spec.seconds = seconds;
-  const audio::SynthSong song = audio::make_song(spec);
+  const synth::GrooveSong song = synth::make_song(spec);
   const std::string path = (dir / ("song-" + std::to_string(int(seconds)) + "s.wav")).string();
   audio::write_audio(path, song.samples, song.sample_rate);
   return path;

@@ -3,7 +3,7 @@
 #include "cli/bench.hpp"
 #include "cli/command.hpp"
 
-#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/synth/dataset.hpp"
 
 #include <unistd.h>
 
@@ -19,7 +19,7 @@ const Command command{
     "synth", "Write a synthetic music+dance dataset (six styles, true beats, PhantomDance JSON)", kSynth,
     [](CLI::App& sub) -> Runner {
       auto out = std::make_shared<std::string>();
-      auto o = std::make_shared<data::SynthOptions>();
+      auto o = std::make_shared<synth::SynthOptions>();
       sub.add_option("--out", *out, "Output folder (created; existing files are replaced)")->required();
       sub.add_option("--songs", o->songs, "Number of songs (styles take turns)")->capture_default_str();
       sub.add_option("--seconds", o->seconds, "Length of each song in seconds")->capture_default_str();
@@ -28,7 +28,7 @@ const Command command{
       return [=] {
         const bool tty = isatty(fileno(stderr));
         const auto t0 = std::chrono::steady_clock::now();
-        data::write_synth_dataset(*out, *o, [&](int done, int total) {
+        synth::write_synth_dataset(*out, *o, [&](int done, int total) {
           if (tty) std::fprintf(stderr, "\rsynth: %d/%d songs", done, total);
         });
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -43,11 +43,11 @@ const Command command{
 // style in turn, and what that means for the default 100-song dataset on this machine's
 // threads (file writing not included; `dancenet synth` reports the whole run's time).
 const BenchKind bench{"synth", "Synthesise one 30 s song of each style in memory", [](const BenchOptions& opt) {
-  data::SynthOptions o;
+  synth::SynthOptions o;
   BenchResult r;
   r.cpp_ms = time_median_ms(opt.repeats, [&] {
-    for (int i = 0; i < data::kStyleCount; ++i) (void)data::make_synth_song(o, i);
-  }) / data::kStyleCount;
+    for (int i = 0; i < synth::kStyleCount; ++i) (void)synth::make_synth_song(o, i);
+  }) / synth::kStyleCount;
   r.details = {{"ms_per_song", r.cpp_ms}, {"threads", omp_get_max_threads()},
                {"projected_100_songs_s", 100 * r.cpp_ms / 1000.0 / omp_get_max_threads()}};
   return r;

@@ -11,10 +11,13 @@
 #include <utility>
 
 #include "dancenet/audio/features.hpp"
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 
 namespace dancenet::audio {
 namespace {
+
+using synth::Groove;
+using synth::SongSpec;
 
 TEST(BeatFMeasure, MatchesTheDefinition) {
   std::vector<double> ref;
@@ -47,7 +50,7 @@ struct Case {
 
 // Renders the song, tracks its beats and scores them against the true ones.
 double score(const SongSpec& s, double* tempo = nullptr) {
-  SynthSong song = make_song(s);
+  synth::GrooveSong song = synth::make_song(s);
   BeatTrack b = track_beats(analyze(song.samples));
   if (tempo) *tempo = b.tempo_bpm;
   return beat_f_measure(song.beats, b.beats);
@@ -123,7 +126,7 @@ TEST(BeatTracker, FourOnTheFloorAndDrivingEighthsAtDanceTempi) {
 }
 
 TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
-  SynthSong song = make_song({.bpm = 128, .seconds = 20, .leading_silence = 7.3});
+  synth::GrooveSong song = synth::make_song({.bpm = 128, .seconds = 20, .leading_silence = 7.3});
   BeatTrack b = track_beats(analyze(song.samples));
   ASSERT_FALSE(b.beats.empty());
   EXPECT_NEAR(b.beats.front(), 7.3, 0.07);  // nothing is placed in the silence

@@ -12,10 +12,13 @@
 #include "audio/test_signals.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/io.hpp"
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 
 namespace dancenet::audio {
 namespace {
+
+using synth::Groove;
+using synth::SongSpec;
 
 struct CliRun {
   int status;
@@ -41,7 +44,7 @@ TEST(Cli, BeatsPrintsOneTimePerLineAndJson) {
   spec.bpm = 110;
   spec.seconds = 15;
   spec.sample_rate = 44100;
-  SynthSong song = make_song(spec);
+  synth::GrooveSong song = synth::make_song(spec);
   std::string wav = dir.file("song.wav");
   write_audio(wav, song.samples, 44100);
 
@@ -93,7 +96,7 @@ TEST(Cli, FeaturesWritesFrameBeatAndIntervalFeatures) {
   SongSpec spec;
   spec.bpm = 96;
   spec.seconds = 12;
-  SynthSong song = make_song(spec);
+  synth::GrooveSong song = synth::make_song(spec);
   std::string wav = dir.file("song.ogg");
   write_audio(wav, song.samples, kSampleRate);
   std::string out = dir.file("f.json");

@@ -4,7 +4,7 @@
 #include "dancenet/audio/io.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/prepare.hpp"
-#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/synth/dataset.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/pose.hpp"
@@ -26,11 +26,11 @@ const std::string& synth_root() {
   static const std::string root = [] {
     const fs::path dir = fs::temp_directory_path() / ("dancenet_prepare_test_" + std::to_string(::getpid()));
     fs::remove_all(dir);
-    SynthOptions o;
+    synth::SynthOptions o;
     o.songs = 3;
     o.seconds = 14;
     o.seed = 11;
-    write_synth_dataset((dir / "synth").string(), o);
+    synth::write_synth_dataset((dir / "synth").string(), o);
     return (dir / "synth").string();
   }();
   return root;

@@ -3,7 +3,7 @@
 // the `dancenet generate` command's files and errors.
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 #include "dancenet/data/dance.hpp"
 #include "dancenet/export/gltf.hpp"
 #include "dancenet/model/checkpoint.hpp"
@@ -37,10 +37,10 @@ const Fixture& fixture() {
     Fixture x;
     x.dir = fs::temp_directory_path() / ("dancenet_e2e_" + std::to_string(::getpid()));
     fs::create_directories(x.dir);
-    audio::SongSpec spec;
+    synth::SongSpec spec;
     spec.seconds = 12;
     spec.leading_silence = 0.4;
-    const audio::SynthSong s = audio::make_song(spec);
+    const synth::GrooveSong s = synth::make_song(spec);
     x.song = x.dir / "song.wav";
     audio::write_audio(x.song.string(), s.samples, s.sample_rate);
     const auto cfg = model::ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json");

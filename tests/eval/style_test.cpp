@@ -1,6 +1,6 @@
 // The nearest-style check: distances, key poses at beats, the nearest style, the
 // vocabulary reader's errors, and the synthetic vocabulary recognising its own dances.
-#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/synth/dataset.hpp"
 #include "dancenet/eval/from_motion.hpp"
 #include "dancenet/eval/style.hpp"
 #include "eval/test_motions.hpp"
@@ -92,18 +92,18 @@ TEST(Style, TheSyntheticVocabularyRecognisesTheSyntheticDances) {
   // poses at the true beats) come out nearest their own style's vocabulary.
   const std::string dir = ::testing::TempDir() + "/style_synth";
   std::filesystem::remove_all(dir);
-  data::SynthOptions o;
+  synth::SynthOptions o;
   o.songs = 12;
   o.seconds = 10;
   o.seed = 3;
-  data::write_synth_dataset(dir, o);
+  synth::write_synth_dataset(dir, o);
   const StyleVocabulary v = read_style_vocabulary(dir + "/vocabulary.json");
   EXPECT_EQ(v.styles.size(), 6u);
   for (int i = 0; i < o.songs; ++i) {
-    const data::SynthSong song = data::make_synth_song(o, i);
+    const synth::SynthSong song = synth::make_synth_song(o, i);
     Sequence s = sequence_from_motion(song.dance.motion, song.id);
     s.beats = song.plan.beats;
-    EXPECT_EQ(nearest_style(key_poses_at_beats(s), v), data::style_name(song.plan.style)) << song.id;
+    EXPECT_EQ(nearest_style(key_poses_at_beats(s), v), synth::style_name(song.plan.style)) << song.id;
   }
 }
 

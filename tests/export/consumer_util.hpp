@@ -5,7 +5,7 @@
 #pragma once
 
 #include "dancenet/audio/io.hpp"
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 #include "dancenet/export/body_mesh.hpp"
 #include "dancenet/export/hermite.hpp"
 #include "dancenet/motion/kinematics.hpp"
@@ -101,10 +101,10 @@ inline std::string run_consumer(const std::string& cmd, const std::string& what)
 // into dir/OUT for each of `outs` ("dance.glb", "curves.glb --sampling curves", ...).
 // Returns the dance's duration: generate writes floor(seconds·30) + 1 frames at 30 fps.
 inline double generate_dances(const std::string& dir, const std::vector<std::string>& outs) {
-  audio::SongSpec spec;
+  synth::SongSpec spec;
   spec.seconds = 6;
   spec.leading_silence = 0.3;
-  const audio::SynthSong song = audio::make_song(spec);
+  const synth::GrooveSong song = synth::make_song(spec);
   audio::write_audio(dir + "/song.wav", song.samples, song.sample_rate);
   for (const std::string& out : outs) {
     const std::string cmd = std::string(DANCENET_BINARY) + " generate '" + dir + "/song.wav' --out " + dir + "/" + out + " 2>&1";

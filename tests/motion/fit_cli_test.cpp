@@ -1,7 +1,7 @@
 // `dancenet fit` end to end: JSON fields (DESIGN.md), methods ordered by error, --beats
 // files, and one-line failures.
 #include "dancenet/audio/io.hpp"
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/skeleton.hpp"
 #include "test_util.hpp"
@@ -63,9 +63,9 @@ TEST(FitCli, MusicBeatsBecomeTheKeys) {
   // A 120 BPM synthetic song: its tracked beats, 0.5 s apart, split a 6 s motion into
   // intervals of 15 frames.
   const std::string dir = testing::temp_dir();
-  audio::SongSpec spec;
+  synth::SongSpec spec;
   spec.seconds = 6.5;
-  const audio::SynthSong song = audio::make_song(spec);
+  const synth::GrooveSong song = synth::make_song(spec);
   audio::write_audio(dir + "/song.wav", song.samples, song.sample_rate);
   write_bvh(dir + "/dance.bvh", testing::smooth_motion(smpl_skeleton(), 181, 30, 23));
   std::string out;

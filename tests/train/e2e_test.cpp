@@ -2,7 +2,7 @@
 // both stages for a few dozen steps; the reconstruction loss must fall, and the command
 // line must produce the run folder and resume it.
 #include "dancenet/data/prepare.hpp"
-#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/synth/dataset.hpp"
 #include "dancenet/model/config.hpp"
 #include "dancenet/train/loop.hpp"
 #include "dancenet/train/metrics.hpp"
@@ -26,11 +26,11 @@ namespace fs = std::filesystem;
 const std::string& tiny_cache() {
   static const std::string path = [] {
     const std::string dir = testing::temp_dir("e2e");
-    data::SynthOptions so;
+    synth::SynthOptions so;
     so.songs = 4;
     so.seconds = 12;
     so.seed = 5;
-    data::write_synth_dataset(dir + "/synth", so);
+    synth::write_synth_dataset(dir + "/synth", so);
     data::PrepareOptions po;
     po.format = data::Format::kSynth;
     po.root = dir + "/synth";

@@ -1,7 +1,7 @@
 // Tests of the written synthetic dataset: byte-identical for a seed, every file loads back
 // through the audio and motion readers and matches what was synthesised, bad options and
 // bad folders give one clear error, and the `dancenet synth` command works.
-#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/synth/dataset.hpp"
 
 #include "dancenet/audio/io.hpp"
 #include "dancenet/motion/formats.hpp"
@@ -15,7 +15,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 namespace fs = std::filesystem;
@@ -156,4 +156,4 @@ TEST(SynthCommand, WritesTheDatasetAndRejectsBadArguments) {
 }
 
 }  // namespace
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

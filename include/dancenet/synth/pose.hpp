@@ -16,7 +16,7 @@
 
 #include <array>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 inline constexpr int kSmplJoints = 24;
 inline constexpr int kRootX = 3 * kSmplJoints;      // channel: root offset to the left, metres
@@ -50,4 +50,4 @@ Eigen::Quaternionf joint_rotation(const PoseChannels& pose, int joint);
 // root's lateral offset negated.
 PoseChannels mirror_pose(const PoseChannels& pose);
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

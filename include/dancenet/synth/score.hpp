@@ -7,13 +7,13 @@
 // grid, so the written beat times are the ground truth a beat tracker should find.
 #pragma once
 
-#include "dancenet/data/synth_random.hpp"
-#include "dancenet/data/synth_style.hpp"
+#include "dancenet/synth/random.hpp"
+#include "dancenet/synth/style.hpp"
 
 #include <string>
 #include <vector>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 struct Section {
   std::string name;  // "intro", "verse", "chorus", "break" or "outro"
@@ -50,4 +50,4 @@ SongPlan make_song_plan(Style style, double seconds, SynthRng& rng);
 // MIDI pitch of scale step `step` (0 = tonic, 7 = octave up) in the plan's key.
 int scale_pitch(const SongPlan& plan, int step);
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -1,7 +1,7 @@
 // Tests of the synthetic dance: joint limits, floor contact, mirror symmetry, the grammar
 // (strong downbeats, repeated choruses), motion beats on music beats, and that styles
 // are told apart by their pose statistics.
-#include "dancenet/data/synth_dance.hpp"
+#include "dancenet/synth/dance.hpp"
 
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -15,7 +15,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 Dance dance_for(Style style, uint64_t seed, double seconds = 30, SongPlan* plan_out = nullptr) {
@@ -284,4 +284,4 @@ TEST(SynthDance, HitsOvershootTheirKeyPose) {
 }
 
 }  // namespace
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

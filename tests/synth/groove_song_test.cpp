@@ -1,25 +1,25 @@
 // The synthetic song's ground truth: its beat grid (constant and ramping tempo), grooves
 // that differ in sound but share the grid, and refused specs.
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-namespace dancenet::audio {
+namespace dancenet::synth {
 namespace {
 
-TEST(SynthSong, BeatGridFollowsTheTempoAndItsRamp) {
+TEST(GrooveSong, BeatGridFollowsTheTempoAndItsRamp) {
   SongSpec s{.bpm = 100, .seconds = 12, .leading_silence = 1.5};
-  SynthSong constant = make_song(s);
+  GrooveSong constant = make_song(s);
   ASSERT_EQ(constant.beats.size(), 20u);  // 12 s at 0.6 s per beat
   EXPECT_DOUBLE_EQ(constant.beats[0], 1.5);
   EXPECT_DOUBLE_EQ(constant.beats[19], 1.5 + 19 * 0.6);
   EXPECT_EQ(constant.samples.size(), size_t(std::ceil(13.5 * 22050)));
 
   s.end_bpm = 150;
-  SynthSong ramp = make_song(s);
+  GrooveSong ramp = make_song(s);
   const auto& b = ramp.beats;
   ASSERT_GT(b.size(), 20u);
   EXPECT_NEAR(b[1] - b[0], 0.6, 1e-12);
@@ -30,13 +30,13 @@ TEST(SynthSong, BeatGridFollowsTheTempoAndItsRamp) {
   for (size_t i = 2; i < b.size(); ++i) EXPECT_LT(b[i] - b[i - 1], b[i - 1] - b[i - 2]);
 }
 
-TEST(SynthSong, GroovesShareTheGridButNotTheSound) {
+TEST(GrooveSong, GroovesShareTheGridButNotTheSound) {
   SongSpec s;
   s.seconds = 4;
-  const SynthSong backbeat = make_song(s);
+  const GrooveSong backbeat = make_song(s);
   for (Groove g : {Groove::kFourOnFloor, Groove::kDembow, Groove::kDrivingEighths}) {
     s.groove = g;
-    const SynthSong other = make_song(s);
+    const GrooveSong other = make_song(s);
     EXPECT_EQ(other.beats, backbeat.beats);
     double diff = 0;
     for (size_t i = 0; i < other.samples.size(); ++i) diff += std::abs(other.samples[i] - backbeat.samples[i]);
@@ -44,7 +44,7 @@ TEST(SynthSong, GroovesShareTheGridButNotTheSound) {
   }
 }
 
-TEST(SynthSong, RefusesImpossibleSpecs) {
+TEST(GrooveSong, RefusesImpossibleSpecs) {
   auto with = [](auto change) {
     SongSpec s;
     change(s);
@@ -58,4 +58,4 @@ TEST(SynthSong, RefusesImpossibleSpecs) {
 }
 
 }  // namespace
-}  // namespace dancenet::audio
+}  // namespace dancenet::synth

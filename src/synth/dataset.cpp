@@ -1,6 +1,6 @@
 // Making and writing the synthetic dataset: one song per index from its own random
 // streams, songs in parallel (OpenMP), files written atomically, the index last.
-#include "dancenet/data/synth_dataset.hpp"
+#include "dancenet/synth/dataset.hpp"
 
 #include "dancenet/audio/io.hpp"
 #include "dancenet/motion/formats.hpp"
@@ -13,7 +13,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 namespace fs = std::filesystem;
@@ -159,4 +159,4 @@ void write_synth_dataset(const std::string& dir, const SynthOptions& o, const st
                                    {"items", items}});
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

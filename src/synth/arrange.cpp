@@ -1,12 +1,12 @@
 // The score of a synthetic song: drum patterns per style on a sixteenth-note grid, fills at
 // section ends, a bass line, chord rhythms and a repeating lead motif, all humanised.
-#include "dancenet/data/synth_music.hpp"
+#include "dancenet/synth/music.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 // One bar of a part, one character per sixteenth: 'X' accent, 'x' normal, 'o' ghost.
@@ -208,4 +208,4 @@ class Arranger {
 
 std::vector<Note> arrange_song(const SongPlan& plan, SynthRng& rng) { return Arranger(plan, rng).run(); }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -1,7 +1,7 @@
 // Tests of the synthetic music: song plans (tempo, meter, beat grid, sections), the score
 // (drums on the beat grid) and the rendered audio (its onsets fall on the written beats).
-#include "dancenet/data/synth_dataset.hpp"
-#include "dancenet/data/synth_music.hpp"
+#include "dancenet/synth/dataset.hpp"
+#include "dancenet/synth/music.hpp"
 
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <numeric>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 SongPlan plan_for(Style style, uint64_t seed, double seconds = 30) {
@@ -186,4 +186,4 @@ TEST(SynthRender, TheProjectsBeatTrackerFindsTheWrittenBeats) {
 }
 
 }  // namespace
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

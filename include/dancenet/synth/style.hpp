@@ -7,7 +7,7 @@
 #include <array>
 #include <string>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 enum class Style { House, HipHop, PopRock, Waltz, Latin, Ballad };
 inline constexpr int kStyleCount = 6;
@@ -19,4 +19,4 @@ const char* style_name(Style style);
 // The style with that name; throws std::runtime_error naming the text when unknown.
 Style parse_style(const std::string& name);
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -1,6 +1,6 @@
 // Synthetic dance on the SMPL skeleton for a song plan.
 //
-// Each style has a vocabulary of key poses (synth_moves.cpp). A style-dependent grammar
+// Each style has a vocabulary of key poses (moves.cpp). A style-dependent grammar
 // picks one per beat from the music: strong moves on downbeats and groove moves between,
 // chosen by the bar's chord, odd bars of a section mirrored left/right, per-song habits of
 // holding hits and answering moves with their mirror image; so repeated sections (every
@@ -12,15 +12,15 @@
 // beats; the root height keeps the lowest point of the feet on the floor (y = 0).
 #pragma once
 
-#include "dancenet/data/synth_pose.hpp"
-#include "dancenet/data/synth_random.hpp"
-#include "dancenet/data/synth_score.hpp"
+#include "dancenet/synth/pose.hpp"
+#include "dancenet/synth/random.hpp"
+#include "dancenet/synth/score.hpp"
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
 #include <vector>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 // One key pose of a style's vocabulary.
 struct DanceMove {
@@ -50,4 +50,4 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps = 30.0f);
 float lowest_foot_point(const motion::Skeleton& skeleton, const Eigen::Vector3f& root,
                         const PoseChannels& pose);
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 class SynthRng {
  public:
@@ -70,4 +70,4 @@ class SynthRng {
   uint64_t s_[4];
 };
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -2,14 +2,14 @@
 // mix (additive), with per-style timbres: pitch-swept sine kicks, filtered-noise snares,
 // claps and hats, band-limited (polyBLEP) saw and square oscillators through one-pole
 // filters for basses, pads, stabs and leads, decaying harmonics for pianos and plucks.
-#include "dancenet/data/synth_music.hpp"
+#include "dancenet/synth/music.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
@@ -285,4 +285,4 @@ std::vector<float> render_song(const SongPlan& plan, const std::vector<Note>& no
   return out;
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -1,12 +1,12 @@
 // The key-pose vocabularies of the synthetic dance styles, written as an animator would
 // pose a character: a stance per style, and moves that set arms, legs, torso and head
-// relative to it. Angles follow synth_pose.hpp's anatomical convention (degrees).
-#include "dancenet/data/synth_dance.hpp"
+// relative to it. Angles follow synth/pose.hpp's anatomical convention (degrees).
+#include "dancenet/synth/dance.hpp"
 
 #include <algorithm>
 #include <functional>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 enum class Side { Left, Right, Both };
@@ -177,4 +177,4 @@ const std::vector<DanceMove>& style_moves(Style style) {
   return v[static_cast<int>(style)];
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -6,13 +6,13 @@
 // (every kick and snare on the beat grid) independently of the audio.
 #pragma once
 
-#include "dancenet/data/synth_random.hpp"
-#include "dancenet/data/synth_score.hpp"
+#include "dancenet/synth/random.hpp"
+#include "dancenet/synth/score.hpp"
 
 #include <cstdint>
 #include <vector>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 enum class Voice { Kick, Snare, Clap, HatClosed, HatOpen, Crash, Rim, Conga, Shaker, Bass, Chord, Lead };
 
@@ -35,4 +35,4 @@ std::vector<Note> arrange_song(const SongPlan& plan, SynthRng& rng);
 std::vector<float> render_song(const SongPlan& plan, const std::vector<Note>& notes,
                                int sample_rate, uint64_t noise_seed);
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

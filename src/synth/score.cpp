@@ -1,12 +1,12 @@
 // Song plans: tempo and meter per style, the beat grid, the section structure and the
 // chord progression of a synthetic song.
-#include "dancenet/data/synth_score.hpp"
+#include "dancenet/synth/score.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 struct Feel {
@@ -119,4 +119,4 @@ SongPlan make_song_plan(Style style, double seconds, SynthRng& rng) {
   return p;
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

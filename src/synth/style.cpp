@@ -1,9 +1,9 @@
 // Names of the synthetic dataset's styles.
-#include "dancenet/data/synth_style.hpp"
+#include "dancenet/synth/style.hpp"
 
 #include <stdexcept>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 const char* style_name(Style style) {
   switch (style) {
@@ -24,4 +24,4 @@ Style parse_style(const std::string& name) {
                            "' (expected house, hiphop, poprock, waltz, latin or ballad)");
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -1,9 +1,9 @@
 // Pose channels → rotations, joint limits and mirroring for the synthetic dance.
-#include "dancenet/data/synth_pose.hpp"
+#include "dancenet/synth/pose.hpp"
 
 #include <algorithm>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 int mirror_joint(int j) {
   static const int m[kSmplJoints] = {0, 2, 1, 3, 5, 4, 6, 8, 7, 9, 11, 10,
@@ -73,4 +73,4 @@ PoseChannels mirror_pose(const PoseChannels& pose) {
   return m;
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

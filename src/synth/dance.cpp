@@ -1,6 +1,6 @@
 // The synthetic dance: the per-style grammar that picks key poses on beats, the Hermite
 // in-betweens with anticipation and overshoot, bounce and jumps, and the floor contact.
-#include "dancenet/data/synth_dance.hpp"
+#include "dancenet/synth/dance.hpp"
 
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <map>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -314,4 +314,4 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps) {
   return d;
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

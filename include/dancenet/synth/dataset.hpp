@@ -8,16 +8,16 @@
 // The same options give byte-identical files, whatever the number of threads.
 #pragma once
 
-#include "dancenet/data/synth_dance.hpp"
-#include "dancenet/data/synth_music.hpp"
-#include "dancenet/data/synth_score.hpp"
+#include "dancenet/synth/dance.hpp"
+#include "dancenet/synth/music.hpp"
+#include "dancenet/synth/score.hpp"
 
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-namespace dancenet::data {
+namespace dancenet::synth {
 
 struct SynthOptions {
   int songs = 100;          // 1..100000
@@ -46,4 +46,4 @@ SynthSong make_synth_song(const SynthOptions& options, int index);
 void write_synth_dataset(const std::string& dir, const SynthOptions& options,
                          const std::function<void(int, int)>& progress = {});
 
-}  // namespace dancenet::data
+}  // namespace dancenet::synth

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace dancenet::audio {
+namespace dancenet::synth {
 
 // The drum and bass pattern of a 4/4 bar (3/4 songs are always a waltz).
 enum class Groove {
@@ -35,12 +35,12 @@ struct SongSpec {
   uint64_t seed = 1;
 };
 
-struct SynthSong {
+struct GrooveSong {
   std::vector<float> samples;  // mono, in [-1, 1]
   int sample_rate = 22050;
   std::vector<double> beats;   // seconds, the quarter-note (tactus) grid of the music
 };
 
-SynthSong make_song(const SongSpec& spec);
+GrooveSong make_song(const SongSpec& spec);
 
-}  // namespace dancenet::audio
+}  // namespace dancenet::synth

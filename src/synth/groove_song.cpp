@@ -1,13 +1,13 @@
 // Renders a synthetic song: a drum kit, a bass line and a chord pad over a fixed grid,
 // with small timing and loudness variations so it is not a metronome.
-#include "dancenet/audio/synth_song.hpp"
+#include "dancenet/synth/groove_song.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-namespace dancenet::audio {
+namespace dancenet::synth {
 namespace {
 
 class Renderer {
@@ -89,7 +89,7 @@ double midi_hz(double note) { return 440.0 * std::pow(2.0, (note - 69) / 12.0); 
 
 }  // namespace
 
-SynthSong make_song(const SongSpec& spec) {
+GrooveSong make_song(const SongSpec& spec) {
   if (!(spec.bpm >= 20 && spec.bpm <= 400)) throw std::invalid_argument("make_song: bpm must be in 20..400");
   if (spec.end_bpm != 0 && !(spec.end_bpm >= 20 && spec.end_bpm <= 400))
     throw std::invalid_argument("make_song: end_bpm must be 0 (constant tempo) or in 20..400");
@@ -106,7 +106,7 @@ SynthSong make_song(const SongSpec& spec) {
   const int roots[4] = {0, 7, 9, 5};
   const bool minor[4] = {false, false, true, false};
 
-  SynthSong song;
+  GrooveSong song;
   song.sample_rate = rate;
   const double end = spec.leading_silence + spec.seconds;
   // The tempo at time t: constant, or ramping linearly from bpm to end_bpm over the music.
@@ -167,4 +167,4 @@ SynthSong make_song(const SongSpec& spec) {
   return song;
 }
 
-}  // namespace dancenet::audio
+}  // namespace dancenet::synth
