@@ -4,6 +4,7 @@
 #include "dancenet/data/stats.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace dancenet::data {
@@ -16,9 +17,21 @@ CacheContents assemble_cache(std::vector<SongData> songs, const WindowSpec& spec
   CacheContents c;
   c.subwindows = subwindows;
   c.window_spec = spec;
-  std::vector<std::string> names;
-  for (const auto& s : songs) names.push_back(s.name);
-  const std::vector<bool> test = split_by_song(names, test_fraction);
+  // Pairs that share a music file (several dances of one song, AIST++'s dancers) are one
+  // song to the split, ranked by its first pair's name: with one dance per song the split
+  // is the by-name split it always was.
+  std::map<std::string, size_t> group_of_music;
+  std::vector<std::string> group_names;
+  std::vector<size_t> group(songs.size());
+  for (size_t i = 0; i < songs.size(); ++i) {
+    const auto [it, fresh] = group_of_music.try_emplace(songs[i].music.empty() ? songs[i].name : songs[i].music,
+                                                        group_names.size());
+    if (fresh) group_names.push_back(songs[i].name);
+    group[i] = it->second;
+  }
+  const std::vector<bool> test_group = split_by_song(group_names, test_fraction);
+  std::vector<bool> test(songs.size());
+  for (size_t i = 0; i < songs.size(); ++i) test[i] = test_group[group[i]];
   StatsAccumulator beat(kFeatureDim), interval(subwindows * kFeatureDim), pose(kPoseDim), curve(kCurveDim);
   for (size_t i = 0; i < songs.size(); ++i) {
     const SongData& s = songs[i];

@@ -113,7 +113,10 @@ Discovery discover_synth(const fs::path& root) {
   } catch (const std::exception& e) {
     throw std::runtime_error(index.string() + ": " + e.what());
   }
+  // Several dances of one song are items that share its music file (each with its own id,
+  // motion and beats); they are all kept, and the split keeps them together (assemble.hpp).
   Discovery d;
+  std::set<std::string> ids;
   for (const auto& item : j.value("items", nlohmann::json::array())) {
     try {
       PairSource p{item.at("id"), item.at("music"), item.at("motion"), item.at("beats"), item.value("style", "")};
@@ -122,6 +125,10 @@ Discovery discover_synth(const fs::path& root) {
           d.unpaired.push_back({*f, "listed in index.json but missing"});
           p.name.clear();
         }
+      if (!p.name.empty() && !ids.insert(p.name).second) {
+        d.unpaired.push_back({p.motion, "another item of index.json has the same id " + p.name});
+        p.name.clear();
+      }
       if (!p.name.empty()) d.pairs.push_back(std::move(p));
     } catch (const nlohmann::json::exception& e) {
       d.unpaired.push_back({index.string(), std::string("malformed item: ") + e.what()});

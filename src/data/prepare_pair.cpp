@@ -2,6 +2,7 @@
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/segments.hpp"
+#include "dancenet/core/json_file.hpp"
 #include "dancenet/data/prepare.hpp"
 #include "dancenet/data/retarget.hpp"
 #include "dancenet/motion/formats.hpp"
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 namespace dancenet::data {
@@ -30,14 +30,32 @@ motion::Motion read_dance(Format format, const std::string& path) {
   throw std::runtime_error(path + ": unknown format");
 }
 
-std::vector<double> read_true_beats(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open true beats");
-  try {
-    return nlohmann::json::parse(in).at("beats").get<std::vector<double>>();
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": bad true-beats file: " + e.what());
+// A pair's written beats (synth: beats/<id>.json's "beats", seconds), checked before they
+// become key-pose times: at least 2, finite, strictly increasing and inside the music.
+std::vector<double> read_true_beats(const std::string& path, double music_s) {
+  const nlohmann::json j = core::read_json_file(path, "true-beats file");
+  const auto it = j.is_object() ? j.find("beats") : j.end();
+  if (it == j.end() || !it->is_array()) throw std::runtime_error(path + ": no 'beats' array");
+  std::vector<double> beats;
+  for (const auto& b : *it) {
+    if (!b.is_number() || !std::isfinite(b.get<double>()))
+      throw std::runtime_error(path + ": beat " + std::to_string(beats.size()) + " is not a finite number");
+    beats.push_back(b.get<double>());
   }
+  if (beats.size() < kMinBeats) throw std::runtime_error(path + ": fewer than 2 beats");
+  for (size_t i = 0; i < beats.size(); ++i) {
+    char buf[160];
+    if (i > 0 && !(beats[i] > beats[i - 1])) {
+      std::snprintf(buf, sizeof buf, ": beats are not increasing (beat %zu at %.3f s after %.3f s)", i, beats[i],
+                    beats[i - 1]);
+      throw std::runtime_error(path + buf);
+    }
+    if (beats[i] < 0 || beats[i] > music_s) {
+      std::snprintf(buf, sizeof buf, ": beat %zu at %.3f s is outside the music (0 to %.3f s)", i, beats[i], music_s);
+      throw std::runtime_error(path + buf);
+    }
+  }
+  return beats;
 }
 
 // A retargeted dance must stand: on average the head above the pelvis and both feet below
@@ -82,15 +100,20 @@ SongData prepare_pair(const PairSource& pair, const PrepareOptions& o) {
                   s.duration_s, pair.motion.c_str());
     throw std::runtime_error(music_path + buf);
   }
+  // Written beats are the truth: where a pair has them they are its beats, and the tracker
+  // (the only source for songs without them) is scored against them as a diagnostic.
+  if (!pair.true_beats.empty()) s.true_beats = read_true_beats((root / pair.true_beats).string(), music.duration());
   const audio::BeatTrack track = audio::track_beats(music);
-  if (track.beats.empty()) throw std::runtime_error(music_path + ": no beats found in the music");
   s.tempo_bpm = track.tempo_bpm;
+  if (!s.true_beats.empty()) s.beat_f_measure = audio::beat_f_measure(s.true_beats, track.beats);
+  const std::vector<double>& beats = s.true_beats.empty() ? track.beats : s.true_beats;
+  if (beats.empty()) throw std::runtime_error(music_path + ": no beats found in the music");
 
   // Beats inside the dance become key frames; keep the beat times whose frame survived
   // key_frames' filtering (inside the motion, at least 3 frames after the previous key).
-  const std::vector<int> keys = motion::key_frames(track.beats, dance.fps, dance.frames());
+  const std::vector<int> keys = motion::key_frames(beats, dance.fps, dance.frames());
   size_t k = 0;
-  for (double b : track.beats) {
+  for (double b : beats) {
     if (k < keys.size() && std::lround(b * dance.fps) == keys[k]) {
       s.beats.push_back(b);
       ++k;
@@ -126,10 +149,6 @@ SongData prepare_pair(const PairSource& pair, const PrepareOptions& o) {
     for (float x : *v)
       if (!std::isfinite(x)) throw std::runtime_error(music_path + ": non-finite feature or pose values");
 
-  if (!pair.true_beats.empty()) {
-    s.true_beats = read_true_beats((root / pair.true_beats).string());
-    s.beat_f_measure = audio::beat_f_measure(s.true_beats, track.beats);
-  }
   return s;
 }
 

@@ -1,7 +1,10 @@
 // prepare on a small synthetic dataset: every pair becomes a song with consistent arrays,
-// curve targets reproduce the dance between key poses, mismatched pairs are skipped by
-// name and counted, and an interrupted run resumes from its parts.
+// curve targets reproduce the dance between key poses, the written beats are the cache's
+// beats (bad ones skip the pair), dances sharing a music file stay in one split,
+// mismatched pairs are skipped by name and counted, and an interrupted run resumes from
+// its parts.
 #include "dancenet/audio/io.hpp"
+#include "dancenet/core/json_file.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/prepare.hpp"
 #include "dancenet/synth/dataset.hpp"
@@ -15,6 +18,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <utility>
 
 namespace dancenet::data {
 namespace {
@@ -34,6 +41,32 @@ const std::string& synth_root() {
     return (dir / "synth").string();
   }();
   return root;
+}
+
+// The synth folder's index.json.
+nlohmann::json synth_index() { return core::read_json_file(synth_root() + "/index.json", "index"); }
+
+// An empty folder `name` beside the shared synth folder.
+std::string folder_beside(const std::string& name) {
+  const fs::path dir = fs::path(synth_root()).parent_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+// Makes `dir` a synth-format folder: the shared folder's index, listing `items` instead.
+void write_index(const std::string& dir, const nlohmann::json& items) {
+  nlohmann::json index = synth_index();
+  index["items"] = items;
+  std::ofstream(fs::path(dir) / "index.json") << index.dump();
+}
+
+// An item of the shared folder with its paths made relative to a folder beside it, so no
+// audio is copied.
+nlohmann::json item_from_beside(const nlohmann::json& item) {
+  nlohmann::json out = item;
+  for (const char* key : {"music", "motion", "beats"}) out[key] = "../synth/" + item[key].get<std::string>();
+  return out;
 }
 
 PrepareOptions options(const std::string& out) {
@@ -89,6 +122,118 @@ TEST(Prepare, SynthPairsBecomeConsistentSongs) {
     }
   }
   EXPECT_LT(std::sqrt(err / n), 0.01) << "rms " << std::sqrt(err / n) << " vs motion rms " << std::sqrt(range / n);
+}
+
+TEST(Prepare, SynthCacheBeatsAreTheWrittenBeats) {
+  const std::string out = fs::path(synth_root()).parent_path() / "written.cache";
+  prepare_dataset(options(out));
+  const Cache c = Cache::open(out);
+  ASSERT_EQ(c.num_songs(), 3);
+  for (int i = 0; i < c.num_songs(); ++i) {
+    const SongView v = c.song(i);
+    const nlohmann::json written =
+        core::read_json_file(synth_root() + "/beats/" + v.name + ".json", "beats").at("beats");
+    const int frames = motion::read_phantomdance(synth_root() + "/" + v.info->at("motion").get<std::string>()).frames();
+    // Every written beat inside the dance is a key-pose time (the synthetic beats are far
+    // more than key_frames' 3 frames apart), exactly: the tracker's beats are off by ms.
+    std::vector<double> inside;
+    for (double b : written.get<std::vector<double>>())
+      if (std::lround(b * v.fps) < frames) inside.push_back(b);
+    ASSERT_EQ(v.beats, static_cast<int>(inside.size())) << v.name;
+    for (int b = 0; b < v.beats; ++b) EXPECT_EQ(v.beat_times[b], inside[b]) << v.name << " beat " << b;
+    EXPECT_EQ(v.num_true_beats, static_cast<int>(written.size()));
+  }
+  EXPECT_GT(c.summary().at("mean_beat_f_measure").get<double>(), 0.8);  // still scored
+}
+
+TEST(Prepare, BadWrittenBeatsSkipThePairNamingTheFile) {
+  const nlohmann::json good = synth_index().at("items").at(0);
+  const nlohmann::json true_beats = core::read_json_file(synth_root() + "/" + good.at("beats").get<std::string>(), "beats");
+  const double music_s = good.at("duration_s");
+  auto beats_with = [&](const std::function<void(nlohmann::json&)>& change) {
+    nlohmann::json b = true_beats;
+    change(b.at("beats"));
+    return b;
+  };
+  const std::map<std::string, nlohmann::json> bad{
+      {"unsorted", beats_with([](nlohmann::json& b) { std::swap(b[3], b[4]); })},
+      {"nan", beats_with([](nlohmann::json& b) { b[5] = std::nan(""); })},  // JSON writes NaN as null
+      {"late", beats_with([&](nlohmann::json& b) { b.push_back(music_s + 1.0); })},
+      {"early", beats_with([](nlohmann::json& b) { b[0] = -0.25; })},
+      {"single", beats_with([](nlohmann::json& b) { b = nlohmann::json::array({1.0}); })},
+  };
+  nlohmann::json items = nlohmann::json::array({item_from_beside(good)});
+  for (const auto& [name, beats] : bad) {
+    nlohmann::json item = item_from_beside(good);
+    item["id"] = name;
+    item["beats"] = name + ".json";
+    items.push_back(item);
+  }
+  const std::string root = folder_beside("badbeats");
+  write_index(root, items);
+  for (const auto& [name, beats] : bad) std::ofstream(fs::path(root) / (name + ".json")) << beats.dump();
+
+  PrepareOptions o = options(root + "/bad.cache");
+  o.root = root;
+  testing::internal::CaptureStderr();
+  const PrepareSummary s = prepare_dataset(o);
+  const std::string warnings = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(s.prepared, 1);
+  ASSERT_EQ(s.skipped.size(), bad.size());
+  const std::map<std::string, std::string> expected{{"unsorted", "not increasing"}, {"nan", "not a finite number"},
+                                                    {"late", "outside the music"}, {"early", "outside the music"},
+                                                    {"single", "fewer than 2 beats"}};
+  for (const auto& [name, problem] : expected) {
+    const std::string file = (fs::path(root) / (name + ".json")).string();
+    bool found = false;
+    for (const auto& k : s.skipped)
+      if (k.reason.find(file) != std::string::npos) {
+        found = true;
+        EXPECT_NE(k.reason.find(problem), std::string::npos) << k.reason;
+      }
+    EXPECT_TRUE(found) << name << " was not skipped naming " << file;
+    EXPECT_NE(warnings.find("warning: skipping"), std::string::npos);
+    EXPECT_NE(warnings.find(file + ": "), std::string::npos) << warnings;
+  }
+}
+
+TEST(Prepare, DancesSharingAMusicFileStayInOneSplit) {
+  // Two dances per song (the second a copy of the first under its own id and file), as
+  // `dancenet synth` writes several dances of one song: with 3 songs and half held out, two
+  // songs (four pairs) go to test; splitting the six pairs one by one would hold out three,
+  // so some song would be in both splits.
+  nlohmann::json items = nlohmann::json::array();
+  const std::string root = folder_beside("shared");
+  const nlohmann::json songs = synth_index().at("items");
+  for (const auto& song : songs) {
+    nlohmann::json first = item_from_beside(song), second = first;
+    second["id"] = song.at("id").get<std::string>() + "_dance1";
+    second["dance"] = 1;
+    second["motion"] = second["id"].get<std::string>() + ".json";
+    fs::copy_file(synth_root() + "/" + song.at("motion").get<std::string>(), fs::path(root) / second["motion"]);
+    items.push_back(first);
+    items.push_back(second);
+  }
+  nlohmann::json again = items[0];  // a repeated id is left out (pair names must be unique)
+  again["motion"] = items[1]["motion"];
+  items.push_back(again);
+  write_index(root, items);
+
+  PrepareOptions o = options(root + "/shared.cache");
+  o.root = root;
+  o.test_fraction = 0.5;
+  const PrepareSummary s = prepare_dataset(o);
+  EXPECT_EQ(s.prepared, 6);
+  ASSERT_EQ(s.skipped.size(), 1u);
+  EXPECT_NE(s.skipped[0].reason.find("same id " + again["id"].get<std::string>()), std::string::npos)
+      << s.skipped[0].reason;
+  EXPECT_EQ(s.test_songs, 4);
+  const Cache c = Cache::open(o.out);
+  ASSERT_EQ(c.num_songs(), 6);
+  std::map<std::string, std::set<Split>> splits_of_music;
+  for (int i = 0; i < c.num_songs(); ++i) splits_of_music[c.song(i).info->at("music")].insert(c.song(i).split);
+  ASSERT_EQ(splits_of_music.size(), 3u);
+  for (const auto& [music, splits] : splits_of_music) EXPECT_EQ(splits.size(), 1u) << music << " is in both splits";
 }
 
 TEST(Prepare, MismatchedPairsAreSkippedByNameAndCounted) {

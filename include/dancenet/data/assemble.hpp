@@ -7,8 +7,9 @@
 namespace dancenet::data {
 
 // Songs are sorted by name first, so the cache does not depend on the order files were
-// found or finished in. Statistics come from training songs only (test songs must not
-// leak into the standardisation).
+// found or finished in. The split (split_by_song) is by music file: pairs with the same
+// `music` are one song and land in the same split. Statistics come from training songs
+// only (test songs must not leak into the standardisation).
 CacheContents assemble_cache(std::vector<SongData> songs, const WindowSpec& spec, double test_fraction,
                              int subwindows = 4);
 

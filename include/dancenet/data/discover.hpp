@@ -3,7 +3,8 @@
 //   aistpp        motions/*.pkl; the music is named by the sequence name's fifth field
 //                 (gBR_sBM_cAll_d04_mBR0_ch01 → mBR0.wav), anywhere under the root
 //   bvh           .bvh + audio with the same stem, anywhere under the root
-//   synth         the `dancenet synth` folder: index.json lists music, motion and true beats
+//   synth         the `dancenet synth` folder: index.json lists music, motion and true beats;
+//                 several items (dances) may share one music file, ids must be unique
 // Audio is any of .wav .flac .ogg .mp3 (lower or upper case).
 #pragma once
 
@@ -17,7 +18,7 @@ Format parse_format(const std::string& name);  // throws on an unknown name
 const char* format_name(Format format);
 
 struct PairSource {
-  std::string name;        // unique pair name (the motion's stem)
+  std::string name;        // unique pair name (the motion's stem; synth: the item's id)
   std::string music;       // paths relative to the root
   std::string motion;
   std::string true_beats;  // synth: beats/<id>.json; "" otherwise

@@ -1,12 +1,15 @@
 // `dancenet prepare`: a dataset folder → the training-pair cache (cache.hpp).
 //
-// Per pair: decode the music and compute its frame features (audio module), track its
+// Per pair: decode the music and compute its frame features (audio module), take its
 // beats, read the dance (motion module) and turn it into pose vectors; the beats inside
 // the dance become key frames (each beat time rounded to the nearest frame, as the curve
 // fit does), the key poses are the pose vectors at those frames, the curve targets are the
 // motion module's Hermite fit between consecutive key frames, and the per-beat and
-// per-interval features are pooled at the beat times. Synth pairs also compare the
-// tracker's beats with the true ones (F-measure, ±70 ms).
+// per-interval features are pooled at the beat times. The beats are the pair's written
+// ones where it has them (synth: beats/<id>.json; at least 2, finite, strictly increasing,
+// inside the music, else the pair is skipped), otherwise the audio beat tracker's; where
+// both exist the tracker is still run and scored against the written beats (F-measure,
+// ±70 ms), as a diagnostic.
 //
 // Resumable: each finished pair is written as a one-song part file (or a skip record) in
 // CACHE.parts/, keyed by the pair's name and its files' sizes and modification times; a
@@ -49,12 +52,13 @@ struct PrepareSummary {
   int reused = 0;          // of those, taken from an earlier interrupted run's parts
   std::vector<Skip> skipped;  // pairs and unpaired files left out (each with a reason)
   int train_songs = 0, test_songs = 0, windows = 0, beats = 0;
-  double mean_beat_f_measure = -1;  // synth: tracker vs true beats, mean over songs
+  double mean_beat_f_measure = -1;  // tracker vs written beats, mean over songs that have them; −1: none
   nlohmann::json to_json() const;
 };
 
 // Prepares one pair (paths relative to `root`). Throws std::runtime_error with the reason
-// when the pair must be skipped (corrupt file, no beats, music shorter than the dance, ...).
+// when the pair must be skipped (corrupt file, no beats, bad written beats — the message
+// names the beats file —, music shorter than the dance, ...).
 SongData prepare_pair(const PairSource& pair, const PrepareOptions& options);
 
 // The whole dataset: discovery, every pair (resuming from parts), assembly, the cache.
