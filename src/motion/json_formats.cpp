@@ -118,15 +118,33 @@ json vec_json(const Eigen::Vector3f& v) { return json::array({v.x(), v.y(), v.z(
 Eigen::Vector3f mirror(const Eigen::Vector3f& p) { return {-p.x(), p.y(), p.z()}; }
 Eigen::Quaternionf mirror(const Eigen::Quaternionf& q) { return Eigen::Quaternionf(q.w(), q.x(), -q.y(), -q.z()); }
 
-std::vector<std::string> names_of(const json& j, const std::string& path) {
-  const json& b = field(j, "bone_name", path);
-  if (!b.is_array() || b.empty()) throw std::runtime_error(path + ": 'bone_name' is not a non-empty array");
+// The strings of `b`, the field `key` of the file at `path` (both named in errors): a
+// non-empty list.
+std::vector<std::string> string_list(const json& b, const std::string& path, const char* key) {
+  const std::string quoted = std::string("'") + key + "'";
+  if (!b.is_array() || b.empty()) throw std::runtime_error(path + ": " + quoted + " is not a non-empty array");
   if (b.size() > 10000) throw std::runtime_error(path + ": absurd bone count " + std::to_string(b.size()));
   std::vector<std::string> names;
   for (const auto& n : b) {
-    if (!n.is_string()) throw std::runtime_error(path + ": 'bone_name' holds a non-string");
+    if (!n.is_string()) throw std::runtime_error(path + ": " + quoted + " holds a non-string");
     names.push_back(n.get<std::string>());
   }
+  return names;
+}
+
+// The bone list: `bone_name`, or `name` as the older release of PhantomDance's Unity
+// toolkit writes it; a file with both must list the same bones in each. Beside a
+// `bone_name`, a `name` that is not a list (a title, say) is not a bone list and is ignored.
+std::vector<std::string> names_of(const json& j, const std::string& path) {
+  if (!j.is_object()) throw std::runtime_error(path + ": top level is not a JSON object");
+  const auto bone_name = j.find("bone_name"), name = j.find("name");
+  if (bone_name == j.end() && name == j.end())
+    throw std::runtime_error(path + ": missing field 'bone_name' (or 'name')");
+  if (name == j.end() || (bone_name != j.end() && !name->is_array()))
+    return string_list(*bone_name, path, "bone_name");
+  const std::vector<std::string> names = string_list(*name, path, "name");
+  if (bone_name != j.end() && string_list(*bone_name, path, "bone_name") != names)
+    throw std::runtime_error(path + ": 'bone_name' and 'name' list different bones");
   return names;
 }
 

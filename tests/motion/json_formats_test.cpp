@@ -1,5 +1,5 @@
 // PhantomDance JSON (Unity convention) and our JSON format: round trips, the handedness
-// proof, and clear errors for bad files.
+// proof, the bone list under either of PhantomDance's keys, and clear errors for bad files.
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <utility>
 #include <fstream>
 
 namespace dancenet::motion {
@@ -94,19 +95,52 @@ TEST(MotionJson, RoundTripsEveryField) {
   expect_same_motion(m, read_motion_json(write_text("world_only.json", k.dump())), 1e-3f, 1e-6f);
 }
 
+// read_motion must refuse the file with one line that names it and contains `needle`.
+void expect_error(const std::string& path, const std::string& needle) {
+  try {
+    read_motion(path);
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(PhantomDance, TakesTheBoneListFromNameOrBoneName) {
+  // Bones listed out of SMPL order (the shoulders swapped, with their rotations), so a
+  // reader that ignored the list would put the raised arm on the wrong side.
+  json unity = raised_left_arm_unity();
+  const int l = smpl_skeleton().index("L_Shoulder"), r = smpl_skeleton().index("R_Shoulder");
+  std::swap(unity["bone_name"][l], unity["bone_name"][r]);
+  std::swap(unity["rotations"][0][l], unity["rotations"][0][r]);
+  const Motion reference = read_phantomdance(write_text("pd_bone_name.json", unity.dump()));
+
+  json older = unity;  // the older toolkit release: the list under `name`
+  older["name"] = older["bone_name"];
+  older.erase("bone_name");
+  expect_same_motion(reference, read_phantomdance(write_text("pd_name.json", older.dump())), 1e-6f, 1e-7f);
+  json both = unity;  // both keys, the same list
+  both["name"] = both["bone_name"];
+  expect_same_motion(reference, read_phantomdance(write_text("pd_both.json", both.dump())), 1e-6f, 1e-7f);
+  json titled = unity;  // beside `bone_name`, a `name` that is not a list is a title
+  titled["name"] = "take 3";
+  expect_same_motion(reference, read_phantomdance(write_text("pd_titled.json", titled.dump())), 1e-6f, 1e-7f);
+
+  json neither = unity;
+  neither.erase("bone_name");
+  expect_error(write_text("pd_neither.json", neither.dump()), "missing field 'bone_name' (or 'name')");
+  json disagree = both;
+  std::swap(disagree["name"][l], disagree["name"][r]);
+  expect_error(write_text("pd_disagree.json", disagree.dump()), "'bone_name' and 'name' list different bones");
+  json bad_name = older;
+  bad_name["name"] = "take 3";
+  expect_error(write_text("pd_bad_name.json", bad_name.dump()), "'name' is not a non-empty array");
+}
+
 TEST(MotionJson, BadFilesGiveOneLineErrorsNamingTheFile) {
   json good = raised_left_arm_unity();
-  auto expect_error = [](const std::string& path, const std::string& needle) {
-    try {
-      read_motion(path);
-      ADD_FAILURE() << path << " was accepted";
-    } catch (const std::runtime_error& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(path), std::string::npos) << msg;
-      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    }
-  };
   json a = good;
   a["rotations"][0][3] = json::array({0, 0, 0, 2});
   expect_error(write_text("nonunit.json", a.dump()), "unit quaternion");
