@@ -1,23 +1,31 @@
-// `dancenet eval (--model FILE | --motions DIR) (--data CACHE [--split test] | --reference DIR)
+// `dancenet eval (--model FILE | --motions DIR) [--data CACHE [--split test] | --reference DIR]
 // [--vocabulary FILE] [--json]`: scores dances against ground truth and prints the Table-1-style table of the eval
-// module (docs/eval.md), or DESIGN.md's JSON.
+// module (docs/eval.md), or DESIGN.md's JSON, followed by the motion statistics
+// (eval/motion_stats.hpp) of the generated dances and of the ground truth.
 // - --model with --data: generates a dance for every song of the cache's split from its
 //   cached features and beats, and scores it against the song's ground truth (the cached
 //   key poses and curves, evaluated at the dance's frame rate).
 // - --motions with --data: dances made elsewhere (our JSON, PhantomDance JSON, AIST++ pkl,
 //   BVH), one file per song named after it, against the same ground truth.
 // - --motions with --reference: against ground-truth files of the same names.
+// - --motions alone: no scoring, only the motion statistics of the folder's dances (real
+//   mocap, a dataset, generated dances), e.g. `dancenet eval --motions data/mocap`.
 // The music beats of each song come from the `beats` field of its ground-truth (else its
 // generated) JSON file; a generated dance at another frame rate is resampled to its ground
 // truth's. --vocabulary adds the nearest-style accuracy (eval/style.hpp) of the generated
 // dances and of the ground truth against the songs' style labels (synthetic caches).
+// A folder's `clips.json` (data/mocap_clips.hpp) is a clip catalogue, not a motion: the motion
+// statistics load the clips it lists corrected by it (true rate, bad frames dropped); a file on
+// another skeleton than SMPL is retargeted and scaled to human height for them (load_stats_motion).
 #include "cli/command.hpp"
 #include "dancenet/core/text.hpp"
 
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/dance.hpp"
+#include "dancenet/data/mocap_clips.hpp"
 #include "dancenet/eval/evaluate.hpp"
 #include "dancenet/eval/from_motion.hpp"
+#include "dancenet/eval/motion_stats.hpp"
 #include "dancenet/eval/style.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
@@ -40,12 +48,13 @@ bool is_motion_file(const fs::path& p) {
   return ext == ".json" || ext == ".pkl" || ext == ".bvh";
 }
 
-// Motion files of a folder by stem (name without extension), sorted.
+// Motion files of a folder by stem (name without extension), sorted; a clip catalogue
+// (clips.json) is not one.
 std::map<std::string, fs::path> motion_files(const std::string& dir, const char* option) {
   if (!fs::is_directory(dir)) throw std::runtime_error(std::string(option) + " " + dir + ": not a directory");
   std::map<std::string, fs::path> out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    if (!e.is_regular_file() || !is_motion_file(e.path())) continue;
+    if (!e.is_regular_file() || !is_motion_file(e.path()) || e.path().filename() == "clips.json") continue;
     const std::string stem = e.path().stem().string();
     if (out.count(stem))
       throw std::runtime_error(dir + ": two motion files for '" + stem + "' (" + out[stem].filename().string() +
@@ -63,10 +72,27 @@ struct Options {
   float variation = data::DanceOptions{}.variation;
 };
 
+using NamedStats = std::vector<std::pair<std::string, eval::MotionStats>>;
+
+// The songs to score: generated[i] against truth[i], and both dances' motion statistics.
+struct Songs {
+  std::vector<eval::Sequence> generated, truth;
+  std::vector<std::string> styles;  // --data only: each song's style label
+  NamedStats generated_stats, truth_stats;
+};
+
+// The motion statistics of `m` (on the SMPL skeleton) with the song's music beats.
+eval::MotionStats stats_with_beats(motion::Motion m, const std::vector<double>& beats, const std::string& what) {
+  m.beats = beats;
+  return eval::motion_stats(m, what);
+}
+
 // --motions DIR --reference DIR: files paired by name.
-void folder_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::vector<eval::Sequence>& truth) {
+void folder_pairs(const Options& o, Songs& songs) {
   const auto generated_files = motion_files(o.motions, "--motions");
   const auto reference_files = motion_files(o.reference, "--reference");
+  const auto generated_clips = data::read_clip_catalogue(o.motions);
+  const auto reference_clips = data::read_clip_catalogue(o.reference);
   for (const auto& [stem, path] : generated_files) {
     const auto ref = reference_files.find(stem);
     if (ref == reference_files.end())
@@ -81,20 +107,24 @@ void folder_pairs(const Options& o, std::vector<eval::Sequence>& generated, std:
       throw std::runtime_error(ref->second.string() + ": no music beats (neither it nor " + path.string() +
                                " has a JSON 'beats' field)");
     g.beats = r.beats;
-    generated.push_back(std::move(g));
-    truth.push_back(std::move(r));
+    songs.generated_stats.emplace_back(
+        stem, stats_with_beats(eval::load_stats_motion(path.string(), generated_clips), r.beats, path.string()));
+    songs.truth_stats.emplace_back(stem, stats_with_beats(eval::load_stats_motion(ref->second.string(), reference_clips),
+                                                          r.beats, ref->second.string()));
+    songs.generated.push_back(std::move(g));
+    songs.truth.push_back(std::move(r));
   }
 }
 
 // --data CACHE: the ground truth of every song of the split, and either a dance generated
 // by --model from the song's cached features or the --motions file named after the song.
-void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::vector<eval::Sequence>& truth,
-                 std::vector<std::string>& styles) {
+void cache_pairs(const Options& o, Songs& songs) {
   const data::Cache cache = data::Cache::open(o.data);
   const data::Split split = o.split == "train" ? data::Split::kTrain : data::Split::kTest;
   std::unique_ptr<model::Checkpoint> ckpt;
   if (!o.model.empty()) ckpt = std::make_unique<model::Checkpoint>(model::load_checkpoint(o.model));
   const auto files = o.model.empty() ? motion_files(o.motions, "--motions") : std::map<std::string, fs::path>{};
+  const auto clips = o.model.empty() ? data::read_clip_catalogue(o.motions) : std::vector<data::ClipInfo>{};
   for (int i = 0; i < cache.num_songs(); ++i) {
     const data::SongView s = cache.song(i);
     if (s.split != split) continue;
@@ -103,6 +133,7 @@ void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::
                                                    motion::smpl_skeleton(), s.fps);
     real.beats = beats;
     motion::Motion made;
+    eval::MotionStats made_stats;
     if (ckpt) {
       const audio::Matrix bf = Eigen::Map<const audio::Matrix>(s.beat_features, s.beats, data::kFeatureDim);
       const audio::Matrix inf = Eigen::Map<const audio::Matrix>(s.interval_features, s.intervals, cache.interval_dim());
@@ -110,40 +141,63 @@ void cache_pairs(const Options& o, std::vector<eval::Sequence>& generated, std::
       opt.fps = s.fps;
       opt.variation = o.variation;
       made = data::generate_dance(*ckpt, bf, inf, beats, beats.back(), opt).motion;
+      made_stats = stats_with_beats(made, beats, s.name);
     } else {
       const auto f = files.find(s.name);
       if (f == files.end()) throw std::runtime_error(o.motions + ": no dance for song '" + s.name + "' of " + o.data);
       made = motion::read_motion(f->second.string());
       if (made.fps != real.fps) made = motion::resample(made, real.fps);
+      made_stats = stats_with_beats(eval::load_stats_motion(f->second.string(), clips), beats, f->second.string());
     }
     eval::Sequence g = eval::sequence_from_motion(made, s.name);
     eval::Sequence r = eval::sequence_from_motion(real, s.name);
     g.beats = r.beats;
-    generated.push_back(std::move(g));
-    truth.push_back(std::move(r));
-    styles.push_back(s.style);
+    songs.generated_stats.emplace_back(s.name, made_stats);
+    songs.truth_stats.emplace_back(s.name, eval::motion_stats(real, s.name));
+    songs.generated.push_back(std::move(g));
+    songs.truth.push_back(std::move(r));
+    songs.styles.push_back(s.style);
   }
-  if (truth.size() < 2)
-    throw std::runtime_error(o.data + ": the " + o.split + " split has " + std::to_string(truth.size()) +
+  if (songs.truth.size() < 2)
+    throw std::runtime_error(o.data + ": the " + o.split + " split has " + std::to_string(songs.truth.size()) +
                              " song(s); scoring needs at least 2");
 }
 
 // --vocabulary: the nearest-style check (eval/style.hpp) of every generated dance and of
 // its ground truth, against the song's style label.
-nlohmann::json style_accuracy(const Options& o, const std::vector<eval::Sequence>& generated,
-                              const std::vector<eval::Sequence>& truth, const std::vector<std::string>& styles) {
+nlohmann::json style_accuracy(const Options& o, const Songs& songs) {
   const eval::StyleVocabulary vocabulary = eval::read_style_vocabulary(o.vocabulary);
   int made = 0, real = 0;
-  for (size_t i = 0; i < truth.size(); ++i) {
-    if (styles[i].empty())
-      throw std::runtime_error(o.data + ": song '" + truth[i].name + "' has no style label for --vocabulary");
-    if (!vocabulary.styles.count(styles[i]))
-      throw std::runtime_error(o.vocabulary + ": no style '" + styles[i] + "' (the style of song '" + truth[i].name + "')");
-    made += eval::nearest_style(eval::key_poses_at_beats(generated[i]), vocabulary) == styles[i];
-    real += eval::nearest_style(eval::key_poses_at_beats(truth[i]), vocabulary) == styles[i];
+  for (size_t i = 0; i < songs.truth.size(); ++i) {
+    const std::string& style = songs.styles[i];
+    if (style.empty())
+      throw std::runtime_error(o.data + ": song '" + songs.truth[i].name + "' has no style label for --vocabulary");
+    if (!vocabulary.styles.count(style))
+      throw std::runtime_error(o.vocabulary + ": no style '" + style + "' (the style of song '" + songs.truth[i].name + "')");
+    made += eval::nearest_style(eval::key_poses_at_beats(songs.generated[i]), vocabulary) == style;
+    real += eval::nearest_style(eval::key_poses_at_beats(songs.truth[i]), vocabulary) == style;
   }
-  const double n = double(truth.size());
-  return {{"generated", made / n}, {"ground_truth", real / n}, {"songs", truth.size()}};
+  const double n = double(songs.truth.size());
+  return {{"generated", made / n}, {"ground_truth", real / n}, {"songs", songs.truth.size()}};
+}
+
+// --motions DIR alone: the motion statistics of every dance in the folder.
+int motion_stats_only(const Options& o) {
+  const auto files = motion_files(o.motions, "--motions");
+  const auto clips = data::read_clip_catalogue(o.motions);
+  NamedStats dances;
+  for (const auto& [stem, path] : files)
+    dances.emplace_back(path.filename().string(),
+                        eval::motion_stats(eval::load_stats_motion(path.string(), clips), path.string()));
+  const eval::SetStats set = eval::set_stats(std::move(dances));
+  if (o.json) {
+    std::printf("%s\n", nlohmann::json{{"motion_stats", eval::to_json(set)}}.dump().c_str());
+  } else {
+    std::printf("%s", eval::format_motion_stats(set, "motion statistics of " + o.motions + ", " +
+                                                         std::to_string(files.size()) + " file(s)")
+                          .c_str());
+  }
+  return 0;
 }
 
 int run(const Options& o) {
@@ -153,19 +207,21 @@ int run(const Options& o) {
   options.features.kinetic.acceleration_slip = o.slip;
   options.features.kinetic.frame_time = o.kinetic_frame_time;
 
-  std::vector<eval::Sequence> generated, truth;
-  std::vector<std::string> styles;
+  Songs songs;
   if (!o.data.empty()) {
-    cache_pairs(o, generated, truth, styles);
+    cache_pairs(o, songs);
   } else {
-    folder_pairs(o, generated, truth);
+    folder_pairs(o, songs);
   }
-  eval::EvalTable table = eval::evaluate(generated, truth, options);
-  if (o.baselines) eval::add_baselines(table, truth);
-  const nlohmann::json styled = o.vocabulary.empty() ? nlohmann::json() : style_accuracy(o, generated, truth, styles);
+  eval::EvalTable table = eval::evaluate(songs.generated, songs.truth, options);
+  if (o.baselines) eval::add_baselines(table, songs.truth);
+  const nlohmann::json styled = o.vocabulary.empty() ? nlohmann::json() : style_accuracy(o, songs);
+  const eval::SetStats generated_stats = eval::set_stats(std::move(songs.generated_stats));
+  const eval::SetStats truth_stats = eval::set_stats(std::move(songs.truth_stats));
   if (o.json) {
     nlohmann::json out = eval::to_json(table);
     if (!styled.is_null()) out["style_accuracy"] = styled;
+    out["motion_stats"] = {{"generated", eval::to_json(generated_stats)}, {"ground_truth", eval::to_json(truth_stats)}};
     std::printf("%s\n", out.dump().c_str());
   } else {
     std::printf("%d songs (BA: %s, NPSS: %s)\n%s", table.songs, o.ba.c_str(),
@@ -173,12 +229,16 @@ int run(const Options& o) {
     if (!styled.is_null())
       std::printf("style accuracy (nearest key-pose vocabulary): generated %.3f, ground truth %.3f (%d songs)\n",
                   styled["generated"].get<double>(), styled["ground_truth"].get<double>(), styled["songs"].get<int>());
+    std::printf("\n%s\n%s", eval::format_motion_stats(generated_stats, "motion statistics: generated").c_str(),
+                eval::format_motion_stats(truth_stats, "motion statistics: ground truth").c_str());
   }
   return 0;
 }
 
 const Command command{
-    "eval", "Score dances against ground truth: NPSS, PFD, VFD, PVar, BC, BA, FID_k/g, Div_k/g, PFC", kEval,
+    "eval",
+    "Score dances against ground truth (NPSS, PFD, VFD, PVar, BC, BA, FID_k/g, Div_k/g, PFC) and report motion statistics",
+    kEval,
     [](CLI::App& sub) -> Runner {
       auto o = std::make_shared<Options>();
       auto* model = sub.add_option("--model", o->model, "Model checkpoint: generate a dance for every song of --data");
@@ -189,9 +249,10 @@ const Command command{
       model->excludes(motions)->needs(data);
       data->excludes(reference);
       reference->needs(motions);
-      sub.callback([model, motions, data, reference] {
+      sub.callback([o, model, motions, data, reference] {
         if (!*model && !*motions) throw CLI::ValidationError("eval", "give --model FILE or --motions DIR");
-        if (!*data && !*reference) throw CLI::ValidationError("eval", "give --data CACHE or --reference DIR");
+        if (!*data && !*reference && o->baselines)
+          throw CLI::ValidationError("eval", "--baselines needs ground truth: give --data CACHE or --reference DIR");
       });
       sub.add_flag("--json", o->json, "Print one JSON object");
       sub.add_option("--ba", o->ba, "Beat alignment variant")->check(CLI::IsMember({"fact", "bailando"}));
@@ -208,7 +269,7 @@ const Command command{
       sub.add_flag("--acceleration-slip", o->slip, "Kinetic features with the released code's precedence slip");
       sub.add_option("--kinetic-frame-time", o->kinetic_frame_time, "Kinetic features' frame time in s (Bailando: 1/30)")
           ->check(CLI::PositiveNumber);
-      return [o] { return run(*o); };
+      return [o] { return o->data.empty() && o->reference.empty() ? motion_stats_only(*o) : run(*o); };
     }};
 
 }  // namespace
