@@ -111,7 +111,6 @@ if(DANCENET_TESTS)
     target_link_libraries(test_${mod} PRIVATE ${DANCENET_LIBS} GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${mod} PRIVATE
       DANCENET_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/fixtures"
-      DANCENET_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
       DANCENET_BINARY="$<TARGET_FILE:dancenet>")
     add_dependencies(test_${mod} dancenet)
     gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${mod})

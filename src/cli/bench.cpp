@@ -1,6 +1,6 @@
 // `dancenet bench KIND`: runs one registered benchmark kind and prints its figures,
-// as a table or (with --json) as DESIGN.md's object
-// {"kind", "config", "cpp_ms", "reference_ms", "ratio", "peak_rss_mb"}.
+// as a table or (with --json) as docs/design.md's object
+// {"kind", "config", "cpp_ms", "reference_ms", "ratio", "peak_rss_mb"} plus the kind's figures.
 #include "cli/bench.hpp"
 
 #include "cli/command.hpp"
@@ -74,6 +74,11 @@ const Command command{
           ->check(CLI::Range(1, 1000));
       sub.add_flag("--no-reference", [opts](int64_t) { opts->reference = false; },
                    "Skip the reference implementation");
+      sub.add_option("--reference", opts->torch_reference,
+                     "Folder of the PyTorch reference (torch_dancenet.py, blas_shim/) to time beside "
+                     "core, train-step and generate; without it they time the C++ alone")
+          ->envname("DANCENET_REFERENCE")
+          ->check(CLI::ExistingDirectory);
       sub.add_flag("--json", *json, "Print one JSON object");
       return [=] {
         BenchResult r = kinds().at(*kind).run(*opts);
@@ -102,6 +107,13 @@ const Command command{
 BenchKind::BenchKind(std::string name, std::string description,
                      std::function<BenchResult(const BenchOptions&)> run) {
   kinds()[std::move(name)] = {std::move(description), std::move(run)};
+}
+
+bool use_torch_reference(const BenchOptions& o, BenchResult& r) {
+  if (!o.reference) return false;
+  if (!o.torch_reference.empty()) return true;
+  r.details["reference"] = "none given: the C++ side alone (--reference DIR times the PyTorch reference beside it)";
+  return false;
 }
 
 double time_median_ms(int repeats, const std::function<void()>& work) {

@@ -1,9 +1,9 @@
 // Kinds of `dancenet bench`: each benchmark kind lives in its own file and registers
 // itself with a file-scope `BenchKind`, as subcommands do with `Command`.
 //
-// A kind measures the C++ work and, where a reference implementation is available on
-// this machine (the PyTorch reference, a numpy script), the same work there in the same
-// invocation, so the ratio compares like with like.
+// A kind measures the C++ work and, where a reference implementation is available (a
+// numpy script of tools/, or the PyTorch reference named with --reference DIR), the same
+// work there in the same invocation, so the ratio compares like with like.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -19,6 +19,10 @@ struct BenchOptions {
   std::string config;      // --config FILE (empty: the kind's default)
   int repeats = 5;         // --repeats: timed runs; the median is reported
   bool reference = true;   // --no-reference skips the reference run
+  // --reference DIR (or $DANCENET_REFERENCE): the PyTorch reference's folder, holding
+  // torch_dancenet.py and blas_shim/sgemm_dnnl.c. It is not part of this repository; the
+  // kinds core, train-step and generate time it beside the C++ only when it is given.
+  std::string torch_reference;
 };
 
 struct BenchResult {
@@ -31,6 +35,11 @@ struct BenchKind {
   BenchKind(std::string name, std::string description,
             std::function<BenchResult(const BenchOptions&)> run);
 };
+
+// Whether a kind that compares with the PyTorch reference should run it: true when
+// --reference DIR was given and --no-reference was not. Without a DIR it records in
+// r.details["reference"] that none was given, so the output says the C++ ran alone.
+bool use_torch_reference(const BenchOptions& o, BenchResult& r);
 
 // Median wall time in milliseconds of `repeats` calls of `work` (after one warm-up call).
 double time_median_ms(int repeats, const std::function<void()>& work);

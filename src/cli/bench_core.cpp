@@ -1,6 +1,7 @@
 // `dancenet bench core`: the core library's hot kernels at the model's shapes, with the
 // same work in PyTorch (Debian's /usr/bin/python3, same thread count, with the reference's
-// oneDNN sgemm shim when it can be built) timed in the same invocation when available:
+// oneDNN sgemm shim when it can be built) timed in the same invocation when the reference
+// is given (--reference DIR) and torch is installed:
 //   joint_linear  24 per-joint [512, 64] × [64, 64] linear layers, forward + backward
 //   linear        [512, 256] × [256, 1024] + bias, forward (inference)
 //   mlp           256 → 1024 → 256 ReLU MLP on 512 rows, MSE, forward + backward
@@ -52,11 +53,12 @@ print(json.dumps({"joint_linear": med(jl), "linear": med(lin), "mlp": med(mlp)})
 )PY";
 
 // Debian's torch calls the netlib reference sgemm (~3 GFLOP/s). The reference's 20-line
-// shim routes it to oneDNN, the fair bar for Eigen's GEMM (../shared/reference/README.md);
-// built into the temp dir when its source and gcc are there. Returns the LD_PRELOAD value.
-std::string dnnl_shim() {
+// shim (`reference`/blas_shim/sgemm_dnnl.c) routes it to oneDNN, the fair bar for Eigen's
+// GEMM; built into the temp dir when its source and gcc are there. Returns the LD_PRELOAD
+// value ("" for stock torch).
+std::string dnnl_shim(const std::string& reference) {
   namespace fs = std::filesystem;
-  const fs::path src = fs::path(DANCENET_SOURCE_DIR) / ".." / "shared" / "reference" / "blas_shim" / "sgemm_dnnl.c";
+  const fs::path src = fs::path(reference) / "blas_shim" / "sgemm_dnnl.c";
   const fs::path lib = fs::temp_directory_path() / "dancenet_sgemm_dnnl.so";
   if (fs::exists(lib)) return lib.string();
   if (!fs::exists(src)) return "";
@@ -115,8 +117,8 @@ const BenchKind kind{
       });
       BenchResult r;
       for (auto& [k, v] : kernels.items()) r.cpp_ms += v["cpp_ms"].get<double>();
-      if (opt.reference) {
-        const std::string shim = dnnl_shim();
+      if (use_torch_reference(opt, r)) {
+        const std::string shim = dnnl_shim(opt.torch_reference);
         r.details["reference"] = shim.empty() ? "torch (Debian's reference BLAS)" : "torch + oneDNN sgemm shim";
         if (auto t = run_torch(num_threads(), repeats, shim)) {
           double total = 0;

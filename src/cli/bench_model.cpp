@@ -1,5 +1,5 @@
-// Bench kinds `train-step` and `generate`: the C++ model against the PyTorch reference
-// (../shared/reference/torch_dancenet.py bench) in the same invocation.
+// Bench kinds `train-step` and `generate`: the C++ model, and with --reference DIR the
+// PyTorch reference (DIR/torch_dancenet.py bench) in the same invocation.
 //
 // train-step: one stage-1 training iteration (G forward, D step, G step through D, Adam),
 //   batch 8 × 64 beats, median of --repeats after one warm-up.
@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace dancenet::cli {
@@ -72,11 +73,6 @@ std::string config_path(const BenchOptions& o) {
   return o.config.empty() ? std::string(DANCENET_SOURCE_DIR) + "/configs/small.json" : o.config;
 }
 
-std::string reference_dir() {
-  if (const char* env = std::getenv("DANCENET_REFERENCE")) return env;
-  return std::string(DANCENET_SOURCE_DIR) + "/../shared/reference";
-}
-
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -115,18 +111,33 @@ struct Reference {
   }
 };
 
-// The reference at its strongest, or nullopt when torch is not available.
-std::optional<Reference> find_reference() {
+// The reference's script in folder `dir`; throws when it is missing (a wrong --reference).
+std::string reference_script(const std::string& dir) {
+  const std::string script = (fs::path(dir) / "torch_dancenet.py").string();
+  if (!fs::exists(script)) throw std::runtime_error("--reference " + dir + ": no torch_dancenet.py in that folder");
+  return script;
+}
+
+// use_torch_reference, and when it says yes the script is checked at once, so that a wrong
+// --reference fails before the C++ timing rather than after it.
+bool model_reference_wanted(const BenchOptions& o, BenchResult& r) {
+  if (!use_torch_reference(o, r)) return false;
+  reference_script(o.torch_reference);
+  return true;
+}
+
+// The reference in folder `dir` at its strongest, or nullopt when torch is not available.
+std::optional<Reference> find_reference(const std::string& dir) {
   Reference r;
-  r.script = reference_dir() + "/torch_dancenet.py";
-  if (!fs::exists(r.script) || !fs::exists(r.python) || !run_capture(r.python + " -c 'import torch'")) return std::nullopt;
+  r.script = reference_script(dir);
+  if (!fs::exists(r.python) || !run_capture(r.python + " -c 'import torch'")) return std::nullopt;
   r.variant = "stock torch, 1 thread";
   char tmpl[] = "/tmp/dancenet-bench-XXXXXX";
   if (mkdtemp(tmpl)) {
     r.tmp = tmpl;
     const std::string so = (r.tmp / "libsgemm_dnnl.so").string();
     const std::string cc = "gcc -O2 -shared -fPIC -o " + shell_quote(so) + " " +
-                           shell_quote(reference_dir() + "/blas_shim/sgemm_dnnl.c") + " -l:libdnnl.so.2";
+                           shell_quote((fs::path(dir) / "blas_shim" / "sgemm_dnnl.c").string()) + " -l:libdnnl.so.2";
     if (run_capture(cc) && fs::exists(so)) {
       r.preload = so;
       r.variant = "torch + oneDNN sgemm shim, 1 thread";
@@ -170,6 +181,8 @@ train::Batch random_batch(const model::ModelConfig& cfg, int stage, int B, int L
 }
 
 BenchResult bench_train_step(const BenchOptions& o) {
+  BenchResult r;
+  const bool with_reference = model_reference_wanted(o, r);
   core::set_num_threads(1);
   const std::string path = config_path(o);
   const auto cfg = model::ModelConfig::load(path);
@@ -177,7 +190,6 @@ BenchResult bench_train_step(const BenchOptions& o) {
   core::Adam opt_g(m.generator_params, train::adam_options(cfg)), opt_d(m.discriminator_params, train::adam_options(cfg));
   core::Rng rng(1);
   const train::Batch batch = random_batch(cfg, 1, kBatch, kLen, rng);
-  BenchResult r;
   const Timing t = time_runs(o.repeats, [&] { train::train_step(m, opt_g, opt_d, batch); });
   r.cpp_ms = t.median_ms;
   r.details["cpp_min_ms"] = t.min_ms;
@@ -187,8 +199,8 @@ BenchResult bench_train_step(const BenchOptions& o) {
   r.details["len"] = kLen;
   r.details["threads"] = 1;
   r.details["generator_params"] = m.generator_params.numel();
-  if (!o.reference) return r;
-  if (auto ref = find_reference()) {
+  if (!with_reference) return r;
+  if (auto ref = find_reference(o.torch_reference)) {
     r.details["reference_variant"] = ref->variant;
     const std::string args = "--steps " + std::to_string(o.repeats) + " --warmup 1 --gen-len 4 --gen-reps 1";
     if (auto j = run_reference(*ref, path, 1, args)) {
@@ -206,6 +218,8 @@ BenchResult bench_train_step(const BenchOptions& o) {
 }
 
 BenchResult bench_generate(const BenchOptions& o) {
+  BenchResult r;
+  const bool with_reference = model_reference_wanted(o, r);
   core::set_num_threads(1);
   const std::string path = config_path(o);
   const auto cfg = model::ModelConfig::load(path);
@@ -214,7 +228,6 @@ BenchResult bench_generate(const BenchOptions& o) {
   const Tensor music1 = rng.normal({1, kGenLen, cfg.stage1.in_dim}), start = rng.normal({1, cfg.joints, 7}, 0.0f, 0.5f);
   const Tensor music2 = rng.normal({1, kGenLen, cfg.stage2.in_dim});
   const Tensor keys = rng.normal({1, kGenLen + 1, cfg.joints, 7}, 0.0f, 0.5f);
-  BenchResult r;
   double ms1 = 0, ms2 = 0;
   const Timing t = time_runs(o.repeats, [&] {
     auto t0 = std::chrono::steady_clock::now();
@@ -231,8 +244,8 @@ BenchResult bench_generate(const BenchOptions& o) {
   r.details["cpp_stage1_ms"] = ms1;
   r.details["cpp_stage2_ms"] = ms2;
   r.details["threads"] = 1;
-  if (!o.reference) return r;
-  if (auto ref = find_reference()) {
+  if (!with_reference) return r;
+  if (auto ref = find_reference(o.torch_reference)) {
     r.details["reference_variant"] = ref->variant;
     const std::string args = "--steps 1 --warmup 0 --gen-len " + std::to_string(kGenLen) +
                              " --gen-reps " + std::to_string(std::min(o.repeats, 3));

@@ -70,7 +70,7 @@ TEST(Safetensors, RoundTripsWithMetadataAndLayout) {
 }
 
 TEST(Safetensors, ReadsTheReferenceExports) {
-  const std::string dir = DANCENET_SHARED_DIR "/reference/export/tiny-s1/";
+  const std::string dir = DANCENET_TEST_DATA "/model/tiny-s1/";  // the reference's export, as is
   SafeTensors w = read_safetensors(dir + "weights.safetensors");
   EXPECT_EQ(w.metadata.at("format"), "dancenet-ref-1");
   EXPECT_EQ(nlohmann::json::parse(w.metadata.at("config"))["joints"], 24);

@@ -1,5 +1,6 @@
 // retarget_to_smpl: exact recovery of a SMPL dance from a rig with another rest pose (A-pose,
-// rotated, scaled), and on the five real clips of ../shared/data/mocap: upright at every
+// rotated, scaled), and on five real clips (four CMU ones of data/mocap, Bandai's of
+// tests/fixtures/mocap): upright at every
 // frame, SMPL bone directions following the source's, and prepare's upright check passing.
 #include "dancenet/audio/io.hpp"
 #include "dancenet/data/prepare.hpp"
@@ -120,13 +121,17 @@ TEST(Retarget, SmplNamedMotionIsUnchangedAndTooFewJointsIsAnError) {
 }
 
 struct Clip {
+  const char* dir;  // the shipped CMU clips, or the non-commercial Bandai clip kept for tests
   const char* file;
   int first_frame;  // the pirouette's frame 0 is a T-pose the converter added
 };
-const Clip kClips[] = {{"cmu_threejs_pirouette.bvh", 1}, {"cmu05_04_iclone.bvh", 0}, {"cmu05_07_iclone.bvh", 0},
-                       {"cmu05_12_iclone.bvh", 0}, {"bandai1_dance-short_normal_001.bvh", 0}};
+constexpr const char* kCmu = DANCENET_SOURCE_DIR "/data/mocap/";
+constexpr const char* kBandai = DANCENET_TEST_DATA "/mocap/";
+const Clip kClips[] = {{kCmu, "cmu_threejs_pirouette.bvh", 1}, {kCmu, "cmu05_04_iclone.bvh", 0},
+                       {kCmu, "cmu05_07_iclone.bvh", 0},       {kCmu, "cmu05_12_iclone.bvh", 0},
+                       {kBandai, "bandai1_dance-short_normal_001.bvh", 0}};
 
-std::string clip_path(const Clip& c) { return std::string(DANCENET_SHARED_DIR) + "/data/mocap/" + c.file; }
+std::string clip_path(const Clip& c) { return std::string(c.dir) + c.file; }
 
 // Every SMPL bone p→j whose ends are both mapped, compared with the source bone between the
 // mapped joints, frame by frame. Chain bones (j continues p's chain) are aligned by the

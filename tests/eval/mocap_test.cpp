@@ -1,4 +1,4 @@
-// The evaluation on real dance motion capture (../shared/data/mocap, CMU 05_xx iClone BVH):
+// The evaluation on real dance motion capture (data/mocap, CMU 05_xx iClone BVH):
 // real dances against the trivial baselines, so the metrics are seen to rank what they should.
 #include "dancenet/eval/baselines.hpp"
 #include "dancenet/eval/evaluate.hpp"
@@ -18,7 +18,7 @@ namespace {
 std::vector<Sequence> real_dances() {
   std::vector<Sequence> out;
   for (const char* clip : {"cmu05_04_iclone", "cmu05_07_iclone", "cmu05_12_iclone"}) {
-    motion::Motion m = motion::read_motion(std::string(DANCENET_SHARED_DIR) + "/data/mocap/" + clip + ".bvh");
+    motion::Motion m = motion::read_motion(std::string(DANCENET_SOURCE_DIR) + "/data/mocap/" + clip + ".bvh");
     m = motion::slice_frames(motion::resample(motion::slice_frames(m, 1, m.frames() - 1), 30), 0, 290);
     for (double b = 0.3; b < 9.5; b += 0.5) m.beats.push_back(b);
     out.push_back(sequence_from_motion(m, clip));

@@ -168,7 +168,7 @@ std::vector<Eigen::Vector3f> rest_heads(const motion::Skeleton& s, const Eigen::
 
 // 150 frames (5 s at 30 fps) of a real dance: Bandai's dance-short mocap, retargeted onto SMPL.
 motion::Motion mocap_dance() {
-  motion::Motion src = motion::read_bvh(std::string(DANCENET_SHARED_DIR) + "/data/mocap/bandai1_dance-short_normal_001.bvh");
+  motion::Motion src = motion::read_bvh(DANCENET_TEST_DATA "/mocap/bandai1_dance-short_normal_001.bvh");
   motion::Motion m = data::retarget_to_smpl(src, "bandai1_dance-short_normal_001");
   const int first = 600, count = 150, J = m.skeleton.joints();
   m.root_positions = {m.root_positions.begin() + first, m.root_positions.begin() + first + count};

@@ -285,9 +285,10 @@ TEST(GltfExport, OneFrameHoldsItsPoseForOneFrame) {
   EXPECT_EQ(summarize_gltf(path).keys, 2);
 }
 
-// Runs `f`, expects a runtime_error whose message contains each of `parts`.
+// Runs `f`, expects a one-line runtime_error whose message contains each of `parts`, and
+// returns the message ("" when there was none).
 template <typename F>
-void expect_error(F f, std::initializer_list<std::string> parts) {
+std::string expect_error(F f, std::initializer_list<std::string> parts) {
   try {
     f();
     ADD_FAILURE() << "no error";
@@ -295,7 +296,9 @@ void expect_error(F f, std::initializer_list<std::string> parts) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << msg << "' lacks '" << p << "'";
+    return msg;
   }
+  return "";
 }
 
 TEST(GltfExport, UnwritableOutputsGiveAClearMessageAndNoFile) {
@@ -315,7 +318,12 @@ TEST(GltfExport, UnwritableOutputsGiveAClearMessageAndNoFile) {
     fs::create_directory(locked);
     fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
   }
-  expect_error([&] { write_gltf(locked + "/dance.glb", m); }, {"dance.glb", "ermission denied"});
+  // The reason is the OS's own words (permission denied, read-only file system, …), so only
+  // the form is checked: the message starts by naming the file, then gives a reason.
+  const std::string head = "cannot write '" + locked + "/dance.glb': ";
+  const std::string msg = expect_error([&] { write_gltf(locked + "/dance.glb", m); }, {head});
+  EXPECT_EQ(msg.rfind(head, 0), 0u) << msg;
+  EXPECT_GT(msg.size(), head.size()) << msg;
   EXPECT_FALSE(fs::exists(locked + "/dance.glb"));
   if (locked != "/sys") fs::permissions(locked, fs::perms::owner_all);
 }

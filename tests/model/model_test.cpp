@@ -36,7 +36,7 @@ float step_diff(const Tensor& a, const Tensor& b, int seq, int t0, int t1) {
 }
 
 TEST(StageModel, ParameterCountsMatchTheReference) {
-  // ../shared/reference/README.md, "Configs"
+  // The PyTorch reference's parameter table ("Configs" in its README; not in this repository).
   const struct { const char* cfg; int stage; int64_t g, d; } expect[] = {
       {"tiny", 1, 42776, 13857},        {"tiny", 2, 70448, 51489},
       {"small", 1, 1541432, 536833},    {"small", 2, 1648592, 837889}};

@@ -1,5 +1,5 @@
 // BVH: round trips, conventions (channel order, replacing vs adding position channels),
-// the real dance clips of ../shared/data/mocap, errors and a bounded mutation fuzz.
+// real dance clips (data/mocap, tests/fixtures/mocap), errors and a bounded mutation fuzz.
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -133,16 +133,18 @@ struct Clip {
 };
 
 TEST(Bvh, EveryRealDanceClipLoadsAndReexports) {
-  // Figures from ../shared/data/mocap/README.md; joint counts exclude bandai's folded root.
+  // Frame counts and rates as data/mocap/README.md and tests/fixtures/mocap/README.md give
+  // them; joint counts exclude bandai's folded root.
   // Then the BVH files of Debian's assimp-testmodels (tools/setup --tests installs it): two
   // CMU takes in the units of their conversion (pelvis ~20 "cm"), and a 100 fps boxing take
   // whose header declares one frame fewer than it holds.
-  const std::string shared = std::string(DANCENET_SHARED_DIR) + "/data/mocap/", assimp = "/usr/share/assimp/models/BVH/";
-  const Clip clips[] = {{shared, "cmu_threejs_pirouette.bvh", 592, 43, 120, 60, 100},
-                        {shared, "cmu05_04_iclone.bvh", 600, 100, 60, 80, 125},
-                        {shared, "cmu05_07_iclone.bvh", 596, 100, 60, 80, 125},
-                        {shared, "cmu05_12_iclone.bvh", 677, 100, 60, 80, 125},
-                        {shared, "bandai1_dance-short_normal_001.bvh", 1901, 21, 30, 30, 116},
+  const std::string cmu = std::string(DANCENET_SOURCE_DIR) + "/data/mocap/", bandai = DANCENET_TEST_DATA "/mocap/",
+                    assimp = "/usr/share/assimp/models/BVH/";
+  const Clip clips[] = {{cmu, "cmu_threejs_pirouette.bvh", 592, 43, 120, 60, 100},
+                        {cmu, "cmu05_04_iclone.bvh", 600, 100, 60, 80, 125},
+                        {cmu, "cmu05_07_iclone.bvh", 596, 100, 60, 80, 125},
+                        {cmu, "cmu05_12_iclone.bvh", 677, 100, 60, 80, 125},
+                        {bandai, "bandai1_dance-short_normal_001.bvh", 1901, 21, 30, 30, 116},
                         {assimp, "01_01.bvh", 2752, 31, 120, 14, 23},
                         {assimp, "01_03.bvh", 4511, 31, 120, 16, 31},
                         {assimp, "Boxing_Toes.bvh", 3069, 21, 100, 7, 94}};
@@ -174,7 +176,7 @@ TEST(Bvh, EveryRealDanceClipLoadsAndReexports) {
     EXPECT_LT(worst, 1e-4f);
   }
   // Left is left: Poser's lShldr maps to L_Shoulder and sits at +x of the pelvis in rest.
-  const Motion p = read_bvh(std::string(DANCENET_SHARED_DIR) + "/data/mocap/cmu_threejs_pirouette.bvh");
+  const Motion p = read_bvh(cmu + "cmu_threejs_pirouette.bvh");
   EXPECT_EQ(p.skeleton.names[smpl_joint_map(p.skeleton)[16]], "lShldr");
 }
 

@@ -56,7 +56,7 @@ EvalTable evaluate(const std::vector<Sequence>& generated, const std::vector<Seq
 // options and appends them as rows "mean pose" and "random key poses" (seeded).
 void add_baselines(EvalTable& table, const std::vector<Sequence>& ground_truth, unsigned seed = 0);
 
-// {"metrics": {NPSS, PFD, …}, "ground_truth": {…}, "songs": N, "options": {…}} (DESIGN.md's
+// {"metrics": {NPSS, PFD, …}, "ground_truth": {…}, "songs": N, "options": {…}} (docs/design.md's
 // eval --json), plus "baselines": {"mean pose": {…}, …} when baselines were added.
 nlohmann::json to_json(const EvalTable& table);
 

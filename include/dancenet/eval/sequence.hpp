@@ -1,7 +1,7 @@
 // The plain-data view of one dance that every metric of the eval module reads.
 //
 // The metrics depend on nothing but Eigen: a dance is its joint positions, optionally its
-// pose-vector parameters (DESIGN.md's T×N×7), its frame rate and the music beat times.
+// pose-vector parameters (docs/design.md's T×N×7), its frame rate and the music beat times.
 // Values are double so that the metrics agree with numpy/scipy to far below 1e-4.
 #pragma once
 

@@ -1,7 +1,7 @@
 // One entry point for writing a dance to any output format, chosen by the file extension:
 //   .glb / .gltf  glTF 2.0 (gltf.hpp: skeleton, skin, capsule body, animation)
 //   .bvh          BVH of the motion's skeleton (motion::write_bvh)
-//   .json         DESIGN.md's JSON motion (motion::write_motion_json)
+//   .json         docs/design.md's JSON motion (motion::write_motion_json)
 //   .png          a contact sheet of poses (preview.hpp)
 // Every writer is atomic (temp file + rename) and throws std::runtime_error with a one-line
 // message naming the path on failure.

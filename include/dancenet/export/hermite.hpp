@@ -8,7 +8,7 @@
 // is the unique cubic with those end values and end slopes. The value is continuous; the
 // slope may jump at a knot (where two of the model's beat intervals meet, for instance).
 //
-// The model's stage-2 curves (DESIGN.md, "Curves") are 4-knot Hermite splines per beat
+// The model's stage-2 curves (docs/design.md, "Curves") are 4-knot Hermite splines per beat
 // interval and per pose parameter, in normalised time u ∈ [0, 1]; `append_interval` appends
 // one of them to a track, so a whole dance becomes one track per pose parameter.
 #pragma once
@@ -51,12 +51,13 @@ struct HermiteTrack {
   void validate(const char* what) const;
 };
 
-// Appends one DESIGN.md interval spline to `track`: the interval spans [t0, t1] seconds; its
-// knots sit at normalised times u = (0, u2, u3, 1) with values p[0..3] and slopes s[0..3]
-// in units per unit of u (the model's parametrisation), so they are divided by (t1 - t0)
-// here. When the track already ends at t0 (the previous interval), the shared knot keeps
-// the previous interval's in-slope and takes this one's out-slope; its values must agree to
-// 1e-6 (they are the same key pose), else std::runtime_error. Requires 0 < u2 < u3 < 1.
+// Appends one interval spline (docs/design.md, "Curves") to `track`: the interval spans
+// [t0, t1] seconds; its knots sit at normalised times u = (0, u2, u3, 1) with values
+// p[0..3] and slopes s[0..3] in units per unit of u (the model's parametrisation), so they
+// are divided by (t1 - t0) here. When the track already ends at t0 (the previous
+// interval), the shared knot keeps the previous interval's in-slope and takes this one's
+// out-slope; its values must agree to 1e-6 (they are the same key pose), else
+// std::runtime_error. Requires 0 < u2 < u3 < 1.
 void append_interval(HermiteTrack& track, double t0, double t1, double u2, double u3,
                      const std::array<double, 4>& p, const std::array<double, 4>& s);
 

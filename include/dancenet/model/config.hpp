@@ -9,7 +9,7 @@
 
 namespace dancenet::model {
 
-// Input/output widths of one stage (DESIGN.md "model").
+// Input/output widths of one stage (docs/design.md, "The model").
 struct StageDims {
   int in_dim = 0;   // encoder input features per step (S1: 52, S2: 4·52)
   int dec_in = 0;   // decoder input per joint (S1: 7, S2: 56 + 14)

@@ -1,7 +1,7 @@
 // The MoTrans decoder: KCN output embedding, G layer groups of (causal self LLA, cross
 // LLA over the projected encoder memory, KCN feed-forward) with pre-LN per-joint layer
 // norms and residuals, a final per-joint layer norm and per-joint linear heads.
-// Internally joint-major [J, B·L, D]; see ../shared/reference/README.md.
+// Internally joint-major [J, B·L, D]; see docs/model.md.
 #pragma once
 
 #include "dancenet/model/config.hpp"

@@ -7,7 +7,7 @@
 // autograd handed over uninitialised, see core::take_fresh); a null gradient pointer
 // means "not wanted" and skips that work. Layouts are row-major and contiguous; inside the decoder
 // activations are joint-major [J, N, D] with N = B·L and row n = b·L + t (see
-// ../shared/reference/README.md). The autograd wrappers live in ops.hpp.
+// docs/model.md). The autograd wrappers live in ops.hpp.
 #pragma once
 
 #include <optional>

@@ -26,7 +26,7 @@ Motion read_phantomdance(const std::string& path);
 // with SMPL joint names (any order); fps is not stored (PhantomDance is 30 fps).
 void write_phantomdance(const std::string& path, const Motion& motion);
 
-// Our JSON motion (DESIGN.md): PhantomDance's fields in OUR frame (`bone_name`,
+// Our JSON motion (docs/design.md): PhantomDance's fields in OUR frame (`bone_name`,
 // `root_positions` T×3, `rotations` T×J×4 world xyzw) plus `fps`, `beats` (s), `parents`,
 // `offsets` (J×3 m), `local_rotations` (T×J×4) and `joint_positions` (T×J×3 world).
 // The reader needs `fps` (that is how it tells ours from PhantomDance) and takes the

@@ -1,4 +1,4 @@
-// The 4-knot cubic Hermite curves of DanceNet3D (DESIGN.md "Curves"; the paper's eq. 1–2):
+// The 4-knot cubic Hermite curves of DanceNet3D (docs/design.md, "Curves"; the paper's eq. 1–2):
 // evaluation, the glTF-ready segment decomposition, fitting to motion, and turning fitted
 // curves back into motion.
 //

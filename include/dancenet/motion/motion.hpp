@@ -1,6 +1,6 @@
 // The motion types every module shares: a skeleton and a motion on it.
 //
-// Conventions (DESIGN.md, "motion"): right-handed, +Y up, metres; quaternions are
+// Conventions (docs/design.md, "Representations"): right-handed, +Y up, metres; quaternions are
 // Eigen::Quaternionf (stored x,y,z,w), unit length; joints are ordered so that a parent
 // comes before its children (parents[j] < j, parents[0] == -1).
 #pragma once

@@ -1,4 +1,4 @@
-// The pose-vector representation (DESIGN.md) and frame-rate conversion.
+// The pose-vector representation (docs/design.md) and frame-rate conversion.
 //
 // A pose vector holds 7 numbers per joint, joint-major: [px,py,pz,qx,qy,qz,qw]. Joint 0's
 // position is its world position; every other joint's is its world position minus joint
