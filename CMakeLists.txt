@@ -43,6 +43,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 pkg_check_modules(KISSFFT REQUIRED IMPORTED_TARGET kissfft-float)
+pkg_check_modules(FLUIDSYNTH REQUIRED IMPORTED_TARGET fluidsynth)  # real instruments for synthetic songs
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h PATH_SUFFIXES tinygltf REQUIRED)
 find_package(TinyGLTF REQUIRED CONFIG)  # Debian builds tinygltf's implementation as libtinygltf.so
@@ -52,7 +53,7 @@ find_package(ZLIB REQUIRED)            # PNG previews
 set(DANCENET_EXTERNAL_core   Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::KISSFFT)
 set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
-set(DANCENET_EXTERNAL_synth  Eigen3::Eigen OpenMP::OpenMP_CXX)
+set(DANCENET_EXTERNAL_synth  Eigen3::Eigen OpenMP::OpenMP_CXX PkgConfig::FLUIDSYNTH)
 set(DANCENET_EXTERNAL_data   OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB)
 
