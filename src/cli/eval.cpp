@@ -8,7 +8,8 @@
 // - --motions with --data: dances made elsewhere (our JSON, PhantomDance JSON, AIST++ pkl,
 //   BVH), one file per song named after it, against the same ground truth.
 // - --motions with --reference: against ground-truth files of the same names.
-// - --motions alone: no scoring, only the motion statistics of the folder's dances (real
+// - --motions alone: no scoring, only the motion statistics of the folder's dances (a
+//   `dancenet synth` folder: every dance of its index with its written beats; real
 //   mocap, a dataset, generated dances), e.g. `dancenet eval --motions data/mocap`.
 // The music beats of each song come from the `beats` field of its ground-truth (else its
 // generated) JSON file; a generated dance at another frame rate is resampled to its ground
@@ -18,6 +19,7 @@
 // statistics load the clips it lists corrected by it (true rate, bad frames dropped); a file on
 // another skeleton than SMPL is retargeted and scaled to human height for them (load_stats_motion).
 #include "cli/command.hpp"
+#include "dancenet/core/json_file.hpp"
 #include "dancenet/core/text.hpp"
 
 #include "dancenet/data/cache.hpp"
@@ -181,20 +183,40 @@ nlohmann::json style_accuracy(const Options& o, const Songs& songs) {
   return {{"generated", made / n}, {"ground_truth", real / n}, {"songs", songs.truth.size()}};
 }
 
-// --motions DIR alone: the motion statistics of every dance in the folder.
+// A `dancenet synth` folder (its index.json): every dance with its written beats.
+bool synth_folder_stats(const std::string& dir, NamedStats& dances) {
+  const fs::path index = fs::path(dir) / "index.json";
+  if (!fs::is_regular_file(index)) return false;
+  const nlohmann::json j = core::read_json_file(index.string(), "synth index");
+  if (!j.is_object() || j.value("format", "") != "dancenet-synth") return false;
+  for (const auto& item : j.at("items")) {
+    const std::string motion_path = (fs::path(dir) / item.at("motion").get<std::string>()).string();
+    const std::string beats_path = (fs::path(dir) / item.at("beats").get<std::string>()).string();
+    motion::Motion m = motion::read_motion(motion_path);
+    m.beats = core::read_json_file(beats_path, "beats file").at("beats").get<std::vector<double>>();
+    dances.emplace_back(item.at("id").get<std::string>(), eval::motion_stats(m, motion_path));
+  }
+  return true;
+}
+
+// --motions DIR alone: the motion statistics of every dance in the folder (a folder of
+// motion files, with clips.json when it holds catalogued clips, or a `dancenet synth` folder).
 int motion_stats_only(const Options& o) {
-  const auto files = motion_files(o.motions, "--motions");
-  const auto clips = data::read_clip_catalogue(o.motions);
   NamedStats dances;
-  for (const auto& [stem, path] : files)
-    dances.emplace_back(path.filename().string(),
-                        eval::motion_stats(eval::load_stats_motion(path.string(), clips), path.string()));
+  if (!synth_folder_stats(o.motions, dances)) {
+    const auto files = motion_files(o.motions, "--motions");
+    const auto clips = data::read_clip_catalogue(o.motions);
+    for (const auto& [stem, path] : files)
+      dances.emplace_back(path.filename().string(),
+                          eval::motion_stats(eval::load_stats_motion(path.string(), clips), path.string()));
+  }
+  const size_t count = dances.size();
   const eval::SetStats set = eval::set_stats(std::move(dances));
   if (o.json) {
     std::printf("%s\n", nlohmann::json{{"motion_stats", eval::to_json(set)}}.dump().c_str());
   } else {
     std::printf("%s", eval::format_motion_stats(set, "motion statistics of " + o.motions + ", " +
-                                                         std::to_string(files.size()) + " file(s)")
+                                                         std::to_string(count) + " dance(s)")
                           .c_str());
   }
   return 0;

@@ -1,4 +1,5 @@
-// `dancenet synth --out DIR [--songs N] [--seconds S] [--seed K]`: writes the synthetic
+// `dancenet synth --out DIR [--songs N] [--seconds S] [--seed K] [--dances-per-song K]
+// [--instruments gm|oscillators|mixed] [--soundfont FILE] [--moves all|real|authored]`: writes the synthetic
 // music-and-dance dataset (docs/synth.md) and says how long it took.
 #include "cli/bench.hpp"
 #include "cli/command.hpp"
@@ -25,7 +26,18 @@ const Command command{
       sub.add_option("--seconds", o->seconds, "Length of each song in seconds")->capture_default_str();
       sub.add_option("--seed", o->seed, "Random seed: the same seed gives the same files")->capture_default_str();
       sub.add_option("--sample-rate", o->sample_rate, "Sample rate of the WAV files")->capture_default_str();
+      sub.add_option("--dances-per-song", o->dances_per_song, "Dances drawn for each song (each another valid dance)")
+          ->capture_default_str();
+      auto mix = std::make_shared<std::string>(synth::instrument_mix_name(o->instruments));
+      sub.add_option("--instruments", *mix, "Who plays: gm (General MIDI soundfont), oscillators, or mixed (1 in 5 oscillators)")
+          ->capture_default_str();
+      sub.add_option("--soundfont", o->soundfont, "General MIDI soundfont (.sf2); default: Debian's TimGM6mb or FluidR3_GM");
+      auto moves = std::make_shared<std::string>(synth::move_source_name(o->moves));
+      sub.add_option("--moves", *moves, "Moves the dances are made of: all, real (cut from capture) or authored")
+          ->capture_default_str();
       return [=] {
+        o->instruments = synth::parse_instrument_mix(*mix);
+        o->moves = synth::parse_move_source(*moves);
         const bool tty = isatty(fileno(stderr));
         const auto t0 = std::chrono::steady_clock::now();
         synth::write_synth_dataset(*out, *o, [&](int done, int total) {

@@ -31,11 +31,14 @@ std::vector<ClipInfo> read_clip_catalogue(const std::string& dir) {
       info.licence = c.at("licence").get<std::string>();
       info.dance = c.value("dance", "");
       info.defects = c.value("defects", "");
+      if (c.contains("styles")) info.styles = c.at("styles").get<std::map<std::string, float>>();
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(where + "clip " + std::to_string(out.size()) + ": " + e.what());
     }
     if (!(info.fps >= 1 && info.fps <= 1000))
       throw std::runtime_error(where + info.file + ": fps " + std::to_string(info.fps) + " is outside 1..1000");
+    for (const auto& [style, w] : info.styles)
+      if (!(w >= 0 && w <= 1)) throw std::runtime_error(where + info.file + ": style weight of '" + style + "' is outside 0..1");
     if (info.first_frame < 0) throw std::runtime_error(where + info.file + ": negative first_frame");
     if (!fs::is_regular_file(fs::path(dir) / info.file)) throw std::runtime_error(where + info.file + ": file missing");
     out.push_back(info);

@@ -3,6 +3,7 @@
 
 #include "dancenet/data/retarget.hpp"
 #include "dancenet/eval/beats.hpp"
+#include "dancenet/eval/from_motion.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/pose.hpp"
@@ -104,7 +105,7 @@ nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohma
 
 const std::vector<std::string>& motion_stat_names() {
   static const std::vector<std::string> names = {"speed_mps", "stops_per_s", "pose_var_m2", "distinct_key_poses",
-                                                 "planted_ankle_speed_mps"};
+                                                 "planted_ankle_speed_mps", "beat_align"};
   return names;
 }
 
@@ -114,6 +115,7 @@ std::optional<double> MotionStats::at(const std::string& name) const {
   if (name == "pose_var_m2") return pose_var_m2;
   if (name == "distinct_key_poses") return distinct_key_poses;
   if (name == "planted_ankle_speed_mps") return planted_ankle_speed_mps;
+  if (name == "beat_align") return beat_align;
   throw std::runtime_error("motion statistics: no figure '" + name + "'");
 }
 
@@ -149,6 +151,9 @@ MotionStats motion_stats(const motion::Motion& m, const std::string& what) {
   s.pose_var_m2 = squares / (double(T) * kStatsJoints * 3);
   s.distinct_key_poses = distinct_key_poses(relative, r.beats);
   s.planted_ankle_speed_mps = planted_ankle_speed(p);
+  // Bailando's BA against the motion's own music beats, when it has some inside it.
+  const bool beats_inside = std::any_of(r.beats.begin(), r.beats.end(), [&](double b) { return b >= 0 && b <= r.duration(); });
+  if (beats_inside && T >= 3) s.beat_align = eval::beat_align(sequence_from_motion(r, what), BeatAlignVariant::kBailando);
   return s;
 }
 
@@ -195,8 +200,8 @@ std::string format_motion_stats(const SetStats& s, const std::string& title) {
   for (const auto& [dance, stats] : s.dances) width = std::max(width, int(dance.size()) + 1);
   std::string out = title + "\n";
   char buf[128];
-  std::snprintf(buf, sizeof buf, "%-*s %10s %10s %10s %10s %10s\n", width, "", "speed m/s", "stops/s", "var m2",
-                "key poses", "ankle m/s");
+  std::snprintf(buf, sizeof buf, "%-*s %10s %10s %10s %10s %10s %10s\n", width, "", "speed m/s", "stops/s", "var m2",
+                "key poses", "ankle m/s", "BA");
   out += buf;
   const auto row = [&](const std::string& label, const std::vector<std::optional<double>>& values) {
     out += label + std::string(width - label.size(), ' ');

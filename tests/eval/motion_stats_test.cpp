@@ -75,6 +75,20 @@ TEST(MotionStats, OscillatingWristStopsTwicePerCycleWithItsCircleVariance) {
   EXPECT_NEAR(s.stops_per_s, 2 * f, 0.15);  // 30 turnarounds in 9.97 s
 }
 
+TEST(MotionStats, BeatAlignIsHighWhenTheMotionPausesOnTheBeats) {
+  // A wrist swinging at 1 Hz pauses twice a second, at its turnarounds; music beats on the
+  // turnarounds align (BA near 1), beats halfway between them do not.
+  motion::Motion m = rest(300);
+  for (int t = 0; t < m.frames(); ++t)
+    m.rotation(t, kLeftElbow) = Eigen::AngleAxisf(float(0.8 * std::sin(2 * M_PI * t / 30.0)), across_forearm());
+  EXPECT_FALSE(motion_stats(m).beat_align) << "no beats, no BA";
+  motion::Motion on = m, off = m;
+  for (double b = 0.25; b < 9.8; b += 0.5) on.beats.push_back(b), off.beats.push_back(b + 0.25);
+  const double ba_on = *motion_stats(on).beat_align, ba_off = *motion_stats(off).beat_align;
+  EXPECT_GT(ba_on, 0.9);
+  EXPECT_LT(ba_off, 0.2);
+}
+
 TEST(MotionStats, PlantedAnkleSpeedIsTheLowerAnkleSlidingOnTheFloor) {
   // The left leg is raised and swings; the right foot slides at 0.4 m/s for 60 frames, then
   // the body jumps 10 cm and flies at 2 m/s (no longer planted).

@@ -70,13 +70,10 @@ TEST(SynthDataset, WrittenFilesLoadBackAndMatchTheSynthesis) {
   EXPECT_EQ(index["styles"].size(), size_t(kStyleCount));
   const nlohmann::json vocab = nlohmann::json::parse(slurp(dir / "vocabulary.json"));
   for (Style st : kAllStyles) {
-    // Every move as listed, then mirrored.
+    // Each style's typical key poses: named moves of the library with 24 rotations each.
     const auto& moves = vocab["styles"][style_name(st)]["moves"];
-    ASSERT_EQ(moves.size(), 2 * style_moves(st).size());
-    for (size_t k = 0; k < moves.size(); ++k) {
-      EXPECT_EQ(moves[k]["name"], style_moves(st)[k / 2].name);
-      EXPECT_EQ(moves[k]["mirrored"], k % 2 == 1);
-    }
+    ASSERT_GE(moves.size(), 8u) << style_name(st);
+    for (const auto& m : moves) EXPECT_EQ(m["local_rotations"].size(), 24u);
   }
 
   for (int i = 0; i < 7; ++i) {
@@ -90,12 +87,12 @@ TEST(SynthDataset, WrittenFilesLoadBackAndMatchTheSynthesis) {
     for (size_t k = 0; k < a.samples.size(); k += 97) ASSERT_NEAR(a.samples[k], song.audio[k], 2.0 / 32768);
 
     const motion::Motion m = motion::read_phantomdance((dir / item["motion"].get<std::string>()).string());
-    ASSERT_EQ(m.frames(), song.dance.motion.frames());
-    const motion::Skeleton& sk = song.dance.motion.skeleton;
+    ASSERT_EQ(m.frames(), song.dances[0].motion.frames());
+    const motion::Skeleton& sk = song.dances[0].motion.skeleton;
     for (int t = 0; t < m.frames(); t += 7) {
-      ASSERT_LT((m.root_positions[t] - song.dance.motion.root_positions[t]).norm(), 1e-4f);
+      ASSERT_LT((m.root_positions[t] - song.dances[0].motion.root_positions[t]).norm(), 1e-4f);
       for (int j = 0; j < sk.joints(); ++j)
-        ASSERT_LT(m.rotation(t, j).angularDistance(song.dance.motion.rotation(t, j)), 1e-3f) << "frame " << t << " joint " << j;
+        ASSERT_LT(m.rotation(t, j).angularDistance(song.dances[0].motion.rotation(t, j)), 1e-3f) << "frame " << t << " joint " << j;
     }
 
     const nlohmann::json beats = nlohmann::json::parse(slurp(dir / item["beats"].get<std::string>()));
@@ -104,9 +101,39 @@ TEST(SynthDataset, WrittenFilesLoadBackAndMatchTheSynthesis) {
     EXPECT_EQ(beats["beats"].get<std::vector<double>>(), song.plan.beats);
     EXPECT_EQ(beats["downbeats"].size(), song.plan.downbeats().size());
     EXPECT_EQ(beats["moves"].size(), song.plan.beats.size());
+    EXPECT_FALSE(beats["moves"][0].get<std::string>().empty());  // a move starts on the first beat
     EXPECT_DOUBLE_EQ(beats["tempo_bpm"].get<double>(), song.plan.tempo_bpm);
   }
   fs::remove_all(dir);
+}
+
+TEST(SynthDataset, SeveralDancesPerSongShareTheMusicAndDiffer) {
+  const fs::path dir = fresh_dir("multi");
+  SynthOptions o = small_options(4);
+  o.songs = 2;
+  o.dances_per_song = 3;
+  write_synth_dataset(dir.string(), o);
+  const nlohmann::json index = nlohmann::json::parse(slurp(dir / "index.json"));
+  ASSERT_EQ(index["items"].size(), 6u);
+  for (int i = 0; i < 2; ++i) {
+    std::vector<std::string> motions;
+    for (int k = 0; k < 3; ++k) {
+      const nlohmann::json& item = index["items"][i * 3 + k];
+      EXPECT_EQ(item["song"], index["items"][i * 3]["id"]);
+      EXPECT_EQ(item["dance"], k);
+      EXPECT_EQ(item["music"], index["items"][i * 3]["music"]);
+      motions.push_back(slurp(dir / item["motion"].get<std::string>()));
+    }
+    EXPECT_NE(motions[0], motions[1]);
+    EXPECT_NE(motions[1], motions[2]);
+  }
+  // Dance 0 is the dance a one-dance corpus has.
+  const fs::path one = fresh_dir("multi_one");
+  o.dances_per_song = 1;
+  write_synth_dataset(one.string(), o);
+  EXPECT_EQ(slurp(one / "motion/synth_00001.json"), slurp(dir / "motion/synth_00001.json"));
+  fs::remove_all(dir);
+  fs::remove_all(one);
 }
 
 TEST(SynthDataset, BadOptionsAndFoldersGiveOneClearError) {
@@ -125,6 +152,16 @@ TEST(SynthDataset, BadOptionsAndFoldersGiveOneClearError) {
   EXPECT_THROW(write_synth_dataset(dir.string(), o), std::runtime_error);
   o.seconds = std::nan("");
   EXPECT_THROW(write_synth_dataset(dir.string(), o), std::runtime_error);
+  for (int k : {0, 17}) {
+    o = small_options(1);
+    o.dances_per_song = k;
+    try {
+      write_synth_dataset(dir.string(), o);
+      FAIL() << "no error for " << k << " dances per song";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("--dances-per-song"), std::string::npos) << e.what();
+    }
+  }
   // The output path is an existing file, not a folder.
   { std::ofstream(dir.string()) << "x"; }
   o = small_options(1);

@@ -6,11 +6,14 @@
 // library, the evaluation, the tests) corrects them the same way.
 //
 //   clips.json: {"format": "dancenet-mocap-clips", "version": 1,
-//                "clips": [{"file", "fps", "first_frame", "licence", "dance", "defects"}]}
+//                "clips": [{"file", "fps", "first_frame", "licence", "dance", "defects",
+//                           "styles": {"<style>": weight 0..1}}]}
+// `styles` (optional) says how well the clip's moves suit each style of the synthetic corpus.
 #pragma once
 
 #include "dancenet/motion/motion.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,7 @@ struct ClipInfo {
   std::string licence;   // "CMU" (free for any use) or e.g. "CC BY-NC 4.0"
   std::string dance;     // what is danced
   std::string defects;   // known defects, for people
+  std::map<std::string, float> styles;  // style name → suitability 0..1 (may be empty)
 
   // True when the motion may be trained on and shipped (CMU terms; not non-commercial).
   bool free_use() const { return licence == "CMU"; }

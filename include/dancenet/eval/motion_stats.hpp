@@ -28,6 +28,8 @@
 //                    height is within 3 cm of that ankle's lowest height over the clip; the
 //                    figure is the mean horizontal (x, z) speed of that ankle over the frame
 //                    pairs (t, t+1) whose first frame t is planted. Absent when none is.
+//   beat_align       Bailando's beat-align score (eval/beats.hpp, variant "bailando") of the
+//                    motion against its own music beats (Motion::beats); absent without beats.
 //   between_dance_distance_m  (a set figure) each dance's mean root-relative pose (over
 //                    frames, 15 × 3); the mean over all pairs of dances of the mean joint
 //                    distance between their mean poses. Absent with fewer than 2 dances.
@@ -64,6 +66,7 @@ struct MotionStats {
   double pose_var_m2 = 0;
   std::optional<double> distinct_key_poses;       // none without beats inside the motion
   std::optional<double> planted_ankle_speed_mps;  // none without a planted frame pair
+  std::optional<double> beat_align;               // Bailando's BA (eval/beats.hpp); none without beats
   std::array<double, 3 * kStatsJoints> mean_pose{};  // mean root-relative pose (set_stats' distance), metres
 
   // The figure called `name` (motion_stat_names()); throws std::runtime_error for another name.
@@ -71,7 +74,7 @@ struct MotionStats {
 };
 
 // The per-dance figures' names in report order: speed_mps, stops_per_s, pose_var_m2,
-// distinct_key_poses, planted_ankle_speed_mps.
+// distinct_key_poses, planted_ankle_speed_mps, beat_align.
 const std::vector<std::string>& motion_stat_names();
 
 // The figures of one dance. `m` must be on the SMPL skeleton (motion::smpl_skeleton()'s joint

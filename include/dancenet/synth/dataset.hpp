@@ -2,13 +2,16 @@
 // that `dancenet prepare --format synth` reads. Layout (docs/synth.md):
 //   DIR/index.json             what was made (seed, options) and one entry per song
 //   DIR/music/<id>.wav         the song, mono PCM16
-//   DIR/motion/<id>.json       its dance, PhantomDance JSON (30 fps)
+//   DIR/motion/<id>.json       a dance, PhantomDance JSON (30 fps); with several dances per
+//                              song, <id> = synth_00042 (dance 0), synth_00042_d1, ... all on
+//                              the same music/synth_00042.wav
 //   DIR/beats/<id>.json        true beats, downbeats, tempo, meter, style, sections, moves
 //   DIR/vocabulary.json        every style's key poses (local rotations), for style checks
 // The same options give byte-identical files, whatever the number of threads.
 #pragma once
 
 #include "dancenet/synth/dance.hpp"
+#include "dancenet/synth/instruments.hpp"
 #include "dancenet/synth/music.hpp"
 #include "dancenet/synth/score.hpp"
 
@@ -25,14 +28,19 @@ struct SynthOptions {
   uint64_t seed = 1;
   int sample_rate = 22050;  // of the WAV files
   float fps = 30;           // of the dances (PhantomDance's rate)
+  int dances_per_song = 1;  // 1..16: each another valid dance drawn for the same music
+  InstrumentMix instruments = InstrumentMix::Mixed;  // who plays: General MIDI, oscillators or both
+  std::string soundfont;    // General MIDI soundfont; "" = default_soundfont()
+  MoveSource moves = MoveSource::Real;  // which moves the dances are made of
 };
 
 struct SynthSong {
   std::string id;           // "synth_00042"
   SongPlan plan;
   std::vector<Note> notes;
+  Instruments instruments;  // who plays this song
   std::vector<float> audio; // plan.duration_s seconds at options.sample_rate
-  Dance dance;
+  std::vector<Dance> dances;  // options.dances_per_song dances of the same music
 };
 
 // Song `index` of the dataset (its style cycles through kAllStyles, so every style gets an

@@ -1,0 +1,112 @@
+// Foot contacts and two-bone leg IK (see foot_plant.hpp).
+#include "dancenet/synth/foot_plant.hpp"
+
+#include "dancenet/motion/kinematics.hpp"
+#include "dancenet/synth/pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dancenet::synth {
+namespace {
+
+constexpr float kContactHeight = 0.025f, kContactSpeed = 0.9f;
+constexpr int kMinRun = 3, kRamp = 4;
+constexpr float kLeash = 0.05f;  // metres
+
+struct Leg { int hip, knee, ankle, foot; };
+constexpr Leg kLegs[2] = {{kLHip, kLKnee, kLAnkle, kLFoot}, {kRHip, kRKnee, kRAnkle, kRFoot}};
+
+// Moves the ankle of `leg` towards `target` (world) in frame t of `w`, changing the local
+// rotations of its hip and knee (and the ankle's, so the foot keeps its world orientation).
+void reach(motion::Motion& m, const motion::WorldPose& w, int t, const Leg& leg, const Eigen::Vector3f& target) {
+  const int J = m.skeleton.joints();
+  auto P = [&](int j) { return w.positions[size_t(t) * J + j]; };
+  auto R = [&](int j) { return w.rotations[size_t(t) * J + j]; };
+  const Eigen::Vector3f H = P(leg.hip), K = P(leg.knee), A = P(leg.ankle);
+  const float l1 = (K - H).norm(), l2 = (A - K).norm();
+  const float d = std::clamp((target - H).norm(), std::abs(l1 - l2) + 1e-4f, l1 + l2 - 1e-4f);
+  // The knee's interior angle that puts the ankle at distance d from the hip.
+  const float want = std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0f, 1.0f));
+  const float now = std::acos(std::clamp((H - K).normalized().dot((A - K).normalized()), -1.0f, 1.0f));
+  Eigen::Vector3f axis = (K - H).cross(A - K);
+  axis = axis.norm() > 1e-6f ? Eigen::Vector3f(axis.normalized()) : Eigen::Vector3f(R(leg.hip) * Eigen::Vector3f::UnitX());
+  // Opening the knee about the bend axis: try both senses, keep the one that reaches `want`.
+  Eigen::Quaternionf bend = Eigen::Quaternionf::Identity();
+  float best = 1e9f;
+  for (float sign : {1.0f, -1.0f}) {
+    const Eigen::Quaternionf q(Eigen::AngleAxisf(sign * (now - want), axis));
+    const Eigen::Vector3f a2 = K + q * (A - K);
+    const float got = std::acos(std::clamp((H - K).normalized().dot((a2 - K).normalized()), -1.0f, 1.0f));
+    if (std::abs(got - want) < best) best = std::abs(got - want), bend = q;
+  }
+  const Eigen::Vector3f A2 = K + bend * (A - K);
+  const Eigen::Quaternionf swing = Eigen::Quaternionf::FromTwoVectors(A2 - H, target - H);
+  const Eigen::Quaternionf hip_w = (swing * R(leg.hip)).normalized();
+  const Eigen::Quaternionf knee_w = (swing * bend * R(leg.knee)).normalized();
+  const int parent = m.skeleton.parents[leg.hip];
+  m.rotation(t, leg.hip) = (R(parent).conjugate() * hip_w).normalized();
+  m.rotation(t, leg.knee) = (hip_w.conjugate() * knee_w).normalized();
+  m.rotation(t, leg.ankle) = (knee_w.conjugate() * R(leg.ankle)).normalized();
+}
+
+}  // namespace
+
+void plant_feet(motion::Motion& m) {
+  const int T = m.frames(), J = m.skeleton.joints();
+  if (T < kMinRun) return;
+  const motion::WorldPose w = motion::forward_kinematics(m);
+  const Eigen::Vector3f heel(0, -0.075f, -0.03f), toe(0, -0.015f, 0.04f);
+  // Per leg: contact frames and their locked ankle positions; then one IK pass per frame.
+  std::vector<Eigen::Vector3f> target[2];
+  std::vector<float> weight[2];
+  for (int side = 0; side < 2; ++side) {
+    const Leg& leg = kLegs[side];
+    auto P = [&](int t, int j) { return w.positions[size_t(t) * J + j]; };
+    std::vector<bool> contact(T, false);
+    for (int t = 0; t < T; ++t) {
+      const Eigen::Vector3f h = P(t, leg.ankle) + w.rotations[size_t(t) * J + leg.ankle] * heel;
+      const Eigen::Vector3f o = P(t, leg.foot) + w.rotations[size_t(t) * J + leg.foot] * toe;
+      const int a = std::max(0, t - 1), b = std::min(T - 1, t + 1);
+      const Eigen::Vector3f v = (P(b, leg.ankle) - P(a, leg.ankle)) * m.fps / float(b - a);
+      contact[t] = std::min(h.y(), o.y()) < kContactHeight && std::hypot(v.x(), v.z()) < kContactSpeed;
+    }
+    target[side].assign(T, Eigen::Vector3f::Zero());
+    weight[side].assign(T, 0.0f);
+    for (int t0 = 0; t0 < T;) {
+      if (!contact[t0]) { ++t0; continue; }
+      int t1 = t0;
+      while (t1 + 1 < T && contact[t1 + 1]) ++t1;
+      if (t1 - t0 + 1 >= kMinRun) {
+        // The foot stays where it landed until the body pulls the unplanted ankle more than
+        // kLeash away; then it is dragged along at that distance (a pivot or a slide).
+        std::vector<Eigen::Vector3f> hold(t1 - t0 + 1);
+        Eigen::Vector2f at(P(t0, leg.ankle).x(), P(t0, leg.ankle).z());
+        for (int t = t0; t <= t1; ++t) {
+          const Eigen::Vector2f now(P(t, leg.ankle).x(), P(t, leg.ankle).z());
+          const float d = (now - at).norm();
+          if (d > kLeash) at += (d - kLeash) / d * (now - at);
+          hold[t - t0] = Eigen::Vector3f(at.x(), 0, at.y());
+        }
+        for (int t = std::max(0, t0 - kRamp); t <= std::min(T - 1, t1 + kRamp); ++t) {
+          const int outside = t < t0 ? t0 - t : t > t1 ? t - t1 : 0;
+          const float wt = 1.0f - float(outside) / (kRamp + 1);
+          if (wt <= weight[side][t]) continue;
+          weight[side][t] = wt;
+          const Eigen::Vector3f& h = hold[std::clamp(t, t0, t1) - t0];
+          target[side][t] = Eigen::Vector3f(h.x(), P(t, leg.ankle).y(), h.z());
+        }
+      }
+      t0 = t1 + 1;
+    }
+  }
+  for (int t = 0; t < T; ++t)
+    for (int side = 0; side < 2; ++side) {
+      const float wt = weight[side][t];
+      if (wt <= 0) continue;
+      const Eigen::Vector3f now = w.positions[size_t(t) * J + kLegs[side].ankle];
+      reach(m, w, t, kLegs[side], now + wt * (target[side][t] - now));
+    }
+}
+
+}  // namespace dancenet::synth
