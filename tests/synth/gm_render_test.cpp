@@ -247,9 +247,12 @@ TEST(GmRender, BrokenSoundfontsGiveAOneLineErrorNamingTheFile) {
 }
 
 // The figures of docs/synth.md ("Real instruments"): beat F of 48 songs (8 per style, 20 s,
-// seeds 301..308, none of them used to tune the mix) with both renderers. Takes ~20 s, so
-// it runs only when asked: --gtest_also_run_disabled_tests --gtest_filter='*BeatSweep*'.
-TEST(GmRender, DISABLED_BeatSweepAgainstTheOscillators) {
+// seeds 301..308, none of them used to tune the mix) with both renderers: the tracker finds
+// the written beats of General MIDI songs as well as of the oscillator songs (measured: 4 of
+// 48 below F 0.8 with either).
+TEST(GmRender, BeatSweepAgainstTheOscillators) {
+  double overall[2] = {0, 0};
+  int below_of[2] = {0, 0};
   for (const bool gm : {true, false}) {
     double mean[kStyleCount] = {};
     int below = 0;
@@ -264,7 +267,12 @@ TEST(GmRender, DISABLED_BeatSweepAgainstTheOscillators) {
     std::printf("  %-11s", gm ? "GM" : "oscillators");
     for (int i = 0; i < kStyleCount; ++i) std::printf(" %s %.2f", style_name(kAllStyles[i]), mean[i]);
     std::printf("; F < 0.8 in %d of 48\n", below);
+    for (int i = 0; i < kStyleCount; ++i) overall[gm] += mean[i] / kStyleCount;
+    below_of[gm] = below;
   }
+  EXPECT_LE(below_of[1], 6);
+  EXPECT_GT(overall[1], 0.85);
+  EXPECT_GT(overall[1], overall[0] - 0.05);  // no worse than the oscillators
 }
 
 }  // namespace
