@@ -1,6 +1,9 @@
-// The score of a synthetic song: drum patterns per style on a sixteenth-note grid, fills at
-// section ends, a bass line, chord rhythms and a repeating lead motif, all humanised.
+// The score of a synthetic song: its style's drum patterns (style_music.hpp) on a
+// sixteenth-note grid, fills at section ends, a bass line, chord rhythms and a repeating lead
+// motif, all humanised.
 #include "dancenet/synth/music.hpp"
+
+#include "style_music.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,54 +12,13 @@
 namespace dancenet::synth {
 namespace {
 
-// One bar of a part, one character per sixteenth: 'X' accent, 'x' normal, 'o' ghost.
-struct Groove {
-  std::string kick, snare, clap, hat, open_hat, rim, conga, shaker, bass, chords, lead;
-  bool pad_chords;       // chords held for the whole bar (under the rhythm part)
-  bool arpeggio;         // the chord rhythm plays one chord tone per hit, cycling upwards
-  double time_jitter_s;  // humanisation: timing spread of non-kick notes
-  double snare_late_s;   // laid-back snare
-};
-
-const Groove& groove(Style style, int meter) {
-  static const Groove house{
-      "X...X...X...X...", "", "....X.......X...", "o.x.o.x.o.x.o.x.", "..x...x...x...x.", "", "",
-      "", "..x...x...x...x.", "...x..x....x..x.", "x..x..x.x..x..x.", true, false, 0.003, 0.0};
-  static const Groove hiphop{
-      "X.....x...x..o..", "....X.......X...", "", "x.x.x.x.x.x.x.x.", "", "", "", "",
-      "x.....x...x.....", "x.......x.......", "x...x.x.....x...", false, false, 0.007, 0.012};
-  static const Groove poprock{
-      "X.......X.x.....", "....X.......X...", "", "x.x.x.x.x.x.x.x.", "", "", "", "",
-      "x.x.x.x.x.x.x.x.", "x.......x.x.x...", "x.x.x...x...x.x.", false, false, 0.004, 0.0};
-  static const Groove waltz{
-      "X...........", "....o...o...", "", "x...x...x...", "", "", "", "", "x...........",
-      "....x...x...", "x...x...x.x.", true, false, 0.005, 0.0};
-  static const Groove latin{
-      "X...x...X...x...", "", "", "", "", "...x..x....x..x.", "..x.x..x..x.x..x",
-      "xoxoxoxoxoxoxoxo", "x..x..x.x..x..x.", "x.xx.x.x.xx.x.x.", "x..x..x...x.x...", false, false, 0.005, 0.0};
-  static const Groove ballad4{
-      "X.......x.......", "", "", "x.x.x.x.x.x.x.x.", "", "....x.......x...", "", "",
-      "x.......x.......", "x.x.x.x.x.x.x.x.", "x.....x.x...x...", true, true, 0.006, 0.006};
-  static const Groove ballad3{
-      "X...........", "", "", "x.x.x.x.x.x.", "", "........x...", "", "", "x...........",
-      "x.x.x.x.x.x.", "x.....x.x...", true, true, 0.006, 0.006};
-  switch (style) {
-    case Style::House: return house;
-    case Style::HipHop: return hiphop;
-    case Style::PopRock: return poprock;
-    case Style::Waltz: return waltz;
-    case Style::Latin: return latin;
-    case Style::Ballad: return meter == 3 ? ballad3 : ballad4;
-  }
-  return house;
-}
-
 float hit_velocity(char c) { return c == 'X' ? 1.0f : c == 'x' ? 0.75f : c == 'o' ? 0.4f : 0.0f; }
 
 class Arranger {
  public:
   Arranger(const SongPlan& plan, SynthRng& rng)
-      : plan_(plan), rng_(rng), g_(groove(plan.style, plan.meter)), steps_(4 * plan.meter) {}
+      : plan_(plan), rng_(rng), music_(style_music(plan.style)), g_(music_.groove(plan.meter)),
+        steps_(4 * plan.meter) {}
 
   std::vector<Note> run() {
     make_motif();
@@ -117,7 +79,7 @@ class Arranger {
     } else {
       pattern(Voice::Kick, g_.kick, bar, drive, 0.002);
     }
-    const int fill_from = last_bar ? steps_ - (plan_.style == Style::PopRock ? 8 : 4) : steps_;
+    const int fill_from = last_bar ? steps_ - (music_.fill_tom_sixteenths + 4) : steps_;
     if (!intro) {
       for (int s = 0; s < fill_from; ++s) {
         const int step = bar0 + s;
@@ -140,10 +102,10 @@ class Arranger {
     pattern(Voice::Shaker, g_.shaker, bar, drive);
     if (first_bar && sec.name == "chorus") add(Voice::Crash, bar0, 0.9f);
     if (last_bar && !intro) {
-      // Fill: sixteenth snares (pop/rock: toms over the last two beats) rising into the next section.
+      // Fill: the style's toms, then a beat of sixteenth snares, rising into the next section.
       for (int s = fill_from; s < steps_; ++s) {
         const float rise = 0.5f + 0.5f * float(s - fill_from) / float(steps_ - fill_from);
-        if (plan_.style == Style::PopRock && s < steps_ - 4)
+        if (s < steps_ - 4)
           add(Voice::Conga, bar0 + s, rise, float(50 - (s - fill_from)));
         else
           add(Voice::Snare, bar0 + s, rise * drive);
@@ -159,15 +121,14 @@ class Arranger {
         if (g_.bass[s] == '.') continue;
         int next = s + 1;
         while (next < steps_ && g_.bass[next] == '.') ++next;
-        // Waltz basses alternate root and fifth bar by bar, latin ones beat by beat.
-        const bool fifth = (plan_.style == Style::Waltz && bar % 2 == 1) ||
-                           (plan_.style == Style::Latin && (s / 4) % 2 == 1);
+        const bool fifth = (music_.bass_fifths == BassFifths::OddBars && bar % 2 == 1) ||
+                           (music_.bass_fifths == BassFifths::OddBeats && (s / 4) % 2 == 1);
         const int pitch = scale_pitch(plan_, degree + (fifth ? 4 : 0));
         add(Voice::Bass, bar0 + s, bass_gain * hit_velocity(g_.bass[s]), float(pitch), 0.9 * (next - s) * T / 4);
       }
     }
     const int chord_steps[4] = {0, 2, 4, 6};
-    const int voices = (plan_.style == Style::HipHop || plan_.style == Style::Ballad) ? 4 : 3;
+    const int voices = music_.chord_voices;
     auto chord = [&](int step, float vel, double length, int only_tone) {
       for (int v = 0; v < voices; ++v)
         if (only_tone < 0 || v == only_tone)
@@ -198,6 +159,7 @@ class Arranger {
 
   const SongPlan& plan_;
   SynthRng& rng_;
+  const StyleMusic& music_;
   const Groove& g_;
   const int steps_;
   std::vector<int> motif_;

@@ -1,8 +1,11 @@
 // Rendering a synthetic song's notes to audio. Each note is synthesised on its own into the
-// mix (additive), with per-style timbres: pitch-swept sine kicks, filtered-noise snares,
-// claps and hats, band-limited (polyBLEP) saw and square oscillators through one-pole
-// filters for basses, pads, stabs and leads, decaying harmonics for pianos and plucks.
+// mix (additive), with the style's timbres (style_music.hpp): pitch-swept sine kicks,
+// filtered-noise snares, claps and hats, band-limited (polyBLEP) saw and square oscillators
+// through one-pole filters for basses, pads, stabs and leads, decaying harmonics for pianos
+// and plucks.
 #include "dancenet/synth/music.hpp"
+
+#include "style_music.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,34 +16,6 @@ namespace dancenet::synth {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-
-enum class Osc { Sine, Saw, Square, Triangle, Piano, Organ, Guitar };
-
-struct Timbre {
-  double kick_decay_s, kick_sweep_hz;
-  Osc bass; double bass_cutoff_hz;
-  Osc chords; double chord_attack_s, chord_cutoff_hz;
-  Osc lead; double lead_vibrato;
-  double hat_decay_s;
-};
-
-const Timbre& timbre(Style style) {
-  static const Timbre house{0.22, 160, Osc::Saw, 700, Osc::Saw, 0.004, 2200, Osc::Saw, 0.0, 0.035};
-  static const Timbre hiphop{0.45, 110, Osc::Sine, 400, Osc::Piano, 0.003, 3000, Osc::Triangle, 0.004, 0.05};
-  static const Timbre poprock{0.18, 150, Osc::Saw, 900, Osc::Guitar, 0.003, 2500, Osc::Square, 0.006, 0.045};
-  static const Timbre waltz{0.15, 120, Osc::Triangle, 600, Osc::Piano, 0.003, 3500, Osc::Sine, 0.008, 0.03};
-  static const Timbre latin{0.2, 130, Osc::Square, 500, Osc::Piano, 0.002, 3500, Osc::Triangle, 0.005, 0.03};
-  static const Timbre ballad{0.3, 100, Osc::Sine, 350, Osc::Organ, 0.08, 2000, Osc::Sine, 0.01, 0.06};
-  switch (style) {
-    case Style::House: return house;
-    case Style::HipHop: return hiphop;
-    case Style::PopRock: return poprock;
-    case Style::Waltz: return waltz;
-    case Style::Latin: return latin;
-    case Style::Ballad: return ballad;
-  }
-  return house;
-}
 
 double midi_hz(double pitch) { return 440.0 * std::pow(2.0, (pitch - 69.0) / 12.0); }
 
@@ -134,7 +109,7 @@ double one_pole(double cutoff_hz, double sr) { return 1.0 - std::exp(-kTwoPi * c
 class Renderer {
  public:
   Renderer(const SongPlan& plan, int sr, uint64_t seed, std::vector<double>& mix)
-      : sr_(sr), seed_(seed), tm_(timbre(plan.style)), mix_(mix) {}
+      : sr_(sr), seed_(seed), tm_(style_music(plan.style).timbre), mix_(mix) {}
 
   void note(const Note& n, uint64_t index) {
     SynthRng noise(seed_, index);

@@ -1,6 +1,8 @@
-// Song plans: tempo and meter per style, the beat grid, the section structure and the
-// chord progression of a synthetic song.
+// Song plans: a synthetic song's tempo, meter, swing, key and mode drawn from its style's
+// ranges (style_music.hpp), the beat grid, the section structure and the chord progression.
 #include "dancenet/synth/score.hpp"
+
+#include "style_music.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,34 +10,6 @@
 
 namespace dancenet::synth {
 namespace {
-
-struct Feel {
-  double bpm_lo, bpm_hi;
-  double p_three;             // probability of 3/4
-  double swing_lo, swing_hi;  // off-beat eighth position
-  bool minor_likely;
-  std::vector<std::vector<int>> progressions;  // scale degrees, one chord per bar
-};
-
-// Tempo ranges follow the usual ones of each genre (house ~120-130, boom-bap hip-hop 80-100,
-// ...), clipped to the 80-160 BPM the dataset promises.
-const Feel& feel(Style style) {
-  static const Feel house{118, 130, 0.0, 0.5, 0.54, true, {{0, 5, 2, 6}, {0, 0, 5, 6}, {0, 3, 4, 3}}};
-  static const Feel hiphop{80, 100, 0.0, 0.58, 0.66, true, {{1, 4, 0, 0}, {0, 5, 3, 4}, {0, 3, 0, 6}}};
-  static const Feel poprock{105, 160, 0.0, 0.5, 0.52, false, {{0, 4, 5, 3}, {0, 3, 4, 4}, {5, 3, 0, 4}}};
-  static const Feel waltz{90, 150, 1.0, 0.5, 0.5, false, {{0, 3, 4, 0}, {0, 0, 4, 4}, {0, 5, 1, 4}}};
-  static const Feel latin{92, 125, 0.0, 0.5, 0.53, true, {{0, 3, 4, 0}, {0, 6, 5, 4}, {0, 3, 6, 2}}};
-  static const Feel ballad{80, 96, 0.35, 0.5, 0.56, false, {{0, 5, 3, 4}, {0, 2, 3, 4}, {5, 3, 0, 4}}};
-  switch (style) {
-    case Style::House: return house;
-    case Style::HipHop: return hiphop;
-    case Style::PopRock: return poprock;
-    case Style::Waltz: return waltz;
-    case Style::Latin: return latin;
-    case Style::Ballad: return ballad;
-  }
-  throw std::runtime_error("unknown style value");
-}
 
 // Sections in order of a typical song; the plan cycles verse/chorus/break after the intro.
 struct SectionKind { const char* name; int bars; double energy; };
@@ -66,16 +40,16 @@ SongPlan make_song_plan(Style style, double seconds, SynthRng& rng) {
   if (!(seconds >= 4.0) || seconds > 3600.0)
     throw std::runtime_error("synth: song length " + std::to_string(seconds) +
                              " s is outside 4..3600 s");
-  const Feel& f = feel(style);
+  const StyleMusic& music = style_music(style);
   SongPlan p;
   p.style = style;
-  p.tempo_bpm = std::round(rng.uniform(f.bpm_lo, f.bpm_hi) * 10.0) / 10.0;
-  p.meter = rng.chance(f.p_three) ? 3 : 4;
-  p.swing = rng.uniform(f.swing_lo, f.swing_hi);
+  p.tempo_bpm = std::round(rng.uniform(music.bpm_lo, music.bpm_hi) * 10.0) / 10.0;
+  p.meter = rng.chance(music.p_three) ? 3 : 4;
+  p.swing = rng.uniform(music.swing_lo, music.swing_hi);
   p.first_beat_s = rng.uniform(0.1, 0.6);
   p.duration_s = seconds;
   p.key_root = 36 + rng.below(10);  // C2..A2
-  p.minor = rng.chance(f.minor_likely ? 0.75 : 0.25);
+  p.minor = rng.chance(music.minor_likely ? 0.75 : 0.25);
 
   const double period = p.beat_period();
   for (double t = p.first_beat_s; t < seconds - 1e-9;) {
@@ -108,7 +82,7 @@ SongPlan make_song_plan(Style style, double seconds, SynthRng& rng) {
   if (outro_bars > 0) p.sections.push_back({"outro", bar, outro_bars, 0.35});
 
   // Chords: the verse and chorus each cycle their own progression.
-  const auto& progs = f.progressions;
+  const auto& progs = music.progressions;
   const int verse_prog = rng.below(static_cast<int>(progs.size()));
   const int chorus_prog = (verse_prog + 1 + rng.below(static_cast<int>(progs.size()) - 1)) % progs.size();
   for (int b = 0; b < bars; ++b) {
