@@ -4,30 +4,20 @@
 #include "dancenet/motion/quaternion.hpp"
 #include "test_util.hpp"
 
+#include "common/files.hpp"
+#include "common/mutation_fuzz.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
-#include <random>
-#include <sstream>
 
 namespace dancenet::motion {
 namespace {
 
 const std::string kDir = std::string(DANCENET_TEST_DATA) + "/motion/";
-
-std::string read_all(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string write_bytes(const std::string& name, const std::string& bytes) {
-  const std::string p = testing::temp_dir() + "/" + name;
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p;
-}
 
 TEST(Aistpp, EveryProtocolAndLayoutReadsTheSameMotion) {
   const auto expected = nlohmann::json::parse(std::ifstream(kDir + "aistpp_expected.json"));
@@ -57,61 +47,39 @@ TEST(Aistpp, MusicIsNamedByTheFifthField) {
   EXPECT_THROW(aistpp_music_name("dance_01.pkl"), std::runtime_error);
 }
 
+// read_aistpp refuses the file with one line that names it and says `problem`.
+::testing::AssertionResult refused(const std::string& path, const std::string& problem) {
+  return test::throws_one_clear_line([&] { read_aistpp(path); }, path, problem);
+}
+
 TEST(Aistpp, BadFilesGiveOneLineErrorsNamingTheFile) {
-  const std::string good = read_all(kDir + "aistpp_p4_joints.pkl");
-  auto expect_error = [](const std::string& path, const std::string& needle) {
-    try {
-      read_aistpp(path);
-      ADD_FAILURE() << path << " was accepted";
-    } catch (const std::runtime_error& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(path), std::string::npos) << msg;
-      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    }
-  };
-  expect_error(write_bytes("trunc.pkl", good.substr(0, good.size() / 2)), "truncated");
-  expect_error(write_bytes("empty.pkl", ""), "empty");
+  const test::TempDir dir;
+  const std::string good = test::read_bytes(kDir + "aistpp_p4_joints.pkl");
+  EXPECT_TRUE(refused(dir.write("trunc.pkl", good.substr(0, good.size() / 2)), "truncated"));
+  EXPECT_TRUE(refused(dir.write("empty.pkl", ""), "empty"));
   // A pickle that would run code: os.system("true").
   static const char evil[] = "\x80\x02" "cos\nsystem\nX\x04\x00\x00\x00true\x85R.";
-  expect_error(write_bytes("evil.pkl", std::string(evil, sizeof evil - 1)), "refusing to call 'os.system'");
+  EXPECT_TRUE(refused(dir.write("evil.pkl", std::string(evil, sizeof evil - 1)), "refusing to call 'os.system'"));
   // Renaming the poses key makes the file inconsistent with AIST++.
   std::string renamed = good;
   renamed.replace(renamed.find("smpl_poses"), 10, "smpl_posez");
-  expect_error(write_bytes("nokey.pkl", renamed), "missing 'smpl_poses'");
+  EXPECT_TRUE(refused(dir.write("nokey.pkl", renamed), "missing 'smpl_poses'"));
   // A plain list instead of a dict.
   static const char list[] = "\x80\x02]q\x00.";
-  expect_error(write_bytes("list.pkl", std::string(list, sizeof list - 1)), "does not hold a dict");
-  expect_error(kDir + "absent.pkl", "cannot open");
+  EXPECT_TRUE(refused(dir.write("list.pkl", std::string(list, sizeof list - 1)), "does not hold a dict"));
+  EXPECT_TRUE(refused(kDir + "absent.pkl", "cannot open"));
 }
 
 TEST(Aistpp, RandomMutationsNeverCrash) {
-  const std::string seed = read_all(kDir + "aistpp_p2.pkl");
-  std::mt19937 rng(99);
-  int accepted = 0;
-  for (int it = 0; it < 600; ++it) {
-    std::string s = seed;
-    const int edits = 1 + rng() % 4;
-    for (int e = 0; e < edits; ++e) {
-      const size_t at = rng() % s.size();
-      switch (rng() % 4) {
-        case 0: s[at] = static_cast<char>(rng()); break;
-        case 1: s.erase(at, 1 + rng() % 8); break;
-        case 2: s.insert(at, 1, static_cast<char>(rng())); break;
-        default: s[at] = "(.tRb}]qhs\x80\x85"[rng() % 12]; break;
-      }
-      if (s.empty()) s.assign(1, '.');
-    }
-    const std::string p = write_bytes("fuzz.pkl", s);
-    try {
-      const Motion m = read_aistpp(p);
-      validate_motion(m, p);
-      ++accepted;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-    }
-  }
-  EXPECT_LT(accepted, 600);
+  const test::TempDir dir;
+  test::Mutations m;
+  m.seed = 99;
+  m.files = 600;
+  m.inserts = "(.tRb}]qhs\x80\x85";  // pickle opcodes
+  const test::FuzzOutcome outcome =
+      test::fuzz_mutations(test::read_bytes(kDir + "aistpp_p2.pkl"), dir.file("fuzz.pkl"), m,
+                           [](const std::string& p) { validate_motion(read_aistpp(p), p); });
+  EXPECT_GT(outcome.rejected, 0);  // the mutations do reach the error paths
 }
 
 }  // namespace

@@ -5,32 +5,21 @@
 #include "dancenet/motion/skeleton.hpp"
 #include "test_util.hpp"
 
+#include "common/mutation_fuzz.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <random>
-#include <sstream>
 
 namespace dancenet::motion {
 namespace {
 
-std::string write_text(const std::string& name, const std::string& text) {
-  const std::string p = testing::temp_dir() + "/" + name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-
-std::string read_all(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(Bvh, RoundTripsAnSmplMotion) {
+  const test::TempDir dir;
   const Motion m = testing::smooth_motion(smpl_skeleton(), 25, 60, 5, 1.4f);
-  const std::string p = testing::temp_dir() + "/rt.bvh";
+  const std::string p = dir.file("rt.bvh");
   write_bvh(p, m);
   const Motion r = read_motion(p);
   ASSERT_EQ(r.frames(), 25);
@@ -45,12 +34,12 @@ TEST(Bvh, RoundTripsAnSmplMotion) {
 }
 
 TEST(Bvh, JsonToMotionToBvhAndBack) {
+  const test::TempDir dir;
   Motion m = testing::smooth_motion(smpl_skeleton(), 15, 30, 6, 1.0f);
-  const std::string dir = testing::temp_dir();
-  write_motion_json(dir + "/chain.json", m);
-  write_bvh(dir + "/chain.bvh", read_motion(dir + "/chain.json"));
-  write_motion_json(dir + "/chain2.json", read_motion(dir + "/chain.bvh"));
-  const Motion r = read_motion(dir + "/chain2.json");
+  write_motion_json(dir.file("chain.json"), m);
+  write_bvh(dir.file("chain.bvh"), read_motion(dir.file("chain.json")));
+  write_motion_json(dir.file("chain2.json"), read_motion(dir.file("chain.bvh")));
+  const Motion r = read_motion(dir.file("chain2.json"));
   ASSERT_EQ(r.frames(), 15);
   EXPECT_EQ(r.skeleton.names, m.skeleton.names);
   const WorldPose a = forward_kinematics(m), b = forward_kinematics(r);
@@ -81,9 +70,10 @@ Frame Time: 0.0333333
 )";
 
 TEST(Bvh, ChannelsComposeInTheListedOrder) {
+  const test::TempDir dir;
   // X then Z as listed: R = Rx(90)·Rz(90) takes the arm's +x offset to +y then +z... so
   // the child joint (offset +x in the root frame) lands where Rx·Rz puts +x: Rz: x→y, Rx: y→z.
-  const std::string p = write_text("order.bvh", std::string(kTwoJoints) + "0 -2 0 90 0 90 0 0 0\n0 -2 0 0 0 0 0 0 0\n");
+  const std::string p = dir.write("order.bvh", std::string(kTwoJoints) + "0 -2 0 90 0 90 0 0 0\n0 -2 0 0 0 0 0 0 0\n");
   const Motion m = read_bvh(p);
   EXPECT_EQ(m.fps, 30.0f);
   const WorldPose w = forward_kinematics(m);
@@ -96,8 +86,9 @@ TEST(Bvh, ChannelsComposeInTheListedOrder) {
 // ends and tabs, joint names with spaces (3ds Max's "Bip01 L Thigh"), a brace on the name's
 // line, keywords in other cases, "Frames:2" without a space. It reads as the plain file does.
 TEST(Bvh, ReadsTheVariantsExportersWrite) {
+  const test::TempDir dir;
   const std::string frames = "0 -2 0 90 0 90 0 0 0\n0 -2 0 10 20 30 0 0 0\n";
-  const Motion plain = read_bvh(write_text("plain.bvh", std::string(kTwoJoints) + frames));
+  const Motion plain = read_bvh(dir.write("plain.bvh", std::string(kTwoJoints) + frames));
   std::string v = "\xEF\xBB\xBFHIERARCHY\r\nROOT Bip01 Pelvis\r\n{\r\n\tOFFSET 0 100 0\r\n"
                   "\tCHANNELS 6 XPOSITION yposition Zposition Xrotation Yrotation Zrotation\r\n"
                   "\tJoint Bip01 L Thigh {\r\n\t\tOFFSET 10 0 0\r\n\t\tCHANNELS 3 Xrotation Yrotation Zrotation\r\n"
@@ -105,7 +96,7 @@ TEST(Bvh, ReadsTheVariantsExportersWrite) {
                   "Motion\r\nFrames:2\r\nFrame Time:\t0.0333333\r\n";
   for (char c : frames) v += c == '\n' ? std::string("\r\n") : std::string(1, c);
   v += "9 9 9 9 9 9 9 9 9\r\n";  // a whole frame past the declared two (an exporter's off-by-one)
-  const Motion m = read_bvh(write_text("variants.bvh", v));
+  const Motion m = read_bvh(dir.write("variants.bvh", v));
   ASSERT_EQ(m.skeleton.joints(), 2);
   EXPECT_EQ(m.skeleton.names[0], "Bip01 Pelvis");
   EXPECT_EQ(m.skeleton.names[1], "Bip01 L Thigh");
@@ -118,8 +109,9 @@ TEST(Bvh, ReadsTheVariantsExportersWrite) {
 }
 
 TEST(Bvh, PositionChannelsReplaceWhenTheyMatchTheOffsets) {
+  const test::TempDir dir;
   // The channels repeat the OFFSET (100 cm high): they replace it, so the root is at 1 m.
-  const std::string p = write_text("replace.bvh", std::string(kTwoJoints) + "0 100 0 0 0 0 0 0 0\n5 101 0 0 0 0 0 0 0\n");
+  const std::string p = dir.write("replace.bvh", std::string(kTwoJoints) + "0 100 0 0 0 0 0 0 0\n5 101 0 0 0 0 0 0 0\n");
   const Motion m = read_bvh(p);
   EXPECT_LT((m.root_positions[0] - Eigen::Vector3f(0, 1.0f, 0)).norm(), 1e-6f);
   EXPECT_LT((m.root_positions[1] - Eigen::Vector3f(0.05f, 1.01f, 0)).norm(), 1e-6f);
@@ -133,6 +125,7 @@ struct Clip {
 };
 
 TEST(Bvh, EveryRealDanceClipLoadsAndReexports) {
+  const test::TempDir tmp;
   // Frame counts and rates as data/mocap/README.md and tests/fixtures/mocap/README.md give
   // them; joint counts exclude bandai's folded root.
   // Then the BVH files of Debian's assimp-testmodels (tools/setup --tests installs it): two
@@ -167,7 +160,7 @@ TEST(Bvh, EveryRealDanceClipLoadsAndReexports) {
     for (const char* n : {"Pelvis", "L_Hip", "R_Knee", "L_Ankle", "Head", "L_Shoulder", "R_Elbow", "L_Wrist"})
       EXPECT_GE(map[smpl_skeleton().index(n)], 0) << n;
     // Re-export (our channel layout) and re-read: the same world positions.
-    const std::string out = testing::temp_dir() + "/re_" + c.file;
+    const std::string out = tmp.file(std::string("re_") + c.file);
     write_bvh(out, m);
     const Motion r = read_bvh(out);
     const WorldPose a = forward_kinematics(m), b = forward_kinematics(r);
@@ -180,62 +173,39 @@ TEST(Bvh, EveryRealDanceClipLoadsAndReexports) {
   EXPECT_EQ(p.skeleton.names[smpl_joint_map(p.skeleton)[16]], "lShldr");
 }
 
+// read_motion refuses the file with one line that names it and says `problem`.
+::testing::AssertionResult refused(const std::string& path, const std::string& problem) {
+  return test::throws_one_clear_line([&] { read_motion(path); }, path, problem);
+}
+
 TEST(Bvh, BadFilesGiveOneLineErrorsNamingTheFile) {
+  const test::TempDir dir;
   const std::string good = std::string(kTwoJoints) + "0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n";
-  auto expect_error = [](const std::string& path, const std::string& needle) {
-    try {
-      read_motion(path);
-      ADD_FAILURE() << path << " was accepted";
-    } catch (const std::runtime_error& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(path), std::string::npos) << msg;
-      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    }
-  };
-  expect_error(write_text("trunc.bvh", good.substr(0, good.size() - 8)), "truncated");
-  expect_error(write_text("nan.bvh", std::string(kTwoJoints) + "0 0 0 nan 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"), "number");
-  expect_error(write_text("extra.bvh", good + "1 2 3\n"), "more frame data");
+  EXPECT_TRUE(refused(dir.write("trunc.bvh", good.substr(0, good.size() - 8)), "truncated"));
+  EXPECT_TRUE(refused(dir.write("nan.bvh", std::string(kTwoJoints) + "0 0 0 nan 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"), "number"));
+  EXPECT_TRUE(refused(dir.write("extra.bvh", good + "1 2 3\n"), "more frame data"));
   std::string absurd = good;
   absurd.replace(absurd.find("Frames: 2"), 9, "Frames: 999999999");
-  expect_error(write_text("absurd.bvh", absurd), "truncated");
+  EXPECT_TRUE(refused(dir.write("absurd.bvh", absurd), "truncated"));
   std::string chan = good;
   chan.replace(chan.find("Xrotation"), 9, "Wrotation");
-  expect_error(write_text("chan.bvh", chan), "unknown channel");
-  expect_error(write_text("empty.bvh", ""), "empty");
-  expect_error(write_text("head.bvh", "HIERARCHY\nROOT a\n{\n"), "truncated");
+  EXPECT_TRUE(refused(dir.write("chan.bvh", chan), "unknown channel"));
+  EXPECT_TRUE(refused(dir.write("empty.bvh", ""), "empty"));
+  EXPECT_TRUE(refused(dir.write("head.bvh", "HIERARCHY\nROOT a\n{\n"), "truncated"));
 }
 
 TEST(Bvh, RandomMutationsNeverCrash) {
-  const Motion m = testing::smooth_motion(smpl_skeleton(), 3, 30, 2);
-  const std::string seed_path = testing::temp_dir() + "/seed.bvh";
-  write_bvh(seed_path, m);
-  const std::string seed = read_all(seed_path);
-  std::mt19937 rng(1234);
-  int accepted = 0;
-  for (int it = 0; it < 400; ++it) {
-    std::string s = seed;
-    const int edits = 1 + rng() % 4;
-    for (int e = 0; e < edits; ++e) {
-      const size_t at = rng() % s.size();
-      switch (rng() % 4) {
-        case 0: s[at] = static_cast<char>(rng()); break;
-        case 1: s.erase(at, 1 + rng() % 20); break;
-        case 2: s.insert(at, 1, "{}-.e9 \n"[rng() % 8]); break;
-        default: s.resize(at); break;
-      }
-      if (s.empty()) s.assign(1, 'x');
-    }
-    const std::string p = write_text("fuzz.bvh", s);
-    try {
-      const Motion r = read_bvh(p);
-      validate_motion(r, p);
-      ++accepted;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-    }
-  }
-  EXPECT_LT(accepted, 400);  // the mutations do reach the error paths
+  const test::TempDir dir;
+  write_bvh(dir.file("seed.bvh"), testing::smooth_motion(smpl_skeleton(), 3, 30, 2));
+  test::Mutations m;
+  m.seed = 1234;
+  m.files = 400;
+  m.max_erase = 20;
+  m.inserts = "{}-.e9 \n";  // BVH's punctuation, number parts and separators
+  const test::FuzzOutcome outcome =
+      test::fuzz_mutations(test::read_bytes(dir.file("seed.bvh")), dir.file("fuzz.bvh"), m,
+                           [](const std::string& p) { validate_motion(read_bvh(p), p); });
+  EXPECT_GT(outcome.rejected, 0);  // the mutations do reach the error paths
 }
 
 }  // namespace

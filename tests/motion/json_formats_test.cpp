@@ -5,6 +5,9 @@
 #include "dancenet/motion/skeleton.hpp"
 #include "test_util.hpp"
 
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -28,12 +31,6 @@ void expect_same_motion(const Motion& a, const Motion& b, float rot_tol_rad, flo
   }
 }
 
-std::string write_text(const std::string& name, const std::string& text) {
-  const std::string p = testing::temp_dir() + "/" + name;
-  std::ofstream(p) << text;
-  return p;
-}
-
 // A Unity-frame PhantomDance file of one frame where the left arm is raised: the character
 // faces +z, so in Unity (x right) its left side is −x, and the L_Shoulder's world rotation
 // takes −x to +y (−90° about z).
@@ -53,7 +50,8 @@ json raised_left_arm_unity() {
 }
 
 TEST(PhantomDance, LeftHandStaysOnTheCharactersLeft) {
-  const std::string p = write_text("pd_left.json", raised_left_arm_unity().dump());
+  const test::TempDir dir;
+  const std::string p = dir.write("pd_left.json", raised_left_arm_unity().dump());
   const Motion m = read_phantomdance(p);
   EXPECT_EQ(m.fps, 30.0f);
   const WorldPose w = forward_kinematics(m);
@@ -67,8 +65,9 @@ TEST(PhantomDance, LeftHandStaysOnTheCharactersLeft) {
 }
 
 TEST(PhantomDance, RoundTripsThroughUnityFrame) {
+  const test::TempDir dir;
   Motion m = testing::smooth_motion(smpl_skeleton(), 12, 30, 11);
-  const std::string p = testing::temp_dir() + "/pd_rt.json";
+  const std::string p = dir.file("pd_rt.json");
   write_phantomdance(p, m);
   // The file is in Unity's frame: x mirrored.
   const json j = json::parse(std::ifstream(p));
@@ -78,9 +77,10 @@ TEST(PhantomDance, RoundTripsThroughUnityFrame) {
 }
 
 TEST(MotionJson, RoundTripsEveryField) {
+  const test::TempDir dir;
   Motion m = testing::smooth_motion(smpl_skeleton(), 9, 60, 12);
   m.beats = {0.0, 0.5, 1.0};
-  const std::string p = testing::temp_dir() + "/ours.json";
+  const std::string p = dir.file("ours.json");
   write_motion_json(p, m);
   const Motion r = read_motion(p);
   EXPECT_EQ(r.fps, 60.0f);
@@ -92,75 +92,69 @@ TEST(MotionJson, RoundTripsEveryField) {
   // Without local_rotations, the world rotations give the same motion.
   json k = j;
   k.erase("local_rotations");
-  expect_same_motion(m, read_motion_json(write_text("world_only.json", k.dump())), 1e-3f, 1e-6f);
+  expect_same_motion(m, read_motion_json(dir.write("world_only.json", k.dump())), 1e-3f, 1e-6f);
 }
 
-// read_motion must refuse the file with one line that names it and contains `needle`.
-void expect_error(const std::string& path, const std::string& needle) {
-  try {
-    read_motion(path);
-    ADD_FAILURE() << path << " was accepted";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(path), std::string::npos) << msg;
-    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  }
+// read_motion refuses the file with one line that names it and says `problem`.
+::testing::AssertionResult refused(const std::string& path, const std::string& problem) {
+  return test::throws_one_clear_line([&] { read_motion(path); }, path, problem);
 }
 
 TEST(PhantomDance, TakesTheBoneListFromNameOrBoneName) {
+  const test::TempDir dir;
   // Bones listed out of SMPL order (the shoulders swapped, with their rotations), so a
   // reader that ignored the list would put the raised arm on the wrong side.
   json unity = raised_left_arm_unity();
   const int l = smpl_skeleton().index("L_Shoulder"), r = smpl_skeleton().index("R_Shoulder");
   std::swap(unity["bone_name"][l], unity["bone_name"][r]);
   std::swap(unity["rotations"][0][l], unity["rotations"][0][r]);
-  const Motion reference = read_phantomdance(write_text("pd_bone_name.json", unity.dump()));
+  const Motion reference = read_phantomdance(dir.write("pd_bone_name.json", unity.dump()));
 
   json older = unity;  // the older toolkit release: the list under `name`
   older["name"] = older["bone_name"];
   older.erase("bone_name");
-  expect_same_motion(reference, read_phantomdance(write_text("pd_name.json", older.dump())), 1e-6f, 1e-7f);
+  expect_same_motion(reference, read_phantomdance(dir.write("pd_name.json", older.dump())), 1e-6f, 1e-7f);
   json both = unity;  // both keys, the same list
   both["name"] = both["bone_name"];
-  expect_same_motion(reference, read_phantomdance(write_text("pd_both.json", both.dump())), 1e-6f, 1e-7f);
+  expect_same_motion(reference, read_phantomdance(dir.write("pd_both.json", both.dump())), 1e-6f, 1e-7f);
   json titled = unity;  // beside `bone_name`, a `name` that is not a list is a title
   titled["name"] = "take 3";
-  expect_same_motion(reference, read_phantomdance(write_text("pd_titled.json", titled.dump())), 1e-6f, 1e-7f);
+  expect_same_motion(reference, read_phantomdance(dir.write("pd_titled.json", titled.dump())), 1e-6f, 1e-7f);
 
   json neither = unity;
   neither.erase("bone_name");
-  expect_error(write_text("pd_neither.json", neither.dump()), "missing field 'bone_name' (or 'name')");
+  EXPECT_TRUE(refused(dir.write("pd_neither.json", neither.dump()), "missing field 'bone_name' (or 'name')"));
   json disagree = both;
   std::swap(disagree["name"][l], disagree["name"][r]);
-  expect_error(write_text("pd_disagree.json", disagree.dump()), "'bone_name' and 'name' list different bones");
+  EXPECT_TRUE(refused(dir.write("pd_disagree.json", disagree.dump()), "'bone_name' and 'name' list different bones"));
   json bad_name = older;
   bad_name["name"] = "take 3";
-  expect_error(write_text("pd_bad_name.json", bad_name.dump()), "'name' is not a non-empty array");
+  EXPECT_TRUE(refused(dir.write("pd_bad_name.json", bad_name.dump()), "'name' is not a non-empty array"));
 }
 
 TEST(MotionJson, BadFilesGiveOneLineErrorsNamingTheFile) {
+  const test::TempDir dir;
   json good = raised_left_arm_unity();
   json a = good;
   a["rotations"][0][3] = json::array({0, 0, 0, 2});
-  expect_error(write_text("nonunit.json", a.dump()), "unit quaternion");
+  EXPECT_TRUE(refused(dir.write("nonunit.json", a.dump()), "unit quaternion"));
   json b = good;
   b["bone_name"][5] = "Tail";
-  expect_error(write_text("unknown.json", b.dump()), "unknown joint 'Tail'");
+  EXPECT_TRUE(refused(dir.write("unknown.json", b.dump()), "unknown joint 'Tail'"));
   json c = good;
   c["root_positions"].push_back(json::array({0, 0, 0}));
-  expect_error(write_text("frames.json", c.dump()), "frames");
+  EXPECT_TRUE(refused(dir.write("frames.json", c.dump()), "frames"));
   json d = good;
   d["root_positions"][0][1] = nullptr;
-  expect_error(write_text("nan.json", d.dump()), "non-number");
+  EXPECT_TRUE(refused(dir.write("nan.json", d.dump()), "non-number"));
   json e = good;
   e["rotations"][0].erase(2);
-  expect_error(write_text("joints.json", e.dump()), "joints");
+  EXPECT_TRUE(refused(dir.write("joints.json", e.dump()), "joints"));
   std::string text = good.dump();
-  expect_error(write_text("trunc.json", text.substr(0, text.size() / 2)), "not valid JSON");
-  expect_error(write_text("empty.json", ""), "empty");
-  expect_error(testing::temp_dir() + "/absent.json", "cannot open");
-  expect_error(write_text("x.unknown", "abc"), "unknown motion format");
+  EXPECT_TRUE(refused(dir.write("trunc.json", text.substr(0, text.size() / 2)), "not valid JSON"));
+  EXPECT_TRUE(refused(dir.write("empty.json", ""), "empty"));
+  EXPECT_TRUE(refused(dir.file("absent.json"), "cannot open"));
+  EXPECT_TRUE(refused(dir.write("x.unknown", "abc"), "unknown motion format"));
 }
 
 }  // namespace

@@ -5,10 +5,11 @@
 #include "dancenet/motion/skeleton.hpp"
 #include "test_util.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 namespace dancenet::motion {
 namespace {
@@ -26,22 +27,18 @@ TEST(Skeleton, SmplHas24JointsInTreeOrder) {
 }
 
 TEST(Skeleton, BadFilesNameTheFile) {
-  const std::string dir = testing::temp_dir();
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir + "/" + name) << text;
-    return dir + "/" + name;
-  };
-  const std::string cyc = write("cyc.json", R"({"joints":["a","b"],"parents":[-1,1],"offsets":[[0,0,0],[0,1,0]]})");
+  const test::TempDir dir;
+  const std::string cyc = dir.write("cyc.json", R"({"joints":["a","b"],"parents":[-1,1],"offsets":[[0,0,0],[0,1,0]]})");
   EXPECT_THROW(load_skeleton(cyc), std::runtime_error);
-  const std::string len = write("len.json", R"({"joints":["a","b"],"parents":[-1],"offsets":[[0,0,0]]})");
+  const std::string len = dir.write("len.json", R"({"joints":["a","b"],"parents":[-1],"offsets":[[0,0,0]]})");
   EXPECT_THROW(load_skeleton(len), std::runtime_error);
   try {
-    load_skeleton(write("bad.json", "{not json"));
+    load_skeleton(dir.write("bad.json", "{not json"));
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos);
   }
-  EXPECT_THROW(load_skeleton(dir + "/missing.json"), std::runtime_error);
+  EXPECT_THROW(load_skeleton(dir.file("missing.json")), std::runtime_error);
 }
 
 TEST(Quaternion, AxisAngleAndMatrixRoundTrip) {

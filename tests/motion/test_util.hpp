@@ -1,13 +1,9 @@
-// Helpers shared by the motion tests: a deterministic random motion on a skeleton and a
-// temporary directory.
+// Helpers shared by the motion tests: a deterministic random motion on a skeleton.
 #pragma once
 
 #include "dancenet/motion/motion.hpp"
 #include "dancenet/motion/quaternion.hpp"
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <random>
 #include <string>
 
@@ -37,12 +33,6 @@ inline Motion smooth_motion(const Skeleton& s, int frames, float fps, unsigned s
       m.local_rotations.push_back(from_axis_angle(axes[j] * amplitude * std::sin(freq[j] * time * 6.28f + phase[j])));
   }
   return m;
-}
-
-inline std::string temp_dir() {
-  auto d = std::filesystem::temp_directory_path() / ("dancenet_motion_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d.string();
 }
 
 }  // namespace dancenet::motion::testing
