@@ -5,19 +5,19 @@
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
+#include "common/command.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
-#include <cstdio>
-#include <filesystem>
 #include <random>
 
 namespace dancenet::eval {
 namespace {
 
-namespace fs = std::filesystem;
+using test::run_dancenet;
 
 // A smooth motion on the SMPL skeleton: joints swing about random axes, the root bobs.
 motion::Motion dance(unsigned seed, int frames, float amplitude, float fps = 30) {
@@ -35,26 +35,6 @@ motion::Motion dance(unsigned seed, int frames, float amplitude, float fps = 30)
   }
   for (int b = 5; b < frames; b += 15) m.beats.push_back(b / 30.0);
   return m;
-}
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    char tmpl[] = "/tmp/dancenet-eval-XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
-
-// Runs the binary, returns (exit status, stdout + stderr).
-std::pair<int, std::string> run(const std::string& args) {
-  const std::string cmd = std::string(DANCENET_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
 }
 
 TEST(FromMotion, PositionsAreForwardKinematicsAndParametersThePoseVector) {
@@ -85,52 +65,47 @@ TEST(FromMotion, RejectsSkeletonsWithoutSmplJoints) {
 }
 
 TEST(EvalCommand, ScoresAFolderAgainstItsReference) {
-  TempDir gen, ref;
+  const test::TempDir gen, ref;
   for (int i = 0; i < 3; ++i) {
     // song0's dance is made at 60 fps: the command resamples it to its ground truth's 30.
     motion::Motion truth = dance(10 + i, 90, 0.6f), made = i == 0 ? dance(20, 180, 0.3f, 60) : dance(20 + i, 90, 0.3f);
     made.beats.clear();  // beats come from the ground truth
-    motion::write_motion_json((ref.path / ("song" + std::to_string(i) + ".json")).string(), truth);
-    motion::write_motion_json((gen.path / ("song" + std::to_string(i) + ".json")).string(), made);
+    motion::write_motion_json(ref.file("song" + std::to_string(i) + ".json"), truth);
+    motion::write_motion_json(gen.file("song" + std::to_string(i) + ".json"), made);
   }
-  auto [status, out] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string() + " --json");
-  ASSERT_EQ(status, 0) << out;
-  const nlohmann::json j = nlohmann::json::parse(out);
+  const test::CommandResult r = run_dancenet("eval --motions " + gen.path() + " --reference " + ref.path() + " --json");
+  ASSERT_EQ(r.status, 0) << r;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["songs"], 3);
   for (const char* m : {"NPSS", "PFD", "VFD", "PVar", "BC", "BA", "FID_k", "FID_g", "Div_k", "Div_g", "PFC"})
     EXPECT_TRUE(j["metrics"][m].is_number()) << m;
   EXPECT_GT(j["metrics"]["PFD"].get<double>(), 0);
   EXPECT_NEAR(j["ground_truth"]["PFD"].get<double>(), 0, 1e-6);
 
-  auto [status2, text] =
-      run("eval --motions " + gen.path.string() + " --reference " + ref.path.string() + " --ba bailando --baselines");
-  EXPECT_EQ(status2, 0) << text;
-  EXPECT_NE(text.find("ground truth"), std::string::npos) << text;
-  EXPECT_NE(text.find("mean pose"), std::string::npos) << text;
-  EXPECT_NE(text.find("random key poses"), std::string::npos) << text;
+  const test::CommandResult text =
+      run_dancenet("eval --motions " + gen.path() + " --reference " + ref.path() + " --ba bailando --baselines");
+  EXPECT_EQ(text.status, 0) << text;
+  EXPECT_NE(text.out.find("ground truth"), std::string::npos) << text;
+  EXPECT_NE(text.out.find("mean pose"), std::string::npos) << text;
+  EXPECT_NE(text.out.find("random key poses"), std::string::npos) << text;
 }
 
 TEST(EvalCommand, MissingGroundTruthAndBeatsAreOneLineErrors) {
-  TempDir gen, ref;
+  const test::TempDir gen, ref;
   for (int i = 0; i < 2; ++i) {
     motion::Motion m = dance(30 + i, 40, 0.5f);
     m.beats.clear();
-    motion::write_motion_json((ref.path / ("s" + std::to_string(i) + ".json")).string(), m);
-    motion::write_motion_json((gen.path / ("s" + std::to_string(i) + ".json")).string(), m);
+    motion::write_motion_json(ref.file("s" + std::to_string(i) + ".json"), m);
+    motion::write_motion_json(gen.file("s" + std::to_string(i) + ".json"), m);
   }
-  auto [status, out] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string());
-  EXPECT_EQ(status, 1);
-  EXPECT_NE(out.find("no music beats"), std::string::npos) << out;
-  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  const std::string scored = "eval --motions " + gen.path() + " --reference " + ref.path();
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet(scored), ref.file("s0.json"), "no music beats"));
 
-  motion::write_motion_json((gen.path / "extra.json").string(), dance(3, 40, 0.5f));
-  auto [status2, out2] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string());
-  EXPECT_EQ(status2, 1);
-  EXPECT_NE(out2.find("no ground-truth file 'extra.*'"), std::string::npos) << out2;
+  motion::write_motion_json(gen.file("extra.json"), dance(3, 40, 0.5f));
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet(scored), ref.path(), "no ground-truth file 'extra.*'"));
 
-  auto [status3, out3] = run("eval --motions /nonexistent --reference " + ref.path.string());
-  EXPECT_EQ(status3, 1);
-  EXPECT_NE(out3.find("not a directory"), std::string::npos) << out3;
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("eval --motions /nonexistent --reference " + ref.path()),
+                                              "/nonexistent", "not a directory"));
 }
 
 }  // namespace

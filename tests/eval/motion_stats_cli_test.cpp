@@ -4,41 +4,19 @@
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
+#include "common/command.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 namespace dancenet::eval {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    char tmpl[] = "/tmp/dancenet-stats-XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
-
-// Runs the binary, returns (exit status, stdout + stderr).
-std::pair<int, std::string> run(const std::string& args) {
-  const std::string cmd = std::string(DANCENET_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
+using test::run_dancenet;
 
 // A SMPL dance: the arms swing at `hz`, the body drifts forward at `speed` m/s; beats every
 // 0.5 s when `beats`.
@@ -58,21 +36,19 @@ motion::Motion dance(double hz, float speed, bool beats) {
   return m;
 }
 
-int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
-
 TEST(MotionStatsCommand, ReportsEveryDanceOfAFolderAndTheSet) {
-  TempDir dir;
-  const std::string a = (dir.path / "a.json").string(), b = (dir.path / "b.json").string();
+  const test::TempDir dir;
+  const std::string a = dir.file("a.json"), b = dir.file("b.json");
   motion::write_motion_json(a, dance(1.0, 0.2f, true));
   motion::write_motion_json(b, dance(2.0, 0.0f, false));  // no beats: no key-pose figure
 
-  auto [status, out] = run("eval --motions " + dir.path.string() + " --json");
-  ASSERT_EQ(status, 0) << out;
-  const nlohmann::json j = nlohmann::json::parse(out)["motion_stats"];
+  const test::CommandResult r = run_dancenet("eval --motions " + dir.path() + " --json");
+  ASSERT_EQ(r.status, 0) << r;
+  const nlohmann::json j = nlohmann::json::parse(r.out)["motion_stats"];
   EXPECT_EQ(j["count"], 2);
   // The figures are the library's of the files as read back.
   const MotionStats sa = motion_stats(motion::read_motion(a)), sb = motion_stats(motion::read_motion(b));
-  for (const std::string& name : {"speed_mps", "stops_per_s", "pose_var_m2", "planted_ankle_speed_mps"}) {
+  for (const char* name : {"speed_mps", "stops_per_s", "pose_var_m2", "planted_ankle_speed_mps"}) {
     EXPECT_NEAR(j["dances"]["a.json"][name].get<double>(), *sa.at(name), 1e-12) << name;
     EXPECT_NEAR(j["dances"]["b.json"][name].get<double>(), *sb.at(name), 1e-12) << name;
     EXPECT_NEAR(j["median"][name].get<double>(), (*sa.at(name) + *sb.at(name)) / 2, 1e-12) << name;
@@ -83,26 +59,26 @@ TEST(MotionStatsCommand, ReportsEveryDanceOfAFolderAndTheSet) {
   EXPECT_DOUBLE_EQ(j["median"]["distinct_key_poses"].get<double>(), *sa.distinct_key_poses);
   EXPECT_TRUE(j["between_dance_distance_m"].is_number());
 
-  auto [status2, text] = run("eval --motions " + dir.path.string());
-  ASSERT_EQ(status2, 0) << text;
+  const test::CommandResult text = run_dancenet("eval --motions " + dir.path());
+  ASSERT_EQ(text.status, 0) << text;
   for (const char* row : {"a.json", "b.json", "median", "between-dance distance"})
-    EXPECT_NE(text.find(row), std::string::npos) << row << "\n" << text;
-  EXPECT_EQ(text.find("NPSS"), std::string::npos) << "no scoring without ground truth\n" << text;
+    EXPECT_NE(text.out.find(row), std::string::npos) << row << "\n" << text;
+  EXPECT_EQ(text.out.find("NPSS"), std::string::npos) << "no scoring without ground truth\n" << text;
 }
 
 TEST(MotionStatsCommand, ScoringAlsoReportsTheStatisticsOfBothSets) {
-  TempDir gen, ref;
+  const test::TempDir gen, ref;
   for (int i = 0; i < 2; ++i) {
     const std::string name = "song" + std::to_string(i) + ".json";
-    motion::write_motion_json((ref.path / name).string(), dance(1.0 + i, 0.1f, true));
-    motion::write_motion_json((gen.path / name).string(), dance(1.5 + i, 0.3f, false));  // beats from the truth
+    motion::write_motion_json(ref.file(name), dance(1.0 + i, 0.1f, true));
+    motion::write_motion_json(gen.file(name), dance(1.5 + i, 0.3f, false));  // beats from the truth
   }
-  auto [status, out] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string() + " --json");
-  ASSERT_EQ(status, 0) << out;
-  const nlohmann::json j = nlohmann::json::parse(out);
+  const test::CommandResult r = run_dancenet("eval --motions " + gen.path() + " --reference " + ref.path() + " --json");
+  ASSERT_EQ(r.status, 0) << r;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["metrics"]["NPSS"].is_number());
-  motion::Motion made = motion::read_motion((gen.path / "song1.json").string());
-  made.beats = motion::read_motion((ref.path / "song1.json").string()).beats;
+  motion::Motion made = motion::read_motion(gen.file("song1.json"));
+  made.beats = motion::read_motion(ref.file("song1.json")).beats;
   const MotionStats expected = motion_stats(made);
   const nlohmann::json& g = j["motion_stats"]["generated"]["dances"]["song1"];
   EXPECT_NEAR(g["speed_mps"].get<double>(), expected.speed_mps, 1e-12);
@@ -110,30 +86,25 @@ TEST(MotionStatsCommand, ScoringAlsoReportsTheStatisticsOfBothSets) {
   EXPECT_EQ(j["motion_stats"]["ground_truth"]["count"], 2);
   EXPECT_TRUE(j["motion_stats"]["ground_truth"]["median"]["speed_mps"].is_number());
 
-  auto [status2, text] = run("eval --motions " + gen.path.string() + " --reference " + ref.path.string());
-  ASSERT_EQ(status2, 0) << text;
-  EXPECT_NE(text.find("motion statistics: generated"), std::string::npos) << text;
-  EXPECT_NE(text.find("motion statistics: ground truth"), std::string::npos) << text;
+  const test::CommandResult text = run_dancenet("eval --motions " + gen.path() + " --reference " + ref.path());
+  ASSERT_EQ(text.status, 0) << text;
+  EXPECT_NE(text.out.find("motion statistics: generated"), std::string::npos) << text;
+  EXPECT_NE(text.out.find("motion statistics: ground truth"), std::string::npos) << text;
 }
 
 TEST(MotionStatsCommand, MissingEmptyAndCorruptFoldersAreOneLineErrors) {
-  TempDir empty, corrupt;
-  motion::write_motion_json((corrupt.path / "good.json").string(), dance(1.0, 0.1f, true));
-  std::ofstream((corrupt.path / "bad.json").string()) << "{\"fps\": 30, \"root_positions\": [[0, 1";
-  const std::pair<std::string, std::string> cases[] = {
-      {"/nonexistent-dancenet-folder", "not a directory"},
-      {empty.path.string(), "no motion files"},
-      {corrupt.path.string(), "bad.json"},
-  };
-  for (const auto& [folder, message] : cases) {
-    auto [status, out] = run("eval --motions " + folder);
-    EXPECT_NE(status, 0) << folder;
-    EXPECT_NE(out.find(message), std::string::npos) << out;
-    EXPECT_EQ(lines(out), 1) << out;
-  }
-  auto [status, out] = run("eval --motions " + empty.path.string() + " --baselines");
-  EXPECT_NE(status, 0) << "--baselines needs ground truth";
-  EXPECT_NE(out.find("--baselines"), std::string::npos) << out;
+  const test::TempDir empty, corrupt;
+  motion::write_motion_json(corrupt.file("good.json"), dance(1.0, 0.1f, true));
+  const std::string bad = corrupt.write("bad.json", "{\"fps\": 30, \"root_positions\": [[0, 1");
+  const std::string missing = "/nonexistent-dancenet-folder";
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("eval --motions " + missing), missing, "not a directory"));
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("eval --motions " + empty.path()), empty.path(),
+                                              "no motion files"));
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("eval --motions " + corrupt.path()), bad));
+  // An option error (CLI11's: exit status 105, a second line pointing to --help).
+  const test::CommandResult r = run_dancenet("eval --motions " + empty.path() + " --baselines");
+  EXPECT_NE(r.status, 0) << "--baselines needs ground truth";
+  EXPECT_NE(r.err.find("--baselines"), std::string::npos) << r;
 }
 
 }  // namespace
