@@ -12,6 +12,8 @@
 #include "export/consumer_util.hpp"
 #include "export/gltf_eval.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -131,7 +133,8 @@ void expect_meshes(const nlohmann::json& a, const motion::Skeleton& s, const std
 TEST(AssimpConsumer, LinearGltfAndBvhKeysAreTheMotion) {
   const motion::Motion m = smooth_motion(60, 30, 71, 1.2f);
   const auto& s = m.skeleton;
-  const std::string dir = temp_dir("assimp");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   std::vector<double> frames;
   for (int k = 0; k < m.frames(); ++k) frames.push_back(k / double(m.fps));
   auto rotation = [&](size_t k, int j) { return m.rotation(int(k), j); };
@@ -172,7 +175,8 @@ TEST(AssimpConsumer, CurvesGlbKeepsTheKeys) {
   const CurvesDance dance(8, 0.5, 72);
   const auto& m = dance.motion;
   const GltfOptions& opt = dance.options;
-  const std::string path = temp_dir("assimp_curves") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m, opt);
   const nlohmann::json a = assimp(path);
   expect_tree(a, s, 1.0, make_body_mesh(s).bind_root.cast<double>());

@@ -17,6 +17,8 @@
 #include "export/consumer_util.hpp"
 #include "export/gltf_eval.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -180,7 +182,8 @@ motion::Motion mocap_dance() {
 TEST(BlenderConsumer, MocapGlbGltfAndBvhPlayTheMotion) {
   const motion::Motion m = mocap_dance();
   const auto& s = m.skeleton;
-  const std::string dir = temp_dir("blender_mocap");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   // Frames first, then times between frames: there Blender's LINEAR F-curves lerp each
   // quaternion component and the pose normalises (nlerp), not the spec's slerp.
   std::vector<double> times = frame_times(m, 3);
@@ -243,7 +246,8 @@ TEST(BlenderConsumer, CurvesGlbAndGltfHoldTheKeys) {
   const auto& tracks = dance.tracks;
   const auto& m = dance.motion;
   const GltfOptions& opt = dance.options;
-  const std::string dir = temp_dir("blender_curves");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   write_gltf(dir + "/dance.glb", m, opt);
   write_gltf(dir + "/dance.gltf", m, opt);
   std::vector<double> times = common_key_times(load_gltf(dir + "/dance.glb"));
@@ -278,7 +282,8 @@ Pose spec_pose(const tinygltf::Model& model, int joints, double t) {
 TEST(BlenderConsumer, GeneratedGlbBvhAndCurvesLoadAndAgree) {
   // The whole CLI path: `dancenet generate` with the shipped model on a short synthetic song,
   // to .glb (both samplings) and .bvh, all imported in one Blender start.
-  const std::string dir = temp_dir("blender_generate");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const double duration = generate_dances(dir, {"dance.glb", "dance.bvh", "curves.glb --sampling curves"});
   const auto& s = motion::smpl_skeleton();
   std::vector<double> frames;

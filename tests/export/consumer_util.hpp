@@ -13,13 +13,12 @@
 
 #include "export/export_test_util.hpp"
 
+#include "common/command.hpp"
+
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -82,19 +81,14 @@ inline std::vector<double> frame_times(const motion::Motion& m, int step) {
   return t;
 }
 
-// Runs a shell command; its exit status and its stdout + stderr. `what` names the consumer
-// in the error when the command cannot start or fails.
+// Runs a shell command and returns its stdout + stderr; `what` names the consumer in the
+// error when the command cannot start or fails.
 inline std::string run_consumer(const std::string& cmd, const std::string& what) {
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot run " + cmd);
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  const test::CommandResult r = test::run_command(cmd + " 2>&1");
+  if (r.status != 0)
     throw std::runtime_error(what + " failed (run tools/setup): " + cmd + "\n" +
-                             out.substr(out.size() > 3000 ? out.size() - 3000 : 0));
-  return out;
+                             r.out.substr(r.out.size() > 3000 ? r.out.size() - 3000 : 0));
+  return r.out;
 }
 
 // `dancenet generate` with the shipped model on a short synthetic song (6 s, seed default)
@@ -107,8 +101,8 @@ inline double generate_dances(const std::string& dir, const std::vector<std::str
   const synth::GrooveSong song = synth::make_song(spec);
   audio::write_audio(dir + "/song.wav", song.samples, song.sample_rate);
   for (const std::string& out : outs) {
-    const std::string cmd = std::string(DANCENET_BINARY) + " generate '" + dir + "/song.wav' --out " + dir + "/" + out + " 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const test::CommandResult r = test::run_dancenet("generate '" + dir + "/song.wav' --out " + dir + "/" + out);
+    EXPECT_EQ(r.status, 0) << r;
   }
   const double seconds = double(song.samples.size()) / song.sample_rate;
   return std::floor(seconds * 30 + 1e-4) / 30;

@@ -8,6 +8,8 @@
 #include "export/export_test_util.hpp"
 #include "export/gltf_eval.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,7 +31,8 @@ std::string head(const std::string& path, size_t n) {
 
 TEST(ExportMotion, TheExtensionPicksTheFormat) {
   const auto m = smooth_motion(30, 30, 31);
-  const std::string dir = temp_dir("dispatch");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   for (const char* name : {"a.glb", "b.GLTF", "c.bvh", "d.json", "e.png"}) export_motion(dir + "/" + name, m);
   EXPECT_EQ(head(dir + "/a.glb", 4), "glTF");
   EXPECT_EQ(head(dir + "/b.GLTF", 1), "{");
@@ -61,7 +64,8 @@ TEST(ExportMotion, FittedCurvesExportAsCubicSplinesThatMatchTheirMotion) {
   ExportOptions opt;
   opt.gltf.sampling = Sampling::curves;
   opt.gltf.tracks = &tracks;
-  const std::string path = temp_dir("fit") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   export_motion(path, m, opt);
   const auto g = load_gltf(path);
   double worst_t = 0, worst_r = 0;

@@ -1,5 +1,5 @@
 // Helpers shared by the export tests: deterministic motions and Hermite tracks on the SMPL
-// skeleton, sampling tracks into frames, and a temporary folder.
+// skeleton and sampling tracks into frames.
 #pragma once
 
 #include "dancenet/export/gltf.hpp"
@@ -10,9 +10,7 @@
 #include "motion/test_util.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <random>
 #include <string>
 
@@ -100,25 +98,5 @@ struct CurvesDance {
   motion::Motion motion;
   GltfOptions options;
 };
-
-// This process's scratch folder, removed when the test program ends.
-inline std::filesystem::path scratch_root() {
-  return std::filesystem::temp_directory_path() / ("dancenet_export_test_" + std::to_string(::getpid()));
-}
-
-struct RemoveScratch : ::testing::Environment {
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(scratch_root(), ec);
-  }
-};
-inline ::testing::Environment* const remove_scratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
-inline std::string temp_dir(const std::string& name) {
-  auto d = scratch_root() / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
 
 }  // namespace dancenet::exporter::testing

@@ -7,6 +7,8 @@
 #include "export/export_test_util.hpp"
 #include "export/gltf_eval.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -55,7 +57,8 @@ ChannelErrors compare_with_motion(const tinygltf::Model& g, const motion::Motion
 
 TEST(GltfExport, LinearKeysReproduceTheMotionAtEveryFrame) {
   const auto m = smooth_motion(61, 30, 1);
-  const std::string path = temp_dir("linear") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m);
   const auto g = load_gltf(path);
   const auto e = compare_with_motion(g, m);
@@ -70,7 +73,8 @@ TEST(GltfExport, LinearKeysReproduceTheMotionAtEveryFrame) {
 
 TEST(GltfExport, LinearRotationBetweenFramesIsTheSlerpOfTheFrames) {
   const auto m = smooth_motion(31, 30, 2);
-  const std::string path = temp_dir("slerp") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m);
   const auto g = load_gltf(path);
   const auto& anim = g.animations[0];
@@ -93,7 +97,8 @@ TEST(GltfExport, SignFlippedInputStillSlerpsTheShortWay) {
   const auto reference = m;
   for (int t = 1; t < m.frames(); t += 2)
     for (int j = 0; j < m.skeleton.joints(); ++j) m.rotation(t, j).coeffs() *= -1;
-  const std::string path = temp_dir("flip") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m);
   const auto g = load_gltf(path);
   double worst = 0;
@@ -117,7 +122,8 @@ TEST(GltfExport, SignFlippedInputStillSlerpsTheShortWay) {
 
 TEST(GltfExport, JointWorldPositionsMatchForwardKinematics) {
   const auto m = smooth_motion(40, 30, 3);
-  const std::string path = temp_dir("fk") + "/dance.gltf";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.gltf");
   write_gltf(path, m);
   const auto g = load_gltf(path);
   const auto fk = motion::forward_kinematics(m);
@@ -136,7 +142,8 @@ TEST(GltfExport, JointWorldPositionsMatchForwardKinematics) {
 
 TEST(GltfExport, InverseBindMatricesInvertTheRestPose) {
   const auto m = smooth_motion(5, 30, 4);
-  const std::string path = temp_dir("ibm") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m);
   const auto g = load_gltf(path);
   ASSERT_EQ(g.skins.size(), 1u);
@@ -157,7 +164,8 @@ TEST(GltfExport, InverseBindMatricesInvertTheRestPose) {
 
 TEST(GltfExport, SkinnedBodyIsAtTheSceneRootWithUnitWeightsAndOutwardNormals) {
   const auto m = smooth_motion(5, 30, 5);
-  const std::string path = temp_dir("body") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m);
   const auto g = load_gltf(path);
   const int J = m.skeleton.joints();
@@ -204,7 +212,8 @@ TEST(GltfExport, CurvesCarryTheHermiteTracksExactly) {
   const auto& tracks = dance.tracks;
   const auto& m = dance.motion;
   const GltfOptions& opt = dance.options;
-  const std::string path = temp_dir("curves") + "/dance.gltf";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.gltf");
   write_gltf(path, m, opt);
   const auto g = load_gltf(path);
   for (const auto& s : g.animations[0].samplers) EXPECT_EQ(s.interpolation, "CUBICSPLINE");
@@ -238,7 +247,8 @@ TEST(GltfExport, CurvesCarryTheHermiteTracksExactly) {
 
 TEST(GltfExport, GltfReferencesItsBinBesideItAndHoldsTheSameAnimation) {
   const auto m = smooth_motion(20, 60, 8);
-  const std::string dir = temp_dir("pair");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   write_gltf(dir + "/my dance.gltf", m);
   write_gltf(dir + "/my dance.glb", m);
   ASSERT_TRUE(fs::exists(dir + "/my dance.bin"));
@@ -257,7 +267,8 @@ TEST(GltfExport, AssetCarriesGeneratorSongTempoAndBeats) {
   GltfOptions opt;
   opt.song = "song.wav";
   opt.tempo_bpm = 120;
-  const std::string path = temp_dir("meta") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m, opt);
   const GltfSummary s = summarize_gltf(path);
   EXPECT_NE(s.generator.find("dancenet"), std::string::npos);
@@ -277,7 +288,8 @@ TEST(GltfExport, AssetCarriesGeneratorSongTempoAndBeats) {
 
 TEST(GltfExport, OneFrameHoldsItsPoseForOneFrame) {
   const auto m = smooth_motion(1, 30, 10);
-  const std::string path = temp_dir("one") + "/pose.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("pose.glb");
   write_gltf(path, m);
   const auto g = load_gltf(path);
   const auto e = compare_with_motion(g, m);
@@ -303,7 +315,8 @@ std::string expect_error(F f, std::initializer_list<std::string> parts) {
 
 TEST(GltfExport, UnwritableOutputsGiveAClearMessageAndNoFile) {
   const auto m = smooth_motion(5, 30, 11);
-  const std::string dir = temp_dir("errors");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   expect_error([&] { write_gltf(dir + "/missing/dance.glb", m); }, {"missing/dance.glb", "does not exist"});
   expect_error([&] { write_gltf(dir + "/missing/dance.gltf", m); }, {"does not exist"});
   EXPECT_FALSE(fs::exists(dir + "/missing"));
@@ -330,7 +343,8 @@ TEST(GltfExport, UnwritableOutputsGiveAClearMessageAndNoFile) {
 
 TEST(GltfExport, AFailedWriteKeepsTheOldFile) {
   const auto m = smooth_motion(5, 30, 12);
-  const std::string path = temp_dir("keep") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   write_gltf(path, m);
   const auto size = fs::file_size(path);
   auto bad = m;
@@ -340,7 +354,8 @@ TEST(GltfExport, AFailedWriteKeepsTheOldFile) {
 }
 
 TEST(GltfExport, BadMotionsAreRejected) {
-  const std::string path = temp_dir("bad") + "/dance.glb";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.glb");
   auto m = smooth_motion(5, 30, 13);
   auto empty = m;
   empty.root_positions.clear();
@@ -362,7 +377,8 @@ TEST(GltfExport, BadMotionsAreRejected) {
 }
 
 TEST(GltfSummary, UnreadableFilesNameTheFile) {
-  const std::string dir = temp_dir("summary");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   expect_error([&] { summarize_gltf(dir + "/none.glb"); }, {"none.glb"});
   std::ofstream(dir + "/junk.gltf") << "{ not json";
   expect_error([&] { summarize_gltf(dir + "/junk.gltf"); }, {"junk.gltf"});

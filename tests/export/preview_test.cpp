@@ -4,6 +4,8 @@
 
 #include "export/export_test_util.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -93,7 +95,8 @@ TEST(Preview, ContactSheetTilesThePosesAndWritesAPng) {
   o.columns = 3;
   o.tile_width = 120;
   o.tile_height = 160;
-  const std::string path = temp_dir("preview") + "/sheet.png";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("sheet.png");
   write_preview_png(path, m, o);
   std::ifstream in(path, std::ios::binary);
   std::stringstream bytes;

@@ -11,6 +11,8 @@
 
 #include "export/consumer_util.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -155,7 +157,8 @@ ThreeView expect_three_plays(const std::string& path, const motion::Skeleton& s,
 TEST(ThreeConsumer, LinearGlbAndGltfPlayTheMotion) {
   const auto m = smooth_motion(90, 30, 61, 1.2f);
   const auto& s = m.skeleton;
-  const std::string dir = temp_dir("three_linear");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   // Frames, and times between frames (where three slerps).
   std::vector<double> times = frame_times(m, 7);
   for (int k = 3; k + 1 < m.frames(); k += 11) times.push_back((k + 0.37) / m.fps);
@@ -182,7 +185,8 @@ TEST(ThreeConsumer, CurvesGlbAndGltfFollowTheHermiteTracksBetweenKeys) {
   times.push_back(4.0);
   std::vector<Pose> want;
   for (double t : times) want.push_back(track_pose(s, tracks, t));
-  const std::string dir = temp_dir("three_curves");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   for (const std::string name : {"dance.glb", "dance.gltf"}) {
     write_gltf(dir + "/" + name, m, opt);
     expect_three_plays(dir + "/" + name, s, times, want, 9, 4.0, 1e-4);
@@ -198,7 +202,8 @@ TEST(ThreeConsumer, BvhPlaysTheMotion) {
   for (int k = 2; k + 1 < m.frames(); k += 9) times.push_back((k + 0.5) / m.fps);
   std::vector<Pose> want;
   for (double t : times) want.push_back(motion_pose(m, t));
-  const std::string path = temp_dir("three_bvh") + "/dance.bvh";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("dance.bvh");
   motion::write_bvh(path, m);
   const ThreeView v = three(path, times);
   expect_skeleton(v, s, 100.0, Eigen::Vector3d::Zero());
@@ -212,7 +217,8 @@ TEST(ThreeConsumer, BvhPlaysTheMotion) {
 TEST(ThreeConsumer, GeneratedGlbBvhAndCurvesLoadAndAgree) {
   // The whole CLI path: `dancenet generate` with the shipped model on a short synthetic song,
   // to .glb (both samplings) and .bvh.
-  const std::string dir = temp_dir("three_generate");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const double duration = generate_dances(dir, {"dance.glb", "dance.bvh", "curves.glb --sampling curves"});
   std::vector<double> times;
   for (double t = 0; t < duration; t += 0.5) times.push_back(t);

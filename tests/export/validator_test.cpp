@@ -5,10 +5,12 @@
 
 #include "export/export_test_util.hpp"
 
+#include "common/command.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 
 namespace dancenet::exporter {
 namespace {
@@ -17,13 +19,8 @@ using namespace testing;
 
 // The validator's issues object for `path` (fails the test when it cannot run).
 nlohmann::json validate(const std::string& path) {
-  const std::string cmd = std::string("'") + DANCENET_SOURCE_DIR + "/tools/gltf-validate' '" + path + "' 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot run " + cmd);
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  pclose(pipe);
+  const std::string out =
+      test::run_command(std::string("'") + DANCENET_SOURCE_DIR + "/tools/gltf-validate' '" + path + "' 2>&1").out;
   try {
     return nlohmann::json::parse(out);
   } catch (const std::exception&) {
@@ -40,7 +37,8 @@ void expect_clean(const std::string& path) {
 
 TEST(GltfValidator, LinearGlbAndGltfHaveNoErrorsOrWarnings) {
   const auto m = smooth_motion(90, 30, 21);
-  const std::string dir = temp_dir("validator_linear");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   GltfOptions opt;
   opt.song = "demo.wav";
   opt.tempo_bpm = 118;
@@ -54,7 +52,8 @@ TEST(GltfValidator, CurvesGlbAndGltfHaveNoErrorsOrWarnings) {
   const CurvesDance dance(8, 0.5, 22, 60);
   const auto& m = dance.motion;
   const GltfOptions& opt = dance.options;
-  const std::string dir = temp_dir("validator_curves");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   write_gltf(dir + "/dance.glb", m, opt);
   write_gltf(dir + "/dance.gltf", m, opt);
   expect_clean(dir + "/dance.glb");
@@ -63,7 +62,8 @@ TEST(GltfValidator, CurvesGlbAndGltfHaveNoErrorsOrWarnings) {
 
 TEST(GltfValidator, ReportsErrorsInABrokenFile) {
   // The check above means something only if the validator does flag bad files.
-  const std::string dir = temp_dir("validator_broken");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   FILE* f = std::fopen((dir + "/broken.gltf").c_str(), "w");
   std::fputs(R"({"asset":{"version":"2.0"},"nodes":[{"rotation":[0,0,0,2]}],"scenes":[{"nodes":[0]}]})", f);
   std::fclose(f);
