@@ -3,7 +3,7 @@
 # Modules are discovered from the source tree: src/<module>/*.cpp becomes the static
 # library dancenet_<module>, tests/<module>/*.cpp becomes the GoogleTest binary
 # test_<module>, bench/*.cpp the Google Benchmark binary. A module's dependencies on
-# other modules are listed once, in DANCENET_MODULE_DEPS below (DESIGN.md's order).
+# other modules are listed once, in DANCENET_MODULE_DEPS below (docs/design.md's order).
 cmake_minimum_required(VERSION 3.22)
 project(dancenet VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -57,16 +57,19 @@ set(DANCENET_EXTERNAL_synth  Eigen3::Eigen OpenMP::OpenMP_CXX PkgConfig::FLUIDSY
 set(DANCENET_EXTERNAL_data   OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB)
 
-# Module → the project modules it uses (a module uses only those above it in DESIGN.md).
-set(DANCENET_MODULES core audio motion model data synth train eval export)
-set(DANCENET_MODULE_DEPS_audio  core)
-set(DANCENET_MODULE_DEPS_motion core)
-set(DANCENET_MODULE_DEPS_model  core motion)
-set(DANCENET_MODULE_DEPS_data   core audio motion model)
-set(DANCENET_MODULE_DEPS_synth  core audio motion data)
-set(DANCENET_MODULE_DEPS_train  core audio motion model data)
-set(DANCENET_MODULE_DEPS_eval   core audio motion model data)
-set(DANCENET_MODULE_DEPS_export core motion)
+# Module → the project modules it includes (a module uses only those above it in docs/design.md):
+# PUBLIC those its public headers include, PRIVATE those only its sources include. Exactly
+# what the #include lines say; tests/e2e/module_deps_test.cpp checks it both ways.
+set(DANCENET_MODULES core audio motion model data synth train eval export generate)
+set(DANCENET_MODULE_DEPS_audio    PRIVATE core)
+set(DANCENET_MODULE_DEPS_motion   PRIVATE core)
+set(DANCENET_MODULE_DEPS_model    PUBLIC core)
+set(DANCENET_MODULE_DEPS_data     PUBLIC motion PRIVATE core audio)
+set(DANCENET_MODULE_DEPS_synth    PUBLIC motion PRIVATE audio data)
+set(DANCENET_MODULE_DEPS_train    PUBLIC core model data)
+set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
+set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core)
+set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model export PRIVATE core data)
 
 set(DANCENET_LIBS "")
 foreach(mod IN LISTS DANCENET_MODULES)
@@ -78,11 +81,17 @@ foreach(mod IN LISTS DANCENET_MODULES)
   target_include_directories(dancenet_${mod} PUBLIC ${PROJECT_SOURCE_DIR}/include
                              PRIVATE ${CLI11_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
   target_link_libraries(dancenet_${mod} PUBLIC ${DANCENET_EXTERNAL_${mod}} Eigen3::Eigen nlohmann_json::nlohmann_json)
+  set(deps "")
   foreach(dep IN LISTS DANCENET_MODULE_DEPS_${mod})
-    if(TARGET dancenet_${dep})
-      target_link_libraries(dancenet_${mod} PUBLIC dancenet_${dep})
+    if(dep STREQUAL "PUBLIC" OR dep STREQUAL "PRIVATE")
+      list(APPEND deps ${dep})
+    else()
+      list(APPEND deps dancenet_${dep})
     endif()
   endforeach()
+  if(deps)
+    target_link_libraries(dancenet_${mod} ${deps})
+  endif()
   target_compile_definitions(dancenet_${mod} PUBLIC DANCENET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   list(APPEND DANCENET_LIBS dancenet_${mod})
 endforeach()

@@ -1,13 +1,13 @@
 // `dancenet bench song`: the job users come for, timed whole. A 3-minute song (synthesised,
 // 120 BPM, written as a 22.05 kHz WAV) to a .glb with the default model, features and beats
-// included, as `dancenet generate` does it (one call of generate_file per run). Also, in a
-// fresh child process, a 10-minute song: its wall time and peak memory, the check that
+// included, as `dancenet generate` does it (one generate::generate_song_file per run). Also,
+// in a fresh child process, a 10-minute song: its wall time and peak memory, the check that
 // long songs stay within bounded memory. The PyTorch reference's figure for the model part
 // is `bench generate`'s (360 beats = 3 minutes at 120 BPM).
 #include "cli/bench.hpp"
-#include "cli/generate.hpp"
 
 #include "dancenet/audio/io.hpp"
+#include "dancenet/generate/song_file.hpp"
 #include "dancenet/synth/groove_song.hpp"
 
 #include <unistd.h>
@@ -39,13 +39,13 @@ const BenchKind kind{
         fs::path d;
         ~Cleanup() { fs::remove_all(d); }
       } cleanup{dir};
-      GenerateArgs a;
-      a.model = opt.config.empty() ? default_model_path() : opt.config;  // --config names the model here
+      generate::SongFileOptions a;
+      a.model = opt.config.empty() ? generate::default_model_path() : opt.config;  // --config names the model here
       a.music = write_song(dir, 180);
       a.out = (dir / "dance.glb").string();
-      GenerateSummary s;
+      generate::SongFileSummary s;
       BenchResult r;
-      r.cpp_ms = time_median_ms(opt.repeats, [&] { s = generate_file(a); });
+      r.cpp_ms = time_median_ms(opt.repeats, [&] { s = generate::generate_song_file(a); });
       r.details["song_s"] = 180;
       r.details["beats"] = s.beats;
       r.details["frames"] = s.frames;

@@ -23,12 +23,12 @@
 #include "dancenet/core/text.hpp"
 
 #include "dancenet/data/cache.hpp"
-#include "dancenet/data/dance.hpp"
 #include "dancenet/data/mocap_clips.hpp"
 #include "dancenet/eval/evaluate.hpp"
 #include "dancenet/eval/from_motion.hpp"
 #include "dancenet/eval/motion_stats.hpp"
 #include "dancenet/eval/style.hpp"
+#include "dancenet/generate/dance.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -71,7 +71,7 @@ struct Options {
   std::string model, data, split = "test", motions, reference, ba = "fact", npss = "power", vocabulary;
   bool json = false, slip = false, baselines = false;
   double kinetic_frame_time = 1.0 / 30.0;
-  float variation = data::DanceOptions{}.variation;
+  float variation = generate::DanceOptions{}.variation;
 };
 
 using NamedStats = std::vector<std::pair<std::string, eval::MotionStats>>;
@@ -131,7 +131,7 @@ void cache_pairs(const Options& o, Songs& songs) {
     const data::SongView s = cache.song(i);
     if (s.split != split) continue;
     const std::vector<double> beats(s.beat_times, s.beat_times + s.beats);
-    motion::Motion real = motion::curves_to_motion(data::curves_from_layout(s.key_poses, s.curves, beats, beats.back()),
+    motion::Motion real = motion::curves_to_motion(generate::curves_from_layout(s.key_poses, s.curves, beats, beats.back()),
                                                    motion::smpl_skeleton(), s.fps);
     real.beats = beats;
     motion::Motion made;
@@ -139,10 +139,10 @@ void cache_pairs(const Options& o, Songs& songs) {
     if (ckpt) {
       const audio::Matrix bf = Eigen::Map<const audio::Matrix>(s.beat_features, s.beats, data::kFeatureDim);
       const audio::Matrix inf = Eigen::Map<const audio::Matrix>(s.interval_features, s.intervals, cache.interval_dim());
-      data::DanceOptions opt;
+      generate::DanceOptions opt;
       opt.fps = s.fps;
       opt.variation = o.variation;
-      made = data::generate_dance(*ckpt, bf, inf, beats, beats.back(), opt).motion;
+      made = generate::generate_dance(*ckpt, bf, inf, beats, beats.back(), opt).motion;
       made_stats = stats_with_beats(made, beats, s.name);
     } else {
       const auto f = files.find(s.name);

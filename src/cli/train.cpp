@@ -75,7 +75,7 @@ int run_training(const TrainArgs& a) {
                            {{"data", a.data},
                             {"steps", std::to_string(run.steps_done(1)) + "," + std::to_string(run.steps_done(2))},
                             // The spread of the dataset's key poses: generation samples around
-                            // the model's predictions at this scale (data/dance.hpp).
+                            // the model's predictions at this scale (generate/dance.hpp).
                             {"key_pose_std", nlohmann::json(cache.stats("key_poses").std).dump()}});
     std::printf("%s: the model for generate\n", model_path.c_str());
   }

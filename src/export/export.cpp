@@ -11,14 +11,37 @@ namespace dancenet::exporter {
 
 const char* export_formats() { return ".glb, .gltf, .bvh, .json, .png"; }
 
-void export_motion(const std::string& path, const motion::Motion& motion, const ExportOptions& options) {
+namespace {
+
+bool is_gltf(const std::string& ext) { return ext == ".glb" || ext == ".gltf"; }
+
+}  // namespace
+
+void check_export(const std::string& path, const ExportOptions& options) {
   const std::string ext = core::lower_extension(path);
-  if (ext == ".glb" || ext == ".gltf") return write_gltf(path, motion, options.gltf);
+  if (!is_gltf(ext) && ext != ".bvh" && ext != ".json" && ext != ".png")
+    throw std::runtime_error("cannot write '" + path + "': unknown output format '" + ext + "' (want one of " +
+                             export_formats() + ")");
+  // BVH, JSON and PNG hold frames only; writing them would quietly drop the curves asked for.
+  if (!is_gltf(ext) && options.gltf.sampling != Sampling::linear)
+    throw std::runtime_error("cannot write '" + path + "': sampling '" + sampling_name(options.gltf.sampling) +
+                             "' applies to .glb and .gltf only, not to " + ext);
+}
+
+void export_motion(const std::string& path, const motion::Motion& motion, const ExportOptions& options) {
+  check_export(path, options);
+  const std::string ext = core::lower_extension(path);
+  if (is_gltf(ext)) {
+    if (options.gltf.sampling != Sampling::curves || options.gltf.tracks || !options.curves)
+      return write_gltf(path, motion, options.gltf);
+    const MotionTracks tracks = tracks_from_curves(*options.curves, motion.skeleton.joints());
+    GltfOptions gltf = options.gltf;
+    gltf.tracks = &tracks;
+    return write_gltf(path, motion, gltf);
+  }
   if (ext == ".bvh") return motion::write_bvh(path, motion);
   if (ext == ".json") return motion::write_motion_json(path, motion);
-  if (ext == ".png") return write_preview_png(path, motion, options.preview);
-  throw std::runtime_error("cannot write '" + path + "': unknown output format '" + ext + "' (want one of " +
-                           export_formats() + ")");
+  write_preview_png(path, motion, options.preview);
 }
 
 }  // namespace dancenet::exporter

@@ -1,11 +1,14 @@
-// The song-to-dance pipeline end to end: data::generate_dance on a model with random
+// The song-to-dance pipeline end to end: generate::generate_dance on a model with random
 // weights (what the pipeline does with the model's numbers, not how well it dances), and
 // the `dancenet generate` command's files and errors.
+#include "common/command.hpp"
+#include "common/one_line.hpp"
+
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/synth/groove_song.hpp"
-#include "dancenet/data/dance.hpp"
 #include "dancenet/export/gltf.hpp"
+#include "dancenet/generate/dance.hpp"
 #include "dancenet/model/checkpoint.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
@@ -71,7 +74,7 @@ TEST(GenerateDance, KeyPosesSitOnTheBeatsAndTheMotionCoversTheSong) {
   const audio::Analysis a = audio::analyze_file(f.song.string());
   const audio::BeatTrack beats = audio::track_beats(a);
   ASSERT_GE(beats.beats.size(), 16u);
-  const data::Dance d = data::generate_dance(ckpt, a, beats, {});
+  const generate::Dance d = generate::generate_dance(ckpt, a, beats, {});
 
   EXPECT_EQ(d.motion.frames(), int(std::floor(a.duration() * 30 + 1e-4)) + 1);
   EXPECT_EQ(d.motion.beats, beats.beats);
@@ -128,13 +131,13 @@ TEST(GenerateDance, SamplingSpreadsTheKeyPosesAroundThePrediction) {
   const audio::Analysis song = audio::analyze_file(f.song.string());
   const audio::BeatTrack beats = audio::track_beats(song);
   auto dance = [&](float variation, uint64_t seed) {
-    data::DanceOptions o;
+    generate::DanceOptions o;
     o.variation = variation;
     o.seed = seed;
-    return data::generate_dance(ckpt, song, beats, o);
+    return generate::generate_dance(ckpt, song, beats, o);
   };
-  const data::Dance mean = dance(0, 1), a = dance(0.5f, 1), b = dance(0.5f, 1), wide = dance(1.5f, 1);
-  auto rotation_gap = [&](const data::Dance& x) {
+  const generate::Dance mean = dance(0, 1), a = dance(0.5f, 1), b = dance(0.5f, 1), wide = dance(1.5f, 1);
+  auto rotation_gap = [&](const generate::Dance& x) {
     double sum = 0;
     for (size_t i = 0; i < x.motion.local_rotations.size(); ++i)
       sum += 1 - std::abs(x.motion.local_rotations[i].dot(mean.motion.local_rotations[i]));
@@ -148,9 +151,9 @@ TEST(GenerateDance, SamplingSpreadsTheKeyPosesAroundThePrediction) {
 
   const fs::path bad = f.dir / "bad_spread.safetensors";
   model::save_checkpoint(bad.string(), {&s1, &s2}, {{1, st1}, {2, st2}}, {{"key_pose_std", "[1, 2]"}});
-  data::DanceOptions sampled;
+  generate::DanceOptions sampled;
   sampled.variation = 0.5f;
-  EXPECT_THROW(data::generate_dance(model::load_checkpoint(bad.string()), song, beats, sampled), std::runtime_error);
+  EXPECT_THROW(generate::generate_dance(model::load_checkpoint(bad.string()), song, beats, sampled), std::runtime_error);
 }
 
 TEST(GenerateCommand, WritesGltfInBothSamplingsAndBvh) {
@@ -179,6 +182,19 @@ TEST(GenerateCommand, BadInputFailsAndWritesNothing) {
   EXPECT_NE(run("generate " + f.song.string() + " --model " + f.song.string() + " --out " + out.string()), 0);
   EXPECT_NE(run("generate " + f.song.string() + " --model " + f.model.string() + " --out " + (f.dir / "no/such/dir/x.glb").string()), 0);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Curves exist only in glTF: asking for them with a frames-only format is a one-line error
+// naming the option and the format before any work, not a file without the curves.
+TEST(GenerateCommand, SamplingCurvesWithAFramesOnlyFormatIsAnError) {
+  const Fixture& f = fixture();
+  for (const std::string ext : {".bvh", ".json"}) {
+    const fs::path out = f.dir / ("curves" + ext);
+    const test::CommandResult r = test::run_dancenet("generate " + f.song.string() + " --model " + f.model.string() +
+                                                     " --sampling curves --out " + out.string());
+    EXPECT_TRUE(test::fails_with_one_clear_line(r, out.string(), "sampling 'curves' applies to .glb and .gltf only, not to " + ext));
+    EXPECT_FALSE(fs::exists(out)) << ext;
+  }
 }
 
 }  // namespace

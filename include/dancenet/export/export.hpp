@@ -4,11 +4,13 @@
 //   .json         docs/design.md's JSON motion (motion::write_motion_json)
 //   .png          a contact sheet of poses (preview.hpp)
 // Every writer is atomic (temp file + rename) and throws std::runtime_error with a one-line
-// message naming the path on failure.
+// message naming the path on failure. Export owns the choice of what each format carries:
+// an option that the chosen format cannot honour is an error, never silently dropped.
 #pragma once
 
 #include "dancenet/export/gltf.hpp"
 #include "dancenet/export/preview.hpp"
+#include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
@@ -18,13 +20,23 @@ namespace dancenet::exporter {
 struct ExportOptions {
   GltfOptions gltf;        // .glb / .gltf only
   PreviewOptions preview;  // .png only
+  // The curves `motion` was sampled from (motion::curves_to_motion, same skeleton), or null.
+  // With gltf.sampling = curves and no gltf.tracks, the CUBICSPLINE tracks are built from
+  // them (tracks_from_curves); the other formats write the motion's frames.
+  const motion::CurveFit* curves = nullptr;
 };
 
 // The formats export_motion accepts, for help texts: ".glb, .gltf, .bvh, .json, .png".
 const char* export_formats();
 
+// Checks, before any work, that `path`'s extension names a known format and that `options`
+// apply to it: gltf.sampling = curves is for .glb / .gltf only. Throws std::runtime_error
+// with a one-line message naming the path and the problem.
+void check_export(const std::string& path, const ExportOptions& options = {});
+
 // Writes `motion` to `path` in the format its extension names (case-insensitive). Throws
-// std::runtime_error for an unknown extension (listing the known ones) or a failed write.
+// std::runtime_error for what check_export rejects, for `curves` sampling with neither
+// gltf.tracks nor curves, or for a failed write.
 void export_motion(const std::string& path, const motion::Motion& motion, const ExportOptions& options = {});
 
 }  // namespace dancenet::exporter

@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <optional>
 
-namespace dancenet::data {
+namespace dancenet::generate {
 
 struct DanceOptions {
   float fps = 30.0f;                       // output frame rate (30 or 60)
@@ -61,4 +61,4 @@ Dance generate_dance(const model::Checkpoint& model, const audio::Matrix& beat_f
 motion::CurveFit curves_from_layout(const float* key_poses, const float* curves,
                                     const std::vector<double>& beats, double duration_s);
 
-}  // namespace dancenet::data
+}  // namespace dancenet::generate

@@ -1,5 +1,5 @@
 // Song → dance: stage 1 key poses on the beats, stage 2 curves between them, evaluated.
-#include "dancenet/data/dance.hpp"
+#include "dancenet/generate/dance.hpp"
 
 #include "dancenet/audio/segments.hpp"
 #include "dancenet/core/autograd.hpp"
@@ -13,15 +13,18 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
-namespace dancenet::data {
+namespace dancenet::generate {
 namespace {
 
 using core::Tensor;
+using data::kCurveParams;  // the cache's layouts are the model's (dance.hpp)
+using data::kJoints;
+using data::kPoseDim;
 constexpr int kChannels = motion::kPoseStride;  // px,py,pz,qx,qy,qz,qw
 
 // Rows standardised with a stage's statistics, as training batches are.
@@ -201,4 +204,4 @@ Dance generate_dance(const model::Checkpoint& ckpt, const audio::Analysis& song,
   return d;
 }
 
-}  // namespace dancenet::data
+}  // namespace dancenet::generate
