@@ -2,6 +2,8 @@
 // writes, and one clear error for each kind of bad input.
 #include "dancenet/audio/io.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <sndfile.h>
 
@@ -10,7 +12,6 @@
 #include <fstream>
 #include <random>
 
-#include "audio/test_signals.hpp"
 
 namespace dancenet::audio {
 namespace {
@@ -70,7 +71,7 @@ std::string expect_error(const std::string& path) {
 }
 
 TEST(AudioIo, EveryWrittenFormatRoundTrips) {
-  TempDir dir;
+  const test::TempDir dir;
   auto x = sine(440, 1.0, kSampleRate);
   for (std::string ext : {".wav", ".flac", ".ogg", ".mp3"}) {
     std::string path = dir.file("tone" + ext);
@@ -83,7 +84,7 @@ TEST(AudioIo, EveryWrittenFormatRoundTrips) {
 }
 
 TEST(AudioIo, PcmDepthsAndFloatDecodeAlike) {
-  TempDir dir;
+  const test::TempDir dir;
   auto x = sine(300, 0.5, kSampleRate, 0.7);
   for (int sub : {SF_FORMAT_PCM_U8, SF_FORMAT_PCM_16, SF_FORMAT_PCM_24, SF_FORMAT_PCM_32, SF_FORMAT_FLOAT}) {
     std::string path = dir.file("d" + std::to_string(sub) + ".wav");
@@ -96,7 +97,7 @@ TEST(AudioIo, PcmDepthsAndFloatDecodeAlike) {
 }
 
 TEST(AudioIo, StereoIsAveragedToMono) {
-  TempDir dir;
+  const test::TempDir dir;
   auto l = sine(200, 0.5, kSampleRate, 0.4), r = sine(500, 0.5, kSampleRate, 0.2);
   std::vector<float> inter(l.size() * 2);
   for (size_t i = 0; i < l.size(); ++i) inter[2 * i] = l[i], inter[2 * i + 1] = r[i];
@@ -108,7 +109,7 @@ TEST(AudioIo, StereoIsAveragedToMono) {
 }
 
 TEST(AudioIo, ResamplesToTheTargetRate) {
-  TempDir dir;
+  const test::TempDir dir;
   for (int rate : {8000, 44100, 48000, 96000}) {
     auto x = sine(1000, 2.0, rate);
     std::string path = dir.file("r" + std::to_string(rate) + ".flac");
@@ -128,7 +129,7 @@ TEST(AudioIo, ResamplesToTheTargetRate) {
 }
 
 TEST(AudioIo, StreamingDeliversTheSameSamplesAsLoading) {
-  TempDir dir;
+  const test::TempDir dir;
   auto x = sine(440, 3.0, 44100);
   std::string path = dir.file("s.wav");
   write_raw(path, x, 1, 44100, SF_FORMAT_WAV | SF_FORMAT_PCM_16);
@@ -145,7 +146,7 @@ TEST(AudioIo, StreamingDeliversTheSameSamplesAsLoading) {
 }
 
 TEST(AudioIo, BadInputsGiveOneLineErrors) {
-  TempDir dir;
+  const test::TempDir dir;
   EXPECT_PRED2(contains, expect_error(dir.file("missing.wav")), "no such file");
   EXPECT_PRED2(contains, expect_error(dir.path()), "directory");
   std::string empty = dir.file("empty.wav");
@@ -184,7 +185,7 @@ TEST(AudioIo, BadInputsGiveOneLineErrors) {
 }
 
 TEST(AudioIo, WriteRefusesBadRequestsAndLeavesNothing) {
-  TempDir dir;
+  const test::TempDir dir;
   auto x = sine(440, 0.1, kSampleRate);
   EXPECT_THROW(write_audio(dir.file("a.xyz"), x, kSampleRate), std::runtime_error);
   EXPECT_THROW(write_audio(dir.file("a.wav"), x, 12), std::runtime_error);
@@ -205,7 +206,7 @@ namespace {
 // Random byte mutations of small valid files: decoding either works or throws a
 // std::runtime_error naming the file; it never crashes or hangs.
 TEST(AudioIo, MutatedFilesDecodeOrFailCleanly) {
-  TempDir dir;
+  const test::TempDir dir;
   std::mt19937 rng(42);
   std::vector<float> x(2205);
   for (size_t i = 0; i < x.size(); ++i) x[i] = float(0.3 * std::sin(0.05 * i));

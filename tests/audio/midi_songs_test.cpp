@@ -5,18 +5,19 @@
 // and phase choices on music the tests were not built around. Figures are in docs/audio.md.
 #include "dancenet/audio/beats.hpp"
 
+#include "common/command.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include "audio/test_signals.hpp"
 #include "dancenet/audio/features.hpp"
 
 namespace dancenet::audio {
@@ -39,9 +40,10 @@ std::vector<std::vector<double>> other_levels(const std::vector<double>& beats) 
 }
 
 TEST(MidiSongs, BeatsOfRenderedCompositions) {
-  TempDir dir;
+  const test::TempDir dir;
   const std::string cmd = "/usr/bin/python3 " DANCENET_SOURCE_DIR "/tools/midi_songs.py " + dir.path();
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " failed (run tools/setup)";
+  const test::CommandResult rendered = test::run_command(cmd);
+  ASSERT_EQ(rendered.status, 0) << cmd << " failed (run tools/setup): " << rendered;
   std::vector<std::filesystem::path> songs;
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     if (e.path().extension() == ".json") songs.push_back(e.path());

@@ -6,32 +6,24 @@
 #include "dancenet/audio/io.hpp"
 #include "dancenet/motion/formats.hpp"
 
+#include "common/command.hpp"
+#include "common/files.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace dancenet::synth {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("dancenet_synth_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::read_bytes;
 
 SynthOptions small_options(uint64_t seed) {
   SynthOptions o;
@@ -42,7 +34,8 @@ SynthOptions small_options(uint64_t seed) {
 }
 
 TEST(SynthDataset, SameSeedGivesByteIdenticalFiles) {
-  const fs::path a = fresh_dir("a"), b = fresh_dir("b"), c = fresh_dir("c");
+  const test::TempDir tmp;
+  const fs::path a = tmp.file("a"), b = tmp.file("b"), c = tmp.file("c");
   write_synth_dataset(a.string(), small_options(5));
   write_synth_dataset(b.string(), small_options(5));
   write_synth_dataset(c.string(), small_options(6));
@@ -52,23 +45,23 @@ TEST(SynthDataset, SameSeedGivesByteIdenticalFiles) {
     const fs::path rel = fs::relative(e.path(), a);
     EXPECT_EQ(rel.extension() == ".tmp", false) << rel;
     ASSERT_TRUE(fs::exists(b / rel)) << rel;
-    EXPECT_TRUE(slurp(e.path()) == slurp(b / rel)) << rel << " differs between two runs with the same seed";
+    EXPECT_TRUE(read_bytes(e.path()) == read_bytes(b / rel)) << rel << " differs between two runs with the same seed";
     ++files;
   }
   EXPECT_EQ(files, 2 + 3 * 7);
-  EXPECT_FALSE(slurp(a / "music/synth_00000.wav") == slurp(c / "music/synth_00000.wav"));
-  EXPECT_FALSE(slurp(a / "motion/synth_00000.json") == slurp(c / "motion/synth_00000.json"));
-  for (const auto& p : {a, b, c}) fs::remove_all(p);
+  EXPECT_FALSE(read_bytes(a / "music/synth_00000.wav") == read_bytes(c / "music/synth_00000.wav"));
+  EXPECT_FALSE(read_bytes(a / "motion/synth_00000.json") == read_bytes(c / "motion/synth_00000.json"));
 }
 
 TEST(SynthDataset, WrittenFilesLoadBackAndMatchTheSynthesis) {
-  const fs::path dir = fresh_dir("load");
+  const test::TempDir tmp;
+  const fs::path dir = tmp.file("load");
   const SynthOptions o = small_options(9);
   write_synth_dataset(dir.string(), o);
-  const nlohmann::json index = nlohmann::json::parse(slurp(dir / "index.json"));
+  const nlohmann::json index = nlohmann::json::parse(read_bytes(dir / "index.json"));
   ASSERT_EQ(index["items"].size(), 7u);
   EXPECT_EQ(index["styles"].size(), size_t(kStyleCount));
-  const nlohmann::json vocab = nlohmann::json::parse(slurp(dir / "vocabulary.json"));
+  const nlohmann::json vocab = nlohmann::json::parse(read_bytes(dir / "vocabulary.json"));
   for (Style st : kAllStyles) {
     // Each style's typical key poses: named moves of the library with 24 rotations each.
     const auto& moves = vocab["styles"][style_name(st)]["moves"];
@@ -95,7 +88,7 @@ TEST(SynthDataset, WrittenFilesLoadBackAndMatchTheSynthesis) {
         ASSERT_LT(m.rotation(t, j).angularDistance(song.dances[0].motion.rotation(t, j)), 1e-3f) << "frame " << t << " joint " << j;
     }
 
-    const nlohmann::json beats = nlohmann::json::parse(slurp(dir / item["beats"].get<std::string>()));
+    const nlohmann::json beats = nlohmann::json::parse(read_bytes(dir / item["beats"].get<std::string>()));
     EXPECT_EQ(beats["style"], item["style"]);
     EXPECT_EQ(beats["meter"], song.plan.meter);
     EXPECT_EQ(beats["beats"].get<std::vector<double>>(), song.plan.beats);
@@ -104,16 +97,16 @@ TEST(SynthDataset, WrittenFilesLoadBackAndMatchTheSynthesis) {
     EXPECT_FALSE(beats["moves"][0].get<std::string>().empty());  // a move starts on the first beat
     EXPECT_DOUBLE_EQ(beats["tempo_bpm"].get<double>(), song.plan.tempo_bpm);
   }
-  fs::remove_all(dir);
 }
 
 TEST(SynthDataset, SeveralDancesPerSongShareTheMusicAndDiffer) {
-  const fs::path dir = fresh_dir("multi");
+  const test::TempDir tmp;
+  const fs::path dir = tmp.file("multi");
   SynthOptions o = small_options(4);
   o.songs = 2;
   o.dances_per_song = 3;
   write_synth_dataset(dir.string(), o);
-  const nlohmann::json index = nlohmann::json::parse(slurp(dir / "index.json"));
+  const nlohmann::json index = nlohmann::json::parse(read_bytes(dir / "index.json"));
   ASSERT_EQ(index["items"].size(), 6u);
   for (int i = 0; i < 2; ++i) {
     std::vector<std::string> motions;
@@ -122,74 +115,52 @@ TEST(SynthDataset, SeveralDancesPerSongShareTheMusicAndDiffer) {
       EXPECT_EQ(item["song"], index["items"][i * 3]["id"]);
       EXPECT_EQ(item["dance"], k);
       EXPECT_EQ(item["music"], index["items"][i * 3]["music"]);
-      motions.push_back(slurp(dir / item["motion"].get<std::string>()));
+      motions.push_back(read_bytes(dir / item["motion"].get<std::string>()));
     }
     EXPECT_NE(motions[0], motions[1]);
     EXPECT_NE(motions[1], motions[2]);
   }
   // Dance 0 is the dance a one-dance corpus has.
-  const fs::path one = fresh_dir("multi_one");
+  const fs::path one = tmp.file("multi_one");
   o.dances_per_song = 1;
   write_synth_dataset(one.string(), o);
-  EXPECT_EQ(slurp(one / "motion/synth_00001.json"), slurp(dir / "motion/synth_00001.json"));
-  fs::remove_all(dir);
-  fs::remove_all(one);
+  EXPECT_EQ(read_bytes(one / "motion/synth_00001.json"), read_bytes(dir / "motion/synth_00001.json"));
 }
 
 TEST(SynthDataset, BadOptionsAndFoldersGiveOneClearError) {
-  const fs::path dir = fresh_dir("bad");
+  const test::TempDir tmp;
+  const std::string dir = tmp.file("bad");
   SynthOptions o = small_options(1);
+  const auto write = [&] { write_synth_dataset(dir, o); };
   o.songs = 0;
-  try {
-    write_synth_dataset(dir.string(), o);
-    FAIL() << "no error for 0 songs";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--songs"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throws_one_clear_line(write, "--songs"));
   EXPECT_FALSE(fs::exists(dir));
   o = small_options(1);
   o.seconds = 1;
-  EXPECT_THROW(write_synth_dataset(dir.string(), o), std::runtime_error);
+  EXPECT_THROW(write_synth_dataset(dir, o), std::runtime_error);
   o.seconds = std::nan("");
-  EXPECT_THROW(write_synth_dataset(dir.string(), o), std::runtime_error);
+  EXPECT_THROW(write_synth_dataset(dir, o), std::runtime_error);
   for (int k : {0, 17}) {
     o = small_options(1);
     o.dances_per_song = k;
-    try {
-      write_synth_dataset(dir.string(), o);
-      FAIL() << "no error for " << k << " dances per song";
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("--dances-per-song"), std::string::npos) << e.what();
-    }
+    EXPECT_TRUE(test::throws_one_clear_line(write, "--dances-per-song")) << k << " dances per song";
   }
   // The output path is an existing file, not a folder.
-  { std::ofstream(dir.string()) << "x"; }
+  tmp.write("bad", "x");
   o = small_options(1);
-  try {
-    write_synth_dataset(dir.string(), o);
-    FAIL() << "no error for a file as the output folder";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
-  }
-  fs::remove(dir);
-}
-
-int run(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  EXPECT_TRUE(test::throws_one_clear_line(write, dir));
 }
 
 TEST(SynthCommand, WritesTheDatasetAndRejectsBadArguments) {
-  const fs::path dir = fresh_dir("cli"), err = dir.string() + ".err";
-  ASSERT_EQ(run(std::string(DANCENET_BINARY) + " synth --out " + dir.string() + " --songs 2 --seconds 5 --seed 3 2>" + err.string()), 0);
-  EXPECT_TRUE(fs::exists(dir / "index.json"));
-  EXPECT_TRUE(fs::exists(dir / "music/synth_00001.wav"));
-  EXPECT_TRUE(fs::exists(dir / "motion/synth_00001.json"));
-  EXPECT_NE(slurp(err).find("wrote 2 songs"), std::string::npos) << slurp(err);
-  EXPECT_EQ(run(std::string(DANCENET_BINARY) + " synth --out " + dir.string() + " --songs 0 2>" + err.string()), 1);
-  EXPECT_EQ(slurp(err).rfind("dancenet: synth: --songs 0", 0), 0u) << slurp(err);
-  fs::remove_all(dir);
-  fs::remove(err);
+  const test::TempDir dir;
+  const test::CommandResult r = test::run_dancenet("synth --out " + dir.path() + " --songs 2 --seconds 5 --seed 3");
+  ASSERT_EQ(r.status, 0) << r;
+  EXPECT_TRUE(fs::exists(dir.file("index.json")));
+  EXPECT_TRUE(fs::exists(dir.file("music/synth_00001.wav")));
+  EXPECT_TRUE(fs::exists(dir.file("motion/synth_00001.json")));
+  EXPECT_NE(r.err.find("wrote 2 songs"), std::string::npos) << r;
+  EXPECT_TRUE(test::fails_with_one_clear_line(test::run_dancenet("synth --out " + dir.path() + " --songs 0"),
+                                              "dancenet: synth: --songs 0"));
 }
 
 }  // namespace

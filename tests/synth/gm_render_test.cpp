@@ -5,9 +5,11 @@
 #include "dancenet/synth/gm_render.hpp"
 #include "dancenet/synth/instruments.hpp"
 
-#include "audio/test_signals.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
+
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -216,7 +218,7 @@ TEST(GmRender, OtherInstrumentsGiveAnotherSpectrum) {
 
 TEST(GmRender, BrokenSoundfontsGiveAOneLineErrorNamingTheFile) {
   const Song s = make_song(Style::Waltz, 4, 1);
-  audio::TempDir dir;
+  const test::TempDir dir;
   const std::string missing = dir.file("missing.sf2"), junk = dir.file("junk.sf2"), cut = dir.file("cut.sf2"),
                     hollow = dir.file("hollow.sf2");
   std::ofstream(junk, std::ios::binary) << std::string(4096, 'x');
@@ -228,17 +230,8 @@ TEST(GmRender, BrokenSoundfontsGiveAOneLineErrorNamingTheFile) {
     in.read(head.data(), head.size());
     std::ofstream(cut, std::ios::binary) << head;
   }
-  for (const std::string& path : {missing, junk, cut, hollow}) {
-    try {
-      render_song_gm(s.plan, s.notes, kRate, s.instruments, path);
-      ADD_FAILURE() << path << " was accepted";
-    } catch (const std::runtime_error& e) {
-      const std::string msg = e.what();
-      std::printf("  %s\n", msg.c_str());
-      EXPECT_NE(msg.find(path), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    }
-  }
+  for (const std::string& path : {missing, junk, cut, hollow})
+    EXPECT_TRUE(test::throws_one_clear_line([&] { render_song_gm(s.plan, s.notes, kRate, s.instruments, path); }, path));
   Instruments bad = s.instruments;
   bad.lead_program = 128;
   EXPECT_THROW(render(s, bad), std::runtime_error);

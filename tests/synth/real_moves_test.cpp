@@ -3,6 +3,9 @@
 
 #include "dancenet/data/mocap_clips.hpp"
 
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +13,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <unistd.h>
 
 namespace dancenet::synth {
 namespace {
@@ -65,20 +67,13 @@ TEST(RealMoves, DefectiveFramesAreLeftOut) {
 
 TEST(RealMoves, AFolderWithoutFreeClipsIsRefused) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("dancenet_real_moves_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  try {
-    real_moves(dir.string());
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
-  }
+  const test::TempDir dir;
+  EXPECT_TRUE(test::throws_one_clear_line([&] { real_moves(dir.path()); }, dir.path()));
   // Only a non-commercial clip: nothing may be learnt from it.
-  fs::copy_file(std::string(DANCENET_TEST_DATA) + "/mocap/clips.json", dir / "clips.json");
+  fs::copy_file(std::string(DANCENET_TEST_DATA) + "/mocap/clips.json", dir.file("clips.json"));
   fs::copy_file(std::string(DANCENET_TEST_DATA) + "/mocap/bandai1_dance-short_normal_001.bvh",
-                dir / "bandai1_dance-short_normal_001.bvh");
-  EXPECT_THROW(real_moves(dir.string()), std::runtime_error);
-  fs::remove_all(dir);
+                dir.file("bandai1_dance-short_normal_001.bvh"));
+  EXPECT_THROW(real_moves(dir.path()), std::runtime_error);
 }
 
 }  // namespace
