@@ -2,6 +2,8 @@
 // writes, and one clear error for each kind of bad input.
 #include "dancenet/audio/io.hpp"
 
+#include "common/files.hpp"
+#include "common/mutation_fuzz.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -207,34 +209,23 @@ namespace {
 // std::runtime_error naming the file; it never crashes or hangs.
 TEST(AudioIo, MutatedFilesDecodeOrFailCleanly) {
   const test::TempDir dir;
-  std::mt19937 rng(42);
   std::vector<float> x(2205);
   for (size_t i = 0; i < x.size(); ++i) x[i] = float(0.3 * std::sin(0.05 * i));
+  unsigned seed = 42;
   for (std::string ext : {".wav", ".flac", ".ogg"}) {
-    std::string clean = dir.file("clean" + ext);
+    SCOPED_TRACE(ext);
+    const std::string clean = dir.file("clean" + ext);
     write_audio(clean, x, kSampleRate);
-    std::ifstream in(clean, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    for (int iter = 0; iter < 60; ++iter) {
-      std::string m = bytes;
-      int edits = 1 + int(rng() % 8);
-      for (int e = 0; e < edits; ++e) {
-        size_t at = rng() % m.size();
-        switch (rng() % 3) {
-          case 0: m[at] = char(rng()); break;
-          case 1: m.resize(at + 1); break;  // truncate
-          default: m.insert(at, 1 + rng() % 16, char(rng()));
-        }
-      }
-      std::string path = dir.file("m" + std::to_string(iter) + ext);
-      std::ofstream(path, std::ios::binary) << m;
-      try {
-        Audio a = load_audio(path);
-        for (float s : a.samples) ASSERT_TRUE(std::isfinite(s));
-      } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-      }
-    }
+    test::Mutations m;
+    m.seed = seed++;
+    m.files = 60;
+    m.max_edits = 8;
+    m.max_erase = 16;
+    const test::FuzzOutcome outcome =
+        test::fuzz_mutations(test::read_bytes(clean), dir.file("mutant" + ext), m, [](const std::string& p) {
+          for (float s : load_audio(p).samples) ASSERT_TRUE(std::isfinite(s));
+        });
+    EXPECT_GT(outcome.rejected, 0);  // the mutations do reach the error paths
   }
 }
 

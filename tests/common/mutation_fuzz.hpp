@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <exception>
 #include <random>
 #include <stdexcept>
@@ -19,8 +20,11 @@ struct Mutations {
   int files = 400;        // mutants tried
   int max_edits = 4;      // each mutant has 1..max_edits edits
   size_t max_erase = 8;   // the longest run of bytes one edit erases
-  std::string inserts;    // the bytes an insertion draws from (the format's own punctuation
-                          // reaches deeper than noise); empty: any byte
+  std::string alphabet;   // half the bytes set or inserted are drawn from it (the format's own
+                          // punctuation reaches deeper than noise); the rest, and all when
+                          // it is empty, are any byte
+  size_t region = std::string::npos;  // edits land in the first `region` bytes (where the
+                                      // parser works, before a checksummed body)
 };
 
 struct FuzzOutcome {
@@ -29,22 +33,25 @@ struct FuzzOutcome {
 };
 
 // Writes each mutant of `original` (non-empty) to `path` and calls parse(path). An edit sets
-// a byte to a random value, erases a run of bytes, inserts a byte or cuts the file short; a
-// mutant is never empty. A std::runtime_error that does not name `path`, or any other
-// exception, fails the test with the mutant's number.
+// a byte, inserts one, erases a run of bytes or cuts the file short; a mutant is never
+// empty. A std::runtime_error that does not name `path`, or any other exception, fails the
+// test with the mutant's number.
 template <class Parse>
 FuzzOutcome fuzz_mutations(const std::string& original, const std::string& path, const Mutations& m, Parse&& parse) {
   std::mt19937 rng(m.seed);
+  const auto byte = [&] {
+    return !m.alphabet.empty() && rng() % 2 ? m.alphabet[rng() % m.alphabet.size()] : static_cast<char>(rng());
+  };
   FuzzOutcome outcome;
   for (int i = 0; i < m.files; ++i) {
     std::string s = original;
     const int edits = 1 + static_cast<int>(rng() % m.max_edits);
     for (int e = 0; e < edits; ++e) {
-      const size_t at = rng() % s.size();
+      const size_t at = rng() % std::min(s.size(), m.region);
       switch (rng() % 4) {
-        case 0: s[at] = static_cast<char>(rng()); break;
+        case 0: s[at] = byte(); break;
         case 1: s.erase(at, 1 + rng() % m.max_erase); break;
-        case 2: s.insert(at, 1, m.inserts.empty() ? static_cast<char>(rng()) : m.inserts[rng() % m.inserts.size()]); break;
+        case 2: s.insert(at, 1, byte()); break;
         default: s.resize(at); break;
       }
       if (s.empty()) s.assign(1, original[0]);

@@ -4,23 +4,22 @@
 #include "dancenet/data/stats.hpp"
 #include "data/fake_song.hpp"
 
+#include "common/files.hpp"
+#include "common/mutation_fuzz.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <random>
 
 namespace dancenet::data {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::fake_song;
-
-std::string temp_path(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dancenet_cache_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
+using test::read_bytes;
+using test::write_bytes;
 
 CacheContents fake_contents() {
   CacheContents c;
@@ -46,18 +45,10 @@ CacheContents fake_contents() {
   return c;
 }
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary).write(bytes.data(), bytes.size());
-}
-
 TEST(Cache, RoundTripsEveryArrayExactly) {
+  const test::TempDir dir;
   const CacheContents c = fake_contents();
-  const std::string path = temp_path("round.cache");
+  const std::string path = dir.file("round.cache");
   write_cache(path, c);
   const Cache cache = Cache::open(path);
   ASSERT_EQ(cache.num_songs(), 3);
@@ -88,10 +79,11 @@ TEST(Cache, RoundTripsEveryArrayExactly) {
 }
 
 TEST(Cache, PartFileWithoutStatsSaysSo) {
+  const test::TempDir dir;
   CacheContents c;
   c.songs.push_back(fake_song(0, 5));
   c.splits.push_back(Split::kTrain);
-  const std::string path = temp_path("part.cache");
+  const std::string path = dir.file("part.cache");
   write_cache(path, c);
   const Cache cache = Cache::open(path);
   EXPECT_EQ(cache.song_data(0).curves, c.songs[0].curves);
@@ -99,84 +91,69 @@ TEST(Cache, PartFileWithoutStatsSaysSo) {
 }
 
 TEST(Cache, WriterRejectsInconsistentSongs) {
+  const test::TempDir dir;
   CacheContents c = fake_contents();
   c.songs[1].curves.pop_back();
-  EXPECT_THROW(write_cache(temp_path("bad.cache"), c), std::runtime_error);
+  EXPECT_THROW(write_cache(dir.file("bad.cache"), c), std::runtime_error);
   c = fake_contents();
   c.songs[0].beats[3] = c.songs[0].beats[2];
-  EXPECT_THROW(write_cache(temp_path("bad.cache"), c), std::runtime_error);
+  EXPECT_THROW(write_cache(dir.file("bad.cache"), c), std::runtime_error);
   c = fake_contents();
   c.windows.push_back({0, 5, 8});  // beyond song 0's 10 beats
-  EXPECT_THROW(write_cache(temp_path("bad.cache"), c), std::runtime_error);
-  EXPECT_FALSE(fs::exists(temp_path("bad.cache")));  // nothing half-written
+  EXPECT_THROW(write_cache(dir.file("bad.cache"), c), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir.file("bad.cache")));  // nothing half-written
 }
 
-void expect_error_naming(const std::string& path, const std::string& what) {
-  try {
-    Cache::open(path);
-    FAIL() << "opened a broken cache: " << what;
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-  }
+// Cache::open refuses the file with one line that names it and says `problem`.
+::testing::AssertionResult refused(const std::string& path, const std::string& problem) {
+  return test::throws_one_clear_line([&] { Cache::open(path); }, path, problem);
 }
 
 TEST(Cache, ReportsMissingEmptyTruncatedForeignAndCorruptFiles) {
-  const std::string good = temp_path("good.cache"), bad = temp_path("broken.cache");
+  const test::TempDir dir;
+  const std::string good = dir.file("good.cache"), bad = dir.file("broken.cache");
   write_cache(good, fake_contents());
   const std::string bytes = read_bytes(good);
-  expect_error_naming(temp_path("absent.cache"), "cannot open");
+  EXPECT_TRUE(refused(dir.file("absent.cache"), "cannot open"));
   write_bytes(bad, "");
-  expect_error_naming(bad, "too short");
+  EXPECT_TRUE(refused(bad, "too short"));
   write_bytes(bad, bytes.substr(0, bytes.size() - 100));
-  expect_error_naming(bad, "truncated");
+  EXPECT_TRUE(refused(bad, "truncated"));
   std::string foreign = bytes;
   foreign.replace(0, 4, "RIFF");
   write_bytes(bad, foreign);
-  expect_error_naming(bad, "bad magic");
+  EXPECT_TRUE(refused(bad, "bad magic"));
   std::string v = bytes;
   v[8] = 9;
   write_bytes(bad, v);
-  expect_error_naming(bad, "version 9");
+  EXPECT_TRUE(refused(bad, "version 9"));
   std::string flipped = bytes;
   flipped[bytes.size() - 7] ^= 0x10;
   write_bytes(bad, flipped);
-  expect_error_naming(bad, "checksum");
+  EXPECT_TRUE(refused(bad, "checksum"));
   std::string header = bytes;
   header[45] = '#';
   write_bytes(bad, header);
-  expect_error_naming(bad, "corrupt cache header");
+  EXPECT_TRUE(refused(bad, "corrupt cache header"));
 }
 
 TEST(Cache, RandomMutationsNeverCrash) {
-  const std::string good = temp_path("fuzz_src.cache"), bad = temp_path("fuzz.cache");
+  const test::TempDir dir;
+  const std::string good = dir.file("fuzz_src.cache");
   write_cache(good, fake_contents());
   const std::string bytes = read_bytes(good);
+  test::Mutations m;
+  m.seed = 7;
+  m.files = 300;
+  m.alphabet = "0123456789";
   // The data section is checksummed, so mutate where the parser works: the prelude and header.
-  const size_t header_end = 40 + *reinterpret_cast<const uint64_t*>(bytes.data() + 16);
-  std::mt19937 rng(7);
-  int opened = 0;
-  for (int iter = 0; iter < 300; ++iter) {
-    std::string m = bytes;
-    const int edits = 1 + rng() % 4;
-    for (int e = 0; e < edits; ++e) {
-      const size_t at = rng() % header_end;
-      m[at] = static_cast<char>(rng() % 3 == 0 ? "0123456789"[rng() % 10] : rng() % 256);
-    }
-    if (rng() % 5 == 0) m.resize(rng() % m.size());
-    write_bytes(bad, m);
-    try {
-      const Cache c = Cache::open(bad);
-      // Whatever opened must be readable in full without leaving the mapping.
-      for (int s = 0; s < c.num_songs(); ++s) {
-        const SongData d = c.song_data(s);
-        EXPECT_GE(d.num_beats(), 2);
-      }
-      ++opened;
-    } catch (const std::runtime_error&) {
-    }
-  }
-  EXPECT_LT(opened, 300);
+  m.region = 40 + *reinterpret_cast<const uint64_t*>(bytes.data() + 16);
+  const test::FuzzOutcome outcome = test::fuzz_mutations(bytes, dir.file("fuzz.cache"), m, [](const std::string& p) {
+    const Cache c = Cache::open(p);
+    // Whatever opened must be readable in full without leaving the mapping.
+    for (int s = 0; s < c.num_songs(); ++s) EXPECT_GE(c.song_data(s).num_beats(), 2);
+  });
+  EXPECT_GT(outcome.rejected, 0);
 }
 
 }  // namespace

@@ -12,8 +12,9 @@
 #include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/pose.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -28,17 +29,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One synthetic dataset shared by the tests (made once: it is the slow part).
+// One synthetic dataset shared by the tests (made once: it is the slow part), in a folder
+// removed when the test program ends.
 const std::string& synth_root() {
+  static const test::TempDir dir;
   static const std::string root = [] {
-    const fs::path dir = fs::temp_directory_path() / ("dancenet_prepare_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
     synth::SynthOptions o;
     o.songs = 3;
     o.seconds = 14;
     o.seed = 11;
-    synth::write_synth_dataset((dir / "synth").string(), o);
-    return (dir / "synth").string();
+    synth::write_synth_dataset(dir.file("synth"), o);
+    return dir.file("synth");
   }();
   return root;
 }

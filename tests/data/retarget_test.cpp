@@ -9,8 +9,9 @@
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -201,8 +202,8 @@ TEST(Retarget, RealClipsStandAndFollowTheSourceBones) {
 // prepare's BVH pair code (with its upright check) takes every clip, given music that
 // lasts as long as the dance (a 120 BPM click track).
 TEST(Retarget, PrepareAcceptsTheRealClips) {
-  const fs::path root = fs::temp_directory_path() / ("dancenet_retarget_test_" + std::to_string(::getpid()));
-  fs::create_directories(root);
+  const test::TempDir dir;
+  const fs::path root = dir.path();
   PrepareOptions o;
   o.format = Format::kBvh;
   o.root = root.string();
@@ -225,7 +226,6 @@ TEST(Retarget, PrepareAcceptsTheRealClips) {
     const SongData s = prepare_pair(pair, o);  // throws "is not upright" when the retarget fails
     EXPECT_GE(s.num_beats(), 8) << c.file;
   }
-  fs::remove_all(root);
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ TEST(Aistpp, RandomMutationsNeverCrash) {
   test::Mutations m;
   m.seed = 99;
   m.files = 600;
-  m.inserts = "(.tRb}]qhs\x80\x85";  // pickle opcodes
+  m.alphabet = "(.tRb}]qhs\x80\x85";  // pickle opcodes
   const test::FuzzOutcome outcome =
       test::fuzz_mutations(test::read_bytes(kDir + "aistpp_p2.pkl"), dir.file("fuzz.pkl"), m,
                            [](const std::string& p) { validate_motion(read_aistpp(p), p); });

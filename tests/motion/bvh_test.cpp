@@ -201,7 +201,7 @@ TEST(Bvh, RandomMutationsNeverCrash) {
   m.seed = 1234;
   m.files = 400;
   m.max_erase = 20;
-  m.inserts = "{}-.e9 \n";  // BVH's punctuation, number parts and separators
+  m.alphabet = "{}-.e9 \n";  // BVH's punctuation, number parts and separators
   const test::FuzzOutcome outcome =
       test::fuzz_mutations(test::read_bytes(dir.file("seed.bvh")), dir.file("fuzz.bvh"), m,
                            [](const std::string& p) { validate_motion(read_bvh(p), p); });
