@@ -3,6 +3,8 @@
 #include "dancenet/core/rng.hpp"
 #include "dancenet/core/safetensors.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,8 +20,6 @@ std::vector<uint8_t> file_bytes(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), {});
 }
-
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "dancenet_core_" + name; }
 
 std::string parse_error(const std::vector<uint8_t>& bytes) {
   try {
@@ -47,7 +47,8 @@ TEST(Safetensors, RoundTripsWithMetadataAndLayout) {
                                      {"scalar", Tensor::scalar(2.5f)},
                                      {"four.d", rng.normal({2, 1, 3, 2})},
                                      {"empty", Tensor::zeros({0, 3})}};
-  const std::string path = temp_path("roundtrip.safetensors");
+  const test::TempDir tmp;
+  const std::string path = tmp.file("roundtrip.safetensors");
   write_safetensors(path, t, {{"config", R"({"d_model": 256})"}, {"format", "dancenet-1"}});
   SafeTensors r = read_safetensors(path);
   EXPECT_EQ(r.metadata.at("format"), "dancenet-1");
@@ -66,7 +67,6 @@ TEST(Safetensors, RoundTripsWithMetadataAndLayout) {
   EXPECT_EQ(header["a.bias"]["data_offsets"], nlohmann::json::array({0, 16}));
   EXPECT_EQ(header["b.weight"]["data_offsets"], nlohmann::json::array({16, 64}));
   EXPECT_EQ(bytes.size(), 8 + n + 4 * (4 + 12 + 0 + 12 + 1));
-  std::remove(path.c_str());
 }
 
 TEST(Safetensors, ReadsTheReferenceExports) {
@@ -81,7 +81,8 @@ TEST(Safetensors, ReadsTheReferenceExports) {
   SafeTensors out = read_safetensors(dir + "outputs.safetensors");
   EXPECT_EQ(out.tensors.size(), 187u);
   // Rewriting reproduces the reference's data section byte for byte (same order, offsets).
-  const std::string path = temp_path("rewrite.safetensors");
+  const test::TempDir tmp;
+  const std::string path = tmp.file("rewrite.safetensors");
   write_safetensors(path, w.tensors, w.metadata);
   std::vector<uint8_t> a = file_bytes(dir + "weights.safetensors"), b = file_bytes(path);
   uint64_t na, nb;
@@ -89,7 +90,6 @@ TEST(Safetensors, ReadsTheReferenceExports) {
   std::memcpy(&nb, b.data(), 8);
   ASSERT_EQ(a.size() - na, b.size() - nb);
   EXPECT_TRUE(std::equal(a.begin() + 8 + na, a.end(), b.begin() + 8 + nb));
-  std::remove(path.c_str());
 }
 
 TEST(Safetensors, MalformedFilesGiveClearErrors) {
@@ -132,10 +132,10 @@ TEST(Safetensors, MalformedFilesGiveClearErrors) {
 TEST(Safetensors, FuzzedFilesNeverCrash) {
   Rng rng(99);
   std::map<std::string, Tensor> t = {{"w", rng.normal({3, 4})}, {"b", rng.normal({4})}, {"s", Tensor::scalar(1)}};
-  const std::string path = temp_path("fuzz.safetensors");
+  const test::TempDir tmp;
+  const std::string path = tmp.file("fuzz.safetensors");
   write_safetensors(path, t, {{"config", "{\"x\": 1}"}});
   const std::vector<uint8_t> good = file_bytes(path);
-  std::remove(path.c_str());
   int accepted = 0, rejected = 0;
   for (int iter = 0; iter < 4000; ++iter) {
     std::vector<uint8_t> b = good;

@@ -5,6 +5,9 @@
 #include "dancenet/eval/style.hpp"
 #include "eval/test_motions.hpp"
 
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,18 +58,13 @@ TEST(Style, KeyPosesAreTheFramesAtTheBeatsAndTheNearestStyleWins) {
 }
 
 TEST(Style, BadVocabulariesGiveOneClearError) {
-  const std::string dir = ::testing::TempDir() + "/style_vocab";
-  std::filesystem::create_directories(dir);
-  const auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir + "/" + name) << text;
-    return dir + "/" + name;
-  };
+  const test::TempDir dir;
   const std::string quat24 = [] {
     std::string r = "[";
     for (int j = 0; j < 24; ++j) r += std::string(j ? "," : "") + "[0,0,0,1]";
     return r + "]";
   }();
-  EXPECT_EQ(read_style_vocabulary(write("ok.json", R"({"styles":{"a":{"moves":[{"local_rotations":)" + quat24 + "}]}}}"))
+  EXPECT_EQ(read_style_vocabulary(dir.write("ok.json", R"({"styles":{"a":{"moves":[{"local_rotations":)" + quat24 + "}]}}}"))
                 .styles.at("a")
                 .size(),
             1u);
@@ -77,22 +75,18 @@ TEST(Style, BadVocabulariesGiveOneClearError) {
            {"short.json", R"({"styles":{"a":{"moves":[{"local_rotations":[[0,0,0,1]]}]}}})"},
            {"notunit.json", R"({"styles":{"a":{"moves":[{"local_rotations":)" +
                                 std::string(quat24).replace(1, 9, "[0,0,0,2]") + "}]}}}"}}) {
-    try {
-      read_style_vocabulary(write(name, text));
-      ADD_FAILURE() << name << " was accepted";
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-    }
+    const std::string path = dir.write(name, text);
+    EXPECT_TRUE(test::throws_one_clear_line([&] { read_style_vocabulary(path); }, path));
   }
-  EXPECT_THROW(read_style_vocabulary(dir + "/missing.json"), std::runtime_error);
+  EXPECT_THROW(read_style_vocabulary(dir.file("missing.json")), std::runtime_error);
 }
 
 TEST(Style, TheSyntheticVocabularyRecognisesTheSyntheticDances) {
   // Ground truth must pass the check it is compared with: the dances (their key poses at the
   // true beats) come out nearest their own style's vocabulary far more often than chance
   // (1 in 6). Styles share moves (real capture suits several), so not every song does.
-  const std::string dir = ::testing::TempDir() + "/style_synth";
-  std::filesystem::remove_all(dir);
+  const test::TempDir tmp;
+  const std::string dir = tmp.file("synth");
   synth::SynthOptions o;
   o.songs = 12;
   o.seconds = 10;

@@ -6,6 +6,9 @@
 #include "dancenet/core/rng.hpp"
 #include "dancenet/core/safetensors.hpp"
 
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -27,7 +30,8 @@ void expect_same_params(const core::ParameterStore& a, const core::ParameterStor
 }
 
 TEST(Checkpoint, RoundTripsBothStagesWithFeatureStatistics) {
-  const std::string path = ::testing::TempDir() + "/ck_roundtrip.safetensors";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("ck_roundtrip.safetensors");
   StageModel s1(tiny(), 1, 11), s2(tiny(), 2, 12);
   FeatureStats st1{std::vector<float>(52, 0.5f), std::vector<float>(52, 2.0f)};
   save_checkpoint(path, {&s1, &s2}, {{1, st1}}, {{"step", "1234"}});
@@ -55,28 +59,21 @@ TEST(Checkpoint, LoadsTheReferenceExportedWeights) {
 }
 
 TEST(Checkpoint, BadFilesGiveClearErrors) {
-  const std::string dir = ::testing::TempDir();
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   EXPECT_THROW(load_checkpoint(dir + "/does_not_exist.safetensors"), std::runtime_error);
   // a valid safetensors file that is no checkpoint
   core::write_safetensors(dir + "/plain.safetensors", {{"x", Tensor::zeros({2})}});
-  try {
-    load_checkpoint(dir + "/plain.safetensors");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("no config"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throws_one_clear_line([&] { load_checkpoint(dir + "/plain.safetensors"); },
+                                          dir + "/plain.safetensors", "no config"));
   // a checkpoint with a parameter missing
   StageModel s1(tiny(), 1);
   std::map<std::string, Tensor> t;
   for (const auto& [n, v] : s1.generator_params.items()) t[n] = v.detach();
   t.erase("s1.decoder.head.bias");
   core::write_safetensors(dir + "/missing.safetensors", t, {{"config", tiny().json.dump()}, {"stage", "1"}});
-  try {
-    load_checkpoint(dir + "/missing.safetensors");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("s1.decoder.head.bias"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throws_one_clear_line([&] { load_checkpoint(dir + "/missing.safetensors"); },
+                                          dir + "/missing.safetensors", "s1.decoder.head.bias"));
   // NaN weights
   t["s1.decoder.head.bias"] = Tensor::full({24, 7}, NAN);
   core::write_safetensors(dir + "/nan.safetensors", t, {{"config", tiny().json.dump()}, {"stage", "1"}});

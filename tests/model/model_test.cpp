@@ -9,6 +9,8 @@
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/rng.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -217,8 +219,8 @@ TEST(StageModel, EndToEndFiniteDifferencesOnAFewParameters) {
 
 TEST(ModelConfig, BadConfigsGiveClearErrors) {
   EXPECT_THROW(ModelConfig::load("/nonexistent/config.json"), std::runtime_error);
-  const std::string path = ::testing::TempDir() + "/bad_config.json";
-  std::ofstream(path) << "{not json";
+  const test::TempDir tmp;
+  const std::string path = tmp.write("bad_config.json", "{not json");
   EXPECT_THROW(ModelConfig::load(path), std::runtime_error);
   nlohmann::json j = config("tiny").json;
   j["encoder"].erase("heads");

@@ -5,6 +5,8 @@
 #include "dancenet/train/order.hpp"
 #include "train/train_fixture.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +18,8 @@ namespace {
 using namespace dancenet::data;
 
 TEST(WindowBatch, StageOneRowsMasksAndStartPoses) {
-  const Cache cache = Cache::open(testing::fake_cache(testing::temp_dir("batch1")));
+  const test::TempDir dir;
+  const Cache cache = Cache::open(testing::fake_cache(dir.path()));
   const FeatureNorm norm = FeatureNorm::from_cache(cache);
   const std::vector<Window>& w = cache.windows();
   // Find a window mid-song and the short song's window.
@@ -53,7 +56,8 @@ TEST(WindowBatch, StageOneRowsMasksAndStartPoses) {
 }
 
 TEST(WindowBatch, StageTwoIntervalsAndKeyPosesAtBothEnds) {
-  const Cache cache = Cache::open(testing::fake_cache(testing::temp_dir("batch2")));
+  const test::TempDir dir;
+  const Cache cache = Cache::open(testing::fake_cache(dir.path()));
   const FeatureNorm norm = FeatureNorm::from_cache(cache);
   const std::vector<Window>& w = cache.windows();
   const std::vector<int> idx{1};
@@ -69,7 +73,8 @@ TEST(WindowBatch, StageTwoIntervalsAndKeyPosesAtBothEnds) {
 }
 
 TEST(WindowBatch, SplitWindowsFollowTheSongSplit) {
-  const Cache cache = Cache::open(testing::fake_cache(testing::temp_dir("batch3")));
+  const test::TempDir dir;
+  const Cache cache = Cache::open(testing::fake_cache(dir.path()));
   const auto train = split_windows(cache, Split::kTrain), test = split_windows(cache, Split::kTest);
   EXPECT_EQ(train.size() + test.size(), cache.windows().size());
   EXPECT_FALSE(test.empty());

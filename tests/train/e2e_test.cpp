@@ -9,12 +9,14 @@
 #include "dancenet/train/model_trainee.hpp"
 #include "train/train_fixture.hpp"
 
+#include "common/command.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 
 namespace dancenet::train {
@@ -22,10 +24,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Four 12-second synthetic songs, prepared into windows of 16 beats (made once).
+// Four 12-second synthetic songs, prepared into windows of 16 beats (made once, in a folder
+// removed when the test program ends).
 const std::string& tiny_cache() {
+  static const test::TempDir folder;
   static const std::string path = [] {
-    const std::string dir = testing::temp_dir("e2e");
+    const std::string dir = folder.path();
     synth::SynthOptions so;
     so.songs = 4;
     so.seconds = 12;
@@ -86,9 +90,10 @@ TEST(EndToEnd, TinyModelLossFallsOnBothStages) {
   // at the paper's 2e-4 (faster rates let its discriminator win within these steps, and
   // the adversarial term then pushes the reconstruction back up).
   ModelTrainee s1(cfg, 1, 1), s2(cfg, 2, 2);
-  TrainingRun run1(testing::temp_dir("e2e_run1"), cache, e2e_options(2e-3), {{"config", cfg.json}});
+  const test::TempDir dir1, dir2;
+  TrainingRun run1(dir1.path(), cache, e2e_options(2e-3), {{"config", cfg.json}});
   run1.run({1}, {{1, &s1}}, false);
-  TrainingRun run2(testing::temp_dir("e2e_run2"), cache, e2e_options(2e-4), {{"config", cfg.json}});
+  TrainingRun run2(dir2.path(), cache, e2e_options(2e-4), {{"config", cfg.json}});
   run2.run({2}, {{2, &s2}}, false);
   const StageCurves c1 = curves(run1.files().metrics, 1), c2 = curves(run2.files().metrics, 2);
   ASSERT_EQ(c1.rec.size(), 8u);
@@ -107,7 +112,8 @@ TEST(EndToEnd, ModelResumeIsBitIdentical) {
   LoopOptions o;
   o.batch_size = 2;
   o.progress = data::Progress::Mode::kSilent;
-  const std::string dir = testing::temp_dir("e2e_resume");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   o.steps = 6;
   ModelTrainee a(cfg, 1, 3);
   TrainingRun(dir + "/one", cache, o, {}).run({1}, {{1, &a}}, false);
@@ -143,41 +149,40 @@ TEST(EndToEnd, ANonFiniteLossLeavesTheWeightsAndSkipsTheUpdate) {
 }
 
 TEST(EndToEnd, CommandLineTrainsResumesAndReportsBadInput) {
-  const std::string dir = testing::temp_dir("e2e_cli");
-  const std::string bin = DANCENET_BINARY;
-  const std::string common = bin + " train --config " + tiny_config() + " --data " + tiny_cache() + " --out " + dir +
+  using test::run_dancenet;
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
+  const std::string common = "train --config " + tiny_config() + " --data " + tiny_cache() + " --out " + dir +
                              "/run --batch-size 2 --log-every 2 --validate-every 4 --checkpoint-every 4";
-  ASSERT_EQ(std::system((common + " --stage 1 --steps 4 2>" + dir + "/err1.txt").c_str()), 0);
+  const test::CommandResult first = run_dancenet(common + " --stage 1 --steps 4");
+  ASSERT_EQ(first.status, 0) << first;
   EXPECT_TRUE(fs::exists(dir + "/run/checkpoint.safetensors"));
   EXPECT_TRUE(fs::exists(dir + "/run/loss_curve.svg"));
   // Without --resume the run folder is protected; with it, training goes on to 6 steps.
-  EXPECT_NE(std::system((common + " --stage 1 --steps 6 2>/dev/null").c_str()), 0);
-  ASSERT_EQ(std::system((common + " --stage 1 --steps 6 --resume 2>/dev/null").c_str()), 0);
+  EXPECT_NE(run_dancenet(common + " --stage 1 --steps 6").status, 0);
+  const test::CommandResult resumed = run_dancenet(common + " --stage 1 --steps 6 --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed;
   long last = 0;
   for (const auto& l : MetricsLog::read(dir + "/run/metrics.jsonl"))
     if (!l.contains("split")) last = l["step"];
   EXPECT_EQ(last, 6);
   // Stage 2 on top, then the model scored by `eval` with the nearest-style check.
-  ASSERT_EQ(std::system((common + " --stage 2 --steps 2 --resume 2>/dev/null").c_str()), 0);
+  const test::CommandResult second = run_dancenet(common + " --stage 2 --steps 2 --resume");
+  ASSERT_EQ(second.status, 0) << second;
   const std::string vocabulary = fs::path(tiny_cache()).parent_path().string() + "/synth/vocabulary.json";
-  ASSERT_EQ(std::system((bin + " eval --model " + dir + "/run/model.safetensors --data " + tiny_cache() +
-                         " --split train --vocabulary " + vocabulary + " --json >" + dir + "/eval.json 2>/dev/null")
-                            .c_str()),
-            0);
-  const auto scored = nlohmann::json::parse(std::ifstream(dir + "/eval.json"));
-  EXPECT_EQ(scored["style_accuracy"]["songs"], 3);
-  EXPECT_EQ(scored["style_accuracy"]["ground_truth"], 1.0);
-  EXPECT_GE(scored["style_accuracy"]["generated"].get<double>(), 0.0);
-  EXPECT_NE(std::system((bin + " eval --model " + dir + "/run/model.safetensors --data " + tiny_cache() +
-                         " --vocabulary /nonexistent.json 2>/dev/null").c_str()),
-            0);
-  const std::string err_file = dir + "/err2.txt";
-  EXPECT_NE(std::system((bin + " train --config " + tiny_config() + " --data /nonexistent.cache --out " + dir +
-                         "/x 2>" + err_file).c_str()),
-            0);
-  std::ifstream in(err_file);
-  const std::string err{std::istreambuf_iterator<char>(in), {}};
-  EXPECT_NE(err.find("dancenet: /nonexistent.cache"), std::string::npos) << err;
+  const std::string eval = "eval --model " + dir + "/run/model.safetensors --data " + tiny_cache();
+  const test::CommandResult scored = run_dancenet(eval + " --split train --vocabulary " + vocabulary + " --json");
+  ASSERT_EQ(scored.status, 0) << scored;
+  const auto j = nlohmann::json::parse(scored.out);
+  EXPECT_EQ(j["style_accuracy"]["songs"], 3);
+  EXPECT_EQ(j["style_accuracy"]["ground_truth"], 1.0);
+  EXPECT_GE(j["style_accuracy"]["generated"].get<double>(), 0.0);
+  const test::CommandResult no_vocabulary = run_dancenet(eval + " --vocabulary /nonexistent.json");
+  EXPECT_NE(no_vocabulary.status, 0);  // CLI11's option error: exit status 105, a line pointing to --help
+  EXPECT_NE(no_vocabulary.err.find("/nonexistent.json"), std::string::npos) << no_vocabulary;
+  EXPECT_TRUE(test::fails_with_one_clear_line(
+      run_dancenet("train --config " + tiny_config() + " --data /nonexistent.cache --out " + dir + "/x"),
+      "dancenet: /nonexistent.cache"));
 }
 
 }  // namespace

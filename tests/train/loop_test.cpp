@@ -7,6 +7,8 @@
 #include "train/fake_trainee.hpp"
 #include "train/train_fixture.hpp"
 
+#include "common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +40,8 @@ std::string read_text(const std::string& path) {
 }
 
 TEST(Loop, LossFallsAndEverythingIsWritten) {
-  const std::string dir = testing::temp_dir("loop_basic");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const data::Cache cache = data::Cache::open(testing::fake_cache(dir));
   FakeTrainee s1(1, 52, 168);
   TrainingRun run(dir + "/run", cache, quiet(40), {{"config", {{"name", "fake"}}}});
@@ -67,7 +70,8 @@ TEST(Loop, LossFallsAndEverythingIsWritten) {
 }
 
 TEST(Loop, AdversarialWeightRampsUpAndClippingIsPassedOn) {
-  const std::string dir = testing::temp_dir("loop_warmup");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const data::Cache cache = data::Cache::open(testing::fake_cache(dir));
   FakeTrainee s1(1, 52, 168);
   LoopOptions o = quiet(12);
@@ -83,7 +87,8 @@ TEST(Loop, AdversarialWeightRampsUpAndClippingIsPassedOn) {
 }
 
 TEST(Loop, ResumeIsBitIdenticalToOneRun) {
-  const std::string dir = testing::temp_dir("loop_resume");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const data::Cache cache = data::Cache::open(testing::fake_cache(dir));
   // One go: both stages, 20 steps each.
   FakeTrainee a1(1, 52, 168), a2(2, 208, 1344);
@@ -114,7 +119,8 @@ TEST(Loop, ResumeIsBitIdenticalToOneRun) {
 }
 
 TEST(Loop, NanLossStopsAndKeepsTheLastGoodCheckpoint) {
-  const std::string dir = testing::temp_dir("loop_nan");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const data::Cache cache = data::Cache::open(testing::fake_cache(dir));
   FakeTrainee s1(1, 52, 168);
   s1.nan_at = 14;  // the 15th step
@@ -138,7 +144,8 @@ TEST(Loop, NanLossStopsAndKeepsTheLastGoodCheckpoint) {
 }
 
 TEST(Loop, RefusesToClobberOrMisResume) {
-  const std::string dir = testing::temp_dir("loop_refuse");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const data::Cache cache = data::Cache::open(testing::fake_cache(dir));
   FakeTrainee s1(1, 52, 168);
   EXPECT_THROW(TrainingRun(dir + "/run", cache, quiet(5), {}).run({1}, {{1, &s1}}, true), std::runtime_error);
@@ -150,7 +157,8 @@ TEST(Loop, RefusesToClobberOrMisResume) {
 }
 
 TEST(Checkpoint, RoundTripAndBrokenFiles) {
-  const std::string dir = testing::temp_dir("ckpt");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   Checkpoint c;
   c.state["s1.a"] = {{2, 3}, {1, 2, 3, 4, 5, 6}};
   c.state["s1.b"] = {{1}, {-0.5f}};
@@ -170,7 +178,8 @@ TEST(Checkpoint, RoundTripAndBrokenFiles) {
 }
 
 TEST(Metrics, TruncateKeepsEarlierStagesAndStepsAndSkipsTornLines) {
-  const std::string dir = testing::temp_dir("metrics");
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
   const std::string path = dir + "/m.jsonl";
   {
     MetricsLog log(path);

@@ -4,19 +4,9 @@
 #include "data/fake_song.hpp"
 #include "dancenet/data/assemble.hpp"
 
-#include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace dancenet::train::testing {
-
-inline std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("dancenet_train_test_" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
 
 // Six songs of 5..30 beats (one shorter than a window), windows of 8 beats with hop 4.
 inline std::string fake_cache(const std::string& dir) {
