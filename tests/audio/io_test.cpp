@@ -3,6 +3,7 @@
 #include "dancenet/audio/io.hpp"
 
 #include "common/files.hpp"
+#include "common/one_line.hpp"
 #include "common/mutation_fuzz.hpp"
 #include "common/temp_dir.hpp"
 
@@ -55,21 +56,9 @@ double best_correlation(const std::vector<float>& got, const std::vector<float>&
   return best;
 }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-std::string expect_error(const std::string& path) {
-  try {
-    load_audio(path);
-  } catch (const std::runtime_error& e) {
-    std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    EXPECT_PRED2(contains, msg, path);
-    return msg;
-  }
-  ADD_FAILURE() << "no error for " << path;
-  return "";
+// load_audio refuses the file with one line that names it and, when given, says `problem`.
+::testing::AssertionResult refused(const std::string& path, const std::string& problem = "") {
+  return test::throws_one_clear_line([&] { load_audio(path); }, path, problem);
 }
 
 TEST(AudioIo, EveryWrittenFormatRoundTrips) {
@@ -149,11 +138,11 @@ TEST(AudioIo, StreamingDeliversTheSameSamplesAsLoading) {
 
 TEST(AudioIo, BadInputsGiveOneLineErrors) {
   const test::TempDir dir;
-  EXPECT_PRED2(contains, expect_error(dir.file("missing.wav")), "no such file");
-  EXPECT_PRED2(contains, expect_error(dir.path()), "directory");
+  EXPECT_TRUE(refused(dir.file("missing.wav"), "no such file"));
+  EXPECT_TRUE(refused(dir.path(), "directory"));
   std::string empty = dir.file("empty.wav");
   std::ofstream(empty).close();
-  EXPECT_PRED2(contains, expect_error(empty), "empty");
+  EXPECT_TRUE(refused(empty, "empty"));
 
   std::string good = dir.file("good.wav");
   write_audio(good, sine(440, 0.2, kSampleRate), kSampleRate);
@@ -164,7 +153,7 @@ TEST(AudioIo, BadInputsGiveOneLineErrors) {
   }
   std::string truncated = dir.file("truncated.wav");
   std::ofstream(truncated, std::ios::binary) << bytes.substr(0, 20);
-  EXPECT_PRED2(contains, expect_error(truncated), "not a readable audio file");
+  EXPECT_TRUE(refused(truncated, "not a readable audio file"));
 
   std::string junk = dir.file("junk.mp3");
   {
@@ -173,17 +162,17 @@ TEST(AudioIo, BadInputsGiveOneLineErrors) {
     out << "this is not audio at all\n";
     for (int i = 0; i < 4000; ++i) out.put(char(rng() % 26 + 'a'));
   }
-  expect_error(junk);
+  EXPECT_TRUE(refused(junk));
 
   std::string zero = dir.file("zero.wav");
   write_raw(zero, {}, 1, kSampleRate, SF_FORMAT_WAV | SF_FORMAT_PCM_16);
-  EXPECT_PRED2(contains, expect_error(zero), "no audio samples");
+  EXPECT_TRUE(refused(zero, "no audio samples"));
 
   std::string nan = dir.file("nan.wav");
   std::vector<float> x = sine(440, 0.1, kSampleRate);
   x[100] = std::nanf("");
   write_raw(nan, x, 1, kSampleRate, SF_FORMAT_WAV | SF_FORMAT_FLOAT);
-  EXPECT_PRED2(contains, expect_error(nan), "non-finite");
+  EXPECT_TRUE(refused(nan, "non-finite"));
 }
 
 TEST(AudioIo, WriteRefusesBadRequestsAndLeavesNothing) {

@@ -25,15 +25,23 @@ inline ::testing::AssertionResult is_one_clear_line(const std::string& message, 
   return ::testing::AssertionSuccess();
 }
 
-// `f()` throws std::runtime_error whose message is one clear line naming `input` and `problem`.
+// The message of the std::runtime_error that `f()` throws; empty when it throws none.
 template <class F>
-::testing::AssertionResult throws_one_clear_line(F&& f, const std::string& input, const std::string& problem = "") {
+std::string error_message(F&& f) {
   try {
     f();
   } catch (const std::runtime_error& e) {
-    return is_one_clear_line(e.what(), input, problem);
+    return e.what();
   }
-  return ::testing::AssertionFailure() << "no error for '" << input << "'";
+  return "";
+}
+
+// `f()` throws std::runtime_error whose message is one clear line naming `input` and `problem`.
+template <class F>
+::testing::AssertionResult throws_one_clear_line(F&& f, const std::string& input, const std::string& problem = "") {
+  const std::string message = error_message(f);
+  if (message.empty()) return ::testing::AssertionFailure() << "no error (or an empty message) for '" << input << "'";
+  return is_one_clear_line(message, input, problem);
 }
 
 // The command failed with exit status 1, wrote nothing to stdout and wrote exactly one line

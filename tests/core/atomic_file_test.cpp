@@ -3,6 +3,7 @@
 #include "dancenet/core/atomic_file.hpp"
 
 #include "common/files.hpp"
+#include "common/one_line.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -15,16 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using test::error_message;
 using test::read_bytes;
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(AtomicFile, WritesReplacesAndKeepsTheOldFileWhenTheWriterFails) {
   const test::TempDir dir;
@@ -34,7 +27,7 @@ TEST(AtomicFile, WritesReplacesAndKeepsTheOldFileWhenTheWriterFails) {
   EXPECT_EQ(fs::status(f).permissions() & fs::perms::others_read, fs::perms::others_read);
   write_file_atomically(f.string(), [](std::ostream& out) { out << "second"; });
   EXPECT_EQ(read_bytes(f), "second");
-  const std::string err = error_of([&] {
+  const std::string err = error_message([&] {
     write_file_atomically(f.string(), [](std::ostream& out) {
       out << "half";
       throw std::runtime_error("encoder gave up");
@@ -43,9 +36,9 @@ TEST(AtomicFile, WritesReplacesAndKeepsTheOldFileWhenTheWriterFails) {
   EXPECT_EQ(err, "cannot write '" + f.string() + "': encoder gave up");
   EXPECT_EQ(read_bytes(f), "second");
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1) << "a temporary was left";
-  EXPECT_NE(error_of([&] { write_file_atomically((d / "no/such/x").string(), std::string("x")); }).find("does not exist"),
+  EXPECT_NE(error_message([&] { write_file_atomically((d / "no/such/x").string(), std::string("x")); }).find("does not exist"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { write_file_atomically(d.string(), std::string("x")); }).find("folder"), std::string::npos);
+  EXPECT_NE(error_message([&] { write_file_atomically(d.string(), std::string("x")); }).find("folder"), std::string::npos);
 }
 
 TEST(AtomicFile, SeveralFilesChangeTogetherOrNotAtAll) {
@@ -54,7 +47,7 @@ TEST(AtomicFile, SeveralFilesChangeTogetherOrNotAtAll) {
   write_files_atomically({{(d / "a").string(), "a1"}, {(d / "b").string(), "b1"}});
   EXPECT_EQ(read_bytes(d / "a") + read_bytes(d / "b"), "a1b1");
   // The second target cannot be written: the first keeps its old content.
-  EXPECT_NE(error_of([&] { write_files_atomically({{(d / "a").string(), "a2"}, {(d / "x/b").string(), "b2"}}); }), "");
+  EXPECT_NE(error_message([&] { write_files_atomically({{(d / "a").string(), "a2"}, {(d / "x/b").string(), "b2"}}); }), "");
   EXPECT_EQ(read_bytes(d / "a"), "a1");
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 2) << "a temporary was left";
 }

@@ -7,6 +7,7 @@
 #include "export/export_test_util.hpp"
 #include "export/gltf_eval.hpp"
 
+#include "common/one_line.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@ namespace dancenet::exporter {
 namespace {
 
 using namespace testing;
+using test::throws_one_clear_line;
 namespace fs = std::filesystem;
 
 // Largest component difference between two quaternions, q and −q being the same rotation.
@@ -297,32 +299,19 @@ TEST(GltfExport, OneFrameHoldsItsPoseForOneFrame) {
   EXPECT_EQ(summarize_gltf(path).keys, 2);
 }
 
-// Runs `f`, expects a one-line runtime_error whose message contains each of `parts`, and
-// returns the message ("" when there was none).
-template <typename F>
-std::string expect_error(F f, std::initializer_list<std::string> parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no error";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << msg << "' lacks '" << p << "'";
-    return msg;
-  }
-  return "";
-}
-
 TEST(GltfExport, UnwritableOutputsGiveAClearMessageAndNoFile) {
   const auto m = smooth_motion(5, 30, 11);
   const test::TempDir tmp;
   const std::string dir = tmp.path();
-  expect_error([&] { write_gltf(dir + "/missing/dance.glb", m); }, {"missing/dance.glb", "does not exist"});
-  expect_error([&] { write_gltf(dir + "/missing/dance.gltf", m); }, {"does not exist"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(dir + "/missing/dance.glb", m); }, dir + "/missing/dance.glb",
+                                    "does not exist"));
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(dir + "/missing/dance.gltf", m); }, dir + "/missing",
+                                    "does not exist"));  // the .bin's folder
   EXPECT_FALSE(fs::exists(dir + "/missing"));
   std::ofstream(dir + "/plain") << "x";
-  expect_error([&] { write_gltf(dir + "/plain/dance.glb", m); }, {"not a folder"});
-  expect_error([&] { write_gltf(dir + "/dance.fbx", m); }, {"dance.fbx", ".glb or .gltf"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(dir + "/plain/dance.glb", m); }, dir + "/plain/dance.glb",
+                                    "not a folder"));
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(dir + "/dance.fbx", m); }, dir + "/dance.fbx", ".glb or .gltf"));
   // A folder we may not write to: root ignores permission bits, but not sysfs's.
   std::string locked = dir + "/locked";
   if (::geteuid() == 0) {
@@ -334,7 +323,8 @@ TEST(GltfExport, UnwritableOutputsGiveAClearMessageAndNoFile) {
   // The reason is the OS's own words (permission denied, read-only file system, …), so only
   // the form is checked: the message starts by naming the file, then gives a reason.
   const std::string head = "cannot write '" + locked + "/dance.glb': ";
-  const std::string msg = expect_error([&] { write_gltf(locked + "/dance.glb", m); }, {head});
+  const std::string msg = test::error_message([&] { write_gltf(locked + "/dance.glb", m); });
+  EXPECT_TRUE(test::is_one_clear_line(msg, head));
   EXPECT_EQ(msg.rfind(head, 0), 0u) << msg;
   EXPECT_GT(msg.size(), head.size()) << msg;
   EXPECT_FALSE(fs::exists(locked + "/dance.glb"));
@@ -349,7 +339,7 @@ TEST(GltfExport, AFailedWriteKeepsTheOldFile) {
   const auto size = fs::file_size(path);
   auto bad = m;
   bad.root_positions[2].x() = std::nanf("");
-  expect_error([&] { write_gltf(path, bad); }, {"not finite"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(path, bad); }, "glTF export", "not finite"));
   EXPECT_EQ(fs::file_size(path), size);
 }
 
@@ -360,30 +350,31 @@ TEST(GltfExport, BadMotionsAreRejected) {
   auto empty = m;
   empty.root_positions.clear();
   empty.local_rotations.clear();
-  expect_error([&] { write_gltf(path, empty); }, {"no frames"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(path, empty); }, "glTF export", "no frames"));
   auto short_rot = m;
   short_rot.local_rotations.pop_back();
-  expect_error([&] { write_gltf(path, short_rot); }, {"rotations"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(path, short_rot); }, "glTF export", "rotations"));
   auto zero = m;
   zero.rotation(1, 3) = Eigen::Quaternionf(0, 0, 0, 0);
-  expect_error([&] { write_gltf(path, zero); }, {"unit"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(path, zero); }, "glTF export", "unit"));
   GltfOptions curves;
   curves.sampling = Sampling::curves;
-  expect_error([&] { write_gltf(path, m, curves); }, {"curves", "tracks"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(path, m, curves); }, "glTF export",
+                                    "'curves' needs the motion's Hermite tracks"));
   const auto tracks = random_tracks(m.skeleton.joints(), 2, 0.5, 1);
   curves.tracks = &tracks;
-  expect_error([&] { write_gltf(path, m, curves); }, {"differs from the motion"});
+  EXPECT_TRUE(throws_one_clear_line([&] { write_gltf(path, m, curves); }, "glTF export", "differs from the motion"));
   EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(GltfSummary, UnreadableFilesNameTheFile) {
   const test::TempDir tmp;
   const std::string dir = tmp.path();
-  expect_error([&] { summarize_gltf(dir + "/none.glb"); }, {"none.glb"});
+  EXPECT_TRUE(throws_one_clear_line([&] { summarize_gltf(dir + "/none.glb"); }, dir + "/none.glb"));
   std::ofstream(dir + "/junk.gltf") << "{ not json";
-  expect_error([&] { summarize_gltf(dir + "/junk.gltf"); }, {"junk.gltf"});
+  EXPECT_TRUE(throws_one_clear_line([&] { summarize_gltf(dir + "/junk.gltf"); }, dir + "/junk.gltf"));
   std::ofstream(dir + "/trunc.glb") << "glTF\x02";
-  expect_error([&] { summarize_gltf(dir + "/trunc.glb"); }, {"trunc.glb"});
+  EXPECT_TRUE(throws_one_clear_line([&] { summarize_gltf(dir + "/trunc.glb"); }, dir + "/trunc.glb"));
 }
 
 }  // namespace
