@@ -1,5 +1,6 @@
 // `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|bvh|json|png) [--seed K]
-// [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]`: a song in, a
+// [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
+// [--slopes knots|model]`: a song in, a
 // dance out. Option parsing and the summary line only; the pipeline is generate/song_file.hpp.
 #include "cli/command.hpp"
 
@@ -39,6 +40,11 @@ const Command command{
       sub.add_option("--variation", f.variation, "Spread of the key-pose sampling (0: the model's mean dance)")
           ->capture_default_str()
           ->check(CLI::Range(0.0, 3.0));
+      auto slopes = std::make_shared<std::string>("knots");
+      sub.add_option("--slopes", *slopes, "Curve slopes: knots (Catmull-Rom through the predicted knots) or model (as predicted)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"knots", "model"}))
+          ->each([&f](const std::string& v) { f.knot_slopes = v == "knots"; });
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "glTF keys: linear (per frame) or curves (CUBICSPLINE; .glb/.gltf only)")
           ->check(CLI::IsMember({"linear", "curves"}));

@@ -7,6 +7,7 @@
 #include "dancenet/data/cache.hpp"
 #include "dancenet/model/generate.hpp"
 #include "dancenet/motion/kinematics.hpp"
+#include "dancenet/motion/support_foot.hpp"
 #include "dancenet/motion/pose.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
@@ -188,8 +189,10 @@ Dance generate_dance(const model::Checkpoint& ckpt, const audio::Matrix& beat_fe
 
   Dance d;
   d.curves = curves_from_layout(keys.data(), curves.data(), beats, duration_s);
+  if (opt.knot_slopes) motion::knot_slopes(d.curves);
   d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), opt.fps);
   d.motion.beats = beats;
+  if (opt.root_from_feet) motion::root_from_support_foot(d.motion);
   return d;
 }
 

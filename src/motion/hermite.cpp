@@ -88,6 +88,37 @@ Eigen::MatrixXf evaluate_curves(const CurveFit& fit, float fps) {
   return out;
 }
 
+void knot_slopes(CurveFit& fit) {
+  const int C = fit.parameters();
+  const size_t n = fit.intervals.size();
+  if (n == 0) return;
+  // The knot times of the whole motion: each interval's first three knots, then the last key.
+  std::vector<double> t;
+  for (const CurveInterval& in : fit.intervals) {
+    const double d = in.end_s - in.begin_s;
+    const HermiteCurve& c0 = in.curves[0];
+    for (double u : {0.0, double(c0.u2), double(c0.u3)}) t.push_back(in.begin_s + u * d);
+  }
+  t.push_back(fit.intervals.back().end_s);
+  std::vector<float> v(t.size()), m(t.size());
+  for (int c = 0; c < C; ++c) {
+    for (size_t i = 0; i < n; ++i) {
+      const HermiteCurve& k = fit.intervals[i].curves[c];
+      v[3 * i] = k.p1, v[3 * i + 1] = k.p2, v[3 * i + 2] = k.p3;
+    }
+    v.back() = fit.intervals.back().curves[c].p4;
+    for (size_t k = 0; k < t.size(); ++k) {
+      const size_t a = k == 0 ? 0 : k - 1, b = k + 1 == t.size() ? k : k + 1;
+      m[k] = t[b] > t[a] ? float((v[b] - v[a]) / (t[b] - t[a])) : 0.0f;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      HermiteCurve& k = fit.intervals[i].curves[c];
+      const float d = float(fit.intervals[i].end_s - fit.intervals[i].begin_s);
+      k.s1 = m[3 * i] * d, k.s2 = m[3 * i + 1] * d, k.s3 = m[3 * i + 2] * d, k.s4 = m[3 * i + 3] * d;
+    }
+  }
+}
+
 Motion curves_to_motion(const CurveFit& fit, const Skeleton& skeleton, float fps) {
   return from_pose_vectors(evaluate_curves(fit, fps), skeleton, fps);
 }

@@ -28,6 +28,13 @@ struct DanceOptions {
   // model's mean prediction at every beat). See key_pose_sampler in dance.cpp; README has
   // the measured trade-off (more varied, less smooth), hence off by default.
   float variation = 0.0f;
+  // Curve slopes from the predicted knots (motion::knot_slopes) rather than the predicted
+  // slopes, which mean-squared-error training shrinks so the body eases into every knot
+  // (docs/train.md has the figures).
+  bool knot_slopes = true;
+  // Root travel from the supporting foot (motion::root_from_support_foot) rather than as
+  // predicted: the predicted root drifts while the feet slide.
+  bool root_from_feet = true;
   std::optional<Eigen::VectorXf> start_pose;  // a 168-number pose vector; default: rest pose
 };
 

@@ -21,6 +21,7 @@ struct SongFileOptions {
   uint64_t seed = 0;
   int fps = 30;
   float variation = DanceOptions{}.variation;
+  bool knot_slopes = DanceOptions{}.knot_slopes;  // curve slopes from the knots (DanceOptions)
 };
 
 struct SongFileSummary {

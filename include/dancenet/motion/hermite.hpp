@@ -102,6 +102,14 @@ std::vector<int> key_frames(const std::vector<double>& times_s, float fps, int f
 // begin + k/fps), T × C.
 Eigen::MatrixXf evaluate_curves(const CurveFit& fit, float fps);
 
+// Replaces every slope by the Catmull-Rom slope of the knot values around it: at each knot,
+// (next value − previous value) / (next time − previous time) in seconds, one-sided at the
+// motion's two ends, the same on both sides of a key pose (so the curves are C1 across
+// intervals). Knot times and values are kept. For predicted curves: a model trained on mean
+// squared error shrinks the slopes it predicts towards zero, which makes the body slow into
+// every knot (three times a beat); slopes taken from its knots keep the motion flowing.
+void knot_slopes(CurveFit& fit);
+
 // Fitted curves → motion on `skeleton` (C must be 7·J): evaluate at fps, renormalise the
 // quaternions. The motion starts at the first key time.
 Motion curves_to_motion(const CurveFit& fit, const Skeleton& skeleton, float fps);
