@@ -12,9 +12,10 @@
 namespace dancenet::synth {
 
 // One bar of each part, one character per sixteenth: 'X' accent, 'x' normal, 'o' ghost,
-// '.' rest; an empty string is a part the style does not play.
+// '.' rest; an empty string is a part the style does not play (the `{}` lets a row of the
+// table leave it out).
 struct Groove {
-  std::string kick, snare, clap, hat, open_hat, rim, conga, shaker, bass, chords, lead;
+  std::string kick{}, snare{}, clap{}, hat{}, open_hat{}, rim{}, conga{}, shaker{}, bass{}, chords{}, lead{};
   bool pad_chords = false;     // chords held for the whole bar (under the rhythm part)
   bool arpeggio = false;       // the chord rhythm plays one chord tone per hit, cycling upwards
   double time_jitter_s = 0;    // humanisation: timing spread of non-kick notes
