@@ -23,8 +23,8 @@ struct Mutations {
   std::string alphabet;   // half the bytes set or inserted are drawn from it (the format's own
                           // punctuation reaches deeper than noise); the rest, and all when
                           // it is empty, are any byte
-  size_t region = std::string::npos;  // edits land in the first `region` bytes (where the
-                                      // parser works, before a checksummed body)
+  size_t region = std::string::npos;  // edits start in the mutant's first `region` bytes
+                                      // (where the parser works, before a checksummed body)
 };
 
 struct FuzzOutcome {
