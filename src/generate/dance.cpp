@@ -160,6 +160,42 @@ motion::CurveFit curves_from_layout(const float* key, const float* cur, const st
   return fit;
 }
 
+namespace {
+
+// Root travel from the supporting foot (motion::root_from_support_foot), written into the
+// curves' root knots (their slopes through the knots again) and the motion re-evaluated from
+// them, so the exported curves and frames stay one dance.
+void carry_root_with_feet(Dance& d, float fps) {
+  motion::Motion carried = d.motion;
+  motion::root_from_support_foot(carried);
+  const double begin = d.curves.intervals.front().begin_s;
+  const int last = d.motion.frames() - 1;
+  auto correction = [&](double t) {  // interpolated between frames
+    const double f = std::clamp((t - begin) * fps, 0.0, double(last));
+    const int f0 = std::min(int(f), std::max(0, last - 1)), f1 = std::min(f0 + 1, last);
+    const float w = float(f - f0);
+    const Eigen::Vector3f c0 = carried.root_positions[f0] - d.motion.root_positions[f0];
+    const Eigen::Vector3f c1 = carried.root_positions[f1] - d.motion.root_positions[f1];
+    return Eigen::Vector3f((1 - w) * c0 + w * c1);
+  };
+  for (motion::CurveInterval& in : d.curves.intervals) {
+    const double span = in.end_s - in.begin_s;
+    for (int a = 0; a < 3; a += 2) {  // x and z of joint 0's position (pose-vector columns 0 and 2)
+      motion::HermiteCurve& c = in.curves[a];
+      c.p1 += correction(in.begin_s)[a];
+      c.p2 += correction(in.begin_s + c.u2 * span)[a];
+      c.p3 += correction(in.begin_s + c.u3 * span)[a];
+      c.p4 += correction(in.end_s)[a];
+    }
+  }
+  motion::knot_slopes(d.curves, 0, 3);
+  const std::vector<double> beats = d.motion.beats;
+  d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), fps);
+  d.motion.beats = beats;
+}
+
+}  // namespace
+
 Dance generate_dance(const model::Checkpoint& ckpt, const audio::Matrix& beat_features,
                      const audio::Matrix& interval_features, const std::vector<double>& beats,
                      double duration_s, const DanceOptions& opt) {
@@ -192,7 +228,7 @@ Dance generate_dance(const model::Checkpoint& ckpt, const audio::Matrix& beat_fe
   if (opt.knot_slopes) motion::knot_slopes(d.curves);
   d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), opt.fps);
   d.motion.beats = beats;
-  if (opt.root_from_feet) motion::root_from_support_foot(d.motion);
+  if (opt.root_from_feet) carry_root_with_feet(d, opt.fps);
   return d;
 }
 

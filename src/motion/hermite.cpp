@@ -88,24 +88,23 @@ Eigen::MatrixXf evaluate_curves(const CurveFit& fit, float fps) {
   return out;
 }
 
-void knot_slopes(CurveFit& fit) {
-  const int C = fit.parameters();
+void knot_slopes(CurveFit& fit, int first, int count) {
+  const int C = count < 0 ? fit.parameters() : std::min(fit.parameters(), first + count);
   const size_t n = fit.intervals.size();
   if (n == 0) return;
-  // The knot times of the whole motion: each interval's first three knots, then the last key.
-  std::vector<double> t;
-  for (const CurveInterval& in : fit.intervals) {
-    const double d = in.end_s - in.begin_s;
-    const HermiteCurve& c0 = in.curves[0];
-    for (double u : {0.0, double(c0.u2), double(c0.u3)}) t.push_back(in.begin_s + u * d);
-  }
-  t.push_back(fit.intervals.back().end_s);
-  std::vector<float> v(t.size()), m(t.size());
-  for (int c = 0; c < C; ++c) {
+  // Per parameter (each curve has its own inner knots): every interval's first three knots,
+  // then the last key; times in seconds.
+  std::vector<double> t(3 * n + 1);
+  std::vector<float> v(3 * n + 1), m(3 * n + 1);
+  for (int c = first; c < C; ++c) {
     for (size_t i = 0; i < n; ++i) {
-      const HermiteCurve& k = fit.intervals[i].curves[c];
+      const CurveInterval& in = fit.intervals[i];
+      const HermiteCurve& k = in.curves[c];
+      const double d = in.end_s - in.begin_s;
+      t[3 * i] = in.begin_s, t[3 * i + 1] = in.begin_s + k.u2 * d, t[3 * i + 2] = in.begin_s + k.u3 * d;
       v[3 * i] = k.p1, v[3 * i + 1] = k.p2, v[3 * i + 2] = k.p3;
     }
+    t.back() = fit.intervals.back().end_s;
     v.back() = fit.intervals.back().curves[c].p4;
     for (size_t k = 0; k < t.size(); ++k) {
       const size_t a = k == 0 ? 0 : k - 1, b = k + 1 == t.size() ? k : k + 1;

@@ -108,7 +108,8 @@ Eigen::MatrixXf evaluate_curves(const CurveFit& fit, float fps);
 // intervals). Knot times and values are kept. For predicted curves: a model trained on mean
 // squared error shrinks the slopes it predicts towards zero, which makes the body slow into
 // every knot (three times a beat); slopes taken from its knots keep the motion flowing.
-void knot_slopes(CurveFit& fit);
+// Only parameters [first, first + count) when count ≥ 0.
+void knot_slopes(CurveFit& fit, int first = 0, int count = -1);
 
 // Fitted curves → motion on `skeleton` (C must be 7·J): evaluate at fps, renormalise the
 // quaternions. The motion starts at the first key time.
