@@ -248,20 +248,11 @@ std::vector<float> render_song_gm(const SongPlan& plan, const std::vector<Note>&
   }
   render_to(n);
 
-  // Master: mono, short fades at both ends, peak at -1 dBFS.
-  const long fade_in = sr / 200, fade_out = std::min<long>(n / 4, sr / 2);
-  std::vector<float> out(n);
-  double peak = 1e-9;
-  for (long i = 0; i < n; ++i) {
-    double v = 0.5 * (double(left[i]) + right[i]);
-    if (i < fade_in) v *= double(i) / fade_in;
-    if (i + fade_out > n) v *= double(n - i) / fade_out;
-    out[i] = float(v);
-    peak = std::max(peak, std::abs(v));
-  }
-  const float scale = float(0.89 / peak);
-  for (float& v : out) v *= scale;
-  return out;
+  // Master: mono, short fades at both ends, peak at -1 dBFS (no saturation: the soundfont's
+  // instruments are already shaped).
+  std::vector<double> mono(n);
+  for (long i = 0; i < n; ++i) mono[i] = 0.5 * (double(left[i]) + right[i]);
+  return master(mono, sr, 0.0);
 }
 
 }  // namespace dancenet::synth

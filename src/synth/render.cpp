@@ -242,14 +242,19 @@ std::vector<float> render_song(const SongPlan& plan, const std::vector<Note>& no
   Renderer r(plan, sample_rate, noise_seed, mix);
   for (size_t i = 0; i < notes.size(); ++i) r.note(notes[i], i);
 
-  // Master: soft saturation, short fades at both ends, peak at -1 dBFS.
+  return master(mix, sample_rate, 1.5);
+}
+
+std::vector<float> master(const std::vector<double>& mix, int sample_rate, double drive) {
+  const size_t n = mix.size();
   double peak = 1e-9;
-  for (double v : mix) peak = std::max(peak, std::abs(v));
+  if (drive > 0)
+    for (double v : mix) peak = std::max(peak, std::abs(v));
   const size_t fade_in = sample_rate / 200, fade_out = std::min<size_t>(n / 4, sample_rate / 2);
   std::vector<float> out(n);
   double out_peak = 1e-9;
   for (size_t i = 0; i < n; ++i) {
-    double v = std::tanh(1.5 * mix[i] / peak);
+    double v = drive > 0 ? std::tanh(drive * mix[i] / peak) : mix[i];
     if (i < fade_in) v *= double(i) / fade_in;
     if (i + fade_out > n) v *= double(n - i) / fade_out;
     out[i] = float(v);

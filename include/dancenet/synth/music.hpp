@@ -32,6 +32,11 @@ std::vector<Note> arrange_song(const SongPlan& plan, SynthRng& rng);
 // Renders the notes to `plan.duration_s` seconds of mono audio in [-1, 1] at `sample_rate`
 // (8000..96000 Hz). `noise_seed` seeds the noise of the drums, so the output is a pure
 // function of its arguments.
+// The master stage both renderers end with: optional soft saturation (tanh of `drive` times
+// the signal over its peak; 0: none), a 5 ms fade-in and a fade-out of min(n/4, 0.5 s), then
+// the peak scaled to 0.89 (−1 dBFS).
+std::vector<float> master(const std::vector<double>& mix, int sample_rate, double drive);
+
 std::vector<float> render_song(const SongPlan& plan, const std::vector<Note>& notes,
                                int sample_rate, uint64_t noise_seed);
 
