@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace dancenet::synth {
@@ -16,21 +17,10 @@ namespace {
 constexpr float kJoinWeight[kMoveJoints] = {2, 2, 2, 1.5, 1, 1, 1.5, 0.5, 0.5, 1.5, 0.2, 0.2,
                                             0.5, 0.5, 0.5, 0.5, 1, 1, 0.7, 0.7, 0.3, 0.3, 0.1, 0.1};
 
-// The pelvis without its heading: joins compare how the body is tilted, not where it faces.
-Eigen::Quaternionf unturned(const Eigen::Quaternionf& pelvis) {
-  const Eigen::Vector3f f = pelvis * Eigen::Vector3f::UnitZ();
-  return Eigen::Quaternionf(Eigen::AngleAxisf(-std::atan2(f.x(), f.z()), Eigen::Vector3f::UnitY())) * pelvis;
-}
-
 float join_distance(const JointRotations& end, const JointRotations& start) {
   float d = kJoinWeight[0] * unturned(end[0]).angularDistance(unturned(start[0]));
   for (int j = 1; j < kMoveJoints; ++j) d += kJoinWeight[j] * end[j].angularDistance(start[j]);
   return d;
-}
-
-float yaw_of(const Eigen::Quaternionf& pelvis) {
-  const Eigen::Vector3f f = pelvis * Eigen::Vector3f::UnitZ();
-  return std::atan2(f.x(), f.z());
 }
 
 // Where the dancer is: for the homing cost.
@@ -185,9 +175,8 @@ class Choreographer {
     const Move& m = lib_.moves[s.move];
     const Eigen::Vector3f r = m.root.back();
     place_.position += Eigen::Rotation2Df(-place_.heading) * Eigen::Vector2f(r.x(), r.z());
-    place_.heading += yaw_of(m.rotations.back()[0]);
-    last_step_ = s;
-    last_ = &last_step_;
+    place_.heading += heading_of(m.rotations.back()[0]);
+    last_ = s;
   }
 
   const SongPlan& plan_;
@@ -197,8 +186,7 @@ class Choreographer {
   std::vector<float> favourite_, share_;
   float energy_lo_ = 0, energy_hi_ = 1, size_ = 1;
   Place place_;
-  Step last_step_;
-  const Step* last_ = nullptr;
+  std::optional<Step> last_;  // the step placed last, none before the first
 };
 
 }  // namespace

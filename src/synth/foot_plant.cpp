@@ -2,6 +2,7 @@
 #include "dancenet/synth/foot_plant.hpp"
 
 #include "dancenet/motion/kinematics.hpp"
+#include "dancenet/synth/move.hpp"
 #include "dancenet/synth/pose.hpp"
 
 #include <algorithm>
@@ -56,7 +57,6 @@ void plant_feet(motion::Motion& m) {
   const int T = m.frames(), J = m.skeleton.joints();
   if (T < kMinRun) return;
   const motion::WorldPose w = motion::forward_kinematics(m);
-  const Eigen::Vector3f heel(0, -0.075f, -0.03f), toe(0, -0.015f, 0.04f);
   // Per leg: contact frames and their locked ankle positions; then one IK pass per frame.
   std::vector<Eigen::Vector3f> target[2];
   std::vector<float> weight[2];
@@ -65,8 +65,8 @@ void plant_feet(motion::Motion& m) {
     auto P = [&](int t, int j) { return w.positions[size_t(t) * J + j]; };
     std::vector<bool> contact(T, false);
     for (int t = 0; t < T; ++t) {
-      const Eigen::Vector3f h = P(t, leg.ankle) + w.rotations[size_t(t) * J + leg.ankle] * heel;
-      const Eigen::Vector3f o = P(t, leg.foot) + w.rotations[size_t(t) * J + leg.foot] * toe;
+      const Eigen::Vector3f h = P(t, leg.ankle) + w.rotations[size_t(t) * J + leg.ankle] * kHeelBelowAnkle;
+      const Eigen::Vector3f o = P(t, leg.foot) + w.rotations[size_t(t) * J + leg.foot] * kToeBelowFoot;
       const int a = std::max(0, t - 1), b = std::min(T - 1, t + 1);
       const Eigen::Vector3f v = (P(b, leg.ankle) - P(a, leg.ankle)) * m.fps / float(b - a);
       contact[t] = std::min(h.y(), o.y()) < kContactHeight && std::hypot(v.x(), v.z()) < kContactSpeed;

@@ -11,10 +11,6 @@
 namespace dancenet::synth {
 namespace {
 
-// The 15 main joints of the motion statistics (eval): pelvis, hips, knees, ankles, Spine3,
-// head, shoulders, elbows, wrists.
-constexpr int kMainJoints[] = {0, 1, 2, 4, 5, 7, 8, 9, 15, 16, 17, 18, 19, 20, 21};
-
 void fail(const Move& m, const std::string& why) { throw std::runtime_error("move '" + m.name + "': " + why); }
 
 }  // namespace
@@ -24,17 +20,23 @@ const char* move_family_name(MoveFamily f) {
   return names[static_cast<int>(f)];
 }
 
+float heading_of(const Eigen::Quaternionf& pelvis) {
+  const Eigen::Vector3f f = pelvis * Eigen::Vector3f::UnitZ();
+  return std::atan2(f.x(), f.z());
+}
+
+Eigen::Quaternionf unturned(const Eigen::Quaternionf& pelvis) {
+  return Eigen::Quaternionf(Eigen::AngleAxisf(-heading_of(pelvis), Eigen::Vector3f::UnitY())) * pelvis;
+}
+
 float floor_height(const JointRotations& local) {
   Eigen::Vector3f pos[kMoveJoints];
   Eigen::Quaternionf rot[kMoveJoints];
   motion::forward_kinematics_frame(motion::smpl_skeleton(), Eigen::Vector3f::Zero(), local.data(), pos, rot);
-  // Sole points: the heel 7.5 cm below and 3 cm behind the ankle joint, the toe tip 1.5 cm
-  // below and 4 cm ahead of the foot joint (SMPL's ankle and foot joints sit inside the foot).
-  const Eigen::Vector3f heel(0, -0.075f, -0.03f), toe(0, -0.015f, 0.04f);
   float lowest = 1e9f;
   for (int side : {0, 1}) {
     const int a = side ? kRAnkle : kLAnkle, f = side ? kRFoot : kLFoot;
-    lowest = std::min({lowest, (pos[a] + rot[a] * heel).y(), (pos[f] + rot[f] * toe).y()});
+    lowest = std::min({lowest, (pos[a] + rot[a] * kHeelBelowAnkle).y(), (pos[f] + rot[f] * kToeBelowFoot).y()});
   }
   return -lowest;
 }
@@ -69,10 +71,10 @@ void finish_move(Move& m) {
   std::array<Eigen::Vector3f, kMoveJoints> prev = move_joint_positions(m, 0);
   for (int s = 1; s < m.samples(); ++s) {
     const auto cur = move_joint_positions(m, s);
-    for (int j : kMainJoints) path += (cur[j] - prev[j]).norm();
+    for (int j : motion::kSmplMainJoints) path += (cur[j] - prev[j]).norm();
     prev = cur;
   }
-  m.energy = float(path / (std::size(kMainJoints) * double(m.beats)));
+  m.energy = float(path / (motion::kSmplMainJoints.size() * double(m.beats)));
 }
 
 Move mirror_move(const Move& m) {

@@ -14,11 +14,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kBlendBeats = 0.5;
 
-float yaw_of(const Eigen::Quaternionf& pelvis) {
-  const Eigen::Vector3f f = pelvis * Eigen::Vector3f::UnitZ();
-  return std::atan2(f.x(), f.z());
-}
-
 Eigen::Quaternionf about(const Eigen::Vector3f& axis, double deg) {
   return Eigen::Quaternionf(Eigen::AngleAxisf(float(deg * kPi / 180), axis));
 }
@@ -93,7 +88,7 @@ motion::Motion perform(const Choreography& c, const MoveLibrary& lib, const Song
     placed.push_back({&m, s.amplitude, heading, origin});
     const Eigen::Vector3f end = m.root.back();
     origin += Eigen::Rotation2Df(-heading) * Eigen::Vector2f(end.x(), end.z());
-    heading += yaw_of(m.rotations.back()[0]);
+    heading += heading_of(m.rotations.back()[0]);
   }
   // The join offsets: how far each step's first pose is from where the step before ended.
   std::vector<StepPose> join(placed.size());

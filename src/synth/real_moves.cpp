@@ -4,6 +4,7 @@
 #include "dancenet/data/mocap_clips.hpp"
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/pose.hpp"
+#include "dancenet/motion/skeleton.hpp"
 #include "dancenet/motion/quaternion.hpp"
 
 #include <algorithm>
@@ -17,15 +18,14 @@ namespace {
 constexpr float kRate = 60;              // clips are cut at this frame rate
 constexpr double kMinBeatS = 0.28, kMaxBeatS = 1.0;
 constexpr float kDefectStepRad = 25.0f * 3.14159265f / 180.0f;
-constexpr int kMainJoints[] = {0, 1, 2, 4, 5, 7, 8, 9, 15, 16, 17, 18, 19, 20, 21};
 
 // Mean speed of the main joints per frame (m/s), Gaussian-smoothed with σ = 2 frames.
 std::vector<double> smoothed_speed(const motion::WorldPose& w, int frames) {
   std::vector<double> v(frames, 0.0);
   for (int t = 1; t < frames; ++t) {
     double s = 0;
-    for (int j : kMainJoints) s += (w.positions[size_t(t) * kMoveJoints + j] - w.positions[size_t(t - 1) * kMoveJoints + j]).norm();
-    v[t] = s * kRate / std::size(kMainJoints);
+    for (int j : motion::kSmplMainJoints) s += (w.positions[size_t(t) * kMoveJoints + j] - w.positions[size_t(t - 1) * kMoveJoints + j]).norm();
+    v[t] = s * kRate / motion::kSmplMainJoints.size();
   }
   if (frames > 1) v[0] = v[1];
   std::vector<double> out(frames, 0.0);
@@ -68,11 +68,6 @@ std::vector<int> kinematic_beats(const std::vector<double>& speed) {
   return minima;
 }
 
-float heading(const Eigen::Quaternionf& pelvis) {
-  const Eigen::Vector3f f = pelvis * Eigen::Vector3f::UnitZ();
-  return std::atan2(f.x(), f.z());
-}
-
 // The unit spanning kinematic beats beats[first..first+count] as a Move.
 Move make_unit(const motion::Motion& m, const std::vector<int>& beats, int first, int count, float floor_offset,
                const std::string& name, const std::array<float, kStyleCount>& styles) {
@@ -84,7 +79,7 @@ Move make_unit(const motion::Motion& m, const std::vector<int>& beats, int first
   const double seconds = (beats[first + count] - beats[first]) / kRate;
   mv.natural_bpm = float(60.0 * count / seconds);
   mv.min_bpm = 0.75f * mv.natural_bpm, mv.max_bpm = 1.33f * mv.natural_bpm;
-  const Eigen::Quaternionf unturn(Eigen::AngleAxisf(-heading(m.rotation(beats[first], 0)), Eigen::Vector3f::UnitY()));
+  const Eigen::Quaternionf unturn(Eigen::AngleAxisf(-heading_of(m.rotation(beats[first], 0)), Eigen::Vector3f::UnitY()));
   const Eigen::Vector3f start = m.root_positions[beats[first]];
   for (int s = 0; s < mv.samples(); ++s) {
     // Phase s/kSamplesPerBeat → clip time, linear within each kinematic beat.

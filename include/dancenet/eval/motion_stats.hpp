@@ -43,6 +43,7 @@
 
 #include "dancenet/data/mocap_clips.hpp"
 #include "dancenet/motion/motion.hpp"
+#include "dancenet/motion/skeleton.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -56,7 +57,7 @@ namespace dancenet::eval {
 
 inline constexpr int kStatsJoints = 15;
 // The SMPL indices of the 15 joints, pelvis first.
-inline constexpr std::array<int, kStatsJoints> kStatsJointIndex = {0, 1, 2, 4, 5, 7, 8, 9, 15, 16, 17, 18, 19, 20, 21};
+inline constexpr std::array<int, kStatsJoints> kStatsJointIndex = motion::kSmplMainJoints;
 inline constexpr double kStatsFps = 30.0;
 inline constexpr double kHeadHeightM = 1.45;  // stats_motion's target height, head above the lower ankle
 

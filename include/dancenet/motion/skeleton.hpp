@@ -2,6 +2,8 @@
 // (data/smpl_skeleton.json) and any skeleton in the same JSON form.
 #pragma once
 
+#include <array>
+
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
@@ -16,6 +18,10 @@ Skeleton load_skeleton(const std::string& json_path);
 // The SMPL skeleton of this repository (DANCENET_SOURCE_DIR/data/smpl_skeleton.json),
 // loaded once on first use.
 const Skeleton& smpl_skeleton();
+
+// The 15 main SMPL joints the motion statistics and move energies use: pelvis, hips, knees,
+// ankles, Spine3, head, shoulders, elbows, wrists (pelvis first).
+inline constexpr std::array<int, 15> kSmplMainJoints = {0, 1, 2, 4, 5, 7, 8, 9, 15, 16, 17, 18, 19, 20, 21};
 
 // Checks the invariants of motion.hpp (parents[0] == -1, 0 <= parents[j] < j for j > 0,
 // one name and one finite offset per joint, unique names); `what` names the source in the

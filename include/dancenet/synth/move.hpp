@@ -68,6 +68,16 @@ void finish_move(Move& move);
 // root's x negated. Its name gets "/mirror" appended.
 Move mirror_move(const Move& move);
 
+// The body's heading: the yaw about +y (radians) of the pelvis's forward axis (+z), and the
+// pelvis without it (how it is tilted, not where it faces).
+float heading_of(const Eigen::Quaternionf& pelvis);
+Eigen::Quaternionf unturned(const Eigen::Quaternionf& pelvis);
+
+// The sole points below the feet, in the joint's frame: the heel 7.5 cm below and 3 cm behind
+// the ankle joint, the toe tip 1.5 cm below and 4 cm ahead of the foot joint (SMPL's ankle
+// and foot joints sit inside the foot).
+inline const Eigen::Vector3f kHeelBelowAnkle(0, -0.075f, -0.03f), kToeBelowFoot(0, -0.015f, 0.04f);
+
 // The pelvis height (m) at which the lowest point of the feet (heel and toe points below
 // the ankle and foot joints) touches the floor y = 0, for local rotations `local`.
 float floor_height(const JointRotations& local);
