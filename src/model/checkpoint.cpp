@@ -14,6 +14,35 @@ void check_finite(const std::vector<float>& v, const std::string& what) {
     if (!std::isfinite(x)) throw std::runtime_error(what + " holds NaN or Inf");
 }
 
+// The normalisation tensors of a stage: "sK.norm.output.{mean,std}" and, for stage 2,
+// "sK.norm.key.{mean,std}". A file without them (the reference's, older models) keeps the
+// identity normalisation.
+template <class Model>  // StageModel or const StageModel
+auto norm_entries(Model& m) {
+  const std::string p = "s" + std::to_string(m.stage()) + ".norm.";
+  std::vector<std::pair<std::string, decltype(&m.norm.output)>> e{{p + "output", &m.norm.output}};
+  if (m.stage() == 2) e.emplace_back(p + "key", &m.norm.key);
+  return e;
+}
+
+void load_norm(StageModel& m, const std::map<std::string, Tensor>& tensors, const std::string& path) {
+  for (auto& [name, cn] : norm_entries(m)) {
+    auto mean = tensors.find(name + ".mean"), sd = tensors.find(name + ".std");
+    if (mean == tensors.end() && sd == tensors.end()) continue;
+    if (mean == tensors.end() || sd == tensors.end() || mean->second.numel() != cn->channels() ||
+        sd->second.numel() != cn->channels())
+      throw std::runtime_error(path + ": " + name + " needs a mean and a std of " + std::to_string(cn->channels()) +
+                               " values");
+    ChannelNorm n{std::vector<float>(mean->second.data(), mean->second.data() + cn->channels()),
+                  std::vector<float>(sd->second.data(), sd->second.data() + cn->channels())};
+    check_finite(n.mean, path + ": " + name + ".mean");
+    check_finite(n.std, path + ": " + name + ".std");
+    for (float v : n.std)
+      if (v < 0) throw std::runtime_error(path + ": " + name + ".std holds a negative spread");
+    *cn = std::move(n);
+  }
+}
+
 }  // namespace
 
 const StageModel& Checkpoint::stage(int s) const {
@@ -34,6 +63,11 @@ void save_checkpoint(const std::string& path, const std::vector<const StageModel
     present.push_back(m->stage());
     for (const core::ParameterStore* ps : {&m->generator_params, &m->discriminator_params})
       for (const auto& [name, t] : ps->items()) tensors[name] = t.detach();
+    for (auto& [name, cn] : norm_entries(*m)) {
+      if (cn->is_identity()) continue;
+      tensors[name + ".mean"] = Tensor::from_vector(cn->mean, {cn->channels()});
+      tensors[name + ".std"] = Tensor::from_vector(cn->std, {cn->channels()});
+    }
   }
   nlohmann::json stats = nlohmann::json::object();
   for (const auto& [stage, st] : feature_stats) {
@@ -92,6 +126,7 @@ Checkpoint load_checkpoint(const std::string& path) {
     for (const auto& [name, t] : m->discriminator_params.items()) all_d &= file.tensors.count(name) > 0;
     if (all_d) m->discriminator_params.load(file.tensors, false);
     ck.has_discriminator &= all_d;
+    load_norm(*m, file.tensors, path);
     (s.get<int>() == 1 ? ck.stage1 : ck.stage2) = std::move(m);
   }
   if (!stats.is_object()) throw std::runtime_error(path + ": feature_stats is not an object");

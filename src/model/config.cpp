@@ -66,7 +66,14 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
   if (c.decoder.half_window > 64) throw std::runtime_error(source + ": decoder.lla_half_window must be at most 64");
   c.stage1 = r.stage(j, "stage1");
   c.stage2 = r.stage(j, "stage2");
-  c.disc_hidden = r.positive_int(r.at(j, "discriminator", ""), "hidden", "discriminator.");
+  const auto& disc = r.at(j, "discriminator", "");
+  c.disc_hidden = r.positive_int(disc, "hidden", "discriminator.");
+  if (disc.contains("kind")) {
+    const auto& k = disc["kind"];
+    if (k == "paper") c.disc_kind = ModelConfig::DiscKind::kPaper;
+    else if (k == "motion") c.disc_kind = ModelConfig::DiscKind::kMotion;
+    else throw std::runtime_error(source + ": 'discriminator.kind' must be \"paper\" or \"motion\"");
+  }
   c.act_slope = float(r.number(j, "act_slope"));
   c.ln_eps = float(r.number(j, "ln_eps"));
   c.lambda_rec = float(r.number(j, "lambda_rec"));
@@ -97,6 +104,26 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
     if (!(c.training.adv_weight >= 0)) throw std::runtime_error(source + ": train.adv_weight must be >= 0");
     if (t.contains("grad_clip")) c.training.grad_clip = r.number(t, "grad_clip", "train.");
     if (!(c.training.grad_clip >= 0)) throw std::runtime_error(source + ": train.grad_clip must be >= 0");
+    if (t.contains("normalise")) {
+      if (!t["normalise"].is_boolean()) throw std::runtime_error(source + ": 'train.normalise' must be true or false");
+      c.training.normalise = t["normalise"].get<bool>();
+    }
+    if (t.contains("adv_loss")) {
+      const auto& l = t["adv_loss"];
+      if (!l.is_string() || (l != "bce" && l != "lsgan" && l != "hinge"))
+        throw std::runtime_error(source + ": 'train.adv_loss' must be \"bce\", \"lsgan\" or \"hinge\"");
+      c.training.adv_loss = l.get<std::string>();
+    }
+    const auto bounded = [&](const char* key, double& v, int hi) {
+      if (!t.contains(key)) return;
+      v = r.number(t, key, "train.");
+      if (!(v >= 0 && v <= hi))
+        throw std::runtime_error(source + ": 'train." + key + "' must be in [0, " + std::to_string(hi) + "]");
+    };
+    bounded("instance_noise", c.training.instance_noise, 10);
+    bounded("d_lr_scale", c.training.d_lr_scale, 100);
+    bounded("scheduled_sampling", c.training.scheduled_sampling, 1);
+    bounded("key_noise", c.training.key_noise, 10);
   }
   return c;
 }

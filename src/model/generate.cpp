@@ -116,25 +116,35 @@ Generated generate(const StageModel& model, const Tensor& music, const Tensor& s
   if (!s1 && din != dout + 14) throw std::runtime_error("generate: stage-2 decoder input must be out + 14");
   IncrementalDecoder inc(dec, dec.project_memory(model.encoder.forward(music)), B);
   Generated g{Tensor::empty({B, L, J, dout}), Tensor::empty({B, L, J, din})};
+  // The decoder reads and writes the model's standardised space; callers see raw numbers.
   std::vector<float> prev(size_t(B) * J * dout, 0.0f), in(size_t(B) * J * din), out(prev.size());
-  if (s1) std::copy_n(start.data(), prev.size(), prev.begin());
+  std::vector<float> keys;
+  if (s1) {
+    std::copy_n(start.data(), prev.size(), prev.begin());
+    model.norm.output.standardise(prev.data(), B);
+  } else {
+    keys.assign(start.data(), start.data() + start.numel());
+    model.norm.key.standardise(keys.data(), size_t(B) * (L + 1));
+  }
   for (int t = 0; t < L; ++t) {
     for (int b = 0; b < B; ++b)
       for (int j = 0; j < J; ++j) {
         float* dst = in.data() + (size_t(b) * J + j) * din;
         std::copy_n(prev.data() + (size_t(b) * J + j) * dout, dout, dst);
         if (!s1) {
-          std::copy_n(start.data() + ((size_t(b) * (L + 1) + t) * J + j) * 7, 7, dst + dout);
-          std::copy_n(start.data() + ((size_t(b) * (L + 1) + t + 1) * J + j) * 7, 7, dst + dout + 7);
+          std::copy_n(keys.data() + ((size_t(b) * (L + 1) + t) * J + j) * 7, 7, dst + dout);
+          std::copy_n(keys.data() + ((size_t(b) * (L + 1) + t + 1) * J + j) * 7, 7, dst + dout + 7);
         }
       }
     inc.step(in.data(), out.data());
+    model.norm.output.restore(out.data(), B);
     if (sample) sample(t, out.data());
     for (int b = 0; b < B; ++b) {
       std::copy_n(in.data() + size_t(b) * J * din, J * din, g.dec_in.data() + (size_t(b) * L + t) * J * din);
       std::copy_n(out.data() + size_t(b) * J * dout, J * dout, g.output.data() + (size_t(b) * L + t) * J * dout);
     }
     prev = out;
+    model.norm.output.standardise(prev.data(), B);
   }
   return g;
 }

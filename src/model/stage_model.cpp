@@ -31,6 +31,8 @@ StageModel::StageModel(const ModelConfig& cfg, int stage, uint64_t seed) : cfg_(
   encoder = Encoder(cfg, sd.in_dim, Builder(generator_params, rng, pre + "encoder."));
   decoder = MoTransDecoder(cfg, sd.dec_in, sd.out, Builder(generator_params, rng, pre + "decoder."));
   disc = Discriminator(cfg, stage, Builder(discriminator_params, rng, pre + "disc."));
+  norm.output = ChannelNorm::identity(cfg.joints * sd.out);
+  if (stage == 2) norm.key = ChannelNorm::identity(cfg.joints * cfg.stage1.out);
 }
 
 StageModel::Output StageModel::forward(const Tensor& music, const Tensor& dec_in, const std::vector<int>& lengths) const {

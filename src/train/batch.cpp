@@ -29,6 +29,20 @@ std::vector<Window> split_windows(const Cache& cache, Split split) {
   return out;
 }
 
+model::StageNorm stage_norm(const Cache& cache, int stage) {
+  if (stage != 1 && stage != 2) throw std::runtime_error("stage must be 1 or 2");
+  std::vector<float> keys, curves;
+  for (int i = 0; i < cache.num_songs(); ++i) {
+    const SongView s = cache.song(i);
+    if (s.split != Split::kTrain) continue;
+    keys.insert(keys.end(), s.key_poses, s.key_poses + size_t(s.beats) * kPoseDim);
+    if (stage == 2) curves.insert(curves.end(), s.curves, s.curves + size_t(s.intervals) * kCurveDim);
+  }
+  const auto key = model::ChannelNorm::from_rows(keys.data(), keys.size() / kPoseDim, kPoseDim);
+  if (stage == 1) return {key, {}};
+  return {model::ChannelNorm::from_rows(curves.data(), curves.size() / kCurveDim, kCurveDim), key};
+}
+
 WindowBatch make_batch(const Cache& cache, const FeatureNorm& norm, int stage, const std::vector<Window>& windows,
                  std::span<const int> indices) {
   if (stage != 1 && stage != 2) throw std::runtime_error("stage must be 1 or 2");

@@ -125,8 +125,10 @@ json TrainingRun::validate(int stage, Trainee& trainee, const ExtraValidation& e
   }
   line["rec_error"] = err / count;
   line["baseline_rec_error"] = base / count;
-  if (extra)
-    for (auto& [k, v] : extra(stage, trainee).items()) line[k] = v;
+  if (extra) {
+    const json figures = extra(stage, trainee);  // named: items() of a temporary would dangle in the loop
+    for (auto& [k, v] : figures.items()) line[k] = v;
+  }
   return line;
 }
 
@@ -148,6 +150,8 @@ void TrainingRun::train_stage(int stage, Trainee& trainee, const ExtraValidation
     StepOptions so;
     so.grad_clip = opt_.grad_clip;
     so.adv_weight = float(opt_.adv_weight);
+    uint64_t mix = opt_.seed ^ (uint64_t(stage) << 56) ^ uint64_t(step);
+    so.noise_seed = splitmix64(mix);  // a function of (seed, stage, step): resume sees the same draws
     if (step < opt_.adv_warmup_steps) so.adv_weight *= float(step) / float(opt_.adv_warmup_steps);
     const Losses l = trainee.step(batch, lr, so);
     if (!std::isfinite(l.loss_g) || !std::isfinite(l.loss_d) || !std::isfinite(l.loss_rec)) {

@@ -2,6 +2,7 @@
 #include "dancenet/train/model_trainee.hpp"
 
 #include "dancenet/core/autograd.hpp"
+#include "dancenet/core/rng.hpp"
 #include "dancenet/train/step.hpp"
 
 #include <algorithm>
@@ -39,15 +40,56 @@ std::vector<float> decoder_input(const WindowBatch& b) {
 
 namespace {
 
-Batch to_model_batch(const WindowBatch& b, const model::StageDims& dims) {
-  if (b.in_dim != dims.in_dim || b.out_dim != dims.out)
-    throw std::runtime_error("the cache's features (" + std::to_string(b.in_dim) + " per step) do not fit stage " +
-                             std::to_string(b.stage) + " of the config (" + std::to_string(dims.in_dim) + ")");
+// The batch in the model's standardised space (normalisation.hpp); padding stays zero.
+WindowBatch standardised(WindowBatch b, const model::StageNorm& norm) {
+  norm.output.standardise(b.target.data(), b.target.size() / norm.output.channels());
+  if (b.stage == 1)
+    norm.output.standardise(b.start_pose.data(), b.batch);
+  else
+    norm.key.standardise(b.keyposes.data(), b.keyposes.size() / norm.key.channels());
+  for (size_t r = 0; r < b.mask.size(); ++r)
+    if (!b.mask[r]) std::fill_n(b.target.begin() + r * kJoints * b.out_dim, kJoints * b.out_dim, 0.0f);
+  return b;
+}
+
+// Stage 2 learns to join key poses that are off by a little, as generated ones are: every
+// key pose of the window moves by N(0, σ²) in standardised units (constant channels stay).
+void jitter_key_poses(WindowBatch& b, const model::ChannelNorm& key, float sigma, core::Rng& rng) {
+  const int C = key.channels();
+  for (size_t i = 0; i < b.keyposes.size(); ++i)
+    if (key.std[i % C] > 0) b.keyposes[i] += sigma * rng.normal();
+}
+
+// Exposure bias: each decoder input that is the previous step's ground truth is replaced,
+// with probability `share`, by the model's own (teacher-forced, detached) prediction of
+// that step, so the decoder learns to continue from its own outputs, as it must when it
+// generates. pred [B, T, J, out]; dec_in [B, T, J, dec_in] with the fed-back output first.
+void feed_back_predictions(std::vector<float>& dec_in, const float* pred, const WindowBatch& b, int din,
+                           double share, core::Rng& rng) {
+  const int J = kJoints, out = b.out_dim;
+  for (int i = 0; i < b.batch; ++i)
+    for (int t = 1; t < b.length; ++t) {
+      if (!(rng.uniform() < share)) continue;
+      for (int j = 0; j < J; ++j)
+        std::copy_n(pred + ((size_t(i) * b.length + t - 1) * J + j) * out, out,
+                    dec_in.data() + ((size_t(i) * b.length + t) * J + j) * din);
+    }
+}
+
+Batch to_model_batch(const WindowBatch& raw, const model::StageModel& model, const StepOptions* training = nullptr) {
+  const model::StageDims& dims = model.dims();
+  if (raw.in_dim != dims.in_dim || raw.out_dim != dims.out)
+    throw std::runtime_error("the cache's features (" + std::to_string(raw.in_dim) + " per step) do not fit stage " +
+                             std::to_string(raw.stage) + " of the config (" + std::to_string(dims.in_dim) + ")");
+  WindowBatch b = standardised(raw, model.norm);
+  const auto& tc = model.config().training;
+  core::Rng rng(training ? training->noise_seed ^ 0x5c4ed5a3b1e5ull : 0);
+  if (training && b.stage == 2 && tc.key_noise > 0) jitter_key_poses(b, model.norm.key, float(tc.key_noise), rng);
   Batch m;
   const int64_t B = b.batch, T = b.length;
   m.music = Tensor::from_vector(b.music, {B, T, b.in_dim});
   m.target = Tensor::from_vector(b.target, {B, T, kJoints, b.out_dim});
-  m.dec_in = Tensor::from_vector(decoder_input(b), {B, T, kJoints, dims.dec_in});
+  std::vector<float> dec_in = decoder_input(b);
   bool padded = false;
   for (int i = 0; i < b.batch; ++i) {
     int n = 0;
@@ -56,6 +98,13 @@ Batch to_model_batch(const WindowBatch& b, const model::StageDims& dims) {
     padded |= n < T;
   }
   if (!padded) m.lengths.clear();
+  if (training && tc.scheduled_sampling > 0) {
+    core::NoGradGuard no_grad;
+    const Tensor teacher = Tensor::from_vector(dec_in, {B, T, kJoints, dims.dec_in});
+    const Tensor pred = model.forward(m.music, teacher, m.lengths).fake;
+    feed_back_predictions(dec_in, pred.data(), b, dims.dec_in, tc.scheduled_sampling, rng);
+  }
+  m.dec_in = Tensor::from_vector(std::move(dec_in), {B, T, kJoints, dims.dec_in});
   return m;
 }
 
@@ -82,15 +131,16 @@ ModelTrainee::ModelTrainee(const model::ModelConfig& config, int stage, uint64_t
 
 Losses ModelTrainee::step(const WindowBatch& batch, float lr, const StepOptions& options) {
   opt_g_->set_lr(lr);
-  opt_d_->set_lr(lr);
-  const StepLosses l = train_step(*model_, *opt_g_, *opt_d_, to_model_batch(batch, model_->dims()), options);
+  opt_d_->set_lr(lr * float(model_->config().training.d_lr_scale));
+  const StepLosses l = train_step(*model_, *opt_g_, *opt_d_, to_model_batch(batch, *model_, &options), options);
   return {l.loss_g, l.loss_d, l.loss_g_rec};
 }
 
 double ModelTrainee::reconstruction_error(const WindowBatch& batch) {
   core::NoGradGuard no_grad;
-  const Batch m = to_model_batch(batch, model_->dims());
-  const Tensor fake = model_->forward(m.music, m.dec_in, m.lengths).fake;
+  const Batch m = to_model_batch(batch, *model_);
+  Tensor fake = model_->forward(m.music, m.dec_in, m.lengths).fake;
+  model_->norm.output.restore(fake.data(), fake.numel() / model_->norm.output.channels());
   const int per = kJoints * batch.out_dim;
   double sum = 0, n = 0;
   for (size_t r = 0; r < batch.mask.size(); ++r) {

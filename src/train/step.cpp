@@ -1,6 +1,7 @@
 // One training iteration (D step, then G step through the updated D).
 #include "dancenet/train/step.hpp"
 
+#include "dancenet/core/ops.hpp"
 #include "dancenet/model/discriminator.hpp"
 
 #include <cmath>
@@ -39,9 +40,21 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
   };
   const auto not_finite = [] { return StepLosses{NAN, NAN, NAN, NAN}; };
 
+  const model::ModelConfig& cfg = model.config();
+  model::JudgeContext ctx;
+  ctx.lengths = batch.lengths;
+  ctx.norm = &model.norm;
+  ctx.loss = model::adv_loss_from_name(cfg.training.adv_loss);
+  ctx.instance_noise = float(cfg.training.instance_noise);
+  ctx.noise_seed = options.noise_seed;
+  if (model.stage() == 2) {  // the key poses at both ends: the last 14 decoder inputs per joint
+    const int64_t keys = 2 * cfg.stage1.out;
+    ctx.keys = core::narrow(batch.dec_in, 3, batch.dec_in.dim(3) - keys, keys);
+  }
+
   set_requires_grad(model.discriminator_params, true);
   opt_d.zero_grad();
-  auto dl = model::discriminator_loss(model.disc, out.enc, batch.target, out.fake, batch.lengths);
+  auto dl = model::discriminator_loss(model.disc, out.enc, batch.target, out.fake, ctx);
   r.loss_d = dl.loss.item();
   dl.loss.backward();
   if (!update(opt_d, r.loss_d)) return not_finite();
@@ -54,8 +67,7 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
     ~Frozen() { set_requires_grad(ps, true); }
   } frozen(model.discriminator_params);
   opt_g.zero_grad();
-  auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, model.config().lambda_rec, batch.lengths,
-                                  options.adv_weight);
+  auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, cfg.lambda_rec, ctx, options.adv_weight);
   r.loss_g = gl.loss.item();
   r.loss_g_adv = gl.adv.item();
   r.loss_g_rec = gl.rec.item();

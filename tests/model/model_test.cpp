@@ -19,8 +19,12 @@
 namespace dancenet::model {
 namespace {
 
+// The shipped sizes with the paper's discriminator: these tests are about the reference's
+// architecture (motion_discriminator_test.cpp has the other kind).
 ModelConfig config(const std::string& name) {
-  return ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/" + name + ".json");
+  ModelConfig c = ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/" + name + ".json");
+  c.disc_kind = ModelConfig::DiscKind::kPaper;
+  return c;
 }
 
 Tensor randn(core::Rng& rng, const core::Shape& s, float scale = 1.0f) { return rng.normal(s, 0.0f, scale); }
@@ -237,9 +241,29 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   j["parents"][3] = 5;
   EXPECT_THROW(StageModel(ModelConfig::from_json(j), 1), std::runtime_error);
   EXPECT_THROW(config("tiny").dims(3), std::runtime_error);
-  // The optional training block: defaults are the reference's train_step; bad values throw.
-  EXPECT_EQ(config("tiny").training.adv_weight, 1.0);
-  EXPECT_EQ(config("tiny").training.adv_warmup_steps, 0);
+  // The optional training block and discriminator kind: without them, the reference's
+  // train_step; bad values throw.
+  j = config("tiny").json;
+  j.erase("train");
+  j["discriminator"].erase("kind");
+  const ModelConfig plain = ModelConfig::from_json(j);
+  EXPECT_EQ(plain.training.adv_weight, 1.0);
+  EXPECT_EQ(plain.training.adv_warmup_steps, 0);
+  EXPECT_FALSE(plain.training.normalise);
+  EXPECT_EQ(plain.training.adv_loss, "bce");
+  EXPECT_EQ(plain.training.scheduled_sampling, 0.0);
+  EXPECT_EQ(plain.disc_kind, ModelConfig::DiscKind::kPaper);
+  j["discriminator"]["kind"] = "motion";
+  EXPECT_EQ(ModelConfig::from_json(j).disc_kind, ModelConfig::DiscKind::kMotion);
+  j["discriminator"]["kind"] = "patch";
+  EXPECT_THROW(ModelConfig::from_json(j), std::runtime_error);
+  for (const nlohmann::json& bad : {nlohmann::json{{"adv_loss", "wgan"}}, {{"normalise", 1}},
+                                    {{"scheduled_sampling", 1.5}}, {{"instance_noise", -0.1}},
+                                    {{"d_lr_scale", -1}}, {{"key_noise", "x"}}}) {
+    j = config("tiny").json;
+    j["train"] = bad;
+    EXPECT_THROW(ModelConfig::from_json(j), std::runtime_error) << bad.dump();
+  }
   j = config("tiny").json;
   j["train"] = {{"adv_weight", 0.25}, {"adv_warmup_steps", 0}, {"grad_clip", 2.0}};
   const ModelConfig t = ModelConfig::from_json(j);

@@ -1,6 +1,7 @@
 // Checkpoints: safetensors files (core's reader/writer) holding every parameter of one
 // or both stages under the reference's names ("s1.encoder.in_proj.weight",
-// "s2.disc.head.2.bias", ...), with __metadata__:
+// "s2.disc.head.2.bias", ...), each stage's normalisation when it is not the identity
+// ("sK.norm.output.mean/std", "s2.norm.key.mean/std"; normalisation.hpp), with __metadata__:
 //   "config"        the model config JSON (text)
 //   "stages"        the stages present, JSON array text, e.g. "[1,2]"
 //   "stage"         the stage, when there is just one (as the reference writes it)

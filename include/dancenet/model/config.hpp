@@ -31,6 +31,10 @@ struct ModelConfig {
   } decoder;
   StageDims stage1, stage2;
   int disc_hidden = 0;
+  // "discriminator": {"kind": "paper"} (the default, the reference's: a bag of per-step
+  // poses and a pooled music code) or "motion" (discriminator.hpp: canonical pose features,
+  // velocities, the music at every step, temporal convolutions).
+  enum class DiscKind { kPaper, kMotion } disc_kind = DiscKind::kPaper;
   float act_slope = 0.2f, ln_eps = 1e-5f, lambda_rec = 10.0f;
   struct {
     float lr = 2e-4f, beta1 = 0.5f, beta2 = 0.999f, eps = 1e-8f, gamma = 0.1f;
@@ -40,10 +44,21 @@ struct ModelConfig {
   // defaults reproduce): the adversarial term's weight ramps linearly from 0 to adv_weight
   // over the first adv_warmup_steps of each stage, so the generator learns the poses before
   // the discriminator can dominate it; gradients are clipped to grad_clip (L2, 0: off).
+  // Further "train" keys, all off by default (docs/train.md, "Stabilisers", has the measured
+  // effect of each): "normalise" standardises outputs and key poses per channel
+  // (normalisation.hpp); "adv_loss" is "bce" (the paper's), "lsgan" or "hinge";
+  // "instance_noise" is the σ of Gaussian noise on everything the discriminator judges (in
+  // standardised units); "d_lr_scale" multiplies the discriminator's learning rate;
+  // "scheduled_sampling" is the share of decoder inputs replaced by the model's own
+  // (detached) previous prediction; "key_noise" is the σ of the noise on stage 2's input key
+  // poses, so that it learns to join imperfect, generated key poses.
   struct {
     double adv_weight = 1.0;
     long adv_warmup_steps = 0;
     double grad_clip = 0.0;
+    bool normalise = false;
+    std::string adv_loss = "bce";
+    double instance_noise = 0.0, d_lr_scale = 1.0, scheduled_sampling = 0.0, key_noise = 0.0;
   } training;
   nlohmann::json json;  // the document it was parsed from (stored in checkpoints)
 

@@ -33,14 +33,16 @@ class IncrementalDecoder {
 };
 
 struct Generated {
-  Tensor output;  // [B, L, J, out]
-  Tensor dec_in;  // [B, L, J, dec_in]: the decoder inputs actually used (fed-back outputs)
+  Tensor output;  // [B, L, J, out], raw numbers (the model's normalisation undone)
+  Tensor dec_in;  // [B, L, J, dec_in]: the decoder inputs actually used (fed-back outputs),
+                  // in the model's standardised space
 };
 
 // Stage 1: `start` is the start pose [B, J, 7]; step t is fed the previous output pose.
 // Stage 2: `start` is the key poses [B, L+1, J, 7]; step m is fed the previous 56 curve
 // numbers (zeros at m = 0) and key poses m and m+1. music [B, L, in_dim].
-// `sample(t, out)`, when given, may change step t's output [B, J, out] in place before it
+// Start poses and key poses are raw numbers; they are standardised with the model's `norm`.
+// `sample(t, out)`, when given, may change step t's raw output [B, J, out] in place before it
 // is kept and fed back: drawing from a distribution around the model's prediction.
 using Sampler = std::function<void(int step, float* out)>;
 Generated generate(const StageModel& model, const Tensor& music, const Tensor& start, const Sampler& sample = {});

@@ -6,6 +6,7 @@
 #include "dancenet/model/decoder.hpp"
 #include "dancenet/model/discriminator.hpp"
 #include "dancenet/model/encoder.hpp"
+#include "dancenet/model/normalisation.hpp"
 #include "dancenet/model/params.hpp"
 
 #include <cstdint>
@@ -37,6 +38,9 @@ class StageModel {
   Encoder encoder;
   MoTransDecoder decoder;
   Discriminator disc;
+  // The space the generator works in (normalisation.hpp): identity until training sets it
+  // from the data; saved with the weights ("sK.norm.*").
+  StageNorm norm;
 
  private:
   ModelConfig cfg_;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "dancenet/data/cache.hpp"
+#include "dancenet/model/normalisation.hpp"
 
 #include <span>
 #include <vector>
@@ -31,6 +32,11 @@ struct FeatureNorm {
   data::Stats beat, interval;
   static FeatureNorm from_cache(const data::Cache& cache);
 };
+
+// The normalisation of a stage's outputs and key poses from the cache's training split
+// (model/normalisation.hpp): stage 1 over its key poses (24×7), stage 2 over its curve
+// numbers (24×56) and, for the key poses it reads, the key poses' statistics.
+model::StageNorm stage_norm(const data::Cache& cache, int stage);
 
 // Builds the batch of `windows[indices[i]]`, i = 0..B−1. Stage 1's start pose is the key
 // pose one beat before the window (the dance's first frame for a window at beat 0), i.e.

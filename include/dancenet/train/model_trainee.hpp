@@ -3,7 +3,9 @@
 // from a window batch exactly as the reference's make_batch does:
 //   stage 1: dec_in[:,0] = start pose, dec_in[:,t] = target[:,t−1]
 //   stage 2: dec_in[:,m,j] = [target[:,m−1,j] (56; zeros at m = 0), key[:,m,j], key[:,m+1,j]]
-// and passes the padding as per-row lengths.
+// and passes the padding as per-row lengths. Targets and decoder inputs are standardised
+// with the model's normalisation (model().norm, identity unless set, e.g. from
+// stage_norm()); during training the config's scheduled sampling and key-pose noise apply.
 #pragma once
 
 #include "dancenet/core/optim.hpp"
@@ -20,6 +22,7 @@ class ModelTrainee : public Trainee {
   // A fresh stage model initialised from `seed`.
   ModelTrainee(const model::ModelConfig& config, int stage, uint64_t seed);
   Losses step(const WindowBatch& batch, float lr, const StepOptions& options) override;
+  // In raw numbers (the normalisation undone), so that it compares with the mean-pose baseline.
   double reconstruction_error(const WindowBatch& batch) override;
   // Parameters under their model names, Adam moments as "<param>.exp_avg"/"<param>.exp_avg_sq",
   // and the optimisers' step counts as "sK.adam_g.steps" / "sK.adam_d.steps".

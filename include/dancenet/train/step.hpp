@@ -1,4 +1,5 @@
-// One adversarial training iteration of a stage, exactly as the reference's train_step:
+// One adversarial training iteration of a stage, as the reference's train_step (exactly so
+// with the reference's config: the paper discriminator, BCE, no normalisation):
 // the generator forward once (teacher forcing), then the discriminator step on
 // (real, fake.detach()), then the generator step through the just-updated, frozen
 // discriminator. The training loops (train module) are built around it.
@@ -14,8 +15,8 @@ namespace dancenet::train {
 
 struct Batch {
   core::Tensor music;   // [B, L, in_dim] standardised features
-  core::Tensor target;  // [B, L, J, out] ground truth (S1 key poses, S2 curve numbers)
-  core::Tensor dec_in;  // [B, L, J, dec_in] right-shifted decoder input (see reference make_batch)
+  core::Tensor target;  // [B, L, J, out] ground truth (S1 key poses, S2 curve numbers), in model.norm's space
+  core::Tensor dec_in;  // [B, L, J, dec_in] right-shifted decoder input (see reference make_batch), likewise
   std::vector<int> lengths;  // valid steps per sequence; empty = all L
 };
 
@@ -32,6 +33,7 @@ struct StepOptions {
   float adv_weight = 1.0f;  // weight of the adversarial term in the generator loss; at 0 the
                             // generator learns from reconstruction alone (D still trains)
   double grad_clip = 0.0;   // max global gradient norm per network (0: no clipping)
+  uint64_t noise_seed = 0;  // this step's random draws (instance noise, scheduled sampling, key noise)
 };
 
 // Adam options from the model config (lr, betas, eps).
