@@ -81,6 +81,11 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
   if (!(c.ln_eps > 0)) throw std::runtime_error(source + ": ln_eps must be > 0");
   if (j.contains("dropout") && r.number(j, "dropout") != 0.0)
     throw std::runtime_error(source + ": dropout > 0 is not supported (every shipped config uses 0)");
+  if (j.contains("noise")) {
+    const auto& n = r.at(j, "noise", "");
+    c.noise.dim = r.positive_int(n, "dim", "noise.");
+    if (n.contains("phrase_steps")) c.noise.phrase_steps = r.positive_int(n, "phrase_steps", "noise.");
+  }
   const auto& o = r.at(j, "optim", "");
   c.optim.lr = float(r.number(o, "lr", "optim."));
   const auto& betas = r.at(o, "betas", "optim.");
@@ -124,6 +129,7 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
     bounded("d_lr_scale", c.training.d_lr_scale, 100);
     bounded("scheduled_sampling", c.training.scheduled_sampling, 1);
     bounded("key_noise", c.training.key_noise, 10);
+    bounded("diversity", c.training.diversity, 100);
   }
   return c;
 }

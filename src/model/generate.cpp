@@ -99,7 +99,8 @@ void IncrementalDecoder::step(const float* in, float* out) {
   ++t_;
 }
 
-Generated generate(const StageModel& model, const Tensor& music, const Tensor& start, const Sampler& sample) {
+Generated generate(const StageModel& model, const Tensor& music, const Tensor& start, const Sampler& sample,
+                   const Tensor& noise) {
   core::NoGradGuard no_grad;
   const MoTransDecoder& dec = model.decoder;
   const int J = dec.joints, dout = dec.out, din = dec.dec_in;
@@ -114,7 +115,7 @@ Generated generate(const StageModel& model, const Tensor& music, const Tensor& s
     if (!std::isfinite(start.data()[i]))
       throw std::runtime_error(std::string("generate: ") + (s1 ? "start pose" : "key poses") + " hold NaN or Inf");
   if (!s1 && din != dout + 14) throw std::runtime_error("generate: stage-2 decoder input must be out + 14");
-  IncrementalDecoder inc(dec, dec.project_memory(model.encoder.forward(music)), B);
+  IncrementalDecoder inc(dec, dec.project_memory(model.encode(music, {}, noise)), B);
   Generated g{Tensor::empty({B, L, J, dout}), Tensor::empty({B, L, J, din})};
   // The decoder reads and writes the model's standardised space; callers see raw numbers.
   std::vector<float> prev(size_t(B) * J * dout, 0.0f), in(size_t(B) * J * din), out(prev.size());

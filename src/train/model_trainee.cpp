@@ -76,13 +76,26 @@ void feed_back_predictions(std::vector<float>& dec_in, const float* pred, const 
     }
 }
 
+// Rows 2i + 1 become copies of rows 2i (for the diversity term's pairs, step.hpp).
+void pair_rows(WindowBatch& b) {
+  auto copy = [&](std::vector<float>& v) {
+    if (v.empty()) return;
+    const size_t per = v.size() / b.batch;
+    for (int i = 0; i + 1 < b.batch; i += 2) std::copy_n(v.begin() + i * per, per, v.begin() + (i + 1) * per);
+  };
+  for (auto* v : {&b.music, &b.target, &b.start_pose, &b.keyposes, &b.mask}) copy(*v);
+}
+
 Batch to_model_batch(const WindowBatch& raw, const model::StageModel& model, const StepOptions* training = nullptr) {
   const model::StageDims& dims = model.dims();
   if (raw.in_dim != dims.in_dim || raw.out_dim != dims.out)
     throw std::runtime_error("the cache's features (" + std::to_string(raw.in_dim) + " per step) do not fit stage " +
                              std::to_string(raw.stage) + " of the config (" + std::to_string(dims.in_dim) + ")");
   WindowBatch b = standardised(raw, model.norm);
-  const auto& tc = model.config().training;
+  const model::ModelConfig& cfg = model.config();
+  const auto& tc = cfg.training;
+  const bool paired = training && tc.diversity > 0 && cfg.noise.dim > 0 && b.batch >= 2;
+  if (paired) pair_rows(b);
   core::Rng rng(training ? training->noise_seed ^ 0x5c4ed5a3b1e5ull : 0);
   if (training && b.stage == 2 && tc.key_noise > 0) jitter_key_poses(b, model.norm.key, float(tc.key_noise), rng);
   Batch m;
@@ -98,10 +111,15 @@ Batch to_model_batch(const WindowBatch& raw, const model::StageModel& model, con
     padded |= n < T;
   }
   if (!padded) m.lengths.clear();
+  m.paired = paired;
+  if (cfg.noise.dim > 0)  // validation (no training options) uses the zero code, the central dance
+    m.noise = training ? model::phrase_noise(b.batch, b.length, cfg.noise.dim, cfg.noise.phrase_steps,
+                                             training->noise_seed ^ 0x6e6f697365ull)
+                       : Tensor();
   if (training && tc.scheduled_sampling > 0) {
     core::NoGradGuard no_grad;
     const Tensor teacher = Tensor::from_vector(dec_in, {B, T, kJoints, dims.dec_in});
-    const Tensor pred = model.forward(m.music, teacher, m.lengths).fake;
+    const Tensor pred = model.forward(m.music, teacher, m.lengths, m.noise).fake;
     feed_back_predictions(dec_in, pred.data(), b, dims.dec_in, tc.scheduled_sampling, rng);
   }
   m.dec_in = Tensor::from_vector(std::move(dec_in), {B, T, kJoints, dims.dec_in});
@@ -139,7 +157,7 @@ Losses ModelTrainee::step(const WindowBatch& batch, float lr, const StepOptions&
 double ModelTrainee::reconstruction_error(const WindowBatch& batch) {
   core::NoGradGuard no_grad;
   const Batch m = to_model_batch(batch, *model_);
-  Tensor fake = model_->forward(m.music, m.dec_in, m.lengths).fake;
+  Tensor fake = model_->forward(m.music, m.dec_in, m.lengths, m.noise).fake;
   model_->norm.output.restore(fake.data(), fake.numel() / model_->norm.output.channels());
   const int per = kJoints * batch.out_dim;
   double sum = 0, n = 0;

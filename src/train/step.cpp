@@ -16,6 +16,22 @@ void set_requires_grad(core::ParameterStore& ps, bool on) {
   }
 }
 
+// −w·tanh(mean|f(2i) − f(2i+1)| / mean|z(2i) − z(2i+1)|) over the pairs of a paired batch.
+core::Tensor diversity_term(const core::Tensor& fake, const Batch& batch, double weight) {
+  const int64_t pairs = fake.dim(0) / 2;
+  std::vector<int64_t> even, odd;
+  for (int64_t i = 0; i < pairs; ++i) even.push_back(2 * i), odd.push_back(2 * i + 1);
+  const core::Tensor d = core::sub(core::index_select(fake, 0, even), core::index_select(fake, 0, odd));
+  const core::Tensor spread = core::mean_all(core::pow_scalar(core::add_scalar(core::mul(d, d), 1e-6f), 0.5f));
+  double dz = 0;
+  const int64_t per = batch.noise.numel() / batch.noise.dim(0);
+  for (int64_t i = 0; i < pairs; ++i)
+    for (int64_t k = 0; k < per; ++k)
+      dz += std::abs(batch.noise.data()[2 * i * per + k] - batch.noise.data()[(2 * i + 1) * per + k]);
+  dz = std::max(dz / double(pairs * per), 1e-6);
+  return core::mul_scalar(core::tanh(core::mul_scalar(spread, float(1.0 / dz))), -float(weight)).reshape({1});
+}
+
 }  // namespace
 
 core::AdamOptions adam_options(const model::ModelConfig& cfg) {
@@ -30,7 +46,7 @@ core::AdamOptions adam_options(const model::ModelConfig& cfg) {
 StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch,
                       const StepOptions& options) {
   StepLosses r;
-  const auto out = model.forward(batch.music, batch.dec_in, batch.lengths);
+  const auto out = model.forward(batch.music, batch.dec_in, batch.lengths, batch.noise);
   // A non-finite loss or gradient norm skips the update, so the weights stay the last good ones.
   auto update = [&](core::Adam& opt, double loss) {
     const double norm = opt.clip_grad_norm(options.grad_clip > 0 ? options.grad_clip : HUGE_VAL);
@@ -68,6 +84,7 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
   } frozen(model.discriminator_params);
   opt_g.zero_grad();
   auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, cfg.lambda_rec, ctx, options.adv_weight);
+  if (batch.paired && cfg.training.diversity > 0) gl.loss = core::add(gl.loss, diversity_term(out.fake, batch, cfg.training.diversity));
   r.loss_g = gl.loss.item();
   r.loss_g_adv = gl.adv.item();
   r.loss_g_rec = gl.rec.item();

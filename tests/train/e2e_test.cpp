@@ -106,6 +106,39 @@ TEST(EndToEnd, TinyModelLossFallsOnBothStages) {
   EXPECT_TRUE(fs::exists(run1.files().plot));
 }
 
+TEST(EndToEnd, TheNormalisationComesFromTheTrainingSplit) {
+  const data::Cache cache = data::Cache::open(tiny_cache());
+  const model::StageNorm n1 = stage_norm(cache, 1), n2 = stage_norm(cache, 2);
+  const data::Stats keys = cache.stats("key_poses");
+  ASSERT_EQ(n1.output.channels(), data::kPoseDim);
+  ASSERT_EQ(n2.output.channels(), data::kCurveDim);
+  EXPECT_EQ(n2.key.mean, n1.output.mean);
+  for (int c = 0; c < data::kPoseDim; ++c) {
+    EXPECT_NEAR(n1.output.mean[c], keys.mean[c], 1e-4) << c;
+    if (keys.std[c] >= 1e-3f && keys.std[c] != 1.0f) EXPECT_NEAR(n1.output.std[c], keys.std[c], 1e-3 * keys.std[c]) << c;
+  }
+}
+
+TEST(EndToEnd, TheDiversityTermRewardsOutputsThatDependOnTheCode) {
+  // Two identical trainees on one batch, one with the mode-seeking weight: its generator
+  // loss is lower by w·tanh(|Δout| / |Δz|) > 0, because different codes give different poses.
+  const data::Cache cache = data::Cache::open(tiny_cache());
+  model::ModelConfig cfg = model::ModelConfig::load(tiny_config());
+  cfg.noise.dim = 4;
+  const auto windows = split_windows(cache, data::Split::kTrain);
+  const std::vector<int> rows = {0, 1, 2, 3};
+  const WindowBatch b = make_batch(cache, FeatureNorm::from_cache(cache), 1, windows, rows);
+  StepOptions so;
+  so.noise_seed = 5;
+  cfg.training.diversity = 1e-9;
+  ModelTrainee faint(cfg, 1, 4);
+  cfg.training.diversity = 1.0;
+  ModelTrainee strong(cfg, 1, 4);
+  const double lf = faint.step(b, 1e-3f, so).loss_g, ls = strong.step(b, 1e-3f, so).loss_g;
+  EXPECT_LT(ls, lf - 1e-4);
+  EXPECT_GT(ls, lf - 1.0 - 1e-6);  // tanh saturates at 1
+}
+
 TEST(EndToEnd, ModelResumeIsBitIdentical) {
   const data::Cache cache = data::Cache::open(tiny_cache());
   const model::ModelConfig cfg = model::ModelConfig::load(tiny_config());

@@ -35,6 +35,12 @@ struct ModelConfig {
   // poses and a pooled music code) or "motion" (discriminator.hpp: canonical pose features,
   // velocities, the music at every step, temporal convolutions).
   enum class DiscKind { kPaper, kMotion } disc_kind = DiscKind::kPaper;
+  // Optional "noise": {"dim": Z, "phrase_steps": P}: a random code of Z numbers, drawn anew
+  // every P steps (beats or intervals), projected to d_model and added to the encoder output,
+  // so that one song can be danced in many ways (stage_model.hpp). Absent: Z = 0, no code.
+  struct {
+    int dim = 0, phrase_steps = 8;
+  } noise;
   float act_slope = 0.2f, ln_eps = 1e-5f, lambda_rec = 10.0f;
   struct {
     float lr = 2e-4f, beta1 = 0.5f, beta2 = 0.999f, eps = 1e-8f, gamma = 0.1f;
@@ -51,14 +57,15 @@ struct ModelConfig {
   // standardised units); "d_lr_scale" multiplies the discriminator's learning rate;
   // "scheduled_sampling" is the share of decoder inputs replaced by the model's own
   // (detached) previous prediction; "key_noise" is the σ of the noise on stage 2's input key
-  // poses, so that it learns to join imperfect, generated key poses.
+  // poses, so that it learns to join imperfect, generated key poses; "diversity" weighs the
+  // mode-seeking term that makes different noise codes give different dances (step.hpp).
   struct {
     double adv_weight = 1.0;
     long adv_warmup_steps = 0;
     double grad_clip = 0.0;
     bool normalise = false;
     std::string adv_loss = "bce";
-    double instance_noise = 0.0, d_lr_scale = 1.0, scheduled_sampling = 0.0, key_noise = 0.0;
+    double instance_noise = 0.0, d_lr_scale = 1.0, scheduled_sampling = 0.0, key_noise = 0.0, diversity = 0.0;
   } training;
   nlohmann::json json;  // the document it was parsed from (stored in checkpoints)
 

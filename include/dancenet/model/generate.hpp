@@ -45,6 +45,8 @@ struct Generated {
 // `sample(t, out)`, when given, may change step t's raw output [B, J, out] in place before it
 // is kept and fed back: drawing from a distribution around the model's prediction.
 using Sampler = std::function<void(int step, float* out)>;
-Generated generate(const StageModel& model, const Tensor& music, const Tensor& start, const Sampler& sample = {});
+// `noise` [B, L, noise dim] is the model's noise code (StageModel::forward; undefined: zeros).
+Generated generate(const StageModel& model, const Tensor& music, const Tensor& start, const Sampler& sample = {},
+                   const Tensor& noise = {});
 
 }  // namespace dancenet::model

@@ -18,6 +18,12 @@ struct Batch {
   core::Tensor target;  // [B, L, J, out] ground truth (S1 key poses, S2 curve numbers), in model.norm's space
   core::Tensor dec_in;  // [B, L, J, dec_in] right-shifted decoder input (see reference make_batch), likewise
   std::vector<int> lengths;  // valid steps per sequence; empty = all L
+  core::Tensor noise;        // [B, L, noise dim] the model's noise codes; undefined without
+  // With the config's "diversity" weight: rows 2i and 2i+1 are the same window with
+  // different noise codes, and the generator is also rewarded for how much their outputs
+  // differ per unit of code difference (mode seeking, Mao et al. 2019), saturating at 1
+  // (−w·tanh(|Δout| / |Δz|)), so that the codes are not ignored.
+  bool paired = false;
 };
 
 struct StepLosses {
