@@ -69,7 +69,7 @@ set(DANCENET_MODULE_DEPS_synth    PUBLIC motion PRIVATE audio data)
 set(DANCENET_MODULE_DEPS_train    PUBLIC core model data)
 set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
 set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core)
-set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model export PRIVATE core data)
+set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
 
 set(DANCENET_LIBS "")
 foreach(mod IN LISTS DANCENET_MODULES)

@@ -28,10 +28,10 @@
 #include "dancenet/eval/from_motion.hpp"
 #include "dancenet/eval/motion_stats.hpp"
 #include "dancenet/eval/style.hpp"
+#include "dancenet/generate/cache_song.hpp"
 #include "dancenet/generate/dance.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
-#include "dancenet/motion/skeleton.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -124,25 +124,24 @@ void cache_pairs(const Options& o, Songs& songs) {
   const data::Cache cache = data::Cache::open(o.data);
   const data::Split split = o.split == "train" ? data::Split::kTrain : data::Split::kTest;
   std::unique_ptr<model::Checkpoint> ckpt;
-  if (!o.model.empty()) ckpt = std::make_unique<model::Checkpoint>(model::load_checkpoint(o.model));
+  generate::DanceModel dance_model;
+  if (!o.model.empty()) {
+    ckpt = std::make_unique<model::Checkpoint>(model::load_checkpoint(o.model));
+    dance_model = generate::dance_model(*ckpt);
+  }
   const auto files = o.model.empty() ? motion_files(o.motions, "--motions") : std::map<std::string, fs::path>{};
   const auto clips = o.model.empty() ? data::read_clip_catalogue(o.motions) : std::vector<data::ClipInfo>{};
   for (int i = 0; i < cache.num_songs(); ++i) {
     const data::SongView s = cache.song(i);
     if (s.split != split) continue;
-    const std::vector<double> beats(s.beat_times, s.beat_times + s.beats);
-    motion::Motion real = motion::curves_to_motion(generate::curves_from_layout(s.key_poses, s.curves, beats, beats.back()),
-                                                   motion::smpl_skeleton(), s.fps);
-    real.beats = beats;
+    const motion::Motion real = generate::ground_truth_dance(s);
+    const std::vector<double>& beats = real.beats;
     motion::Motion made;
     eval::MotionStats made_stats;
     if (ckpt) {
-      const audio::Matrix bf = Eigen::Map<const audio::Matrix>(s.beat_features, s.beats, data::kFeatureDim);
-      const audio::Matrix inf = Eigen::Map<const audio::Matrix>(s.interval_features, s.intervals, cache.interval_dim());
       generate::DanceOptions opt;
-      opt.fps = s.fps;
       opt.variation = o.variation;
-      made = generate::generate_dance(*ckpt, bf, inf, beats, beats.back(), opt).motion;
+      made = generate::generate_song_dance(dance_model, cache, s, opt).motion;
       made_stats = stats_with_beats(made, beats, s.name);
     } else {
       const auto f = files.find(s.name);

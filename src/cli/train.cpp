@@ -1,8 +1,13 @@
 // `dancenet train --config FILE --data CACHE --out RUNDIR [--stage 1|2|both] [--steps N]
-// [--resume]`: adversarial training of one or both stages on a prepared cache
-// (train/loop.hpp for the loop, train/model_trainee.hpp for the model).
+// [--resume] [--free-validation on|off] [--vocabulary FILE]`: adversarial training of one or
+// both stages on a prepared cache (train/loop.hpp for the loop, train/model_trainee.hpp for
+// the model). Each validation also scores the test songs' free-running dances
+// (generate/validation.hpp), which the CLI hands to the loop as its extra validation so that
+// the train module stays below generate.
 #include "cli/command.hpp"
 #include "dancenet/data/cache.hpp"
+#include "dancenet/eval/style.hpp"
+#include "dancenet/generate/validation.hpp"
 #include "dancenet/model/checkpoint.hpp"
 #include "dancenet/model/config.hpp"
 #include "dancenet/train/loop.hpp"
@@ -11,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace dancenet::cli {
 namespace {
@@ -18,7 +24,7 @@ namespace {
 nlohmann::json stats_json(const data::Stats& s) { return {{"mean", s.mean}, {"std", s.std}}; }
 
 struct TrainArgs {
-  std::string config, data, out, stage = "both";
+  std::string config, data, out, stage = "both", free_validation = "on", vocabulary;
   long steps = 1000;
   bool resume = false;
   int batch_size = 8, log_every = 10, validate_every = 200, checkpoint_every = 200;
@@ -60,7 +66,21 @@ int run_training(const TrainArgs& a) {
     trainees[s] = owned[s].get();
   }
   train::TrainingRun run(a.out, cache, o, meta);
-  run.run(stages, trainees, a.resume);
+  std::optional<generate::FreeValidation> free;
+  train::ExtraValidation extra;
+  if (a.free_validation == "on") {
+    std::optional<eval::StyleVocabulary> vocabulary;
+    if (!a.vocabulary.empty()) vocabulary = eval::read_style_vocabulary(a.vocabulary);
+    free.emplace(cache, std::move(vocabulary), a.vocabulary);
+    // A stage counts as trained once it has steps (this run's or the resumed checkpoint's).
+    extra = [&](int stage, train::Trainee&) {
+      auto trained = [&](int s) -> const model::StageModel* {
+        return s == stage || run.steps_done(s) > 0 ? &owned[s]->model() : nullptr;
+      };
+      return free->figures(stage, trained(1), trained(2));
+    };
+  }
+  run.run(stages, trainees, a.resume, extra);
   // The model for `dancenet generate`/`eval`: the trained stages' weights and the feature
   // statistics, without the optimiser state (a fraction of the checkpoint's size).
   const std::string model_path = (std::filesystem::path(a.out) / "model.safetensors").string();
@@ -108,6 +128,17 @@ const Command command{
       sub.add_option("--checkpoint-every", a->checkpoint_every, "Steps between checkpoints")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
+      sub.add_option("--free-validation", a->free_validation,
+                     "Also score the test songs' free-running dances at each validation (docs/train.md)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"on", "off"}));
+      auto* vocabulary = sub.add_option("--vocabulary", a->vocabulary,
+                                        "Style vocabulary JSON (synth's vocabulary.json): end-to-end style accuracy")
+                             ->check(CLI::ExistingFile);
+      sub.callback([a, vocabulary] {
+        if (*vocabulary && a->free_validation == "off")
+          throw CLI::ValidationError("train", "--vocabulary needs --free-validation on");
+      });
       return [a] { return run_training(*a); };
     }};
 

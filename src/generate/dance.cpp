@@ -40,11 +40,17 @@ Tensor standardised(const audio::Matrix& rows, const model::FeatureStats& st, co
   return Tensor::from_vector(std::move(v), {1, n, d});
 }
 
-const model::FeatureStats& stats_of(const model::Checkpoint& m, int stage) {
-  auto it = m.feature_stats.find(stage);
-  if (it == m.feature_stats.end())
+// The stage's model and feature statistics, which generation cannot go without.
+const model::StageModel& stage_of(const DanceModel& m, int stage) {
+  const model::StageModel* s = stage == 1 ? m.stage1 : m.stage2;
+  if (!s) throw std::runtime_error("model: no stage " + std::to_string(stage));
+  if (!(stage == 1 ? m.features1 : m.features2))
     throw std::runtime_error("model: no feature statistics for stage " + std::to_string(stage));
-  return it->second;
+  return *s;
+}
+
+void check_fps(const DanceOptions& opt) {
+  if (!(opt.fps > 0 && opt.fps <= 240)) throw std::runtime_error("fps must be in (0, 240]");
 }
 
 // Unit quaternions, and each joint's rotation on the same hemisphere as at the previous
@@ -68,23 +74,16 @@ void normalise_key_poses(float* keys, int L) {
 // Stage-1 sampling: a model trained on squared error predicts the mean of what may follow,
 // and fed its own means it settles into a narrow, repetitive dance. Each generated key
 // pose's rotations are therefore drawn around the prediction, with a spread of
-// `variation` times the dataset's per-channel spread (the checkpoint's "key_pose_std"),
+// `variation` times the dataset's per-channel spread (DanceModel::key_pose_std),
 // then renormalised, before the pose is kept and fed back. Positions stay as predicted
 // (the pelvis must not jitter; the others are auxiliary). Seeded: same seed, same dance.
-model::Sampler key_pose_sampler(const model::Checkpoint& ckpt, const DanceOptions& opt) {
-  if (!(opt.variation > 0)) return {};
-  const auto it = ckpt.metadata.find("key_pose_std");
-  if (it == ckpt.metadata.end()) return {};  // a model from before the statistic was stored
-  std::vector<float> sd;
-  try {
-    sd = nlohmann::json::parse(it->second).get<std::vector<float>>();
-  } catch (const std::exception&) {
-    throw std::runtime_error("model: 'key_pose_std' in the metadata is not a list of numbers");
-  }
+model::Sampler key_pose_sampler(const DanceModel& m, const DanceOptions& opt) {
+  if (!(opt.variation > 0) || m.key_pose_std.empty()) return {};  // empty: a model from before the statistic
+  const std::vector<float>& sd = m.key_pose_std;
   if (sd.size() != size_t(kPoseDim) || !std::all_of(sd.begin(), sd.end(), [](float v) { return std::isfinite(v) && v >= 0; }))
     throw std::runtime_error("model: 'key_pose_std' must hold " + std::to_string(kPoseDim) + " finite spreads");
   auto rng = std::make_shared<core::Rng>(opt.seed ^ 0x5eed5a3d1e5ull);
-  return [rng, sd = std::move(sd), v = opt.variation](int, float* out) {
+  return [rng, sd, v = opt.variation](int, float* out) {
     for (int j = 0; j < kJoints; ++j) {
       float* q = out + j * kChannels + 3;
       float n = 0;
@@ -196,40 +195,78 @@ void carry_root_with_feet(Dance& d, float fps) {
 
 }  // namespace
 
-Dance generate_dance(const model::Checkpoint& ckpt, const audio::Matrix& beat_features,
-                     const audio::Matrix& interval_features, const std::vector<double>& beats,
-                     double duration_s, const DanceOptions& opt) {
+DanceModel dance_model(const model::Checkpoint& ckpt) {
+  DanceModel m{ckpt.stage1.get(), ckpt.stage2.get(), nullptr, nullptr, {}};
+  if (const auto it = ckpt.feature_stats.find(1); it != ckpt.feature_stats.end()) m.features1 = &it->second;
+  if (const auto it = ckpt.feature_stats.find(2); it != ckpt.feature_stats.end()) m.features2 = &it->second;
+  if (const auto it = ckpt.metadata.find("key_pose_std"); it != ckpt.metadata.end()) {
+    try {
+      m.key_pose_std = nlohmann::json::parse(it->second).get<std::vector<float>>();
+    } catch (const std::exception&) {
+      throw std::runtime_error("model: 'key_pose_std' in the metadata is not a list of numbers");
+    }
+  }
+  return m;
+}
+
+std::vector<float> generate_key_poses(const DanceModel& m, const audio::Matrix& beat_features, const DanceOptions& opt) {
+  const model::StageModel& s1 = stage_of(m, 1);
+  const int L = int(beat_features.rows());
+  const Eigen::VectorXf start = opt.start_pose ? *opt.start_pose : start_pose_for_seed(opt.seed);
+  if (start.size() != kPoseDim) throw std::runtime_error("start pose must have " + std::to_string(kPoseDim) + " numbers");
+  core::NoGradGuard no_grad;
+  const Tensor music = standardised(beat_features, *m.features1, "stage-1 feature");
+  const Tensor start1 = Tensor::from_vector(std::vector<float>(start.data(), start.data() + kPoseDim), {1, kJoints, kChannels});
+  const Tensor keys = model::generate(s1, music, start1, key_pose_sampler(m, opt)).output;  // [1, L, 24, 7]
+  std::vector<float> out(keys.data(), keys.data() + size_t(L) * kPoseDim);
+  normalise_key_poses(out.data(), L);
+  return out;
+}
+
+std::vector<float> generate_curves(const DanceModel& m, const audio::Matrix& interval_features, const float* key_poses) {
+  const model::StageModel& s2 = stage_of(m, 2);
+  const int M = int(interval_features.rows());
+  core::NoGradGuard no_grad;
+  const Tensor music = standardised(interval_features, *m.features2, "stage-2 feature");
+  const Tensor keys = Tensor::from_vector(std::vector<float>(key_poses, key_poses + size_t(M + 1) * kPoseDim),
+                                          {1, M + 1, kJoints, kChannels});
+  const Tensor curves = model::generate(s2, music, keys).output;  // [1, M, 24, 56]
+  return std::vector<float>(curves.data(), curves.data() + size_t(M) * kPoseDim * kCurveParams);
+}
+
+Dance dance_from_layout(const float* key_poses, const float* curves, const std::vector<double>& beats,
+                        double duration_s, const DanceOptions& opt) {
+  if (beats.size() < 2)
+    throw std::runtime_error("the song has " + std::to_string(beats.size()) + " beat(s): a dance needs at least 2");
+  check_fps(opt);
+  Dance d;
+  d.curves = curves_from_layout(key_poses, curves, beats, duration_s);
+  if (opt.knot_slopes) motion::knot_slopes(d.curves);
+  d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), opt.fps);
+  d.motion.beats = beats;
+  if (opt.root_from_feet) carry_root_with_feet(d, opt.fps);
+  return d;
+}
+
+Dance generate_dance(const DanceModel& m, const audio::Matrix& beat_features, const audio::Matrix& interval_features,
+                     const std::vector<double>& beats, double duration_s, const DanceOptions& opt) {
   const int L = int(beats.size());
   if (L < 2) throw std::runtime_error("the song has " + std::to_string(L) + " beat(s): a dance needs at least 2");
   if (beat_features.rows() != L || interval_features.rows() != L - 1)
     throw std::runtime_error("features for " + std::to_string(beat_features.rows()) + " beats and " +
                              std::to_string(interval_features.rows()) + " intervals do not match " +
                              std::to_string(L) + " beats");
-  if (!(opt.fps > 0 && opt.fps <= 240)) throw std::runtime_error("fps must be in (0, 240]");
-  const model::StageModel& s1 = ckpt.stage(1);
-  const model::StageModel& s2 = ckpt.stage(2);
+  check_fps(opt);  // and both stages, before any work
+  stage_of(m, 2);
+  const std::vector<float> keys = generate_key_poses(m, beat_features, opt);
+  const std::vector<float> curves = generate_curves(m, interval_features, keys.data());
+  return dance_from_layout(keys.data(), curves.data(), beats, duration_s, opt);
+}
 
-  Eigen::VectorXf start = opt.start_pose ? *opt.start_pose : start_pose_for_seed(opt.seed);
-  if (start.size() != kPoseDim) throw std::runtime_error("start pose must have " + std::to_string(kPoseDim) + " numbers");
-
-  // Stage 1: one key pose per beat.
-  core::NoGradGuard no_grad;
-  Tensor music1 = standardised(beat_features, stats_of(ckpt, 1), "stage-1 feature");
-  Tensor start1 = Tensor::from_vector(std::vector<float>(start.data(), start.data() + kPoseDim), {1, kJoints, kChannels});
-  Tensor keys = model::generate(s1, music1, start1, key_pose_sampler(ckpt, opt)).output.reshape({1, L, kJoints, kChannels});
-  normalise_key_poses(keys.data(), L);
-
-  // Stage 2: the curves of the L − 1 intervals, with the key poses at their ends.
-  Tensor music2 = standardised(interval_features, stats_of(ckpt, 2), "stage-2 feature");
-  Tensor curves = model::generate(s2, music2, keys).output;  // [1, L−1, 24, 56]
-
-  Dance d;
-  d.curves = curves_from_layout(keys.data(), curves.data(), beats, duration_s);
-  if (opt.knot_slopes) motion::knot_slopes(d.curves);
-  d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), opt.fps);
-  d.motion.beats = beats;
-  if (opt.root_from_feet) carry_root_with_feet(d, opt.fps);
-  return d;
+Dance generate_dance(const model::Checkpoint& ckpt, const audio::Matrix& beat_features,
+                     const audio::Matrix& interval_features, const std::vector<double>& beats, double duration_s,
+                     const DanceOptions& opt) {
+  return generate_dance(dance_model(ckpt), beat_features, interval_features, beats, duration_s, opt);
 }
 
 Dance generate_dance(const model::Checkpoint& ckpt, const audio::Analysis& song, const audio::BeatTrack& track,

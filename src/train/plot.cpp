@@ -24,6 +24,10 @@ const Series kSeries[] = {
     {"loss_rec", "reconstruction (train)", "#2ca02c", false},
     {"rec_error", "reconstruction (test)", "#000000", true},
     {"baseline_rec_error", "mean-pose baseline (test)", "#999999", true},
+    // Validation on free-running dances (generate/validation.hpp): variance / ground truth's.
+    {"free.kp_var_ratio", "key-pose var / gt (free)", "#9467bd", true},
+    {"free.pose_var_ratio", "pose var / gt (free)", "#ff7f0e", true},
+    {"e2e.pose_var_ratio", "pose var / gt (e2e)", "#8c564b", true},
 };
 
 std::string fmt(double v) {
@@ -35,8 +39,8 @@ std::string fmt(double v) {
 }  // namespace
 
 std::string loss_curve_svg(const std::vector<nlohmann::json>& metrics) {
-  // Points per stage and series; the y axis is log10 so that adversarial losses near 1 and
-  // reconstruction errors near 1e-3 are both readable.
+  // Points per stage and series; the y axis is log10 so that adversarial losses near 1,
+  // reconstruction errors near 1e-3 and variance ratios near 0.1–1 are all readable.
   std::map<int, std::map<std::string, std::vector<std::pair<double, double>>>> pts;
   for (const auto& m : metrics) {
     const bool test = m.value("split", "") == "test";
@@ -67,7 +71,7 @@ std::string loss_curve_svg(const std::vector<nlohmann::json>& metrics) {
     auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
     auto Y = [&](double y) { return oy + panel_h - (y - y0) / (y1 - y0) * panel_h; };
     svg += "<text x=\"" + std::to_string(left) + "\" y=\"" + std::to_string(oy - 10) + "\" font-weight=\"bold\">stage " +
-           std::to_string(stage) + " losses (log scale)</text>\n";
+           std::to_string(stage) + " losses and validation (log scale)</text>\n";
     svg += "<rect x=\"" + std::to_string(left) + "\" y=\"" + std::to_string(oy) + "\" width=\"" + std::to_string(pw) +
            "\" height=\"" + std::to_string(panel_h) + "\" fill=\"none\" stroke=\"#444\"/>\n";
     for (double d = y0; d <= y1 + 1e-9; d += 1) {

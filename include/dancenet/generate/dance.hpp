@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace dancenet::generate {
 
@@ -48,15 +49,60 @@ struct Dance {
 // turned by a small seed-dependent rotation (seed 0: the plain rest pose).
 Eigen::VectorXf start_pose_for_seed(uint64_t seed);
 
-// Generates a dance for a song's analysis and beats. Needs a checkpoint with both stages
-// and their feature statistics; throws std::runtime_error when it lacks them, or when the
-// song has fewer than 2 beats.
+// The two stage models and what generation needs besides them: a loaded checkpoint's
+// (dance_model) or the models being trained (`dancenet train`'s validation on free-running
+// dances, generate/validation.hpp). It borrows the models and statistics, which must
+// outlive it.
+struct DanceModel {
+  const model::StageModel* stage1 = nullptr;       // key poses; null: absent
+  const model::StageModel* stage2 = nullptr;       // curves; null: absent
+  const model::FeatureStats* features1 = nullptr;  // standardise stage 1's per-beat features
+  const model::FeatureStats* features2 = nullptr;  // and stage 2's per-interval features
+  // The dataset's per-channel key-pose spread (168 numbers), the unit of DanceOptions::
+  // variation; empty (a model from before it was stored): no sampling.
+  std::vector<float> key_pose_std;
+};
+
+// A checkpoint as a DanceModel: its stages, feature statistics and "key_pose_std" metadata.
+// Throws std::runtime_error when that metadata is not a list of numbers.
+DanceModel dance_model(const model::Checkpoint& checkpoint);
+
+// Stage 1: one key pose per beat, free-running from options.start_pose (else
+// start_pose_for_seed(options.seed)), drawn around the prediction when options.variation > 0.
+// `beat_features` are raw (not standardised), L × 52. Returns L × 168 pose vectors, row-major
+// (the cache's key-pose layout), quaternions unit and on one hemisphere from beat to beat.
+// Throws std::runtime_error when the model lacks stage 1 or its statistics, the features do
+// not match those, or the start pose is not 168 numbers.
+std::vector<float> generate_key_poses(const DanceModel& model, const audio::Matrix& beat_features,
+                                      const DanceOptions& options = {});
+
+// Stage 2: the curve numbers of the L − 1 intervals between `key_poses` (L × 168, e.g.
+// generate_key_poses' or a cache's ground truth), from raw per-interval features
+// (L−1) × (S·52). Returns (L−1) × 1344 numbers in the cache's curve layout. Throws
+// std::runtime_error when the model lacks stage 2 or its statistics, or the features do not
+// match those.
+std::vector<float> generate_curves(const DanceModel& model, const audio::Matrix& interval_features,
+                                   const float* key_poses);
+
+// Key poses and curve numbers at `beats` → the dance as generation makes it: curves_from_layout,
+// slopes through the knots (options.knot_slopes), evaluated at options.fps from 0 to
+// `duration_s`, root travel from the supporting foot (options.root_from_feet); tempo_bpm 0.
+// Throws std::runtime_error when fewer than 2 beats or options.fps is outside (0, 240].
+Dance dance_from_layout(const float* key_poses, const float* curves, const std::vector<double>& beats,
+                        double duration_s, const DanceOptions& options = {});
+
+// Generates a dance for a song's analysis and beats: generate_key_poses, generate_curves and
+// dance_from_layout. Needs a checkpoint with both stages and their feature statistics;
+// throws std::runtime_error when it lacks them, or when the song has fewer than 2 beats.
 Dance generate_dance(const model::Checkpoint& model, const audio::Analysis& song,
                      const audio::BeatTrack& beats, const DanceOptions& options = {});
 
 // The same from features computed already (e.g. a prepared cache's song): raw, not
 // standardised, per-beat features L×52 and per-interval features (L−1)×(S·52) at `beats`;
-// the dance runs from 0 to `duration_s`.
+// the dance runs from 0 to `duration_s`. The Checkpoint overload forwards to the DanceModel one.
+Dance generate_dance(const DanceModel& model, const audio::Matrix& beat_features,
+                     const audio::Matrix& interval_features, const std::vector<double>& beats,
+                     double duration_s, const DanceOptions& options = {});
 Dance generate_dance(const model::Checkpoint& model, const audio::Matrix& beat_features,
                      const audio::Matrix& interval_features, const std::vector<double>& beats,
                      double duration_s, const DanceOptions& options = {});

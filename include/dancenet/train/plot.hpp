@@ -1,6 +1,7 @@
 // The loss-curve picture written into RUNDIR at the end of training: one SVG panel per
 // stage with the generator, discriminator and reconstruction losses over steps, and the
-// test split's reconstruction error (with its mean-pose baseline) as points.
+// test split's reconstruction error (with its mean-pose baseline) and the free-running
+// dances' variance ratios (generate/validation.hpp) as points.
 #pragma once
 
 #include <nlohmann/json.hpp>
