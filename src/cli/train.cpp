@@ -10,6 +10,7 @@
 #include "dancenet/generate/validation.hpp"
 #include "dancenet/model/checkpoint.hpp"
 #include "dancenet/model/config.hpp"
+#include "dancenet/train/batch.hpp"
 #include "dancenet/train/loop.hpp"
 #include "dancenet/train/model_trainee.hpp"
 
@@ -63,6 +64,7 @@ int run_training(const TrainArgs& a) {
   std::map<int, train::Trainee*> trainees;
   for (int s : {1, 2}) {
     owned[s] = std::make_unique<train::ModelTrainee>(cfg, s, a.seed + s);
+    if (cfg.training.normalise) owned[s]->model().norm = train::stage_norm(cache, s);
     trainees[s] = owned[s].get();
   }
   train::TrainingRun run(a.out, cache, o, meta);
