@@ -105,8 +105,15 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
         throw std::runtime_error(source + ": 'train.adv_warmup_steps' must be a non-negative integer");
       c.training.adv_warmup_steps = w.get<long>();
     }
-    if (t.contains("adv_weight")) c.training.adv_weight = r.number(t, "adv_weight", "train.");
-    if (!(c.training.adv_weight >= 0)) throw std::runtime_error(source + ": train.adv_weight must be >= 0");
+    if (t.contains("adv_weight")) {
+      const auto& w = t["adv_weight"];
+      if (w.is_array() && w.size() == 2 && w[0].is_number() && w[1].is_number())
+        c.training.adv_weight = {w[0].get<double>(), w[1].get<double>()};
+      else
+        c.training.adv_weight.fill(r.number(t, "adv_weight", "train."));
+    }
+    for (double w : c.training.adv_weight)
+      if (!(w >= 0)) throw std::runtime_error(source + ": train.adv_weight must be >= 0 (one number or [stage 1, stage 2])");
     if (t.contains("grad_clip")) c.training.grad_clip = r.number(t, "grad_clip", "train.");
     if (!(c.training.grad_clip >= 0)) throw std::runtime_error(source + ": train.grad_clip must be >= 0");
     if (t.contains("normalise")) {

@@ -149,7 +149,7 @@ void TrainingRun::train_stage(int stage, Trainee& trainee, const ExtraValidation
     const float lr = static_cast<float>(opt_.schedule.lr_at(step));
     StepOptions so;
     so.grad_clip = opt_.grad_clip;
-    so.adv_weight = float(opt_.adv_weight);
+    so.adv_weight = float(opt_.adv_weight[stage - 1]);
     uint64_t mix = opt_.seed ^ (uint64_t(stage) << 56) ^ uint64_t(step);
     so.noise_seed = splitmix64(mix);  // a function of (seed, stage, step): resume sees the same draws
     if (step < opt_.adv_warmup_steps) so.adv_weight *= float(step) / float(opt_.adv_warmup_steps);

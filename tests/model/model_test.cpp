@@ -247,7 +247,7 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   j.erase("train");
   j["discriminator"].erase("kind");
   const ModelConfig plain = ModelConfig::from_json(j);
-  EXPECT_EQ(plain.training.adv_weight, 1.0);
+  EXPECT_EQ(plain.training.adv_weight, (std::array<double, 2>{1.0, 1.0}));
   EXPECT_EQ(plain.training.adv_warmup_steps, 0);
   EXPECT_FALSE(plain.training.normalise);
   EXPECT_EQ(plain.training.adv_loss, "bce");
@@ -267,7 +267,9 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   j = config("tiny").json;
   j["train"] = {{"adv_weight", 0.25}, {"adv_warmup_steps", 0}, {"grad_clip", 2.0}};
   const ModelConfig t = ModelConfig::from_json(j);
-  EXPECT_EQ(t.training.adv_weight, 0.25);
+  EXPECT_EQ(t.training.adv_weight, (std::array<double, 2>{0.25, 0.25}));
+  j["train"] = {{"adv_weight", {0.2, 1.0}}};
+  EXPECT_EQ(ModelConfig::from_json(j).training.adv_weight, (std::array<double, 2>{0.2, 1.0}));
   EXPECT_EQ(t.training.grad_clip, 2.0);
   for (auto [key, value] : {std::pair<const char*, double>{"adv_weight", -1}, {"adv_warmup_steps", -3},
                             {"grad_clip", -0.5}}) {

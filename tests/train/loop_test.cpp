@@ -75,7 +75,7 @@ TEST(Loop, AdversarialWeightRampsUpAndClippingIsPassedOn) {
   const data::Cache cache = data::Cache::open(testing::fake_cache(dir));
   FakeTrainee s1(1, 52, 168);
   LoopOptions o = quiet(12);
-  o.adv_weight = 0.5;
+  o.adv_weight = {0.5, 0.5};
   o.adv_warmup_steps = 8;
   o.grad_clip = 2.5;
   TrainingRun(dir + "/run", cache, o, {}).run({1}, {{1, &s1}}, false);

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,7 @@ struct ModelConfig {
   // poses, so that it learns to join imperfect, generated key poses; "diversity" weighs the
   // mode-seeking term that makes different noise codes give different dances (step.hpp).
   struct {
-    double adv_weight = 1.0;
+    std::array<double, 2> adv_weight{1.0, 1.0};  // per stage; JSON: one number or [stage 1, stage 2]
     long adv_warmup_steps = 0;
     double grad_clip = 0.0;
     bool normalise = false;

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -34,7 +35,7 @@ struct LoopOptions {
   int validate_every = 200;   // validation on the test split (and at the end)
   int checkpoint_every = 200; // a checkpoint (and at the end)
   core::StepLR schedule{2e-4, 0.1, {}};  // lr · gamma^(milestones passed), per stage step
-  double adv_weight = 1.0;    // the adversarial term's weight after the warm-up (config "train")
+  std::array<double, 2> adv_weight{1.0, 1.0};  // per stage: the adversarial term's weight after the warm-up (config "train")
   long adv_warmup_steps = 0;  // the weight ramps as adv_weight · step / warmup until then
   double grad_clip = 0.0;     // global gradient-norm limit per network, 0: none
   data::Progress::Mode progress = data::Progress::Mode::kAuto;
