@@ -209,6 +209,18 @@ DanceModel dance_model(const model::Checkpoint& ckpt) {
   return m;
 }
 
+namespace {
+
+// The noise codes of a stage for a dance (none without a noise code in the config, or at
+// seed 0, which keeps the zero code: the model's central dance).
+Tensor noise_codes(const model::StageModel& s, int steps, uint64_t seed) {
+  const auto& n = s.config().noise;
+  if (n.dim <= 0 || seed == 0) return {};
+  return model::phrase_noise(1, steps, n.dim, n.phrase_steps, seed * 2 + uint64_t(s.stage()));
+}
+
+}  // namespace
+
 std::vector<float> generate_key_poses(const DanceModel& m, const audio::Matrix& beat_features, const DanceOptions& opt) {
   const model::StageModel& s1 = stage_of(m, 1);
   const int L = int(beat_features.rows());
@@ -217,20 +229,22 @@ std::vector<float> generate_key_poses(const DanceModel& m, const audio::Matrix& 
   core::NoGradGuard no_grad;
   const Tensor music = standardised(beat_features, *m.features1, "stage-1 feature");
   const Tensor start1 = Tensor::from_vector(std::vector<float>(start.data(), start.data() + kPoseDim), {1, kJoints, kChannels});
-  const Tensor keys = model::generate(s1, music, start1, key_pose_sampler(m, opt)).output;  // [1, L, 24, 7]
+  const Tensor keys =
+      model::generate(s1, music, start1, key_pose_sampler(m, opt), noise_codes(s1, L, opt.seed)).output;  // [1, L, 24, 7]
   std::vector<float> out(keys.data(), keys.data() + size_t(L) * kPoseDim);
   normalise_key_poses(out.data(), L);
   return out;
 }
 
-std::vector<float> generate_curves(const DanceModel& m, const audio::Matrix& interval_features, const float* key_poses) {
+std::vector<float> generate_curves(const DanceModel& m, const audio::Matrix& interval_features, const float* key_poses,
+                                   uint64_t seed) {
   const model::StageModel& s2 = stage_of(m, 2);
   const int M = int(interval_features.rows());
   core::NoGradGuard no_grad;
   const Tensor music = standardised(interval_features, *m.features2, "stage-2 feature");
   const Tensor keys = Tensor::from_vector(std::vector<float>(key_poses, key_poses + size_t(M + 1) * kPoseDim),
                                           {1, M + 1, kJoints, kChannels});
-  const Tensor curves = model::generate(s2, music, keys).output;  // [1, M, 24, 56]
+  const Tensor curves = model::generate(s2, music, keys, {}, noise_codes(s2, M, seed)).output;  // [1, M, 24, 56]
   return std::vector<float>(curves.data(), curves.data() + size_t(M) * kPoseDim * kCurveParams);
 }
 
@@ -259,7 +273,7 @@ Dance generate_dance(const DanceModel& m, const audio::Matrix& beat_features, co
   check_fps(opt);  // and both stages, before any work
   stage_of(m, 2);
   const std::vector<float> keys = generate_key_poses(m, beat_features, opt);
-  const std::vector<float> curves = generate_curves(m, interval_features, keys.data());
+  const std::vector<float> curves = generate_curves(m, interval_features, keys.data(), opt.seed);
   return dance_from_layout(keys.data(), curves.data(), beats, duration_s, opt);
 }
 

@@ -3,6 +3,7 @@
 
 #include "dancenet/core/json_file.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace dancenet::model {
@@ -105,15 +106,24 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
         throw std::runtime_error(source + ": 'train.adv_warmup_steps' must be a non-negative integer");
       c.training.adv_warmup_steps = w.get<long>();
     }
-    if (t.contains("adv_weight")) {
-      const auto& w = t["adv_weight"];
+    // One number for both stages or [stage 1, stage 2], each in [0, hi].
+    const auto per_stage = [&](const char* key, std::array<double, 2>& v, int hi) {
+      if (!t.contains(key)) return;
+      const auto& w = t[key];
       if (w.is_array() && w.size() == 2 && w[0].is_number() && w[1].is_number())
-        c.training.adv_weight = {w[0].get<double>(), w[1].get<double>()};
+        v = {w[0].get<double>(), w[1].get<double>()};
+      else if (w.is_number())
+        v.fill(w.get<double>());
       else
-        c.training.adv_weight.fill(r.number(t, "adv_weight", "train."));
-    }
-    for (double w : c.training.adv_weight)
-      if (!(w >= 0)) throw std::runtime_error(source + ": train.adv_weight must be >= 0 (one number or [stage 1, stage 2])");
+        v.fill(NAN);
+      for (double x : v)
+        if (!(x >= 0 && x <= hi))
+          throw std::runtime_error(source + ": 'train." + key + "' must be in [0, " + std::to_string(hi) +
+                                   "], one number or [stage 1, stage 2]");
+    };
+    per_stage("adv_weight", c.training.adv_weight, 1000);
+    per_stage("scheduled_sampling", c.training.scheduled_sampling, 1);
+    per_stage("instance_noise", c.training.instance_noise, 10);
     if (t.contains("grad_clip")) c.training.grad_clip = r.number(t, "grad_clip", "train.");
     if (!(c.training.grad_clip >= 0)) throw std::runtime_error(source + ": train.grad_clip must be >= 0");
     if (t.contains("normalise")) {
@@ -132,9 +142,7 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
       if (!(v >= 0 && v <= hi))
         throw std::runtime_error(source + ": 'train." + key + "' must be in [0, " + std::to_string(hi) + "]");
     };
-    bounded("instance_noise", c.training.instance_noise, 10);
     bounded("d_lr_scale", c.training.d_lr_scale, 100);
-    bounded("scheduled_sampling", c.training.scheduled_sampling, 1);
     bounded("key_noise", c.training.key_noise, 10);
     bounded("diversity", c.training.diversity, 100);
   }

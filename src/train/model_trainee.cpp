@@ -116,11 +116,12 @@ Batch to_model_batch(const WindowBatch& raw, const model::StageModel& model, con
     m.noise = training ? model::phrase_noise(b.batch, b.length, cfg.noise.dim, cfg.noise.phrase_steps,
                                              training->noise_seed ^ 0x6e6f697365ull)
                        : Tensor();
-  if (training && tc.scheduled_sampling > 0) {
+  const double share = tc.scheduled_sampling[b.stage - 1];
+  if (training && share > 0) {
     core::NoGradGuard no_grad;
     const Tensor teacher = Tensor::from_vector(dec_in, {B, T, kJoints, dims.dec_in});
     const Tensor pred = model.forward(m.music, teacher, m.lengths, m.noise).fake;
-    feed_back_predictions(dec_in, pred.data(), b, dims.dec_in, tc.scheduled_sampling, rng);
+    feed_back_predictions(dec_in, pred.data(), b, dims.dec_in, share, rng);
   }
   m.dec_in = Tensor::from_vector(std::move(dec_in), {B, T, kJoints, dims.dec_in});
   return m;

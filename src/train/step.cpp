@@ -61,7 +61,7 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
   ctx.lengths = batch.lengths;
   ctx.norm = &model.norm;
   ctx.loss = model::adv_loss_from_name(cfg.training.adv_loss);
-  ctx.instance_noise = float(cfg.training.instance_noise);
+  ctx.instance_noise = float(cfg.training.instance_noise[model.stage() - 1]);
   ctx.noise_seed = options.noise_seed;
   if (model.stage() == 2) {  // the key poses at both ends: the last 14 decoder inputs per joint
     const int64_t keys = 2 * cfg.stage1.out;

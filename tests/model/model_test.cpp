@@ -251,7 +251,7 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   EXPECT_EQ(plain.training.adv_warmup_steps, 0);
   EXPECT_FALSE(plain.training.normalise);
   EXPECT_EQ(plain.training.adv_loss, "bce");
-  EXPECT_EQ(plain.training.scheduled_sampling, 0.0);
+  EXPECT_EQ(plain.training.scheduled_sampling, (std::array<double, 2>{0.0, 0.0}));
   EXPECT_EQ(plain.disc_kind, ModelConfig::DiscKind::kPaper);
   j["discriminator"]["kind"] = "motion";
   EXPECT_EQ(ModelConfig::from_json(j).disc_kind, ModelConfig::DiscKind::kMotion);
@@ -270,6 +270,10 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   EXPECT_EQ(t.training.adv_weight, (std::array<double, 2>{0.25, 0.25}));
   j["train"] = {{"adv_weight", {0.2, 1.0}}};
   EXPECT_EQ(ModelConfig::from_json(j).training.adv_weight, (std::array<double, 2>{0.2, 1.0}));
+  j["train"] = {{"scheduled_sampling", {0.0, 0.25}}};
+  EXPECT_EQ(ModelConfig::from_json(j).training.scheduled_sampling, (std::array<double, 2>{0.0, 0.25}));
+  j["train"] = {{"scheduled_sampling", {0.0, 2.0}}};
+  EXPECT_THROW(ModelConfig::from_json(j), std::runtime_error);
   EXPECT_EQ(t.training.grad_clip, 2.0);
   for (auto [key, value] : {std::pair<const char*, double>{"adv_weight", -1}, {"adv_warmup_steps", -3},
                             {"grad_clip", -0.5}}) {

@@ -24,7 +24,9 @@ namespace dancenet::generate {
 
 struct DanceOptions {
   float fps = 30.0f;                       // output frame rate (30 or 60)
-  uint64_t seed = 0;                       // varies the start pose and the sampling
+  // Varies the start pose, the sampling and, for a model with a noise code (config "noise"),
+  // the code of every phrase: seed 0 is the plain rest pose and the zero code.
+  uint64_t seed = 0;
   // Spread of the key-pose sampling, in units of the dataset's key-pose spread (0: the
   // model's mean prediction at every beat). See key_pose_sampler in dance.cpp; README has
   // the measured trade-off (more varied, less smooth), hence off by default.
@@ -81,8 +83,9 @@ std::vector<float> generate_key_poses(const DanceModel& model, const audio::Matr
 // (L−1) × (S·52). Returns (L−1) × 1344 numbers in the cache's curve layout. Throws
 // std::runtime_error when the model lacks stage 2 or its statistics, or the features do not
 // match those.
+// `seed` draws the noise codes of a model that has them (DanceOptions::seed).
 std::vector<float> generate_curves(const DanceModel& model, const audio::Matrix& interval_features,
-                                   const float* key_poses);
+                                   const float* key_poses, uint64_t seed = 0);
 
 // Key poses and curve numbers at `beats` → the dance as generation makes it: curves_from_layout,
 // slopes through the knots (options.knot_slopes), evaluated at options.fps from 0 to

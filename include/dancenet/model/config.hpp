@@ -51,8 +51,9 @@ struct ModelConfig {
   // defaults reproduce): the adversarial term's weight ramps linearly from 0 to adv_weight
   // over the first adv_warmup_steps of each stage, so the generator learns the poses before
   // the discriminator can dominate it; gradients are clipped to grad_clip (L2, 0: off).
-  // Further "train" keys, all off by default (docs/train.md, "Stabilisers", has the measured
-  // effect of each): "normalise" standardises outputs and key poses per channel
+  // Further "train" keys, all off by default (docs/train.md, "The recipe", has the measured
+  // effect of each; adv_weight, instance_noise and scheduled_sampling take one number or
+  // [stage 1, stage 2]): "normalise" standardises outputs and key poses per channel
   // (normalisation.hpp); "adv_loss" is "bce" (the paper's), "lsgan" or "hinge";
   // "instance_noise" is the σ of Gaussian noise on everything the discriminator judges (in
   // standardised units); "d_lr_scale" multiplies the discriminator's learning rate;
@@ -66,7 +67,8 @@ struct ModelConfig {
     double grad_clip = 0.0;
     bool normalise = false;
     std::string adv_loss = "bce";
-    double instance_noise = 0.0, d_lr_scale = 1.0, scheduled_sampling = 0.0, key_noise = 0.0, diversity = 0.0;
+    std::array<double, 2> scheduled_sampling{0.0, 0.0}, instance_noise{0.0, 0.0};  // per stage, like adv_weight
+    double d_lr_scale = 1.0, key_noise = 0.0, diversity = 0.0;
   } training;
   nlohmann::json json;  // the document it was parsed from (stored in checkpoints)
 
