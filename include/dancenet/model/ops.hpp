@@ -19,6 +19,29 @@ namespace dancenet::model::ops {
 
 using core::Tensor;
 
+// Every differentiable op of the model, in one place (as core's DANCENET_CORE_OPS): one line
+// per graph node with the C++ function that records it and the file holding its forward and
+// backward kernels. tests/model/ops_test.cpp checks every entry against finite differences
+// and fails when an entry has no case, so an op added here without a gradient test fails
+// the suite.
+// X(c_name, "graph name", kernel file)
+#define DANCENET_MODEL_OPS(X)                               \
+  X(joint_linear, "joint_linear", joint_linear.cpp)         \
+  X(linear, "linear", joint_linear.cpp)                     \
+  X(linear, "linear_act", joint_linear.cpp)                 \
+  X(layer_norm, "layer_norm", layer_norm.cpp)               \
+  X(lla, "lla", lla.cpp)                                    \
+  X(fkik_block, "fkik_block", fkik.cpp)                     \
+  X(mha, "mha", mha.cpp)                                    \
+  X(to_joint_major, "to_joint_major", ops.cpp)              \
+  X(from_joint_major, "from_joint_major", ops.cpp)          \
+  X(time_mean, "time_mean", ops.cpp)                        \
+  X(concat_columns, "concat_columns", ops.cpp)              \
+  X(concat_rows, "concat_rows", ops.cpp)                    \
+  X(bce_with_logits, "bce_with_logits", ops.cpp)            \
+  X(mse, "mse", ops.cpp)                                    \
+  X(add_scaled, "add_scaled", ops.cpp)
+
 // x [J, N, in] · W[j]ᵀ + b[j] with W [J, out, in], b [J, out] → [J, N, out]. With x of
 // shape [N, in], every joint reads the same input (the memory projection).
 Tensor joint_linear(const Tensor& x, const Tensor& w, const Tensor& b);
