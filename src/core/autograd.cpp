@@ -76,7 +76,7 @@ void Tensor::backward() {
   TensorImpl* root = impl();
   if (!root) throw std::logic_error("backward: undefined tensor");
   if (root->numel != 1)
-    throw std::invalid_argument("backward: needs a single-value (scalar) tensor, got shape " + shape_str(root->shape));
+    throw ShapeError("backward: needs a single-value (scalar) tensor, got shape " + shape_str(root->shape));
   if (!requires_grad())
     throw std::logic_error(
         "backward: tensor does not require grad (no input required grad, or "

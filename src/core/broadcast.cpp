@@ -8,7 +8,7 @@ namespace dancenet::core {
 Broadcast broadcast_shapes(const Shape& a, const Shape& b, const char* what) {
   Broadcast bc;
   auto fail = [&] {
-    throw std::invalid_argument(std::string(what) + ": shapes " + shape_str(a) + " and " + shape_str(b) +
+    throw ShapeError(std::string(what) + ": shapes " + shape_str(a) + " and " + shape_str(b) +
                                 " do not broadcast");
   };
   if (a.size() > kMaxDims || b.size() > kMaxDims) fail();

@@ -23,7 +23,7 @@ GradCheckResult gradcheck(const std::function<Tensor(const std::vector<Tensor>&)
 
   Tensor y = f(inputs);
   if (y.numel() != 1)
-    throw std::invalid_argument("gradcheck: f must return one value, got shape " + shape_str(y.shape()));
+    throw ShapeError("gradcheck: f must return one value, got shape " + shape_str(y.shape()));
   y.backward();
 
   GradCheckResult r;

@@ -36,7 +36,7 @@ constexpr int64_t kGemmCost = 4;  // multiply-adds per "element" of parallel_for
 Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   if (x.ndim() < 1 || weight.ndim() != 2 || x.dim(-1) != weight.dim(1) ||
       (bias.defined() && bias.shape() != Shape{weight.dim(0)}))
-    throw std::invalid_argument("linear: input " + shape_str(x.shape()) + ", weight " + shape_str(weight.shape()) +
+    throw ShapeError("linear: input " + shape_str(x.shape()) + ", weight " + shape_str(weight.shape()) +
                                 ", bias " + (bias.defined() ? shape_str(bias.shape()) : "none") +
                                 " (need [..., in], [out, in], [out])");
   const int64_t in = weight.dim(1), out_dim = weight.dim(0);
@@ -59,7 +59,7 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
 Tensor joint_linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   if (x.ndim() != 3 || weight.ndim() != 3 || x.dim(0) != weight.dim(0) || x.dim(2) != weight.dim(2) ||
       (bias.defined() && bias.shape() != Shape{weight.dim(0), weight.dim(1)}))
-    throw std::invalid_argument(
+    throw ShapeError(
         "joint_linear: input " + shape_str(x.shape()) + ", weight " + shape_str(weight.shape()) + ", bias " +
         (bias.defined() ? shape_str(bias.shape()) : "none") + " (need [J, N, in], [J, out, in], [J, out])");
   const int64_t joints = x.dim(0), n = x.dim(1), in = x.dim(2), out_dim = weight.dim(1);

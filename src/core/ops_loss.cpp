@@ -12,9 +12,9 @@ namespace {
 
 void same_shape(const Tensor& a, const Tensor& b, const char* what) {
   if (a.shape() != b.shape())
-    throw std::invalid_argument(std::string(what) + ": shapes " + shape_str(a.shape()) + " and " +
+    throw ShapeError(std::string(what) + ": shapes " + shape_str(a.shape()) + " and " +
                                 shape_str(b.shape()) + " differ");
-  if (a.numel() == 0) throw std::invalid_argument(std::string(what) + ": empty input");
+  if (a.numel() == 0) throw ShapeError(std::string(what) + ": empty input");
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace dancenet::core {
 namespace {
 
 [[noreturn]] void shape_error(const char* op, const Tensor& a, const Tensor& b, bool tb) {
-  throw std::invalid_argument(std::string(op) + ": cannot multiply " + shape_str(a.shape()) + " by " +
+  throw ShapeError(std::string(op) + ": cannot multiply " + shape_str(a.shape()) + " by " +
                               shape_str(b.shape()) + (tb ? " (transposed)" : ""));
 }
 

@@ -32,13 +32,13 @@ struct MaskRows {
 MaskRows mask_rows(const Tensor& x, const Tensor& mask, const char* what) {
   MaskRows m;
   if (!mask.defined()) return m;
-  if (x.ndim() == 0) throw std::invalid_argument(std::string(what) + ": needs at least 1 dim");
+  if (x.ndim() == 0) throw ShapeError(std::string(what) + ": needs at least 1 dim");
   m.bc = broadcast_shapes(x.shape(), mask.shape(), what);
   if (m.bc.out != x.shape() || mask.ndim() == 0 || mask.dim(-1) != x.dim(-1))
-    throw std::invalid_argument(std::string(what) + ": mask of shape " + shape_str(mask.shape()) +
+    throw ShapeError(std::string(what) + ": mask of shape " + shape_str(mask.shape()) +
                                 " does not broadcast to input " + shape_str(x.shape()) + " with the same last dim");
   if (mask.requires_grad())
-    throw std::invalid_argument(std::string(what) + ": the mask is a constant; it must not require grad");
+    throw ShapeError(std::string(what) + ": the mask is a constant; it must not require grad");
   m.data = mask.data();
   return m;
 }
@@ -47,7 +47,7 @@ MaskRows mask_rows(const Tensor& x, const Tensor& mask, const char* what) {
 // zeros (softmax) or -inf (log-softmax) rather than NaN.
 Tensor softmax_impl(const Tensor& x, const Tensor& mask, bool log_out) {
   const char* name = log_out ? "log_softmax" : "softmax";
-  if (x.ndim() == 0) throw std::invalid_argument(std::string(name) + ": needs at least 1 dim");
+  if (x.ndim() == 0) throw ShapeError(std::string(name) + ": needs at least 1 dim");
   const MaskRows mr = mask_rows(x, mask, name);
   const int64_t d = x.dim(-1);
   const int64_t rows = d ? x.numel() / d : 0;
@@ -100,7 +100,7 @@ Tensor log_softmax(const Tensor& x, const Tensor& mask) { return softmax_impl(x,
 
 // x [..., D], gamma/beta [D] or [J, D] (J = x.dim(0), per-first-axis parameters) → [..., D]
 Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, float eps) {
-  if (x.ndim() == 0) throw std::invalid_argument("layer_norm: needs at least 1 dim");
+  if (x.ndim() == 0) throw ShapeError("layer_norm: needs at least 1 dim");
   const int64_t d = x.dim(-1);
   const int64_t rows = d ? x.numel() / d : 0;
   const bool per_group = gamma.ndim() == 2;
@@ -108,7 +108,7 @@ Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, floa
   const bool ok = gamma.shape() == beta.shape() && gamma.dim(-1) == d && gamma.ndim() <= 2 &&
                   (!per_group || (x.ndim() >= 2 && x.dim(0) == groups));
   if (!ok)
-    throw std::invalid_argument("layer_norm: gamma " + shape_str(gamma.shape()) + " / beta " + shape_str(beta.shape()) +
+    throw ShapeError("layer_norm: gamma " + shape_str(gamma.shape()) + " / beta " + shape_str(beta.shape()) +
                                 " do not fit input " + shape_str(x.shape()) + " (need [D] or [x.dim(0), D])");
   const int64_t rows_per_group = rows / groups;
   Tensor out = Tensor::empty(x.shape());

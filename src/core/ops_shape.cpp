@@ -64,13 +64,13 @@ Tensor transpose(const Tensor& x, int axis0, int axis1) {
 
 // [.., n_k, ..] for each part → [.., Σ n_k, ..]; all other dims equal.
 Tensor concat(const std::vector<Tensor>& parts, int axis_in) {
-  if (parts.empty()) throw std::invalid_argument("concat: no tensors");
+  if (parts.empty()) throw ShapeError("concat: no tensors");
   const Shape& first = parts[0].shape();
   const int axis = normalize_axis(axis_in, first, "concat");
   auto mismatch = [&] {
     std::string msg = "concat: along axis " + std::to_string(axis_in) + " the other dims must match, got";
     for (const Tensor& p : parts) msg += " " + shape_str(p.shape());
-    throw std::invalid_argument(msg);
+    throw ShapeError(msg);
   };
   Shape shape = first;
   shape[axis] = 0;
@@ -116,7 +116,7 @@ Tensor narrow(const Tensor& x, int axis_in, int64_t start, int64_t length) {
   const int axis = normalize_axis(axis_in, x.shape(), "narrow");
   const AxisSplit s = split_at(x.shape(), axis);
   if (start < 0 || length < 0 || start + length > s.n)
-    throw std::invalid_argument("narrow: [" + std::to_string(start) + ", " + std::to_string(start + length) +
+    throw ShapeError("narrow: [" + std::to_string(start) + ", " + std::to_string(start + length) +
                                 ") out of range for axis " + std::to_string(axis_in) + " of shape " +
                                 shape_str(x.shape()));
   Shape shape = x.shape();
@@ -141,7 +141,7 @@ std::vector<Tensor> split(const Tensor& x, const std::vector<int64_t>& sizes, in
   int64_t total = 0;
   for (int64_t n : sizes) total += n;
   if (total != x.shape()[a])
-    throw std::invalid_argument("split: sizes add up to " + std::to_string(total) + ", axis " + std::to_string(axis) +
+    throw ShapeError("split: sizes add up to " + std::to_string(total) + ", axis " + std::to_string(axis) +
                                 " of shape " + shape_str(x.shape()) + " has " + std::to_string(x.shape()[a]));
   std::vector<Tensor> out;
   int64_t at = 0;
@@ -158,7 +158,7 @@ Tensor index_select(const Tensor& x, int axis_in, const std::vector<int64_t>& in
   const AxisSplit s = split_at(x.shape(), axis);
   for (int64_t i : indices)
     if (i < 0 || i >= s.n)
-      throw std::invalid_argument("index_select: index " + std::to_string(i) + " out of range for axis " +
+      throw ShapeError("index_select: index " + std::to_string(i) + " out of range for axis " +
                                   std::to_string(axis_in) + " of shape " + shape_str(x.shape()));
   Shape shape = x.shape();
   const int64_t m = static_cast<int64_t>(indices.size());

@@ -22,10 +22,10 @@ std::string shape_str(const Shape& shape) {
 
 int64_t shape_numel(const Shape& shape) {
   if (shape.size() > kMaxDims)
-    throw std::invalid_argument("tensor: shape " + shape_str(shape) + " has more than 4 dims");
+    throw ShapeError("tensor: shape " + shape_str(shape) + " has more than 4 dims");
   int64_t n = 1;
   for (int64_t d : shape) {
-    if (d < 0) throw std::invalid_argument("tensor: negative dim in shape " + shape_str(shape));
+    if (d < 0) throw ShapeError("tensor: negative dim in shape " + shape_str(shape));
     n *= d;
   }
   return n;
@@ -35,7 +35,7 @@ int normalize_axis(int axis, const Shape& shape, const char* what) {
   const int nd = static_cast<int>(shape.size());
   const int a = axis < 0 ? axis + nd : axis;
   if (a < 0 || a >= nd)
-    throw std::invalid_argument(std::string(what) + ": axis " + std::to_string(axis) + " out of range for shape " +
+    throw ShapeError(std::string(what) + ": axis " + std::to_string(axis) + " out of range for shape " +
                                 shape_str(shape));
   return a;
 }
@@ -93,7 +93,7 @@ Tensor Tensor::scalar(float value) { return full({}, value); }
 Tensor Tensor::from_vector(std::vector<float> values, const Shape& shape) {
   const int64_t n = shape_numel(shape);
   if (static_cast<int64_t>(values.size()) != n)
-    throw std::invalid_argument("Tensor::from_vector: " + std::to_string(values.size()) + " values for shape " +
+    throw ShapeError("Tensor::from_vector: " + std::to_string(values.size()) + " values for shape " +
                                 shape_str(shape));
   Tensor t = empty(shape);
   std::memcpy(t.data(), values.data(), sizeof(float) * n);
@@ -109,7 +109,7 @@ const float* Tensor::data() const { return need(impl_, "data()").data; }
 
 float Tensor::item() const {
   if (numel() != 1)
-    throw std::invalid_argument("Tensor::item: tensor of shape " + shape_str(shape()) + " is not a single value");
+    throw ShapeError("Tensor::item: tensor of shape " + shape_str(shape()) + " is not a single value");
   return impl_->data[0];
 }
 
@@ -158,20 +158,20 @@ Tensor Tensor::reshape(const Shape& shape_in) const {
   int64_t known = 1;
   for (size_t i = 0; i < shape.size(); ++i) {
     if (shape[i] == -1) {
-      if (infer >= 0) throw std::invalid_argument("reshape: more than one -1 in " + shape_str(shape_in));
+      if (infer >= 0) throw ShapeError("reshape: more than one -1 in " + shape_str(shape_in));
       infer = static_cast<int>(i);
     } else {
-      if (shape[i] < 0) throw std::invalid_argument("reshape: bad shape " + shape_str(shape_in));
+      if (shape[i] < 0) throw ShapeError("reshape: bad shape " + shape_str(shape_in));
       known *= shape[i];
     }
   }
   if (infer >= 0) {
     if (known == 0 || t.numel % known != 0)
-      throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " to " + shape_str(shape_in));
+      throw ShapeError("reshape: cannot reshape " + shape_str(t.shape) + " to " + shape_str(shape_in));
     shape[infer] = t.numel / known;
   }
   if (shape_numel(shape) != t.numel)
-    throw std::invalid_argument("reshape: cannot reshape " + shape_str(t.shape) + " (" + std::to_string(t.numel) +
+    throw ShapeError("reshape: cannot reshape " + shape_str(t.shape) + " (" + std::to_string(t.numel) +
                                 " values) to " + shape_str(shape_in));
   Tensor out(make_view_impl(t, t.data, shape));
   if (!needs_grad({this})) return out;
@@ -185,10 +185,10 @@ Tensor Tensor::reshape(const Shape& shape_in) const {
 
 Tensor Tensor::slice(int64_t begin, int64_t end) const {
   const TensorImpl& t = need(impl_, "slice()");
-  if (t.shape.empty()) throw std::invalid_argument("slice: cannot slice a scalar");
+  if (t.shape.empty()) throw ShapeError("slice: cannot slice a scalar");
   const int64_t rows = t.shape[0];
   if (begin < 0 || end < begin || end > rows)
-    throw std::invalid_argument("slice: rows [" + std::to_string(begin) + ", " + std::to_string(end) +
+    throw ShapeError("slice: rows [" + std::to_string(begin) + ", " + std::to_string(end) +
                                 ") out of range for shape " + shape_str(t.shape));
   const int64_t row = rows ? t.numel / rows : 0;
   Shape shape = t.shape;

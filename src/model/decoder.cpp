@@ -58,7 +58,7 @@ MoTransDecoder::MoTransDecoder(const ModelConfig& cfg, int din, int dout, const 
 }
 
 Tensor MoTransDecoder::project_memory(const Tensor& enc) const {
-  if (enc.ndim() != 3) throw std::runtime_error("decoder: encoder output " + core::shape_str(enc.shape()) + " is not [B, L, d]");
+  if (enc.ndim() != 3) throw core::ShapeError("decoder: encoder output " + core::shape_str(enc.shape()) + " is not [B, L, d]");
   return mem_proj(enc.reshape({enc.dim(0) * enc.dim(1), enc.dim(2)}));
 }
 
@@ -71,7 +71,7 @@ Tensor MoTransDecoder::kcn(const Kcn& net, const Tensor& x) const {
 
 Tensor MoTransDecoder::forward(const Tensor& dec_in_t, const Tensor& mem, const std::vector<int>& lengths) const {
   if (dec_in_t.ndim() != 4 || dec_in_t.dim(2) != joints || dec_in_t.dim(3) != dec_in)
-    throw std::runtime_error("decoder: input " + core::shape_str(dec_in_t.shape()) + " is not [B, L, " +
+    throw core::ShapeError("decoder: input " + core::shape_str(dec_in_t.shape()) + " is not [B, L, " +
                              std::to_string(joints) + ", " + std::to_string(dec_in) + "]");
   const int B = int(dec_in_t.dim(0));
   Tensor x = kcn(embed, ops::to_joint_major(dec_in_t));

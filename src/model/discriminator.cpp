@@ -67,7 +67,7 @@ Tensor Discriminator::motion_features(const Tensor& pose, const JudgeContext& ct
   const Tensor z = core::mul(pose, constant(out.varying_mask(), {J, C}));
   if (stage_ == 2) {
     if (!ctx.keys.defined() || ctx.keys.shape() != core::Shape{B, L, J, 14})
-      throw std::runtime_error("motion discriminator: stage 2 needs the key poses [B, L, J, 14] at both interval ends");
+      throw core::ShapeError("motion discriminator: stage 2 needs the key poses [B, L, J, 14] at both interval ends");
     return core::concat({z.reshape({B, L, J * C}), ctx.keys.reshape({B, L, J * 14})}, 2);
   }
   // Stage 1: rotations as unit quaternions, re-standardised, and the root position.
@@ -91,7 +91,7 @@ Tensor Discriminator::motion_features(const Tensor& pose, const JudgeContext& ct
 
 Tensor Discriminator::motion_logits(const Tensor& pose, const Tensor& enc, const JudgeContext& ctx) const {
   if (pose.ndim() != 4 || enc.ndim() != 3 || enc.dim(0) != pose.dim(0) || enc.dim(1) != pose.dim(1))
-    throw std::runtime_error("motion discriminator: pose " + core::shape_str(pose.shape()) + " and music " +
+    throw core::ShapeError("motion discriminator: pose " + core::shape_str(pose.shape()) + " and music " +
                              core::shape_str(enc.shape()) + " are not [B, L, J, k] and [B, L, d]");
   const int64_t B = pose.dim(0), L = pose.dim(1);
   Tensor f = motion_features(pose, ctx);
@@ -114,7 +114,7 @@ Tensor Discriminator::music_code(const Tensor& enc, const std::vector<int>& leng
 }
 
 Tensor Discriminator::judge(const Tensor& pose, const Tensor& mcode, const std::vector<int>& lengths) const {
-  if (pose.ndim() != 4) throw std::runtime_error("discriminator: pose " + core::shape_str(pose.shape()) + " is not [B, L, J, k]");
+  if (pose.ndim() != 4) throw core::ShapeError("discriminator: pose " + core::shape_str(pose.shape()) + " is not [B, L, J, k]");
   Tensor h = pose.reshape({pose.dim(0), pose.dim(1), pose.dim(2) * pose.dim(3)});
   for (const Linear& l : pose_) h = l(h, slope_);
   Tensor z = ops::concat_columns(ops::time_mean(h, lengths), mcode);

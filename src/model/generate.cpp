@@ -30,7 +30,7 @@ IncrementalDecoder::IncrementalDecoder(const MoTransDecoder& decoder, const Tens
     : dec_(decoder), B_(batch) {
   const int J = dec_.joints, D = dec_.dim;
   if (batch <= 0 || mem.ndim() != 3 || mem.dim(0) != J || mem.dim(2) != D || mem.dim(1) % batch != 0)
-    throw std::runtime_error("incremental decoder: memory " + core::shape_str(mem.shape()) +
+    throw core::ShapeError("incremental decoder: memory " + core::shape_str(mem.shape()) +
                              " does not fit a batch of " + std::to_string(batch));
   len_ = int(mem.dim(1) / batch);
   const size_t n = size_t(J) * B_ * len_ * D;
@@ -104,12 +104,12 @@ Generated generate(const StageModel& model, const Tensor& music, const Tensor& s
   core::NoGradGuard no_grad;
   const MoTransDecoder& dec = model.decoder;
   const int J = dec.joints, dout = dec.out, din = dec.dec_in;
-  if (music.ndim() != 3) throw std::runtime_error("generate: music " + core::shape_str(music.shape()) + " is not [B, L, F]");
+  if (music.ndim() != 3) throw core::ShapeError("generate: music " + core::shape_str(music.shape()) + " is not [B, L, F]");
   const int B = int(music.dim(0)), L = int(music.dim(1));
   const bool s1 = model.stage() == 1;
   const core::Shape want = s1 ? core::Shape{B, J, dout} : core::Shape{B, L + 1, J, 7};
   if (start.shape() != want)
-    throw std::runtime_error(std::string("generate: ") + (s1 ? "start pose " : "key poses ") +
+    throw core::ShapeError(std::string("generate: ") + (s1 ? "start pose " : "key poses ") +
                              core::shape_str(start.shape()) + " should be " + core::shape_str(want));
   for (int64_t i = 0, n = start.numel(); i < n; ++i)
     if (!std::isfinite(start.data()[i]))

@@ -36,7 +36,7 @@ kernels::Overwrite take_fresh3(std::vector<Tensor>& g) {
 }
 
 [[noreturn]] void shape_error(const char* op, const std::string& what) {
-  throw std::runtime_error(std::string(op) + ": " + what);
+  throw core::ShapeError(std::string(op) + ": " + what);
 }
 
 std::string shp(const Tensor& t) { return core::shape_str(t.shape()); }

@@ -64,7 +64,7 @@ TEST(Autograd, BackwardNeedsAScalar) {
   try {
     mul_scalar(x, 2.0f).backward();
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const ShapeError& e) {
     EXPECT_NE(std::string(e.what()).find("[2, 3]"), std::string::npos);
   }
   EXPECT_THROW(sum_all(Tensor::ones({2})).backward(), std::logic_error);

@@ -34,7 +34,7 @@ TEST(OpsValues, SoftmaxMaskedRows) {
     EXPECT_NEAR(total, 1.0f, 1e-6);
     if (r % 4 == 0) EXPECT_EQ(p.data()[r * 4 + 1], 0.0f);
   }
-  EXPECT_THROW(softmax(s, Tensor::zeros({4, 3})), std::invalid_argument);
+  EXPECT_THROW(softmax(s, Tensor::zeros({4, 3})), ShapeError);
   // Large logits do not overflow.
   Tensor big = softmax(Tensor::from_vector({1000, 1000}, {2}));
   EXPECT_FLOAT_EQ(big.data()[0], 0.5f);
@@ -51,7 +51,7 @@ TEST(OpsValues, BceWithLogitsIsStable) {
   EXPECT_NEAR(zg.grad().data()[0], -0.5f, 1e-6);
   EXPECT_NEAR(zg.grad().data()[1], 0.5f, 1e-6);
   EXPECT_NEAR(mse_loss(Tensor::from_vector({1, 2}, {2}), Tensor::from_vector({0, 0}, {2})).item(), 2.5f, 1e-6);
-  EXPECT_THROW(mse_loss(Tensor::ones({2}), Tensor::ones({3})), std::invalid_argument);
+  EXPECT_THROW(mse_loss(Tensor::ones({2}), Tensor::ones({3})), ShapeError);
 }
 
 TEST(OpsValues, DropoutIsSeededAndScaled) {
@@ -79,9 +79,9 @@ TEST(OpsValues, ShapeOpsMoveTheRightValues) {
   auto parts = split(x, {2, 1}, 1);
   EXPECT_EQ(parts[1].to_vector(), (std::vector<float>{2, 5}));
   EXPECT_EQ(index_select(x, 0, {1, 1, 0}).to_vector(), (std::vector<float>{3, 4, 5, 3, 4, 5, 0, 1, 2}));
-  EXPECT_THROW(index_select(x, 0, {2}), std::invalid_argument);
-  EXPECT_THROW(concat({x, Tensor::zeros({3, 3})}, 1), std::invalid_argument);
-  EXPECT_THROW(split(x, {2, 2}, 1), std::invalid_argument);
+  EXPECT_THROW(index_select(x, 0, {2}), ShapeError);
+  EXPECT_THROW(concat({x, Tensor::zeros({3, 3})}, 1), ShapeError);
+  EXPECT_THROW(split(x, {2, 2}, 1), ShapeError);
   // 4-d transpose of the middle axes.
   Rng rng(2);
   Tensor t = rng.normal({2, 3, 4, 5});
@@ -102,8 +102,8 @@ TEST(OpsValues, LinearLayersMatchPlainMatmul) {
   Tensor m = matmul(x.reshape({15, 4}), w.slice(0, 1).reshape({2, 4}), true);
   Tensor l = linear(x.reshape({15, 4}), w.slice(0, 1).reshape({2, 4}));
   for (int i = 0; i < 30; ++i) EXPECT_NEAR(m.data()[i], l.data()[i], 1e-6);
-  EXPECT_THROW(joint_linear(x, rng.normal({2, 2, 4})), std::invalid_argument);
-  EXPECT_THROW(linear(x, w), std::invalid_argument);
+  EXPECT_THROW(joint_linear(x, rng.normal({2, 2, 4})), ShapeError);
+  EXPECT_THROW(linear(x, w), ShapeError);
 }
 
 }  // namespace

@@ -102,7 +102,11 @@ TEST(ModelOps, EveryOpMatchesFiniteDifferences) {
 
 TEST(ModelOps, BadShapesGiveClearErrors) {
   const Tensor x = Tensor::zeros({3, 4, 5});
-  EXPECT_THROW(ops::joint_linear(x, Tensor::zeros({3, 6, 4}), Tensor::zeros({3, 6})), std::runtime_error);
+  // One exception type for shapes, whichever layer the op is from.
+  EXPECT_THROW(ops::joint_linear(x, Tensor::zeros({3, 6, 4}), Tensor::zeros({3, 6})), core::ShapeError);
+  EXPECT_THROW(core::joint_linear(x, Tensor::zeros({3, 6, 4}), Tensor::zeros({3, 6})), core::ShapeError);
+  EXPECT_THROW(ops::mse(x, Tensor::zeros({3, 4, 6})), core::ShapeError);
+  EXPECT_THROW(core::mse_loss(x, Tensor::zeros({3, 4, 6})), core::ShapeError);
   EXPECT_THROW(ops::lla(x, x, x, Tensor::zeros({3, 16}), 2, true), std::runtime_error);
   EXPECT_THROW(ops::lla(x, x, x, Tensor::zeros({3, 17}), 3, true), std::runtime_error);
   EXPECT_THROW(ops::lla(x, x, x, Tensor::zeros({3, 17}), 2, true, {2, 9}), std::runtime_error);

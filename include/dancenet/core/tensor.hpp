@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,12 @@ namespace dancenet::core {
 using Shape = std::vector<int64_t>;  // up to 4 dims, row-major, contiguous
 
 inline constexpr int kMaxDims = 4;
+
+// The one exception type for tensors of the wrong shape, thrown by every op of core and of
+// the model ("op: what is wrong"). A std::runtime_error, as all bad input is.
+struct ShapeError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // "[2, 3, 4]", for error messages.
 std::string shape_str(const Shape& shape);
