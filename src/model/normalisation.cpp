@@ -1,7 +1,7 @@
 // Per-channel standardisation of a stage's outputs and key poses (see normalisation.hpp).
 #include "dancenet/model/normalisation.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <stdexcept>
 
 namespace dancenet::model {
@@ -10,27 +10,13 @@ ChannelNorm ChannelNorm::identity(int channels) {
   return {std::vector<float>(channels, 0.0f), std::vector<float>(channels, 1.0f)};
 }
 
-ChannelNorm ChannelNorm::from_rows(const float* rows, size_t num_rows, int channels, double constant_below,
-                                   double floor) {
-  if (channels <= 0) throw std::runtime_error("channel statistics need a positive number of channels");
-  std::vector<double> sum(channels, 0.0), sq(channels, 0.0);
-  for (size_t r = 0; r < num_rows; ++r)
-    for (int c = 0; c < channels; ++c) sum[c] += rows[r * channels + c];
-  ChannelNorm n = identity(channels);
-  if (num_rows == 0) return n;
-  for (int c = 0; c < channels; ++c) sum[c] /= double(num_rows);
-  // Two passes: the spread of a channel near a large mean (a knot time near 1/3) must not
-  // drown in cancellation.
-  for (size_t r = 0; r < num_rows; ++r)
-    for (int c = 0; c < channels; ++c) {
-      const double d = rows[r * channels + c] - sum[c];
-      sq[c] += d * d;
-    }
-  for (int c = 0; c < channels; ++c) {
-    const double sd = std::sqrt(sq[c] / double(num_rows));
-    n.mean[c] = float(sum[c]);
-    n.std[c] = sd < constant_below ? 0.0f : float(std::max(sd, floor));
-  }
+ChannelNorm ChannelNorm::from_spread(std::vector<float> mean, const std::vector<float>& std, double constant_below,
+                                     double floor) {
+  if (mean.empty() || mean.size() != std.size())
+    throw std::runtime_error("channel statistics need one mean and one std per channel");
+  ChannelNorm n{std::move(mean), std::vector<float>(std.size())};
+  for (size_t c = 0; c < std.size(); ++c)
+    n.std[c] = std[c] < constant_below ? 0.0f : float(std::max(double(std[c]), floor));
   return n;
 }
 

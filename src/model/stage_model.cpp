@@ -56,10 +56,10 @@ Tensor phrase_noise(int batch, int steps, int dim, int phrase_steps, uint64_t se
 Tensor StageModel::encode(const Tensor& music, const std::vector<int>& lengths, const Tensor& noise) const {
   const Tensor enc = encoder.forward(music, lengths);
   if (!noise_proj.weight.defined()) return enc;
+  if (!noise.defined()) return core::add(enc, noise_proj.bias);  // the zero code
   const core::Shape want{music.dim(0), music.dim(1), cfg_.noise.dim};
-  if (!noise.defined()) return core::add(enc, noise_proj.bias);
   if (noise.shape() != want)
-    throw std::runtime_error("noise " + core::shape_str(noise.shape()) + " should be " + core::shape_str(want));
+    throw core::ShapeError("noise " + core::shape_str(noise.shape()) + " should be " + core::shape_str(want));
   return core::add(enc, noise_proj(noise));
 }
 

@@ -31,16 +31,19 @@ std::vector<Window> split_windows(const Cache& cache, Split split) {
 
 model::StageNorm stage_norm(const Cache& cache, int stage) {
   if (stage != 1 && stage != 2) throw std::runtime_error("stage must be 1 or 2");
-  std::vector<float> keys, curves;
+  StatsAccumulator keys(kPoseDim), curves(kCurveDim);
   for (int i = 0; i < cache.num_songs(); ++i) {
     const SongView s = cache.song(i);
     if (s.split != Split::kTrain) continue;
-    keys.insert(keys.end(), s.key_poses, s.key_poses + size_t(s.beats) * kPoseDim);
-    if (stage == 2) curves.insert(curves.end(), s.curves, s.curves + size_t(s.intervals) * kCurveDim);
+    keys.add(s.key_poses, s.beats);
+    if (stage == 2) curves.add(s.curves, s.intervals);
   }
-  const auto key = model::ChannelNorm::from_rows(keys.data(), keys.size() / kPoseDim, kPoseDim);
-  if (stage == 1) return {key, {}};
-  return {model::ChannelNorm::from_rows(curves.data(), curves.size() / kCurveDim, kCurveDim), key};
+  auto from = [](const StatsAccumulator& acc) {  // raw spreads: the constant/floor rule is the model's
+    Stats st = acc.finish(0.0);
+    return model::ChannelNorm::from_spread(std::move(st.mean), st.std);
+  };
+  if (stage == 1) return {from(keys), {}};
+  return {from(curves), from(keys)};
 }
 
 WindowBatch make_batch(const Cache& cache, const FeatureNorm& norm, int stage, const std::vector<Window>& windows,

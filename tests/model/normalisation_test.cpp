@@ -29,10 +29,9 @@ ChannelNorm some_norm(int channels) {
 }
 
 TEST(ChannelNorm, FindsConstantChannelsFloorsTinySpreadsAndRoundTrips) {
-  // Three channels: varying (std 2), constant at 1/3 (a fixed knot time), barely moving.
-  std::vector<float> rows;
-  for (int r = 0; r < 100; ++r) rows.insert(rows.end(), {r % 2 ? 3.0f : -1.0f, 1.0f / 3.0f, 1e-4f * float(r % 2)});
-  const ChannelNorm n = ChannelNorm::from_rows(rows.data(), 100, 3);
+  // Three channels: varying (std 2), constant at 1/3 (a fixed knot time, its spread only
+  // rounding), barely moving.
+  const ChannelNorm n = ChannelNorm::from_spread({1.0f, 1.0f / 3.0f, 5e-5f}, {2.0f, 1e-9f, 5e-5f});
   EXPECT_NEAR(n.mean[0], 1.0f, 1e-6);
   EXPECT_NEAR(n.std[0], 2.0f, 1e-6);
   EXPECT_TRUE(n.is_constant(1));

@@ -17,11 +17,11 @@ struct ChannelNorm {
   std::vector<float> mean, std;  // per channel; std 0 marks a constant channel
 
   static ChannelNorm identity(int channels);
-  // Mean and population std of `rows` (num_rows × channels, row-major, double accumulation).
-  // A channel whose std is below `constant_below` gets std 0 (constant); any other std is
+  // From a per-channel mean and population std (e.g. data::StatsAccumulator::finish(0)): a
+  // channel whose std is below `constant_below` gets std 0 (constant); any other std is
   // floored at `floor`, so a channel that barely moves is not blown up into noise.
-  static ChannelNorm from_rows(const float* rows, size_t num_rows, int channels, double constant_below = 1e-5,
-                               double floor = 1e-3);
+  static ChannelNorm from_spread(std::vector<float> mean, const std::vector<float>& std,
+                                 double constant_below = 1e-5, double floor = 1e-3);
   int channels() const { return static_cast<int>(mean.size()); }
   bool is_identity() const;
   bool is_constant(int c) const { return std[c] == 0.0f; }
