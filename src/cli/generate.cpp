@@ -17,10 +17,12 @@ namespace {
 struct GenerateArgs {
   generate::SongFileOptions file;
   std::string sampling = exporter::sampling_name(generate::SongFileOptions{}.sampling);
+  std::string slopes = "knots";
 };
 
 int run_generate(GenerateArgs a) {
   a.file.sampling = exporter::parse_sampling(a.sampling);
+  a.file.knot_slopes = a.slopes == "knots";
   const generate::SongFileSummary s = generate::generate_song_file(a.file);
   std::fprintf(stderr, "dancenet: %s: %zu beats at %.1f BPM, %d frames at %d fps -> %s\n", a.file.music.c_str(),
                s.beats, s.tempo_bpm, s.frames, a.file.fps, a.file.out.c_str());
@@ -40,11 +42,9 @@ const Command command{
       sub.add_option("--variation", f.variation, "Spread of the key-pose sampling (0: the model's mean dance)")
           ->capture_default_str()
           ->check(CLI::Range(0.0, 3.0));
-      auto slopes = std::make_shared<std::string>("knots");
-      sub.add_option("--slopes", *slopes, "Curve slopes: knots (Catmull-Rom through the predicted knots) or model (as predicted)")
+      sub.add_option("--slopes", a->slopes, "Curve slopes: knots (Catmull-Rom through the predicted knots) or model (as predicted)")
           ->capture_default_str()
-          ->check(CLI::IsMember({"knots", "model"}))
-          ->each([&f](const std::string& v) { f.knot_slopes = v == "knots"; });
+          ->check(CLI::IsMember({"knots", "model"}));
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "glTF keys: linear (per frame) or curves (CUBICSPLINE; .glb/.gltf only)")
           ->check(CLI::IsMember({"linear", "curves"}));

@@ -156,6 +156,22 @@ TEST(GenerateDance, SamplingSpreadsTheKeyPosesAroundThePrediction) {
   EXPECT_THROW(generate::generate_dance(model::load_checkpoint(bad.string()), song, beats, sampled), std::runtime_error);
 }
 
+TEST(GenerateCommand, SlopesOptionTakesEffect) {
+  // --slopes model keeps the predicted slopes, knots (the default) replaces them; the
+  // option's value must outlive parsing (it once pointed into freed memory and aborted).
+  const Fixture& f = fixture();
+  const std::string base = "generate " + f.song.string() + " --model " + f.model.string();
+  const fs::path knots = f.dir / "slopes_knots.json", def = f.dir / "slopes_default.json",
+                 model = f.dir / "slopes_model.json";
+  ASSERT_EQ(run(base + " --slopes knots --out " + knots.string()), 0);
+  ASSERT_EQ(run(base + " --out " + def.string()), 0);
+  ASSERT_EQ(run(base + " --slopes model --out " + model.string()), 0);
+  EXPECT_EQ(bytes(knots), bytes(def));
+  EXPECT_NE(bytes(knots), bytes(model));
+  EXPECT_NE(run(base + " --slopes sideways --out " + (f.dir / "slopes_bad.json").string()), 0);
+  EXPECT_FALSE(fs::exists(f.dir / "slopes_bad.json"));
+}
+
 TEST(GenerateCommand, WritesGltfInBothSamplingsAndBvh) {
   const Fixture& f = fixture();
   const std::string base = "generate " + f.song.string() + " --model " + f.model.string();
