@@ -8,7 +8,12 @@ Contents (all float32):
               (milestones [3, 6], gamma 0.5): the inputs, the initial parameters and the
               parameters after every step (adam.w.step<k>, adam.b.step<k>).
   ops.*       inputs and torch's outputs and input gradients (of sum(out * probe)) for
-              gelu, layer_norm, softmax, log_softmax and binary_cross_entropy_with_logits.
+              core's gelu, softmax and log_softmax (tests/core/torch_ops_test.cpp) and the
+              model's fused layer_norm (shared and per-joint γ, β) and bce_with_logits
+              against a constant label, real (1) or fake (0), whose scalar output has
+              shape () as the model's losses (tests/model/torch_ops_test.cpp).
+The entries are drawn in a fixed order from one seed: add new ones at the end, so that
+regenerating leaves the existing ones byte for byte.
 """
 import json
 import os
@@ -72,8 +77,11 @@ def main():
            torch.randn(6), torch.randn(6))
     record("softmax", lambda a: F.softmax(a, -1), torch.randn(3, 4, 9) * 3)
     record("log_softmax", lambda a: F.log_softmax(a, -1), torch.randn(3, 9) * 3)
-    record("bce", lambda z, y: F.binary_cross_entropy_with_logits(z, y).reshape(1), torch.randn(4, 5) * 8,
-           torch.rand(4, 5))
+    ones, zeros = torch.ones(8), torch.zeros(8)
+    record("bce_real", lambda z: F.binary_cross_entropy_with_logits(z, ones), torch.randn(8) * 8)
+    record("bce_fake", lambda z: F.binary_cross_entropy_with_logits(z, zeros), torch.randn(8) * 8)
+    record("layer_norm_joint", lambda a, g, bb: F.layer_norm(a, (6,)) * g.unsqueeze(1) + bb.unsqueeze(1),
+           torch.randn(3, 4, 6) * 3 + 1, torch.randn(3, 6), torch.randn(3, 6))
     save(OUT, t, {"generator": "tools/make_core_fixtures.py", "torch": torch.__version__})
 
 

@@ -1,10 +1,12 @@
-// `dancenet bench core`: the core library's hot kernels at the model's shapes, with the
-// same work in PyTorch (Debian's /usr/bin/python3, same thread count, with the reference's
-// oneDNN sgemm shim when it can be built) timed in the same invocation when the reference
-// is given (--reference DIR) and torch is installed:
+// `dancenet bench core`: the layer kernels the networks run (the model's fused ops,
+// model/ops.hpp, on core's tensors and autograd) at the model's shapes, with the same work
+// in PyTorch (Debian's /usr/bin/python3, same thread count, with the reference's oneDNN
+// sgemm shim when it can be built) timed in the same invocation when the reference is
+// given (--reference DIR) and torch is installed:
 //   joint_linear  24 per-joint [512, 64] × [64, 64] linear layers, forward + backward
 //   linear        [512, 256] × [256, 1024] + bias, forward (inference)
-//   mlp           256 → 1024 → 256 ReLU MLP on 512 rows, MSE, forward + backward
+//   mlp           256 → 1024 → 256 ReLU MLP on 512 rows (ReLU fused into the first
+//                 linear), core's MSE, forward + backward
 // cpp_ms / reference_ms are the sums of the three medians; per-kernel figures are in
 // "kernels".
 #include "cli/bench.hpp"
@@ -13,6 +15,7 @@
 #include "dancenet/core/ops.hpp"
 #include "dancenet/core/rng.hpp"
 #include "dancenet/core/threads.hpp"
+#include "dancenet/model/ops.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +26,7 @@ namespace dancenet::cli {
 namespace {
 
 using namespace dancenet::core;
+namespace ops = dancenet::model::ops;
 
 // The PyTorch side: prints {"joint_linear": ms, "linear": ms, "mlp": ms}.
 constexpr const char* kTorchScript = R"PY(
@@ -92,7 +96,7 @@ std::optional<nlohmann::json> run_torch(int threads, int repeats, const std::str
 }
 
 const BenchKind kind{
-    "core", "Core kernels at the model's shapes (joint_linear, linear, MLP step) vs PyTorch",
+    "core", "Layer kernels at the model's shapes (joint_linear, linear, MLP step) vs PyTorch",
     [](const BenchOptions& opt) {
       Rng rng(1);
       Tensor x = rng.normal({24, 512, 64}).requires_grad_(), w = rng.normal({24, 64, 64}).requires_grad_();
@@ -105,15 +109,15 @@ const BenchKind kind{
       nlohmann::json kernels;
       kernels["joint_linear"]["cpp_ms"] = time_median_ms(repeats, [&] {
         for (Tensor* p : {&x, &w, &b}) p->zero_grad();
-        sum_all(joint_linear(x, w, b)).backward();
+        sum_all(ops::joint_linear(x, w, b)).backward();
       });
       kernels["linear"]["cpp_ms"] = time_median_ms(repeats, [&] {
         NoGradGuard ng;
-        linear(xi, wi, bi);
+        ops::linear(xi, wi, bi);
       });
       kernels["mlp"]["cpp_ms"] = time_median_ms(repeats, [&] {
         for (Tensor* p : {&w1, &b1, &w2, &b2}) p->zero_grad();
-        mse_loss(linear(relu(linear(xm, w1, b1)), w2, b2), ym).backward();
+        mse_loss(ops::linear(ops::linear(xm, w1, b1, /*ReLU*/ 0.0f), w2, b2), ym).backward();
       });
       BenchResult r;
       for (auto& [k, v] : kernels.items()) r.cpp_ms += v["cpp_ms"].get<double>();

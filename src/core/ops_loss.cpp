@@ -1,10 +1,9 @@
-// Losses reduced to a scalar mean: MSE and binary cross-entropy with logits.
+// The mean-squared-error loss reduced to a scalar {} (the GAN's BCE is the model's op).
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/ops.hpp"
 
 #include "kernels.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 namespace dancenet::core {
@@ -45,39 +44,6 @@ Tensor mse_loss(const Tensor& a, const Tensor& b) {
       if (gb) gb[i] -= e;
     }
   });
-}
-
-// mean(max(z, 0) − z t + log(1 + exp(−|z|))), the stable form of
-// −[t log σ(z) + (1 − t) log(1 − σ(z))]: [...] × [...] → {}
-Tensor bce_with_logits(const Tensor& logits, const Tensor& target) {
-  same_shape(logits, target, "bce_with_logits");
-  const int64_t n = logits.numel();
-  const float* pz = logits.data();
-  const float* pt = target.data();
-  double acc = 0;
-  for (int64_t i = 0; i < n; ++i) {
-    const float z = pz[i];
-    acc += std::max(z, 0.0f) - z * pt[i] + std::log1p(std::exp(-std::abs(z)));
-  }
-  Tensor out = Tensor::scalar(static_cast<float>(acc / n));
-  if (!needs_grad({&logits, &target})) return out;
-  // d z = (σ(z) − t) / n · g, d t = −z / n · g
-  return record(out, "bce_with_logits", {logits, target},
-                [logits, target, n](const Tensor& g, std::vector<Tensor>& grads) {
-                  const float k = g.item() / static_cast<float>(n);
-                  const float* pz = logits.data();
-                  const float* pt = target.data();
-                  float* gz = grads[0].defined() ? grads[0].data() : nullptr;
-                  float* gt = grads[1].defined() ? grads[1].data() : nullptr;
-                  for (int64_t i = 0; i < n; ++i) {
-                    const float z = pz[i];
-                    // σ(z) without overflow for large |z|
-                    const float e = std::exp(-std::abs(z));
-                    const float sig = z >= 0 ? 1.0f / (1.0f + e) : e / (1.0f + e);
-                    if (gz) gz[i] += k * (sig - pt[i]);
-                    if (gt) gt[i] -= k * z;
-                  }
-                });
 }
 
 }  // namespace dancenet::core

@@ -1,5 +1,5 @@
 // Fused neural-network ops with hand-written backward: softmax and log-softmax over the last
-// axis (optional additive mask), layer norm over the last axis, seeded dropout.
+// axis (optional additive mask) and seeded dropout. (Layer norm is the model's fused op.)
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/ops.hpp"
 #include "dancenet/core/rng.hpp"
@@ -97,68 +97,6 @@ Tensor softmax_impl(const Tensor& x, const Tensor& mask, bool log_out) {
 // [..., D] (+ mask broadcasting to it) → [..., D]
 Tensor softmax(const Tensor& x, const Tensor& mask) { return softmax_impl(x, mask, false); }
 Tensor log_softmax(const Tensor& x, const Tensor& mask) { return softmax_impl(x, mask, true); }
-
-// x [..., D], gamma/beta [D] or [J, D] (J = x.dim(0), per-first-axis parameters) → [..., D]
-Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, float eps) {
-  if (x.ndim() == 0) throw ShapeError("layer_norm: needs at least 1 dim");
-  const int64_t d = x.dim(-1);
-  const int64_t rows = d ? x.numel() / d : 0;
-  const bool per_group = gamma.ndim() == 2;
-  const int64_t groups = per_group ? gamma.dim(0) : 1;
-  const bool ok = gamma.shape() == beta.shape() && gamma.dim(-1) == d && gamma.ndim() <= 2 &&
-                  (!per_group || (x.ndim() >= 2 && x.dim(0) == groups));
-  if (!ok)
-    throw ShapeError("layer_norm: gamma " + shape_str(gamma.shape()) + " / beta " + shape_str(beta.shape()) +
-                                " do not fit input " + shape_str(x.shape()) + " (need [D] or [x.dim(0), D])");
-  const int64_t rows_per_group = rows / groups;
-  Tensor out = Tensor::empty(x.shape());
-  Tensor stats = Tensor::empty({rows, 2});  // mean, 1/sqrt(var + eps) per row
-  const float* px = x.data();
-  const float* pgam = gamma.data();
-  const float* pbet = beta.data();
-  float* po = out.data();
-  float* ps = stats.data();
-  parallel_for(rows, d * 4, [&](int64_t r) {
-    CArrMap xr(px + r * d, d);
-    const int64_t grp = r / rows_per_group;
-    const float mu = xr.mean();
-    const float var = (xr - mu).square().mean();  // biased, as torch
-    const float rstd = 1.0f / std::sqrt(var + eps);
-    ps[2 * r] = mu;
-    ps[2 * r + 1] = rstd;
-    ArrMap(po + r * d, d) = (xr - mu) * rstd * CArrMap(pgam + grp * d, d) + CArrMap(pbet + grp * d, d);
-  });
-  if (!needs_grad({&x, &gamma, &beta})) return out;
-  return record(out, "layer_norm", {x, gamma, beta},
-                [x, gamma, stats, d, rows, rows_per_group](const Tensor& g, std::vector<Tensor>& grads) {
-                  const float* px = x.data();
-                  const float* pgam = gamma.data();
-                  const float* ps = stats.data();
-                  const float* pg = g.data();
-                  float* gx = grads[0].defined() ? grads[0].data() : nullptr;
-                  float* ggam = grads[1].defined() ? grads[1].data() : nullptr;
-                  float* gbet = grads[2].defined() ? grads[2].data() : nullptr;
-                  // dx = rstd (dx̂ - mean(dx̂) - x̂ mean(dx̂ x̂)), dx̂ = g γ
-                  if (gx)
-                    parallel_for(rows, d * 8, [&](int64_t r) {
-                      const int64_t grp = r / rows_per_group;
-                      const float mu = ps[2 * r], rstd = ps[2 * r + 1];
-                      const auto xhat = (CArrMap(px + r * d, d) - mu) * rstd;  // lazy: no temporaries
-                      const auto dxhat = CArrMap(pg + r * d, d) * CArrMap(pgam + grp * d, d);
-                      const float m1 = dxhat.mean(), m2 = (dxhat * xhat).mean();
-                      ArrMap(gx + r * d, d) += rstd * (dxhat - m1 - xhat * m2);
-                    });
-                  // dγ += Σ_rows g x̂, dβ += Σ_rows g: serial over rows, so the sum order is fixed.
-                  if (ggam || gbet)
-                    for (int64_t r = 0; r < rows; ++r) {
-                      const int64_t grp = r / rows_per_group;
-                      CArrMap gr(pg + r * d, d);
-                      if (ggam)
-                        ArrMap(ggam + grp * d, d) += gr * ((CArrMap(px + r * d, d) - ps[2 * r]) * ps[2 * r + 1]);
-                      if (gbet) ArrMap(gbet + grp * d, d) += gr;
-                    }
-                });
-}
 
 // Inverted dropout: zero each element with probability p, scale survivors by 1/(1-p).
 Tensor dropout(const Tensor& x, float p, Rng& rng, bool training) {

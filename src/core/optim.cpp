@@ -1,7 +1,7 @@
 // Adam and StepLR (see optim.hpp for the exact update).
 #include "dancenet/core/optim.hpp"
 
-#include "dancenet/core/nn.hpp"
+#include "dancenet/core/parameter_store.hpp"
 
 #include "kernels.hpp"
 

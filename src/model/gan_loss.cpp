@@ -1,5 +1,5 @@
 // The adversarial losses (BCE, least squares, hinge) and the reconstruction term (see
-// discriminator.hpp).
+// discriminator.hpp); every term is a scalar of shape {}.
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/ops.hpp"
 #include "dancenet/model/discriminator.hpp"
@@ -11,25 +11,23 @@
 namespace dancenet::model {
 namespace {
 
-Tensor as_loss(const Tensor& scalar) { return scalar.reshape({1}); }
-
 // The discriminator's term for logits z of real (true) or fake (false) sequences.
 Tensor critic_term(const Tensor& z, bool real, AdvLoss kind) {
   switch (kind) {
     case AdvLoss::kBce: return ops::bce_with_logits(z, real);
     case AdvLoss::kLeastSquares: {  // mean (z − 1)² for real, mean z² for fake
       const Tensor e = real ? core::add_scalar(z, -1.0f) : z;
-      return as_loss(core::mean_all(core::mul(e, e)));
+      return core::mean_all(core::mul(e, e));
     }
     case AdvLoss::kHinge:  // mean relu(1 − z) for real, mean relu(1 + z) for fake
-      return as_loss(core::mean_all(core::relu(core::add_scalar(core::mul_scalar(z, real ? -1.0f : 1.0f), 1.0f))));
+      return core::mean_all(core::relu(core::add_scalar(core::mul_scalar(z, real ? -1.0f : 1.0f), 1.0f)));
   }
   throw std::logic_error("unknown adversarial loss");
 }
 
 // The generator's term: fool the discriminator on its fakes.
 Tensor generator_term(const Tensor& z, AdvLoss kind) {
-  if (kind == AdvLoss::kHinge) return as_loss(core::mul_scalar(core::mean_all(z), -1.0f));
+  if (kind == AdvLoss::kHinge) return core::mul_scalar(core::mean_all(z), -1.0f);
   return critic_term(z, true, kind);
 }
 

@@ -309,7 +309,7 @@ Tensor bce_with_logits(const Tensor& z, bool real) {
     const double x = sign * double(z.data()[i]);
     acc += std::max(x, 0.0) + std::log1p(std::exp(-std::abs(x)));
   }
-  Tensor y = Tensor::from_vector({float(acc / n)}, {1});
+  Tensor y = Tensor::scalar(float(acc / n));
   if (!any_grad({&z})) return y;
   return core::record(y, "bce_with_logits", {z}, [sign, n, z = z.detach()](const Tensor& gy, std::vector<Tensor>& g) {
     const float s = gy.data()[0] / float(n);
@@ -339,7 +339,7 @@ Tensor mse(const Tensor& a, const Tensor& b, const std::vector<int>& lengths) {
     }
     count += m;
   }
-  Tensor y = Tensor::from_vector({float(acc / count)}, {1});
+  Tensor y = Tensor::scalar(float(acc / count));
   if (!any_grad({&a, &b})) return y;
   return core::record(y, "mse", {a, b}, [B, L, step, lens, count, a = a.detach(), b = b.detach()](
                                             const Tensor& gy, std::vector<Tensor>& g) {
@@ -359,7 +359,7 @@ Tensor mse(const Tensor& a, const Tensor& b, const std::vector<int>& lengths) {
 
 Tensor add_scaled(const Tensor& a, const Tensor& b, float scale) {
   require(a.numel() == 1 && b.numel() == 1, "add_scaled", "inputs " + shp(a) + " and " + shp(b) + " are not scalars");
-  Tensor y = Tensor::from_vector({a.data()[0] + scale * b.data()[0]}, {1});
+  Tensor y = Tensor::scalar(a.data()[0] + scale * b.data()[0]);
   if (!any_grad({&a, &b})) return y;
   return core::record(y, "add_scaled", {a, b}, [scale](const Tensor& gy, std::vector<Tensor>& g) {
     if (g[0].defined()) g[0].data()[0] += gy.data()[0];

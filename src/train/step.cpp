@@ -29,7 +29,7 @@ core::Tensor diversity_term(const core::Tensor& fake, const Batch& batch, double
     for (int64_t k = 0; k < per; ++k)
       dz += std::abs(batch.noise.data()[2 * i * per + k] - batch.noise.data()[(2 * i + 1) * per + k]);
   dz = std::max(dz / double(pairs * per), 1e-6);
-  return core::mul_scalar(core::tanh(core::mul_scalar(spread, float(1.0 / dz))), -float(weight)).reshape({1});
+  return core::mul_scalar(core::tanh(core::mul_scalar(spread, float(1.0 / dz))), -float(weight));
 }
 
 }  // namespace

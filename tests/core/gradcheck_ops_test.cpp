@@ -94,13 +94,6 @@ std::vector<Case> cases() {
        2e-3},
       {"bmm", "", uniform_inputs({{2, 3, 4}, {2, 4, 5}}), [](V x) { return bmm(x[0], x[1]); }, 2e-3},
       {"bmm", "transposed", uniform_inputs({{2, 3, 4}, {2, 5, 4}}), [](V x) { return bmm(x[0], x[1], true); }, 2e-3},
-      {"linear", "with bias", uniform_inputs({{2, 3, 4}, {5, 4}, {5}}), [](V x) { return linear(x[0], x[1], x[2]); },
-       2e-3},
-      {"linear", "no bias", uniform_inputs({{3, 4}, {2, 4}}), [](V x) { return linear(x[0], x[1]); }, 2e-3},
-      {"joint_linear", "with bias", uniform_inputs({{3, 2, 4}, {3, 5, 4}, {3, 5}}),
-       [](V x) { return joint_linear(x[0], x[1], x[2]); }, 2e-3},
-      {"joint_linear", "no bias", uniform_inputs({{2, 3, 2}, {2, 2, 2}}), [](V x) { return joint_linear(x[0], x[1]); },
-       2e-3},
       {"transpose", "last two", uniform_inputs({{2, 3, 4}}), [](V x) { return transpose(x[0], 1, 2); }, 1e-3},
       {"transpose", "outer of 4d", uniform_inputs({{2, 3, 2, 2}}), [](V x) { return transpose(x[0], 0, -2); }, 1e-3},
       {"concat", "", uniform_inputs({{2, 3, 2}, {2, 1, 2}, {2, 2, 2}}),
@@ -133,10 +126,6 @@ std::vector<Case> cases() {
          return log_softmax(x[0], Tensor::from_vector({0, -3, 1, 0}, {4}));
        },
        2e-3},
-      {"layer_norm", "shared γ β", uniform_inputs({{2, 3, 6}, {6}, {6}}),
-       [](V x) { return layer_norm(x[0], x[1], x[2]); }, 5e-3},
-      {"layer_norm", "per-joint γ β", uniform_inputs({{3, 2, 5}, {3, 5}, {3, 5}}),
-       [](V x) { return layer_norm(x[0], x[1], x[2]); }, 5e-3},
       {"dropout", "", uniform_inputs({{4, 8}}),
        [](V x) {
          Rng r(7);
@@ -144,11 +133,6 @@ std::vector<Case> cases() {
        },
        1e-3},
       {"mse_loss", "", uniform_inputs({{3, 4}, {3, 4}}), [](V x) { return mse_loss(x[0], x[1]); }, 1e-3},
-      {"bce_with_logits", "",
-       [](Rng& r) {
-         return std::vector<Tensor>{r.uniform({3, 4}, -4, 4), r.uniform({3, 4}, 0, 1)};
-       },
-       [](V x) { return bce_with_logits(x[0], x[1]); }, 1e-3},
       {"sum", "middle axis", uniform_inputs({{2, 3, 4}}), [](V x) { return sum(x[0], 1); }, 1e-3},
       {"sum", "last axis keepdim", uniform_inputs({{2, 3, 4}}), [](V x) { return sum(x[0], -1, true); }, 1e-3},
       {"mean", "", uniform_inputs({{2, 3, 4}}), [](V x) { return mean(x[0], 0); }, 1e-3},

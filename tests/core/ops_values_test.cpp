@@ -40,17 +40,10 @@ TEST(OpsValues, SoftmaxMaskedRows) {
   EXPECT_FLOAT_EQ(big.data()[0], 0.5f);
 }
 
-TEST(OpsValues, BceWithLogitsIsStable) {
-  Tensor z = Tensor::from_vector({100, -100, 0}, {3});
-  Tensor t = Tensor::from_vector({1, 0, 1}, {3});
-  EXPECT_NEAR(bce_with_logits(z, t).item(), std::log(2.0f) / 3, 1e-6);
-  Tensor w = Tensor::from_vector({-100}, {1});
-  EXPECT_NEAR(bce_with_logits(w, Tensor::ones({1})).item(), 100.0f, 1e-4);
-  Tensor zg = Tensor::from_vector({-100, 100}, {2}).requires_grad_();
-  bce_with_logits(zg, Tensor::from_vector({1, 0}, {2})).backward();
-  EXPECT_NEAR(zg.grad().data()[0], -0.5f, 1e-6);
-  EXPECT_NEAR(zg.grad().data()[1], 0.5f, 1e-6);
-  EXPECT_NEAR(mse_loss(Tensor::from_vector({1, 2}, {2}), Tensor::from_vector({0, 0}, {2})).item(), 2.5f, 1e-6);
+TEST(OpsValues, MseLossIsAScalarMean) {
+  const Tensor l = mse_loss(Tensor::from_vector({1, 2}, {2}), Tensor::from_vector({0, 0}, {2}));
+  EXPECT_EQ(l.shape(), Shape{});
+  EXPECT_NEAR(l.item(), 2.5f, 1e-6);
   EXPECT_THROW(mse_loss(Tensor::ones({2}), Tensor::ones({3})), ShapeError);
 }
 
@@ -88,22 +81,6 @@ TEST(OpsValues, ShapeOpsMoveTheRightValues) {
   Tensor u = transpose(t, 1, 2);
   EXPECT_EQ(u.shape(), (Shape{2, 4, 3, 5}));
   EXPECT_EQ(u.data()[((1 * 4 + 2) * 3 + 1) * 5 + 3], t.data()[((1 * 3 + 1) * 4 + 2) * 5 + 3]);
-}
-
-TEST(OpsValues, LinearLayersMatchPlainMatmul) {
-  Rng rng(4);
-  Tensor x = rng.normal({3, 5, 4}), w = rng.normal({3, 2, 4}), b = rng.normal({3, 2});
-  Tensor y = joint_linear(x, w, b);
-  for (int j = 0; j < 3; ++j) {
-    Tensor ref =
-        linear(x.slice(j, j + 1).reshape({5, 4}), w.slice(j, j + 1).reshape({2, 4}), b.slice(j, j + 1).reshape({2}));
-    for (int i = 0; i < 10; ++i) EXPECT_NEAR(y.data()[j * 10 + i], ref.data()[i], 1e-5);
-  }
-  Tensor m = matmul(x.reshape({15, 4}), w.slice(0, 1).reshape({2, 4}), true);
-  Tensor l = linear(x.reshape({15, 4}), w.slice(0, 1).reshape({2, 4}));
-  for (int i = 0; i < 30; ++i) EXPECT_NEAR(m.data()[i], l.data()[i], 1e-6);
-  EXPECT_THROW(joint_linear(x, rng.normal({2, 2, 4})), ShapeError);
-  EXPECT_THROW(linear(x, w), ShapeError);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Adam against its closed form and against torch.optim.Adam (committed fixture), StepLR,
 // and the parameter registry.
-#include "dancenet/core/nn.hpp"
+#include "dancenet/core/parameter_store.hpp"
 #include "dancenet/core/ops.hpp"
 #include "dancenet/core/optim.hpp"
 #include "dancenet/core/rng.hpp"
@@ -76,7 +76,7 @@ TEST(Adam, MatchesPyTorchOnTheFixture) {
   for (int k = 1; k <= 8; ++k) {
     adam.set_lr(sched.lr_at(k - 1));
     adam.zero_grad();
-    mse_loss(linear(x, w, b), y).backward();
+    mse_loss(add(matmul(x, w, /*transpose_b=*/true), b), y).backward();  // F.linear(x, w, b)
     adam.step();
     const Tensor& tw = f.tensors.at("adam.w.step" + std::to_string(k));
     const Tensor& tb = f.tensors.at("adam.b.step" + std::to_string(k));
@@ -110,24 +110,32 @@ TEST(StepLR, MultipliesByGammaAtMilestones) {
 TEST(ParameterStore, RegistersByDottedNameInOrder) {
   ParameterStore store;
   Rng rng(3);
-  Linear fc(store, "s1.encoder.in_proj", 4, 3, rng);
-  JointLinear jl(store, "s1.decoder.mem_proj", 24, 8, 5, rng);
-  LayerNorm ln(store, "s1.decoder.norm", 5, 1e-5f, 24);
+  // A linear layer 4 → 3, a per-joint linear layer 8 → 5 over 24 joints and a per-joint
+  // layer norm over 5 (the model's params.hpp layers register these), with PyTorch's init:
+  // U(±1/sqrt(fan_in)) for weights and biases, γ = 1, β = 0.
+  const float fc_bound = 0.5f, jl_bound = 1.0f / std::sqrt(8.0f);
+  Tensor fc_weight = store.add("s1.encoder.in_proj.weight", rng.uniform({3, 4}, -fc_bound, fc_bound));
+  store.add("s1.encoder.in_proj.bias", rng.uniform({3}, -fc_bound, fc_bound));
+  Tensor jl_weight = store.add("s1.decoder.mem_proj.weight", rng.uniform({24, 5, 8}, -jl_bound, jl_bound));
+  Tensor jl_bias = store.add("s1.decoder.mem_proj.bias", rng.uniform({24, 5}, -jl_bound, jl_bound));
+  Tensor ln_weight = store.add("s1.decoder.norm.weight", Tensor::ones({24, 5}));
+  Tensor ln_bias = store.add("s1.decoder.norm.bias", Tensor::zeros({24, 5}));
   ASSERT_EQ(store.size(), 6u);
   EXPECT_EQ(store.items()[0].first, "s1.encoder.in_proj.weight");
   EXPECT_EQ(store.items()[5].first, "s1.decoder.norm.bias");
   EXPECT_EQ(store.at("s1.decoder.mem_proj.weight").shape(), (Shape{24, 5, 8}));
   EXPECT_EQ(store.numel(), 12 + 3 + 24 * 40 + 24 * 5 + 2 * 24 * 5);
+  EXPECT_TRUE(store.at("s1.encoder.in_proj.weight").requires_grad());
   EXPECT_THROW(store.add("s1.decoder.norm.bias", Tensor::ones({1})), std::invalid_argument);
+  EXPECT_THROW(store.add("", Tensor::ones({1})), std::invalid_argument);
   EXPECT_THROW(store.at("nope"), std::out_of_range);
-  // Init bounds as PyTorch: U(±1/sqrt(fan_in)).
-  for (float v : fc.weight.to_vector()) EXPECT_LE(std::abs(v), 0.5f);
-  for (float v : jl.weight.to_vector()) EXPECT_LE(std::abs(v), 1.0f / std::sqrt(8.0f));
-  // load() writes in place: the layer's handle sees the new values.
+  for (float v : fc_weight.to_vector()) EXPECT_LE(std::abs(v), fc_bound);
+  for (float v : jl_weight.to_vector()) EXPECT_LE(std::abs(v), jl_bound);
+  // load() writes in place: the handle add() returned sees the new values.
   auto values = store.to_map();
   values["s1.encoder.in_proj.weight"] = Tensor::full({3, 4}, 0.25f);
   store.load(values);
-  EXPECT_EQ(fc.weight.data()[0], 0.25f);
+  EXPECT_EQ(fc_weight.data()[0], 0.25f);
   values["s1.encoder.in_proj.weight"] = Tensor::full({4, 3}, 0.25f);
   try {
     store.load(values);
@@ -135,13 +143,16 @@ TEST(ParameterStore, RegistersByDottedNameInOrder) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("[3, 4]"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(fc.weight.data()[0], 0.25f);
-  // Layers compute what their ops do.
+  EXPECT_EQ(fc_weight.data()[0], 0.25f);
+  // The handles are the parameters the ops see: gradients land in the store's entries.
   Tensor x = rng.normal({24, 2, 8});
-  Tensor y = jl.forward(x);
+  Tensor y = add(bmm(x, jl_weight, /*transpose_b=*/true), jl_bias.reshape({24, 1, 5}));
   EXPECT_EQ(y.shape(), (Shape{24, 2, 5}));
-  EXPECT_EQ(ln.forward(y).shape(), (Shape{24, 2, 5}));
-  EXPECT_EQ(fc.forward(rng.normal({7, 4})).shape(), (Shape{7, 3}));
+  sum_all(add(mul(y, ln_weight.reshape({24, 1, 5})), ln_bias.reshape({24, 1, 5}))).backward();
+  EXPECT_EQ(store.at("s1.decoder.mem_proj.weight").grad().shape(), (Shape{24, 5, 8}));
+  EXPECT_EQ(store.at("s1.decoder.norm.bias").grad().to_vector(), std::vector<float>(24 * 5, 2.0f));
+  store.zero_grad();
+  EXPECT_FALSE(store.at("s1.decoder.norm.bias").grad().defined());
 }
 
 }  // namespace

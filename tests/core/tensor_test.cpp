@@ -108,7 +108,7 @@ TEST(Storage, SizeClassesBoundTheSlackAndAlign) {
 TEST(Tensor, EmptyTensorsFlowThroughOps) {
   Tensor e = Tensor::zeros({0, 4}).requires_grad_();
   Tensor w = Tensor::ones({3, 4}).requires_grad_();
-  Tensor y = linear(e, w);
+  Tensor y = matmul(e, w, /*transpose_b=*/true);
   EXPECT_EQ(y.shape(), (Shape{0, 3}));
   sum_all(relu(y)).backward();
   EXPECT_EQ(w.grad().to_vector(), std::vector<float>(12, 0.0f));

@@ -1,6 +1,6 @@
 // Results do not depend on the thread count: bit-for-bit for element-wise ops, reductions,
-// softmax, layer norm, joint_linear, bmm and the RNG; within 1e-6 for one large GEMM (Eigen
-// picks its blocking by thread count).
+// softmax, bmm and the RNG; within 1e-6 for one large GEMM (Eigen picks its blocking by
+// thread count).
 #include "dancenet/core/ops.hpp"
 #include "dancenet/core/rng.hpp"
 #include "dancenet/core/threads.hpp"
@@ -33,8 +33,8 @@ std::vector<Tensor> big_graph() {
   Tensor gamma = rng.normal({256}).requires_grad_(), beta = rng.normal({256}).requires_grad_();
   Tensor w = rng.normal({8, 64, 256}, 0, 0.05f).requires_grad_();
   Tensor jb = rng.normal({8, 64}).requires_grad_();
-  Tensor h = gelu(layer_norm(x, gamma, beta));
-  Tensor j = joint_linear(h, w, jb);    // [8, 64, 64]
+  Tensor h = gelu(add(mul(x, gamma), beta));                // trailing-broadcast operands
+  Tensor j = add(bmm(h, w, true), jb.reshape({8, 1, 64}));  // [8, 64, 64]
   Tensor s = softmax(bmm(j, j, true));  // [8, 64, 64]
   Tensor loss = add(mean_all(mul(tanh(h), sigmoid(h))), sum_all(mul(s, j)));
   loss = add(loss, mean_all(sum(exp(mul_scalar(h, 0.1f)), 1)));

@@ -1,6 +1,7 @@
 // Every op of DANCENET_MODEL_OPS against central finite differences (core's gradcheck
 // harness, double differences of float32 evaluations) in one table, with a test that the
-// table covers the list; and clear errors for bad shapes.
+// table covers the list and one that no op is also in core's list; and clear errors for bad
+// shapes.
 #include "dancenet/model/ops.hpp"
 
 #include "dancenet/core/gradcheck.hpp"
@@ -66,7 +67,7 @@ std::vector<Case> cases() {
       {"mse", "padded", [](const auto& in) { return ops::mse(in[0], in[1], {2, 3}); },
        {randn(rng, {2, 3, 2}), randn(rng, {2, 3, 2})}},
       {"add_scaled", "", [](const auto& in) { return ops::add_scaled(in[0], in[1], 10.0f); },
-       {randn(rng, {1}), randn(rng, {1})}},
+       {randn(rng, {}), randn(rng, {})}},
   };
   for (bool causal : {true, false})
     for (std::vector<int> lens : {std::vector<int>{}, std::vector<int>{19, 7}})
@@ -82,6 +83,19 @@ TEST(ModelOps, TableCoversEveryOp) {
 #define DANCENET_CHECK_COVERED(fn, name, file) EXPECT_TRUE(covered.count(name)) << "no finite-difference case for op " << name;
   DANCENET_MODEL_OPS(DANCENET_CHECK_COVERED)
 #undef DANCENET_CHECK_COVERED
+}
+
+// One op layer: no graph name is both a core op and a model op (the network's linear,
+// joint_linear, layer_norm and bce_with_logits are the model's only).
+TEST(ModelOps, NoNameIsAlsoACoreOp) {
+  std::set<std::string> core_ops;
+#define DANCENET_LIST_CORE(fn, name, file) core_ops.insert(name);
+  DANCENET_CORE_OPS(DANCENET_LIST_CORE)
+#undef DANCENET_LIST_CORE
+#define DANCENET_CHECK_UNIQUE(fn, name, file) EXPECT_FALSE(core_ops.count(name)) << name << " is in both op lists";
+  DANCENET_MODEL_OPS(DANCENET_CHECK_UNIQUE)
+#undef DANCENET_CHECK_UNIQUE
+  EXPECT_GT(core_ops.size(), 20u);
 }
 
 TEST(ModelOps, EveryOpMatchesFiniteDifferences) {
@@ -104,7 +118,7 @@ TEST(ModelOps, BadShapesGiveClearErrors) {
   const Tensor x = Tensor::zeros({3, 4, 5});
   // One exception type for shapes, whichever layer the op is from.
   EXPECT_THROW(ops::joint_linear(x, Tensor::zeros({3, 6, 4}), Tensor::zeros({3, 6})), core::ShapeError);
-  EXPECT_THROW(core::joint_linear(x, Tensor::zeros({3, 6, 4}), Tensor::zeros({3, 6})), core::ShapeError);
+  EXPECT_THROW(core::matmul(x, Tensor::zeros({6, 4})), core::ShapeError);
   EXPECT_THROW(ops::mse(x, Tensor::zeros({3, 4, 6})), core::ShapeError);
   EXPECT_THROW(core::mse_loss(x, Tensor::zeros({3, 4, 6})), core::ShapeError);
   EXPECT_THROW(ops::lla(x, x, x, Tensor::zeros({3, 16}), 2, true), std::runtime_error);

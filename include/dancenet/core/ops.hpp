@@ -7,6 +7,12 @@
 // the list is; shapes are in the comments. All ops allocate a new output (no in-place ops)
 // and record themselves when grad is on (autograd.hpp).
 //
+// The network's layer ops (linear with optional fused LeakyReLU, joint_linear, layer_norm
+// with shared or per-joint γ/β) and its losses (bce_with_logits against a constant label,
+// masked mse) are the model's fused ops, listed in DANCENET_MODEL_OPS
+// (dancenet/model/ops.hpp): every op name exists in one of the two lists only. Scalars are
+// shape {} in both (PyTorch's convention).
+//
 // Broadcasting (binary element-wise ops, softmax masks): numpy rules over up to 4 dims —
 // shapes are aligned at the last dim, and a dim of size 1 (or a missing leading dim)
 // stretches. The common case is a trailing-shape operand, e.g. [B, L, D] + [D].
@@ -39,8 +45,6 @@ namespace dancenet::core {
   X(gelu, "gelu", ops_elementwise.cpp)             \
   X(matmul, "matmul", ops_matmul.cpp)              \
   X(bmm, "bmm", ops_matmul.cpp)                    \
-  X(linear, "linear", ops_linear.cpp)              \
-  X(joint_linear, "joint_linear", ops_linear.cpp)  \
   X(transpose, "transpose", ops_shape.cpp)         \
   X(concat, "concat", ops_shape.cpp)               \
   X(narrow, "narrow", ops_shape.cpp)               \
@@ -51,10 +55,8 @@ namespace dancenet::core {
   X(mean_all, "mean_all", ops_reduce.cpp)          \
   X(softmax, "softmax", ops_nn.cpp)                \
   X(log_softmax, "log_softmax", ops_nn.cpp)        \
-  X(layer_norm, "layer_norm", ops_nn.cpp)          \
   X(dropout, "dropout", ops_nn.cpp)                \
-  X(mse_loss, "mse_loss", ops_loss.cpp)            \
-  X(bce_with_logits, "bce_with_logits", ops_loss.cpp)
+  X(mse_loss, "mse_loss", ops_loss.cpp)
 
 // ---- element-wise, with broadcasting ---------------------------------------------------
 Tensor add(const Tensor& a, const Tensor& b);  // broadcast(a, b) → out
@@ -81,14 +83,6 @@ Tensor matmul(const Tensor& a, const Tensor& b, bool transpose_b = false);
 // Batched: [B, M, K] × [B, K, N] → [B, M, N] (or b [B, N, K] with transpose_b).
 Tensor bmm(const Tensor& a, const Tensor& b, bool transpose_b = false);
 
-// ---- fused affine layers ---------------------------------------------------------------
-// x [..., in], weight [out, in] (PyTorch's layout), bias [out] or undefined → [..., out]
-Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias = Tensor());
-// One linear layer per joint, joint-major: x [J, N, in], weight [J, out, in], bias [J, out]
-// or undefined → [J, N, out] with y[j] = x[j] W[j]ᵀ + b[j]. One GEMM per joint, joints
-// spread over threads (bit-identical for any thread count).
-Tensor joint_linear(const Tensor& x, const Tensor& weight, const Tensor& bias = Tensor());
-
 // ---- moving values ---------------------------------------------------------------------
 // Swap two axes: [.., a, .., b, ..] → [.., b, .., a, ..] (a copy; any two of up to 4 axes).
 Tensor transpose(const Tensor& x, int axis0, int axis1);
@@ -109,16 +103,13 @@ Tensor mean(const Tensor& a, int axis, bool keepdim = false);
 Tensor sum_all(const Tensor& a);
 Tensor mean_all(const Tensor& a);
 
-// ---- fused network ops ------------------------------------------------------------------
+// ---- fused softmax, dropout -------------------------------------------------------------
 // Over the last axis: [..., D] → [..., D]. `mask` (optional, no grad) is added to x before
 // normalising and broadcasts to x with the same last dim, e.g. [L, L] for [B, H, L, L];
 // use -inf (or a large negative number) to exclude entries. A row that is entirely -inf
 // gives zeros (softmax) / -inf (log_softmax), never NaN.
 Tensor softmax(const Tensor& x, const Tensor& mask = Tensor());
 Tensor log_softmax(const Tensor& x, const Tensor& mask = Tensor());
-// (x − mean) / sqrt(var + eps) · γ + β over the last axis (biased var, as torch).
-// x [..., D]; gamma, beta [D], or [J, D] for per-joint parameters when x is [J, ..., D].
-Tensor layer_norm(const Tensor& x, const Tensor& gamma, const Tensor& beta, float eps = 1e-5f);
 class Rng;
 // Inverted dropout with probability p in [0, 1), mask drawn from `rng` (deterministic for a
 // seed). Returns x itself when !training or p == 0.
@@ -126,8 +117,6 @@ Tensor dropout(const Tensor& x, float p, Rng& rng, bool training = true);
 
 // ---- losses (mean over all elements → shape {}) ----------------------------------------
 Tensor mse_loss(const Tensor& prediction, const Tensor& target);  // same shapes
-// Binary cross-entropy on logits, numerically stable for any |z|; target in [0, 1].
-Tensor bce_with_logits(const Tensor& logits, const Tensor& target);
 
 // ---- operators, for readable formulas --------------------------------------------------
 inline Tensor operator+(const Tensor& a, const Tensor& b) { return add(a, b); }

@@ -67,7 +67,7 @@ class Discriminator {
 };
 
 struct DiscriminatorLoss {
-  Tensor loss;            // real and fake terms of ctx.loss, summed; scalar [1]
+  Tensor loss;            // real and fake terms of ctx.loss, summed; scalar {}
   Tensor d_real, d_fake;  // logits [B]
 };
 // Real and fake.detach() judged in one batched pass.
@@ -77,7 +77,7 @@ DiscriminatorLoss discriminator_loss(const Discriminator& d, const Tensor& enc, 
 // At adv_weight 0 the adversarial term is still reported but records no graph, so the
 // backward pass skips the discriminator entirely.
 struct GeneratorLoss {
-  Tensor loss;       // adv_weight · adv + lambda · rec, scalar [1]
+  Tensor loss;       // adv_weight · adv + lambda · rec, scalar {}
   Tensor adv, rec;   // the generator's term of ctx.loss, and the reconstruction error
   Tensor d_fake;     // logits [B]
 };

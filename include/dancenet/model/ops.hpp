@@ -2,6 +2,11 @@
 // kernels.hpp forward and records its hand-written backward with core::record. Shapes use
 // the decoder's joint-major layout [J, N, D] (N = B·L, row n = b·L + t) where noted.
 //
+// These are the network's layer ops: linear (optional fused LeakyReLU), joint_linear and
+// layer_norm exist here only, not in core (core/ops.hpp has the general tensor ops), and
+// every name below is in one of the two op lists only. Losses are scalars of shape {}, as
+// core's reductions and PyTorch's.
+//
 // `lengths` (where taken) are the valid steps of each of the B sequences of a padded
 // batch; an empty vector means every sequence is full length. Padding convention: padded
 // positions are computed but never read by a valid one (attention masks the padded keys,
@@ -69,11 +74,12 @@ Tensor concat_columns(const Tensor& a, const Tensor& b);
 // Concatenation along axis 0 (same trailing dims).
 Tensor concat_rows(const Tensor& a, const Tensor& b);
 // mean over z [B] of BCE-with-logits against the constant label (1 real, 0 fake):
-// mean softplus(−z) or mean softplus(z); → scalar [1].
+// mean softplus(−z) or mean softplus(z) → scalar {} (torch's F.binary_cross_entropy_with_logits
+// against ones / zeros). The network's only BCE: core has none.
 Tensor bce_with_logits(const Tensor& z, bool real);
-// mean((a − b)²) over all elements of the valid steps; a, b [B, L, ...] → scalar [1].
+// mean((a − b)²) over all elements of the valid steps; a, b [B, L, ...] → scalar {}.
 Tensor mse(const Tensor& a, const Tensor& b, const std::vector<int>& lengths = {});
-// a + scale·b for scalars [1].
+// a + scale·b for one-element a, b (the losses' scalars {}) → scalar {}.
 Tensor add_scaled(const Tensor& a, const Tensor& b, float scale);
 
 }  // namespace dancenet::model::ops

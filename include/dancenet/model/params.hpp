@@ -8,7 +8,7 @@
 // counter-based core::Rng, so they are not torch's numbers; the parity tests load torch's weights.)
 #pragma once
 
-#include "dancenet/core/nn.hpp"
+#include "dancenet/core/parameter_store.hpp"
 #include "dancenet/core/rng.hpp"
 #include "dancenet/core/tensor.hpp"
 

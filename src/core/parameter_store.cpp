@@ -1,10 +1,6 @@
-// ParameterStore and the layers of nn.hpp.
-#include "dancenet/core/nn.hpp"
+// ParameterStore: parameters by dotted name, in registration order.
+#include "dancenet/core/parameter_store.hpp"
 
-#include "dancenet/core/ops.hpp"
-#include "dancenet/core/rng.hpp"
-
-#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -66,31 +62,5 @@ void ParameterStore::load(const std::map<std::string, Tensor>& values, bool stri
       if (!index_.count(name)) throw std::runtime_error("loaded tensor '" + name + "' is not a parameter");
   for (auto& [name, t] : items_) std::memcpy(t.data(), values.at(name).data(), sizeof(float) * t.numel());
 }
-
-Linear::Linear(ParameterStore& store, const std::string& prefix, int64_t in, int64_t out, Rng& rng, bool with_bias) {
-  const float bound = 1.0f / std::sqrt(static_cast<float>(in));
-  weight = store.add(prefix + ".weight", rng.uniform({out, in}, -bound, bound));
-  if (with_bias) bias = store.add(prefix + ".bias", rng.uniform({out}, -bound, bound));
-}
-
-Tensor Linear::forward(const Tensor& x) const { return linear(x, weight, bias); }
-
-JointLinear::JointLinear(ParameterStore& store, const std::string& prefix, int64_t joints, int64_t in, int64_t out,
-                         Rng& rng, bool with_bias) {
-  const float bound = 1.0f / std::sqrt(static_cast<float>(in));
-  weight = store.add(prefix + ".weight", rng.uniform({joints, out, in}, -bound, bound));
-  if (with_bias) bias = store.add(prefix + ".bias", rng.uniform({joints, out}, -bound, bound));
-}
-
-Tensor JointLinear::forward(const Tensor& x) const { return joint_linear(x, weight, bias); }
-
-LayerNorm::LayerNorm(ParameterStore& store, const std::string& prefix, int64_t dim, float eps_in, int64_t joints)
-    : eps(eps_in) {
-  const Shape shape = joints ? Shape{joints, dim} : Shape{dim};
-  weight = store.add(prefix + ".weight", Tensor::ones(shape));
-  bias = store.add(prefix + ".bias", Tensor::zeros(shape));
-}
-
-Tensor LayerNorm::forward(const Tensor& x) const { return layer_norm(x, weight, bias, eps); }
 
 }  // namespace dancenet::core
