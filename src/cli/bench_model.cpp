@@ -163,8 +163,10 @@ std::optional<nlohmann::json> run_reference(const Reference& r, const std::strin
 train::Batch random_batch(const model::ModelConfig& cfg, int stage, int B, int L, core::Rng& rng) {
   const model::StageDims& sd = cfg.dims(stage);
   const int J = cfg.joints;
-  train::Batch b{rng.normal({B, L, sd.in_dim}), rng.normal({B, L, J, sd.out}, 0.0f, 0.5f),
-                 Tensor::zeros({B, L, J, sd.dec_in}), {}};
+  train::Batch b;  // full lengths, no noise codes
+  b.music = rng.normal({B, L, sd.in_dim});
+  b.target = rng.normal({B, L, J, sd.out}, 0.0f, 0.5f);
+  b.dec_in = Tensor::zeros({B, L, J, sd.dec_in});
   const Tensor extra = stage == 1 ? rng.normal({B, J, sd.out}, 0.0f, 0.5f) : rng.normal({B, L + 1, J, 7}, 0.0f, 0.5f);
   for (int n = 0; n < B; ++n)
     for (int t = 0; t < L; ++t)
