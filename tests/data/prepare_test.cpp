@@ -7,12 +7,11 @@
 #include "dancenet/core/json_file.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/prepare.hpp"
-#include "dancenet/synth/dataset.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/pose.hpp"
 
-#include "common/temp_dir.hpp"
+#include "common/synth_corpus.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,20 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One synthetic dataset shared by the tests (made once: it is the slow part), in a folder
-// removed when the test program ends.
-const std::string& synth_root() {
-  static const test::TempDir dir;
-  static const std::string root = [] {
-    synth::SynthOptions o;
-    o.songs = 3;
-    o.seconds = 14;
-    o.seed = 11;
-    synth::write_synth_dataset(dir.file("synth"), o);
-    return dir.file("synth");
-  }();
-  return root;
-}
+// One synthetic dataset shared by the tests (made once: it is the slow part).
+const std::string& synth_root() { return test::synth_corpus({3, 14, 11}).root; }
 
 // The synth folder's index.json.
 nlohmann::json synth_index() { return core::read_json_file(synth_root() + "/index.json", "index"); }

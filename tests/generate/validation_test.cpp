@@ -6,52 +6,29 @@
 #include "common/command.hpp"
 #include "common/files.hpp"
 #include "common/one_line.hpp"
+#include "common/synth_corpus.hpp"
 #include "common/temp_dir.hpp"
 
-#include "dancenet/data/prepare.hpp"
 #include "dancenet/eval/evaluate.hpp"
 #include "dancenet/eval/from_motion.hpp"
 #include "dancenet/generate/cache_song.hpp"
 #include "dancenet/generate/validation.hpp"
 #include "dancenet/model/config.hpp"
-#include "dancenet/synth/dataset.hpp"
 #include "dancenet/train/metrics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace dancenet::generate {
 namespace {
 
-namespace fs = std::filesystem;
-
-// Six 8-second synthetic songs, half of them held out (made once, in a folder removed when
-// the test program ends).
-const std::string& cache_path() {
-  static const test::TempDir folder;
-  static const std::string path = [] {
-    synth::SynthOptions so;
-    so.songs = 6;
-    so.seconds = 8;
-    so.seed = 7;
-    synth::write_synth_dataset(folder.file("synth"), so);
-    data::PrepareOptions po;
-    po.root = folder.file("synth");
-    po.out = folder.file("synth.cache");
-    po.window = {16, 8};
-    po.test_fraction = 0.5;
-    po.progress = data::Progress::Mode::kSilent;
-    data::prepare_dataset(po);
-    return po.out;
-  }();
-  return path;
-}
-
-std::string vocabulary_path() { return (fs::path(cache_path()).parent_path() / "synth" / "vocabulary.json").string(); }
+// Six 8-second synthetic songs, half of them held out, in windows of 16 beats (made once).
+const test::SynthCorpus& corpus() { return test::synth_corpus({6, 8, 7}, test::SynthPrepare{{16, 8}, 0.5}); }
+const std::string& cache_path() { return corpus().cache; }
+const std::string& vocabulary_path() { return corpus().vocabulary; }
 std::string tiny_config() { return std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json"; }
 
 // The figure `key` of `j`, which must be a finite number.

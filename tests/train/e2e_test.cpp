@@ -1,8 +1,6 @@
 // End to end on the real model: a few synthetic songs → prepare → tiny-config training of
 // both stages for a few dozen steps; the reconstruction loss must fall, and the command
 // line must produce the run folder and resume it.
-#include "dancenet/data/prepare.hpp"
-#include "dancenet/synth/dataset.hpp"
 #include "dancenet/model/config.hpp"
 #include "dancenet/train/loop.hpp"
 #include "dancenet/train/metrics.hpp"
@@ -11,6 +9,7 @@
 
 #include "common/command.hpp"
 #include "common/one_line.hpp"
+#include "common/synth_corpus.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -24,30 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Four 12-second synthetic songs, prepared into windows of 16 beats (made once, in a folder
-// removed when the test program ends).
-const std::string& tiny_cache() {
-  static const test::TempDir folder;
-  static const std::string path = [] {
-    const std::string dir = folder.path();
-    synth::SynthOptions so;
-    so.songs = 4;
-    so.seconds = 12;
-    so.seed = 5;
-    synth::write_synth_dataset(dir + "/synth", so);
-    data::PrepareOptions po;
-    po.format = data::Format::kSynth;
-    po.root = dir + "/synth";
-    po.out = dir + "/synth.cache";
-    po.window = {16, 8};
-    po.test_fraction = 0.25;
-    po.fit = motion::FitMethod::kPaper;
-    po.progress = data::Progress::Mode::kSilent;
-    data::prepare_dataset(po);
-    return po.out;
-  }();
-  return path;
+// Four 12-second synthetic songs, prepared into windows of 16 beats with the paper's curve
+// fit (made once).
+const test::SynthCorpus& corpus() {
+  return test::synth_corpus({4, 12, 5}, test::SynthPrepare{{16, 8}, 0.25, motion::FitMethod::kPaper});
 }
+const std::string& tiny_cache() { return corpus().cache; }
 
 std::string tiny_config() { return std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json"; }
 
@@ -202,7 +183,7 @@ TEST(EndToEnd, CommandLineTrainsResumesAndReportsBadInput) {
   // Stage 2 on top, then the model scored by `eval` with the nearest-style check.
   const test::CommandResult second = run_dancenet(common + " --stage 2 --steps 2 --resume");
   ASSERT_EQ(second.status, 0) << second;
-  const std::string vocabulary = fs::path(tiny_cache()).parent_path().string() + "/synth/vocabulary.json";
+  const std::string& vocabulary = corpus().vocabulary;
   const std::string eval = "eval --model " + dir + "/run/model.safetensors --data " + tiny_cache();
   const test::CommandResult scored = run_dancenet(eval + " --split train --vocabulary " + vocabulary + " --json");
   ASSERT_EQ(scored.status, 0) << scored;
