@@ -164,22 +164,20 @@ void cache_pairs(const Options& o, Songs& songs) {
                              " song(s); scoring needs at least 2");
 }
 
-// --vocabulary: the nearest-style check (eval/style.hpp) of every generated dance and of
-// its ground truth, against the song's style label.
+// --vocabulary: the nearest-style accuracy (eval/style.hpp) of the generated dances and of
+// their ground truth, against the songs' style labels, each of which the vocabulary must list.
 nlohmann::json style_accuracy(const Options& o, const Songs& songs) {
   const eval::StyleVocabulary vocabulary = eval::read_style_vocabulary(o.vocabulary);
-  int made = 0, real = 0;
   for (size_t i = 0; i < songs.truth.size(); ++i) {
     const std::string& style = songs.styles[i];
     if (style.empty())
       throw std::runtime_error(o.data + ": song '" + songs.truth[i].name + "' has no style label for --vocabulary");
     if (!vocabulary.styles.count(style))
       throw std::runtime_error(o.vocabulary + ": no style '" + style + "' (the style of song '" + songs.truth[i].name + "')");
-    made += eval::nearest_style(eval::key_poses_at_beats(songs.generated[i]), vocabulary) == style;
-    real += eval::nearest_style(eval::key_poses_at_beats(songs.truth[i]), vocabulary) == style;
   }
-  const double n = double(songs.truth.size());
-  return {{"generated", made / n}, {"ground_truth", real / n}, {"songs", songs.truth.size()}};
+  return {{"generated", eval::style_accuracy(songs.generated, songs.styles, vocabulary)},
+          {"ground_truth", eval::style_accuracy(songs.truth, songs.styles, vocabulary)},
+          {"songs", songs.truth.size()}};
 }
 
 // A `dancenet synth` folder (its index.json): every dance with its written beats.

@@ -85,4 +85,20 @@ std::string nearest_style(const std::vector<JointRotations>& key_poses, const St
   return best;
 }
 
+double style_accuracy(const std::vector<Sequence>& dances, const std::vector<std::string>& styles,
+                      const StyleVocabulary& vocabulary) {
+  if (dances.empty()) throw std::runtime_error("style check: no dances to score");
+  if (dances.size() != styles.size())
+    throw std::runtime_error("style check: " + std::to_string(dances.size()) + " dances but " +
+                             std::to_string(styles.size()) + " style labels");
+  int nearest = 0;
+  for (size_t i = 0; i < dances.size(); ++i) {
+    if (!vocabulary.styles.count(styles[i]))
+      throw std::runtime_error("style check: " + describe(dances[i]) + " is labelled '" + styles[i] +
+                               "', a style the vocabulary does not list");
+    nearest += nearest_style(key_poses_at_beats(dances[i]), vocabulary) == styles[i];
+  }
+  return double(nearest) / double(dances.size());
+}
+
 }  // namespace dancenet::eval

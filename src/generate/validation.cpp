@@ -135,13 +135,6 @@ json FreeValidation::set_metrics(const Scored& dances, const std::string& prefix
   return out;
 }
 
-double FreeValidation::style_accuracy(const std::vector<eval::Sequence>& dances) const {
-  int nearest = 0;
-  for (size_t i = 0; i < dances.size(); ++i)
-    nearest += eval::nearest_style(eval::key_poses_at_beats(dances[i]), *vocabulary_) == songs_[i].style;
-  return double(nearest) / double(dances.size());
-}
-
 json FreeValidation::dance_figures(const std::vector<motion::Motion>& dances, const std::string& prefix, bool with_style) {
   if (dances.size() != songs_.size())
     throw std::runtime_error("free validation: " + std::to_string(dances.size()) + " dances for " +
@@ -168,8 +161,11 @@ json FreeValidation::dance_figures(const std::vector<motion::Motion>& dances, co
                            std::to_string(songs_.size());
   }
   if (with_style && vocabulary_) {
-    out[prefix + "style_accuracy"] = style_accuracy(made.sequences);
-    if (!truth_figures_.contains("gt.style_accuracy")) truth_figures_["gt.style_accuracy"] = style_accuracy(truth_->sequences);
+    std::vector<std::string> styles;  // the labels the constructor checked against the vocabulary
+    for (const data::SongView& s : songs_) styles.push_back(s.style);
+    out[prefix + "style_accuracy"] = eval::style_accuracy(made.sequences, styles, *vocabulary_);
+    if (!truth_figures_.contains("gt.style_accuracy"))
+      truth_figures_["gt.style_accuracy"] = eval::style_accuracy(truth_->sequences, styles, *vocabulary_);
   }
   out.update(truth_figures_);
   return out;

@@ -1,5 +1,6 @@
-// The nearest-style check: distances, key poses at beats, the nearest style, the
-// vocabulary reader's errors, and the synthetic vocabulary recognising its own dances.
+// The nearest-style check: distances, key poses at beats, the nearest style, the accuracy
+// of a set of labelled dances, the vocabulary reader's errors, and the synthetic vocabulary
+// recognising its own dances.
 #include "dancenet/synth/dataset.hpp"
 #include "dancenet/eval/from_motion.hpp"
 #include "dancenet/eval/style.hpp"
@@ -55,6 +56,39 @@ TEST(Style, KeyPosesAreTheFramesAtTheBeatsAndTheNearestStyleWins) {
   EXPECT_THROW(nearest_style({}, v), std::runtime_error);
   s.parameters.resize(0, 0);
   EXPECT_THROW(key_poses_at_beats(s), std::runtime_error);
+}
+
+// A 2-second dance holding `pose` on every frame, with beats at 0.5, 1.0 and 1.5 s.
+Sequence holding(const JointRotations& pose, const std::string& name) {
+  Sequence s = testing::static_pose(60);
+  s.name = name;
+  for (int t = 0; t < 60; ++t)
+    for (int j = 0; j < 24; ++j) s.parameters.block<1, 4>(t, 7 * j + 3) << pose[j].x(), pose[j].y(), pose[j].z(), pose[j].w();
+  s.beats = {0.5, 1.0, 1.5};
+  return s;
+}
+
+TEST(Style, AccuracyIsTheShareOfDancesNearestTheirOwnLabel) {
+  StyleVocabulary v;
+  v.styles["still"] = {rest()};
+  v.styles["arm"] = {bent(16, 60), bent(17, 60)};
+  // Nearest styles: still, arm, arm, still.
+  const std::vector<Sequence> dances = {holding(rest(), "a"), holding(bent(16, 50), "b"), holding(bent(17, 65), "c"),
+                                        holding(bent(16, 20), "d")};
+  EXPECT_DOUBLE_EQ(style_accuracy(dances, {"still", "arm", "arm", "still"}, v), 1.0);
+  EXPECT_DOUBLE_EQ(style_accuracy(dances, {"arm", "still", "still", "arm"}, v), 0.0);
+  // Each dance against its own label, not the first one's nor the majority's.
+  EXPECT_DOUBLE_EQ(style_accuracy(dances, {"still", "arm", "still", "still"}, v), 0.75);
+  EXPECT_DOUBLE_EQ(style_accuracy(dances, {"arm", "arm", "arm", "arm"}, v), 0.5);
+  EXPECT_DOUBLE_EQ(style_accuracy({dances[1]}, {"arm"}, v), 1.0);
+
+  EXPECT_THROW(style_accuracy({}, {}, v), std::runtime_error);
+  EXPECT_THROW(style_accuracy(dances, {"still", "arm"}, v), std::runtime_error);
+  EXPECT_TRUE(test::throws_one_clear_line([&] { style_accuracy(dances, {"still", "arm", "salsa", "still"}, v); },
+                                          "'salsa'", "does not list"));
+  Sequence no_beats = dances[0];
+  no_beats.beats = {9.0};  // outside the dance: no key poses
+  EXPECT_THROW(style_accuracy({no_beats}, {"still"}, v), std::runtime_error);
 }
 
 TEST(Style, BadVocabulariesGiveOneClearError) {

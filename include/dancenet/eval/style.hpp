@@ -44,4 +44,15 @@ std::vector<JointRotations> key_poses_at_beats(const Sequence& dance);
 std::string nearest_style(const std::vector<JointRotations>& key_poses, const StyleVocabulary& vocabulary,
                           std::map<std::string, double>* means = nullptr);
 
+// The nearest-style accuracy of a set of dances: the share of `dances` whose key poses at
+// their beats (key_poses_at_beats) are nearest (nearest_style) the style of their label,
+// `styles[i]` for dances[i]; 1 when every dance lands on its own style, 0 when none does.
+// What `dancenet eval --vocabulary` reports for the generated dances and the ground truth,
+// and free validation's "e2e.style_accuracy" / "gt.style_accuracy". Throws
+// std::runtime_error when there are no dances, when the counts differ, when a label is not
+// a style of `vocabulary` (callers that know the file names check the labels first), and as
+// key_poses_at_beats and nearest_style do (a dance without pose vectors or key poses).
+double style_accuracy(const std::vector<Sequence>& dances, const std::vector<std::string>& styles,
+                      const StyleVocabulary& vocabulary);
+
 }  // namespace dancenet::eval

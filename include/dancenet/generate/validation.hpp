@@ -92,7 +92,6 @@ class FreeValidation {
   // computes them with its default options; evaluate itself would also compute NPSS, PFD,
   // VFD and FID_g and score the ground truth again, most of its time.
   nlohmann::json set_metrics(const Scored& dances, const std::string& prefix, bool with_fid) const;
-  double style_accuracy(const std::vector<eval::Sequence>& dances) const;
 
   const data::Cache& cache_;
   std::vector<data::SongView> songs_;
