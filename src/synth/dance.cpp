@@ -2,7 +2,7 @@
 #include "dancenet/synth/dance.hpp"
 
 #include "dancenet/synth/choreography.hpp"
-#include "dancenet/synth/foot_plant.hpp"
+#include "dancenet/motion/foot_plant.hpp"
 #include "dancenet/synth/perform.hpp"
 
 namespace dancenet::synth {
@@ -12,7 +12,7 @@ Dance synthesise_dance(const SongPlan& plan, SynthRng& rng, float fps, MoveSourc
   const Choreography c = choreograph(plan, lib, rng);
   Dance d;
   d.motion = perform(c, lib, plan, fps, rng);
-  plant_feet(d.motion);
+  motion::plant_feet(d.motion);
   d.beat_moves.assign(plan.beats.size(), "");
   for (const Step& s : c.steps)
     if (s.first_beat < int(d.beat_moves.size())) d.beat_moves[s.first_beat] = lib.moves[s.move].name;

@@ -1,5 +1,5 @@
 // Foot planting: a foot that bears weight stays put while the body moves over it.
-#include "dancenet/synth/foot_plant.hpp"
+#include "dancenet/motion/foot_plant.hpp"
 
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/skeleton.hpp"
@@ -38,7 +38,7 @@ TEST(FootPlant, APlantedFootStaysWhereItLandedUntilTheBodyPullsItAlong) {
   // then follow at 5 cm (the leash), so they move 5 cm instead of 10.
   motion::Motion m = gliding(0.2f, 16);
   const motion::WorldPose before = motion::forward_kinematics(m);
-  plant_feet(m);
+  motion::plant_feet(m);
   const motion::WorldPose w = motion::forward_kinematics(m);
   const int J = m.skeleton.joints(), T = m.frames();
   for (int ankle : {kLAnkle, kRAnkle}) {
@@ -58,7 +58,7 @@ TEST(FootPlant, AFootInTheAirIsLeftAlone) {
   motion::Motion m = gliding(0.2f, 16);
   for (Eigen::Vector3f& r : m.root_positions) r.y() += 0.3f;  // a long jump: no contact
   const motion::Motion before = m;
-  plant_feet(m);
+  motion::plant_feet(m);
   for (size_t i = 0; i < m.local_rotations.size(); ++i)
     ASSERT_LT(m.local_rotations[i].angularDistance(before.local_rotations[i]), 1e-6f);
 }

@@ -1,6 +1,6 @@
 // The synthetic dance of a song plan: a choreography drawn from the grammar
 // (synth/choreography.hpp) over moves cut from real capture and authored ones, performed on
-// the song's beats (synth/perform.hpp) and with its feet planted (synth/foot_plant.hpp).
+// the song's beats (synth/perform.hpp) and with its feet planted (motion/foot_plant.hpp).
 // Each random stream gives another valid dance of the same song.
 #pragma once
 

@@ -14,6 +14,7 @@
 // down with the music.
 #pragma once
 
+#include "dancenet/motion/foot_plant.hpp"
 #include "dancenet/synth/style.hpp"
 
 #include <Eigen/Core>
@@ -73,10 +74,8 @@ Move mirror_move(const Move& move);
 float heading_of(const Eigen::Quaternionf& pelvis);
 Eigen::Quaternionf unturned(const Eigen::Quaternionf& pelvis);
 
-// The sole points below the feet, in the joint's frame: the heel 7.5 cm below and 3 cm behind
-// the ankle joint, the toe tip 1.5 cm below and 4 cm ahead of the foot joint (SMPL's ankle
-// and foot joints sit inside the foot).
-inline const Eigen::Vector3f kHeelBelowAnkle(0, -0.075f, -0.03f), kToeBelowFoot(0, -0.015f, 0.04f);
+using motion::kHeelBelowAnkle;  // the sole points (motion/foot_plant.hpp)
+using motion::kToeBelowFoot;
 
 // The pelvis height (m) at which the lowest point of the feet (heel and toe points below
 // the ankle and foot joints) touches the floor y = 0, for local rotations `local`.

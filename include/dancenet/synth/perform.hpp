@@ -15,7 +15,7 @@
 //   move's lift (jumps).
 // - Carriage and noise: the dancer's lean, shoulder and head set, and slow (0.3–1.5 Hz)
 //   capture-like noise of a fraction of a degree on every joint.
-// - Feet: synth/foot_plant.hpp then locks each foot where it bears weight.
+// - Feet: motion/foot_plant.hpp then locks each foot where it bears weight.
 #pragma once
 
 #include "dancenet/motion/motion.hpp"

@@ -1,26 +1,33 @@
 // Foot contacts and two-bone leg IK (see foot_plant.hpp).
-#include "dancenet/synth/foot_plant.hpp"
+#include "dancenet/motion/foot_plant.hpp"
 
 #include "dancenet/motion/kinematics.hpp"
-#include "dancenet/synth/move.hpp"
-#include "dancenet/synth/pose.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
-namespace dancenet::synth {
+namespace dancenet::motion {
 namespace {
 
-constexpr float kContactHeight = 0.025f, kContactSpeed = 0.9f;
-constexpr int kMinRun = 3, kRamp = 4;
-constexpr float kLeash = 0.05f;  // metres
-
 struct Leg { int hip, knee, ankle, foot; };
-constexpr Leg kLegs[2] = {{kLHip, kLKnee, kLAnkle, kLFoot}, {kRHip, kRKnee, kRAnkle, kRFoot}};
+constexpr Leg kLegs[2] = {{1, 4, 7, 10}, {2, 5, 8, 11}};  // SMPL: left, right
+
+void check_smpl(const Motion& m) {
+  if (m.skeleton.joints() != 24 || m.skeleton.parents[10] != 7 || m.skeleton.parents[11] != 8)
+    throw std::runtime_error("plant_feet: the motion is not on the SMPL skeleton");
+}
+
+// The lowest sole point of one leg in frame t.
+float sole_height(const WorldPose& w, int J, int t, const Leg& leg) {
+  const Eigen::Vector3f h = w.positions[size_t(t) * J + leg.ankle] + w.rotations[size_t(t) * J + leg.ankle] * kHeelBelowAnkle;
+  const Eigen::Vector3f o = w.positions[size_t(t) * J + leg.foot] + w.rotations[size_t(t) * J + leg.foot] * kToeBelowFoot;
+  return std::min(h.y(), o.y());
+}
 
 // Moves the ankle of `leg` towards `target` (world) in frame t of `w`, changing the local
 // rotations of its hip and knee (and the ankle's, so the foot keeps its world orientation).
-void reach(motion::Motion& m, const motion::WorldPose& w, int t, const Leg& leg, const Eigen::Vector3f& target) {
+void reach(Motion& m, const WorldPose& w, int t, const Leg& leg, const Eigen::Vector3f& target) {
   const int J = m.skeleton.joints();
   auto P = [&](int j) { return w.positions[size_t(t) * J + j]; };
   auto R = [&](int j) { return w.rotations[size_t(t) * J + j]; };
@@ -53,10 +60,19 @@ void reach(motion::Motion& m, const motion::WorldPose& w, int t, const Leg& leg,
 
 }  // namespace
 
-void plant_feet(motion::Motion& m) {
+std::vector<float> sole_heights(const Motion& m) {
+  check_smpl(m);
+  const WorldPose w = forward_kinematics(m);
+  std::vector<float> out(m.frames());
+  for (int t = 0; t < m.frames(); ++t) out[t] = std::min(sole_height(w, 24, t, kLegs[0]), sole_height(w, 24, t, kLegs[1]));
+  return out;
+}
+
+void plant_feet(Motion& m, const FootPlantOptions& o) {
+  check_smpl(m);
   const int T = m.frames(), J = m.skeleton.joints();
-  if (T < kMinRun) return;
-  const motion::WorldPose w = motion::forward_kinematics(m);
+  if (T < o.min_run) return;
+  const WorldPose w = forward_kinematics(m);
   // Per leg: contact frames and their locked ankle positions; then one IK pass per frame.
   std::vector<Eigen::Vector3f> target[2];
   std::vector<float> weight[2];
@@ -65,11 +81,9 @@ void plant_feet(motion::Motion& m) {
     auto P = [&](int t, int j) { return w.positions[size_t(t) * J + j]; };
     std::vector<bool> contact(T, false);
     for (int t = 0; t < T; ++t) {
-      const Eigen::Vector3f h = P(t, leg.ankle) + w.rotations[size_t(t) * J + leg.ankle] * kHeelBelowAnkle;
-      const Eigen::Vector3f o = P(t, leg.foot) + w.rotations[size_t(t) * J + leg.foot] * kToeBelowFoot;
       const int a = std::max(0, t - 1), b = std::min(T - 1, t + 1);
       const Eigen::Vector3f v = (P(b, leg.ankle) - P(a, leg.ankle)) * m.fps / float(b - a);
-      contact[t] = std::min(h.y(), o.y()) < kContactHeight && std::hypot(v.x(), v.z()) < kContactSpeed;
+      contact[t] = sole_height(w, J, t, leg) < o.floor + o.contact_height && std::hypot(v.x(), v.z()) < o.contact_speed;
     }
     target[side].assign(T, Eigen::Vector3f::Zero());
     weight[side].assign(T, 0.0f);
@@ -77,20 +91,20 @@ void plant_feet(motion::Motion& m) {
       if (!contact[t0]) { ++t0; continue; }
       int t1 = t0;
       while (t1 + 1 < T && contact[t1 + 1]) ++t1;
-      if (t1 - t0 + 1 >= kMinRun) {
+      if (t1 - t0 + 1 >= o.min_run) {
         // The foot stays where it landed until the body pulls the unplanted ankle more than
-        // kLeash away; then it is dragged along at that distance (a pivot or a slide).
+        // the leash away; then it is dragged along at that distance (a pivot or a slide).
         std::vector<Eigen::Vector3f> hold(t1 - t0 + 1);
         Eigen::Vector2f at(P(t0, leg.ankle).x(), P(t0, leg.ankle).z());
         for (int t = t0; t <= t1; ++t) {
           const Eigen::Vector2f now(P(t, leg.ankle).x(), P(t, leg.ankle).z());
           const float d = (now - at).norm();
-          if (d > kLeash) at += (d - kLeash) / d * (now - at);
+          if (d > o.leash) at += (d - o.leash) / d * (now - at);
           hold[t - t0] = Eigen::Vector3f(at.x(), 0, at.y());
         }
-        for (int t = std::max(0, t0 - kRamp); t <= std::min(T - 1, t1 + kRamp); ++t) {
+        for (int t = std::max(0, t0 - o.ramp); t <= std::min(T - 1, t1 + o.ramp); ++t) {
           const int outside = t < t0 ? t0 - t : t > t1 ? t - t1 : 0;
-          const float wt = 1.0f - float(outside) / (kRamp + 1);
+          const float wt = 1.0f - float(outside) / (o.ramp + 1);
           if (wt <= weight[side][t]) continue;
           weight[side][t] = wt;
           const Eigen::Vector3f& h = hold[std::clamp(t, t0, t1) - t0];
@@ -109,4 +123,4 @@ void plant_feet(motion::Motion& m) {
     }
 }
 
-}  // namespace dancenet::synth
+}  // namespace dancenet::motion

@@ -1,0 +1,41 @@
+// Planting the feet of a dance on the SMPL skeleton: a foot that bears weight stays where it
+// was put. The synthetic dances are made with it (synth/dance.hpp), and generated dances are
+// cleaned with it (generate/dance.hpp), since a network predicts the legs' rotations without
+// knowing where the feet are.
+//
+// A foot is in contact in the frames where its lowest sole point (heel or toe) is within
+// `contact_height` of the floor and its ankle moves slower than `contact_speed`
+// horizontally; runs shorter than `min_run` frames are ignored. Over each contact the ankle
+// is held where it landed (its own height kept) until the motion would pull it more than
+// `leash` away, then dragged along at that distance (a pivot or a slide), with a `ramp`-frame
+// blend in and out; the leg (hip and knee) is solved by two-bone IK to reach it, the foot
+// keeping its world orientation. A target out of the leg's reach is met as far as the
+// straight leg allows.
+#pragma once
+
+#include "dancenet/motion/motion.hpp"
+
+#include <Eigen/Core>
+
+namespace dancenet::motion {
+
+// The sole points below the feet, in the joint's frame: the heel 7.5 cm below and 3 cm behind
+// the ankle joint, the toe tip 1.5 cm below and 4 cm ahead of the foot joint (SMPL's ankle
+// and foot joints sit inside the foot).
+inline const Eigen::Vector3f kHeelBelowAnkle(0, -0.075f, -0.03f), kToeBelowFoot(0, -0.015f, 0.04f);
+
+struct FootPlantOptions {
+  float floor = 0.0f;            // height of the floor (m)
+  float contact_height = 0.025f;  // sole within this of the floor (m) ...
+  float contact_speed = 0.9f;     // ... and the ankle slower than this (m/s): a contact
+  float leash = 0.05f;            // how far the body may pull a planted ankle before it drags (m)
+  int min_run = 3, ramp = 4;      // frames
+};
+
+// Plants both feet, in place. Throws std::runtime_error for a motion not on the SMPL skeleton.
+void plant_feet(Motion& motion, const FootPlantOptions& options = {});
+
+// Per frame, the height of the lowest sole point of either foot (m), T values.
+std::vector<float> sole_heights(const Motion& motion);
+
+}  // namespace dancenet::motion
