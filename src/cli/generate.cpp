@@ -1,6 +1,6 @@
 // `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|bvh|json|png) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
-// [--slopes knots|model]`: a song in, a
+// [--slopes knots|model] [--feet planted|free]`: a song in, a
 // dance out. Option parsing and the summary line only; the pipeline is generate/song_file.hpp.
 #include "cli/command.hpp"
 
@@ -18,11 +18,13 @@ struct GenerateArgs {
   generate::SongFileOptions file;
   std::string sampling = exporter::sampling_name(generate::SongFileOptions{}.sampling);
   std::string slopes = "knots";
+  std::string feet = "planted";
 };
 
 int run_generate(GenerateArgs a) {
   a.file.sampling = exporter::parse_sampling(a.sampling);
   a.file.knot_slopes = a.slopes == "knots";
+  a.file.plant_feet = a.feet == "planted";
   const generate::SongFileSummary s = generate::generate_song_file(a.file);
   std::fprintf(stderr, "dancenet: %s: %zu beats at %.1f BPM, %d frames at %d fps -> %s\n", a.file.music.c_str(),
                s.beats, s.tempo_bpm, s.frames, a.file.fps, a.file.out.c_str());
@@ -45,6 +47,9 @@ const Command command{
       sub.add_option("--slopes", a->slopes, "Curve slopes: knots (Catmull-Rom through the predicted knots) or model (as predicted)")
           ->capture_default_str()
           ->check(CLI::IsMember({"knots", "model"}));
+      sub.add_option("--feet", a->feet, "Feet: planted (held by leg IK where they bear weight) or free (as generated)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"planted", "free"}));
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "glTF keys: linear (per frame) or curves (CUBICSPLINE; .glb/.gltf only)")
           ->check(CLI::IsMember({"linear", "curves"}));

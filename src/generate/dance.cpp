@@ -6,6 +6,7 @@
 #include "dancenet/core/rng.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/model/generate.hpp"
+#include "dancenet/motion/foot_plant.hpp"
 #include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/support_foot.hpp"
 #include "dancenet/motion/pose.hpp"
@@ -161,36 +162,93 @@ motion::CurveFit curves_from_layout(const float* key, const float* cur, const st
 
 namespace {
 
-// Root travel from the supporting foot (motion::root_from_support_foot), written into the
-// curves' root knots (their slopes through the knots again) and the motion re-evaluated from
-// them, so the exported curves and frames stay one dance.
-void carry_root_with_feet(Dance& d, float fps) {
-  motion::Motion carried = d.motion;
-  motion::root_from_support_foot(carried);
+// A corrected copy of the dance's motion written into its curves, so the exported curves and
+// frames stay one dance: every knot of the root's position moves by the root's correction
+// there, and every knot of a joint in `joints` takes the joint's corrected rotation there (the
+// correction, a relative rotation, interpolated between frames and applied to the curves'
+// quaternion at the knot's time); the slopes of those channels are taken through the knots
+// again and the motion is re-evaluated from the curves. `corrected` has the dance's frames.
+void write_into_curves(Dance& d, const motion::Motion& corrected, const std::vector<int>& joints, float fps) {
+  const motion::Motion& m = d.motion;
   const double begin = d.curves.intervals.front().begin_s;
-  const int last = d.motion.frames() - 1;
-  auto correction = [&](double t) {  // interpolated between frames
+  const int last = m.frames() - 1, J = m.skeleton.joints();
+  struct At { int f0, f1; float w; };
+  auto at = [&](double t) {  // the frames around time t
     const double f = std::clamp((t - begin) * fps, 0.0, double(last));
-    const int f0 = std::min(int(f), std::max(0, last - 1)), f1 = std::min(f0 + 1, last);
-    const float w = float(f - f0);
-    const Eigen::Vector3f c0 = carried.root_positions[f0] - d.motion.root_positions[f0];
-    const Eigen::Vector3f c1 = carried.root_positions[f1] - d.motion.root_positions[f1];
-    return Eigen::Vector3f((1 - w) * c0 + w * c1);
+    const int f0 = std::min(int(f), std::max(0, last - 1));
+    return At{f0, std::min(f0 + 1, last), float(f - f0)};
+  };
+  auto root_shift = [&](double t) {
+    const At a = at(t);
+    const Eigen::Vector3f c0 = corrected.root_positions[a.f0] - m.root_positions[a.f0];
+    const Eigen::Vector3f c1 = corrected.root_positions[a.f1] - m.root_positions[a.f1];
+    return Eigen::Vector3f((1 - a.w) * c0 + a.w * c1);
+  };
+  auto rotation_fix = [&](double t, int j) {
+    const At a = at(t);
+    auto fix = [&](int f) { return corrected.local_rotations[size_t(f) * J + j] * m.local_rotations[size_t(f) * J + j].conjugate(); };
+    return fix(a.f0).slerp(a.w, fix(a.f1));
   };
   for (motion::CurveInterval& in : d.curves.intervals) {
     const double span = in.end_s - in.begin_s;
-    for (int a = 0; a < 3; a += 2) {  // x and z of joint 0's position (pose-vector columns 0 and 2)
+    for (int a = 0; a < 3; ++a) {  // joint 0's position (pose-vector columns 0, 1, 2)
       motion::HermiteCurve& c = in.curves[a];
-      c.p1 += correction(in.begin_s)[a];
-      c.p2 += correction(in.begin_s + c.u2 * span)[a];
-      c.p3 += correction(in.begin_s + c.u3 * span)[a];
-      c.p4 += correction(in.end_s)[a];
+      c.p1 += root_shift(in.begin_s)[a];
+      c.p2 += root_shift(in.begin_s + c.u2 * span)[a];
+      c.p3 += root_shift(in.begin_s + c.u3 * span)[a];
+      c.p4 += root_shift(in.end_s)[a];
+    }
+    for (int j : joints) {
+      const int q0 = j * kChannels + 3;  // the joint's x, y, z, w
+      const std::vector<motion::HermiteCurve> before(in.curves.begin() + q0, in.curves.begin() + q0 + 4);
+      auto fixed = [&](float u) {  // the corrected quaternion at the interval's normalised time u
+        const Eigen::Quaternionf q(before[3](u), before[0](u), before[1](u), before[2](u));
+        Eigen::Vector4f c = (rotation_fix(in.begin_s + u * span, j) * q).coeffs();  // x, y, z, w
+        return Eigen::Vector4f(c.dot(q.coeffs()) < 0 ? -c : c);  // the curves' hemisphere
+      };
+      for (int k = 0; k < 4; ++k) {
+        motion::HermiteCurve& c = in.curves[q0 + k];
+        c.p1 = fixed(0)[k];
+        c.p2 = fixed(before[k].u2)[k];
+        c.p3 = fixed(before[k].u3)[k];
+        c.p4 = fixed(1)[k];
+      }
     }
   }
   motion::knot_slopes(d.curves, 0, 3);
-  const std::vector<double> beats = d.motion.beats;
+  for (int j : joints) motion::knot_slopes(d.curves, j * kChannels + 3, 4);
+  const std::vector<double> beats = m.beats;
   d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), fps);
   d.motion.beats = beats;
+}
+
+// Root travel from the supporting foot (motion::root_from_support_foot), into the curves.
+void carry_root_with_feet(Dance& d, float fps) {
+  motion::Motion carried = d.motion;
+  motion::root_from_support_foot(carried);
+  write_into_curves(d, carried, {}, fps);
+}
+
+// Feet on the floor and planted where they bear weight, into the curves. A generated dance's
+// root height is predicted beat by beat, so its soles sink below the floor at times and
+// hover at others: the floor is taken where the lowest sole is in most frames (the median; a
+// dancer has a foot down most of the time), the body is raised wherever a sole would be below
+// it, and the feet are then planted on it (motion::plant_feet, the legs solved by IK). A
+// network's feet slide faster than a dancer's, so a foot counts as down by its height (within
+// 3 cm, and slower than 2 m/s: not a swing through) and is held for up to 10 cm of pull.
+void plant_generated_feet(Dance& d, float fps) {
+  const std::vector<float> soles = motion::sole_heights(d.motion);
+  std::vector<float> sorted = soles;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  motion::FootPlantOptions o;
+  o.floor = sorted[sorted.size() / 2];
+  o.contact_height = 0.03f;
+  o.contact_speed = 2.0f;
+  o.leash = 0.10f;
+  motion::Motion grounded = d.motion;
+  for (int t = 0; t < grounded.frames(); ++t) grounded.root_positions[t].y() += std::max(0.0f, o.floor - soles[t]);
+  motion::plant_feet(grounded, o);
+  write_into_curves(d, grounded, {1, 2, 4, 5, 7, 8}, fps);  // hips, knees, ankles
 }
 
 }  // namespace
@@ -259,6 +317,7 @@ Dance dance_from_layout(const float* key_poses, const float* curves, const std::
   d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), opt.fps);
   d.motion.beats = beats;
   if (opt.root_from_feet) carry_root_with_feet(d, opt.fps);
+  if (opt.plant_feet) plant_generated_feet(d, opt.fps);
   return d;
 }
 

@@ -43,6 +43,7 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   opt.seed = a.seed;
   opt.variation = a.variation;
   opt.knot_slopes = a.knot_slopes;
+  opt.plant_feet = a.plant_feet;
   if (!a.start_pose.empty()) {
     const motion::Motion m = motion::read_motion(a.start_pose);
     if (m.skeleton.joints() != 24) throw std::runtime_error(a.start_pose + ": the start pose must be on the SMPL skeleton");

@@ -156,20 +156,24 @@ TEST(GenerateDance, SamplingSpreadsTheKeyPosesAroundThePrediction) {
   EXPECT_THROW(generate::generate_dance(model::load_checkpoint(bad.string()), song, beats, sampled), std::runtime_error);
 }
 
-TEST(GenerateCommand, SlopesOptionTakesEffect) {
-  // --slopes model keeps the predicted slopes, knots (the default) replaces them; the
-  // option's value must outlive parsing (it once pointed into freed memory and aborted).
+TEST(GenerateCommand, SlopesAndFeetOptionsTakeEffect) {
+  // --slopes model keeps the predicted slopes, knots (the default) replaces them; --feet free
+  // leaves the generated legs alone, planted (the default) holds the feet. An option's value
+  // must outlive parsing (--slopes once pointed into freed memory and aborted).
   const Fixture& f = fixture();
   const std::string base = "generate " + f.song.string() + " --model " + f.model.string();
-  const fs::path knots = f.dir / "slopes_knots.json", def = f.dir / "slopes_default.json",
-                 model = f.dir / "slopes_model.json";
-  ASSERT_EQ(run(base + " --slopes knots --out " + knots.string()), 0);
-  ASSERT_EQ(run(base + " --out " + def.string()), 0);
-  ASSERT_EQ(run(base + " --slopes model --out " + model.string()), 0);
-  EXPECT_EQ(bytes(knots), bytes(def));
-  EXPECT_NE(bytes(knots), bytes(model));
-  EXPECT_NE(run(base + " --slopes sideways --out " + (f.dir / "slopes_bad.json").string()), 0);
-  EXPECT_FALSE(fs::exists(f.dir / "slopes_bad.json"));
+  auto out = [&](const std::string& name) { return (f.dir / (name + ".json")).string(); };
+  ASSERT_EQ(run(base + " --out " + out("default")), 0);
+  for (const std::string opt : {"--slopes knots", "--slopes model", "--feet planted", "--feet free"})
+    ASSERT_EQ(run(base + " " + opt + " --out " + out(opt.substr(2, opt.find(' ') - 2) + opt.substr(opt.find(' ') + 1))), 0) << opt;
+  EXPECT_EQ(bytes(out("slopesknots")), bytes(out("default")));
+  EXPECT_EQ(bytes(out("feetplanted")), bytes(out("default")));
+  EXPECT_NE(bytes(out("slopesmodel")), bytes(out("default")));
+  EXPECT_NE(bytes(out("feetfree")), bytes(out("default")));
+  for (const std::string bad : {"--slopes sideways", "--feet bare"}) {
+    EXPECT_NE(run(base + " " + bad + " --out " + out("bad")), 0) << bad;
+    EXPECT_FALSE(fs::exists(out("bad"))) << bad;
+  }
 }
 
 TEST(GenerateCommand, WritesGltfInBothSamplingsAndBvh) {

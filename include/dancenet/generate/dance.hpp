@@ -38,6 +38,9 @@ struct DanceOptions {
   // Root travel from the supporting foot (motion::root_from_support_foot) rather than as
   // predicted: the predicted root drifts while the feet slide.
   bool root_from_feet = true;
+  // Feet planted where they bear weight (motion::plant_feet: the legs solved by IK so a
+  // foot on the floor stays put until the body pulls it along), written into the curves.
+  bool plant_feet = true;
   std::optional<Eigen::VectorXf> start_pose;  // a 168-number pose vector; default: rest pose
 };
 
@@ -89,7 +92,8 @@ std::vector<float> generate_curves(const DanceModel& model, const audio::Matrix&
 
 // Key poses and curve numbers at `beats` → the dance as generation makes it: curves_from_layout,
 // slopes through the knots (options.knot_slopes), evaluated at options.fps from 0 to
-// `duration_s`, root travel from the supporting foot (options.root_from_feet); tempo_bpm 0.
+// `duration_s`, root travel from the supporting foot (options.root_from_feet), feet planted
+// (options.plant_feet); tempo_bpm 0.
 // Throws std::runtime_error when fewer than 2 beats or options.fps is outside (0, 240].
 Dance dance_from_layout(const float* key_poses, const float* curves, const std::vector<double>& beats,
                         double duration_s, const DanceOptions& options = {});

@@ -22,6 +22,7 @@ struct SongFileOptions {
   int fps = 30;
   float variation = DanceOptions{}.variation;
   bool knot_slopes = DanceOptions{}.knot_slopes;  // curve slopes from the knots (DanceOptions)
+  bool plant_feet = DanceOptions{}.plant_feet;    // feet planted by IK where they bear weight
 };
 
 struct SongFileSummary {
