@@ -28,9 +28,12 @@ struct DanceOptions {
   // the code of every phrase: seed 0 is the plain rest pose and the zero code.
   uint64_t seed = 0;
   // Spread of the key-pose sampling, in units of the dataset's key-pose spread (0: the
-  // model's mean prediction at every beat). See key_pose_sampler in dance.cpp; README has
-  // the measured trade-off (more varied, less smooth), hence off by default.
-  float variation = 0.0f;
+  // model's mean prediction at every beat). See key_pose_sampler in dance.cpp. Fed its own
+  // mean predictions, stage 1 moves its key poses only 2–4 cm a beat where the training
+  // dances move 17–21 cm, and stage 2 makes up the motion with an out-and-back excursion in
+  // every beat; drawing around the prediction makes each beat a new pose (README has the
+  // measured effect on real songs and on the synthetic test split).
+  float variation = 0.25f;
   // Curve slopes from the predicted knots (motion::knot_slopes) rather than the predicted
   // slopes, which mean-squared-error training shrinks so the body eases into every knot
   // (docs/train.md has the figures).
