@@ -64,7 +64,7 @@ int run_training(const TrainArgs& a) {
   std::map<int, train::Trainee*> trainees;
   for (int s : {1, 2}) {
     owned[s] = std::make_unique<train::ModelTrainee>(cfg, s, a.seed + s);
-    if (cfg.training.normalise) owned[s]->model().norm = train::stage_norm(cache, s);
+    if (cfg.training.normalise) owned[s]->model().norm = train::stage_norm(cache, s, cfg.training.residual_knots);
     trainees[s] = owned[s].get();
   }
   train::TrainingRun run(a.out, cache, o, meta);

@@ -130,6 +130,10 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
       if (!t["normalise"].is_boolean()) throw std::runtime_error(source + ": 'train.normalise' must be true or false");
       c.training.normalise = t["normalise"].get<bool>();
     }
+    if (t.contains("residual_knots")) {
+      if (!t["residual_knots"].is_boolean()) throw std::runtime_error(source + ": 'train.residual_knots' must be true or false");
+      c.training.residual_knots = t["residual_knots"].get<bool>();
+    }
     if (t.contains("adv_loss")) {
       const auto& l = t["adv_loss"];
       if (!l.is_string() || (l != "bce" && l != "lsgan" && l != "hinge"))

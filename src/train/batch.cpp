@@ -1,11 +1,13 @@
 // Assembling padded, masked batches from cache windows (see batch.hpp).
 #include "dancenet/train/batch.hpp"
 
+#include "dancenet/data/key_line.hpp"
 #include "dancenet/data/stats.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 namespace dancenet::train {
 
@@ -29,14 +31,21 @@ std::vector<Window> split_windows(const Cache& cache, Split split) {
   return out;
 }
 
-model::StageNorm stage_norm(const Cache& cache, int stage) {
+model::StageNorm stage_norm(const Cache& cache, int stage, bool residual_knots) {
   if (stage != 1 && stage != 2) throw std::runtime_error("stage must be 1 or 2");
   StatsAccumulator keys(kPoseDim), curves(kCurveDim);
   for (int i = 0; i < cache.num_songs(); ++i) {
     const SongView s = cache.song(i);
     if (s.split != Split::kTrain) continue;
     keys.add(s.key_poses, s.beats);
-    if (stage == 2) curves.add(s.curves, s.intervals);
+    if (stage != 2) continue;
+    if (!residual_knots) {
+      curves.add(s.curves, s.intervals);
+      continue;
+    }
+    std::vector<float> relative(s.curves, s.curves + size_t(s.intervals) * kCurveDim);
+    subtract_key_line(relative.data(), s.key_poses, s.intervals);
+    curves.add(relative.data(), s.intervals);
   }
   auto from = [](const StatsAccumulator& acc) {  // raw spreads: the constant/floor rule is the model's
     Stats st = acc.finish(0.0);

@@ -3,6 +3,7 @@
 
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/rng.hpp"
+#include "dancenet/data/key_line.hpp"
 #include "dancenet/train/step.hpp"
 
 #include <algorithm>
@@ -39,6 +40,16 @@ std::vector<float> decoder_input(const WindowBatch& b) {
 }
 
 namespace {
+
+// The targets as the model predicts them: stage 2's curve numbers relative to the line
+// between their key poses when the config asks for it (data/key_line.hpp); raw otherwise.
+WindowBatch as_predicted(WindowBatch b, const model::ModelConfig& cfg) {
+  if (b.stage == 2 && cfg.training.residual_knots)
+    for (int i = 0; i < b.batch; ++i)
+      data::subtract_key_line(b.target.data() + size_t(i) * b.length * data::kCurveDim,
+                              b.keyposes.data() + size_t(i) * (b.length + 1) * data::kPoseDim, b.length);
+  return b;
+}
 
 // The batch in the model's standardised space (normalisation.hpp); padding stays zero.
 WindowBatch standardised(WindowBatch b, const model::StageNorm& norm) {
@@ -91,8 +102,8 @@ Batch to_model_batch(const WindowBatch& raw, const model::StageModel& model, con
   if (raw.in_dim != dims.in_dim || raw.out_dim != dims.out)
     throw std::runtime_error("the cache's features (" + std::to_string(raw.in_dim) + " per step) do not fit stage " +
                              std::to_string(raw.stage) + " of the config (" + std::to_string(dims.in_dim) + ")");
-  WindowBatch b = standardised(raw, model.norm);
   const model::ModelConfig& cfg = model.config();
+  WindowBatch b = standardised(as_predicted(raw, cfg), model.norm);
   const auto& tc = cfg.training;
   const bool paired = training && tc.diversity > 0 && cfg.noise.dim > 0 && b.batch >= 2;
   if (paired) pair_rows(b);
@@ -155,9 +166,10 @@ Losses ModelTrainee::step(const WindowBatch& batch, float lr, const StepOptions&
   return {l.loss_g, l.loss_d, l.loss_g_rec};
 }
 
-double ModelTrainee::reconstruction_error(const WindowBatch& batch) {
+double ModelTrainee::reconstruction_error(const WindowBatch& raw) {
   core::NoGradGuard no_grad;
-  const Batch m = to_model_batch(batch, *model_);
+  const WindowBatch batch = as_predicted(raw, model_->config());  // the targets in the terms of the model's outputs
+  const Batch m = to_model_batch(raw, *model_);
   Tensor fake = model_->forward(m.music, m.dec_in, m.lengths, m.noise).fake;
   model_->norm.output.restore(fake.data(), fake.numel() / model_->norm.output.channels());
   const int per = kJoints * batch.out_dim;

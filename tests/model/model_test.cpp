@@ -250,6 +250,7 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   EXPECT_EQ(plain.training.adv_weight, (std::array<double, 2>{1.0, 1.0}));
   EXPECT_EQ(plain.training.adv_warmup_steps, 0);
   EXPECT_FALSE(plain.training.normalise);
+  EXPECT_FALSE(plain.training.residual_knots);
   EXPECT_EQ(plain.training.adv_loss, "bce");
   EXPECT_EQ(plain.training.scheduled_sampling, (std::array<double, 2>{0.0, 0.0}));
   EXPECT_EQ(plain.disc_kind, ModelConfig::DiscKind::kPaper);
@@ -258,7 +259,7 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   j["discriminator"]["kind"] = "patch";
   EXPECT_THROW(ModelConfig::from_json(j), std::runtime_error);
   for (const nlohmann::json& bad : {nlohmann::json{{"adv_loss", "wgan"}}, {{"normalise", 1}},
-                                    {{"scheduled_sampling", 1.5}}, {{"instance_noise", -0.1}},
+                                    {{"scheduled_sampling", 1.5}}, {{"instance_noise", -0.1}}, {{"residual_knots", 1}},
                                     {{"d_lr_scale", -1}}, {{"key_noise", "x"}}}) {
     j = config("tiny").json;
     j["train"] = bad;

@@ -35,8 +35,10 @@ struct FeatureNorm {
 
 // The normalisation of a stage's outputs and key poses from the cache's training split
 // (model/normalisation.hpp): stage 1 over its key poses (24×7), stage 2 over its curve
-// numbers (24×56) and, for the key poses it reads, the key poses' statistics.
-model::StageNorm stage_norm(const data::Cache& cache, int stage);
+// numbers (24×56) and, for the key poses it reads, the key poses' statistics. With
+// `residual_knots`, stage 2's curve numbers are taken relative to the line between their key
+// poses (data/key_line.hpp), as the model then predicts them.
+model::StageNorm stage_norm(const data::Cache& cache, int stage, bool residual_knots = false);
 
 // Builds the batch of `windows[indices[i]]`, i = 0..B−1. Stage 1's start pose is the key
 // pose one beat before the window (the dance's first frame for a window at beat 0), i.e.
