@@ -5,7 +5,6 @@
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/rng.hpp"
 #include "dancenet/data/cache.hpp"
-#include "dancenet/data/key_line.hpp"
 #include "dancenet/model/generate.hpp"
 #include "dancenet/motion/foot_plant.hpp"
 #include "dancenet/motion/kinematics.hpp"
@@ -304,9 +303,7 @@ std::vector<float> generate_curves(const DanceModel& m, const audio::Matrix& int
   const Tensor keys = Tensor::from_vector(std::vector<float>(key_poses, key_poses + size_t(M + 1) * kPoseDim),
                                           {1, M + 1, kJoints, kChannels});
   const Tensor curves = model::generate(s2, music, keys, {}, noise_codes(s2, M, seed)).output;  // [1, M, 24, 56]
-  std::vector<float> out(curves.data(), curves.data() + size_t(M) * kPoseDim * kCurveParams);
-  if (s2.config().training.residual_knots) data::add_key_line(out.data(), key_poses, M);  // data/key_line.hpp
-  return out;
+  return std::vector<float>(curves.data(), curves.data() + size_t(M) * kPoseDim * kCurveParams);
 }
 
 Dance dance_from_layout(const float* key_poses, const float* curves, const std::vector<double>& beats,

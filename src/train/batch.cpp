@@ -1,7 +1,7 @@
 // Assembling padded, masked batches from cache windows (see batch.hpp).
 #include "dancenet/train/batch.hpp"
 
-#include "dancenet/data/key_line.hpp"
+#include "dancenet/model/key_line.hpp"
 #include "dancenet/data/stats.hpp"
 
 #include <algorithm>
@@ -44,7 +44,7 @@ model::StageNorm stage_norm(const Cache& cache, int stage, bool residual_knots) 
       continue;
     }
     std::vector<float> relative(s.curves, s.curves + size_t(s.intervals) * kCurveDim);
-    subtract_key_line(relative.data(), s.key_poses, s.intervals);
+    model::subtract_key_line(relative.data(), s.key_poses, s.intervals, kPoseDim);
     curves.add(relative.data(), s.intervals);
   }
   auto from = [](const StatsAccumulator& acc) {  // raw spreads: the constant/floor rule is the model's

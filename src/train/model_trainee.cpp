@@ -3,7 +3,7 @@
 
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/rng.hpp"
-#include "dancenet/data/key_line.hpp"
+#include "dancenet/model/key_line.hpp"
 #include "dancenet/train/step.hpp"
 
 #include <algorithm>
@@ -42,12 +42,12 @@ std::vector<float> decoder_input(const WindowBatch& b) {
 namespace {
 
 // The targets as the model predicts them: stage 2's curve numbers relative to the line
-// between their key poses when the config asks for it (data/key_line.hpp); raw otherwise.
+// between their key poses when the config asks for it (model/key_line.hpp); raw otherwise.
 WindowBatch as_predicted(WindowBatch b, const model::ModelConfig& cfg) {
   if (b.stage == 2 && cfg.training.residual_knots)
     for (int i = 0; i < b.batch; ++i)
-      data::subtract_key_line(b.target.data() + size_t(i) * b.length * data::kCurveDim,
-                              b.keyposes.data() + size_t(i) * (b.length + 1) * data::kPoseDim, b.length);
+      model::subtract_key_line(b.target.data() + size_t(i) * b.length * data::kCurveDim,
+                               b.keyposes.data() + size_t(i) * (b.length + 1) * data::kPoseDim, b.length, data::kPoseDim);
   return b;
 }
 

@@ -1,6 +1,7 @@
 // Behaviour of the assembled model: parameter counts, causality, LLA window boundaries,
 // padding masks, cached generation against the teacher-forced pass, and end-to-end finite
 // differences on a few parameters.
+#include "dancenet/model/key_line.hpp"
 #include "dancenet/model/discriminator.hpp"
 #include "dancenet/model/generate.hpp"
 #include "dancenet/model/ops.hpp"
@@ -137,7 +138,10 @@ TEST(Generate, CachedStepsEqualTheTeacherForcedPassOverTheGeneratedInputs) {
     const int B = 2, L = 30;  // longer than the window: the cache's left cut-off is exercised
     const Tensor music = randn(rng, {B, L, sd.in_dim});
     const Tensor start = stage == 1 ? randn(rng, {B, 24, 7}, 0.5f) : randn(rng, {B, L + 1, 24, 7}, 0.5f);
-    const Generated g = generate(m, music, start);
+    Generated g = generate(m, music, start);
+    if (stage == 2 && m.config().training.residual_knots)  // back in the decoder's own terms
+      for (int b = 0; b < B; ++b)
+        subtract_key_line(g.output.data() + size_t(b) * L * 24 * sd.out, start.data() + size_t(b) * (L + 1) * 24 * 7, L, 24 * 7);
     core::NoGradGuard ng;
     const Tensor tf = m.forward(music, g.dec_in).fake;
     EXPECT_LT(max_abs_diff(g.output.data(), tf.data(), tf.numel()), 1e-5f) << "stage " << stage;
@@ -146,7 +150,8 @@ TEST(Generate, CachedStepsEqualTheTeacherForcedPassOverTheGeneratedInputs) {
     for (int t = 1; t < L; ++t)
       for (int j = 0; j < 24; ++j)
         for (int k = 0; k < sd.out; ++k)
-          ASSERT_EQ(g.dec_in.data()[t * row + j * sd.dec_in + k], g.output.data()[((t - 1) * 24 + j) * sd.out + k]);
+          ASSERT_NEAR(g.dec_in.data()[t * row + j * sd.dec_in + k], g.output.data()[((t - 1) * 24 + j) * sd.out + k],
+                      1e-5f);  // exact but for the key-pose line's round trip (residual_knots)
   }
 }
 

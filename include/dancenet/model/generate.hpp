@@ -33,7 +33,8 @@ class IncrementalDecoder {
 };
 
 struct Generated {
-  Tensor output;  // [B, L, J, out], raw numbers (the model's normalisation undone)
+  Tensor output;  // [B, L, J, out], raw numbers (the model's normalisation undone; stage 2 of
+                  // a residual_knots model: absolute, its key-pose line added back, key_line.hpp)
   Tensor dec_in;  // [B, L, J, dec_in]: the decoder inputs actually used (fed-back outputs),
                   // in the model's standardised space
 };

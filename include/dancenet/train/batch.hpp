@@ -37,7 +37,7 @@ struct FeatureNorm {
 // (model/normalisation.hpp): stage 1 over its key poses (24×7), stage 2 over its curve
 // numbers (24×56) and, for the key poses it reads, the key poses' statistics. With
 // `residual_knots`, stage 2's curve numbers are taken relative to the line between their key
-// poses (data/key_line.hpp), as the model then predicts them.
+// poses (model/key_line.hpp), as the model then predicts them.
 model::StageNorm stage_norm(const data::Cache& cache, int stage, bool residual_knots = false);
 
 // Builds the batch of `windows[indices[i]]`, i = 0..B−1. Stage 1's start pose is the key
