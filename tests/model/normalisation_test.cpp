@@ -16,7 +16,13 @@
 namespace dancenet::model {
 namespace {
 
-ModelConfig tiny() { return ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json"); }
+// tiny.json in the decoder's own terms: these tests compare generate's output with the
+// decoder's, which the key-pose line (residual_knots, model/key_line.hpp) would offset.
+ModelConfig tiny() {
+  ModelConfig c = ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json");
+  c.training.residual_knots = false;
+  return c;
+}
 
 // A normalisation with a spread per channel and every third channel constant.
 ChannelNorm some_norm(int channels) {
