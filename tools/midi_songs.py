@@ -5,10 +5,11 @@ Renders every MIDI file of Debian's openttd-openmsx package (31 pieces by severa
 composers: ragtime, blues, swing, jazz, pop and marches, 60-200 BPM, 4/4, 3/4, 5/4, 6/4)
 to a 22050 Hz WAV with fluidsynth and the TimGM6mb General MIDI soundfont, and writes
 each piece's beat times from its own tempo map: one beat per quarter note (MIDI's
-ticks_per_beat), from the first quarter at or before the first note to the last note.
+ticks_per_beat), from the first quarter at or before the first note to the last note, and
+its downbeats (bar starts) from its time-signature map, counted from tick 0.
 
 Usage: /usr/bin/python3 tools/midi_songs.py OUTDIR
-Writes OUTDIR/NAME.wav and OUTDIR/NAME.json ({"beats", "bpm", "meter"}) per piece, and
+Writes OUTDIR/NAME.wav and OUTDIR/NAME.json ({"beats", "downbeats", "bpm", "meter"}) per piece, and
 skips pieces already rendered. Needs the Debian packages openttd-openmsx, fluidsynth,
 timgm6mb-soundfont and python3-mido (tools/setup installs them).
 """
@@ -55,7 +56,23 @@ def beat_times(path):
 
     beats = [seconds(k * tpb) for k in range(first // tpb, last // tpb + 1)]
     bpm = 60e6 / (tempos[0][1] if tempos else 500000)
-    return beats, bpm, (min(metres)[1] if metres else "4/4")
+    return beats, bar_starts(metres, tpb, first, last, seconds), bpm, (min(metres)[1] if metres else "4/4")
+
+
+def bar_starts(metres, tpb, first, last, seconds):
+    """Downbeat times: bars of each time signature (4/4 until the first one) from its tick on,
+    those within the beats' span (from the quarter at or before the first note)."""
+    changes = sorted((tick, sig) for tick, sig in metres) or [(0, "4/4")]
+    if changes[0][0] > 0:
+        changes.insert(0, (0, "4/4"))
+    ticks = []
+    for i, (tick, sig) in enumerate(changes):
+        num, den = (int(x) for x in sig.split("/"))
+        bar = num * tpb * 4 // den
+        end = changes[i + 1][0] if i + 1 < len(changes) else last + 1
+        ticks += range(tick, end, bar)
+    lo = first // tpb * tpb
+    return [round(seconds(t), 5) for t in ticks if lo <= t <= last]
 
 
 def main(out):
@@ -68,12 +85,13 @@ def main(out):
         wav, meta = f"{out}/{name}.wav", f"{out}/{name}.json"
         if os.path.exists(wav) and os.path.exists(meta):
             continue
-        beats, bpm, metre = beat_times(path)
+        beats, downbeats, bpm, metre = beat_times(path)
         subprocess.run(["fluidsynth", "-ni", "-q", "-r", "22050", "-g", "0.6", "-F", wav + ".tmp", SOUNDFONT, path],
                        check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.replace(wav + ".tmp", wav)
         with open(meta, "w") as f:
-            json.dump({"beats": [round(b, 5) for b in beats], "bpm": round(bpm, 2), "meter": metre}, f)
+            json.dump({"beats": [round(b, 5) for b in beats], "downbeats": downbeats, "bpm": round(bpm, 2),
+                       "meter": metre}, f)
 
 
 if __name__ == "__main__":

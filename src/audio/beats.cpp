@@ -215,6 +215,55 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
   while (!beats.empty() && beats.back() >= T) beats.pop_back();
 }
 
+// Tempo octave checks on the accent envelope (low bands: kick, snare, bass) at the tracked
+// beats, at the points halfway between them, and at every other beat: may track again at twice
+// the tempo or keep every other beat (BeatOptions::halfway_ratio, subdivision_ratio).
+void check_tempo_octave(std::vector<int>& beats, double& bpm, const std::vector<double>& normalised,
+                        const std::vector<float>& accent, const BeatOptions& opt) {
+  const int n = int(beats.size());
+  if (n < 8) return;
+  double alternate[2] = {0, 0};
+  std::vector<float> halfway;
+  for (int i = 0; i < n; ++i) {
+    const float peak = peak_near(accent, beats[i]);
+    alternate[i % 2] += peak;
+    if (i + 1 < n) halfway.push_back(peak_near(accent, (beats[i] + beats[i + 1]) / 2));
+  }
+  const double on_beat = (alternate[0] + alternate[1]) / n;
+  const double even = alternate[0] / ((n + 1) / 2), odd = alternate[1] / (n / 2);
+  // The lower quartile: strong events at only some halfway points (a syncopated snare,
+  // dembow's off-beat hits) are rhythm at the tracked tempo, not skipped beats.
+  std::nth_element(halfway.begin(), halfway.begin() + halfway.size() / 4, halfway.end());
+  const double halfway_low = halfway[halfway.size() / 4];
+  if (2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) {
+    // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes)
+    // are as strong as the tracked ones. Track again at twice the tempo.
+    bpm *= 2;
+    beats = track_at_period(normalised, 60.0 * kFrameRate / bpm, opt);
+  } else if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
+    // Every other beat much weaker than its neighbours: the tracker is following a
+    // subdivision (eighth-note hi-hats at a slow tempo); keep the strong beats.
+    std::vector<int> strong;
+    for (int i = even >= odd ? 0 : 1; i < n; i += 2) strong.push_back(beats[i]);
+    beats = std::move(strong);
+    bpm /= 2;
+  }
+}
+
+// BeatTrack::confidence: the tempo's clarity and the steadiness of the tracked intervals.
+double confidence(double clarity, const std::vector<double>& beats, double min_clarity) {
+  if (beats.size() < 3) return 0.0;
+  double mean = 0, var = 0;
+  const size_t n = beats.size() - 1;
+  for (size_t i = 0; i < n; ++i) mean += beats[i + 1] - beats[i];
+  mean /= double(n);
+  for (size_t i = 0; i < n; ++i) var += std::pow(beats[i + 1] - beats[i] - mean, 2);
+  const double cv = std::sqrt(var / double(n)) / mean;
+  const double clear = std::clamp((clarity - min_clarity) / (0.4 - min_clarity), 0.0, 1.0);
+  const double steady = std::clamp(1.0 - (cv - 0.03) / 0.05, 0.0, 1.0);
+  return clear * steady;
+}
+
 }  // namespace
 
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
@@ -232,49 +281,26 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   std::vector<float> sorted = onset;
   std::nth_element(sorted.begin(), sorted.begin() + size_t(0.9 * T), sorted.end());
   if (!(sorted[size_t(0.9 * T)] > opt.min_onset_p90)) return out;
-  TempoEstimate tempo = estimate_tempo(onset, opt.tempo);
-  if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
+  TempoEstimate tempo;
+  if (opt.bpm > 0) {
+    tempo = {opt.bpm, 1.0};
+  } else {
+    tempo = estimate_tempo(onset, opt.tempo);
+    if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
+  }
 
   std::vector<double> normalised(T);
   for (int t = 0; t < T; ++t) normalised[t] = onset[t] / sd;
   double bpm = tempo.bpm;
   std::vector<int> beats = track_at_period(normalised, 60.0 * kFrameRate / bpm, opt);
-
-  // Tempo octave checks on the accent envelope (low bands: kick, snare, bass) at the
-  // tracked beats, at the points halfway between them, and at every other beat.
-  const int n = int(beats.size());
-  if (n >= 8) {
-    double alternate[2] = {0, 0};
-    std::vector<float> halfway;
-    for (int i = 0; i < n; ++i) {
-      const float peak = peak_near(accent, beats[i]);
-      alternate[i % 2] += peak;
-      if (i + 1 < n) halfway.push_back(peak_near(accent, (beats[i] + beats[i + 1]) / 2));
-    }
-    const double on_beat = (alternate[0] + alternate[1]) / n;
-    const double even = alternate[0] / ((n + 1) / 2), odd = alternate[1] / (n / 2);
-    // The lower quartile: strong events at only some halfway points (a syncopated snare,
-    // dembow's off-beat hits) are rhythm at the tracked tempo, not skipped beats.
-    std::nth_element(halfway.begin(), halfway.begin() + halfway.size() / 4, halfway.end());
-    const double halfway_low = halfway[halfway.size() / 4];
-    if (2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) {
-      // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes)
-      // are as strong as the tracked ones. Track again at twice the tempo.
-      bpm *= 2;
-      beats = track_at_period(normalised, 60.0 * kFrameRate / bpm, opt);
-    } else if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
-      // Every other beat much weaker than its neighbours: the tracker is following a
-      // subdivision (eighth-note hi-hats at a slow tempo); keep the strong beats.
-      std::vector<int> strong;
-      for (int i = even >= odd ? 0 : 1; i < n; i += 2) strong.push_back(beats[i]);
-      beats = std::move(strong);
-      bpm /= 2;
-    }
+  if (opt.bpm <= 0) {
+    check_tempo_octave(beats, bpm, normalised, accent, opt);
+    move_off_swung_offbeat(beats, accent, opt.swing_ratio);
   }
-  move_off_swung_offbeat(beats, accent, opt.swing_ratio);
   out.tempo_bpm = beats.empty() ? 0.0 : bpm;
   out.frames = beats;
   for (int b : beats) out.beats.push_back(frame_time(b));
+  out.confidence = opt.bpm > 0 ? 1.0 : confidence(tempo.clarity, out.beats, opt.min_clarity);
   return out;
 }
 

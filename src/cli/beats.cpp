@@ -1,11 +1,12 @@
-// `dancenet beats MUSIC [--out FILE] [--json]`: the beat times of a music file, one per
-// line in seconds (3 decimals), or DESIGN.md's JSON object.
+// `dancenet beats MUSIC [--out FILE] [--json] [--tempo BPM]`: the beat times of a music file,
+// one per line in seconds (3 decimals), or a JSON object with the bars and phrases as well.
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/command.hpp"
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
@@ -16,17 +17,29 @@ namespace {
 struct Args {
   std::string music, out;
   bool json = false;
+  double tempo = 0;
 };
 
 int run(const Args& a) {
   audio::Analysis an = audio::analyze_file(a.music);
-  audio::BeatTrack bt = audio::track_beats(an);
+  audio::BeatOptions opt;
+  opt.bpm = a.tempo;
+  const audio::BeatTrack bt = audio::track_beats(an, opt);
   if (bt.beats.empty())
     std::fprintf(stderr, "dancenet: warning: %s: no beat found (silence, or no steady pulse)\n", a.music.c_str());
+  else if (bt.confidence < audio::kLowBeatConfidence)
+    std::fprintf(stderr, "dancenet: warning: %s: unsure of the beat (confidence %.2f); check it, or give --tempo\n",
+                 a.music.c_str(), bt.confidence);
   std::string text;
   if (a.json) {
+    const audio::BarTrack bars = audio::track_bars(an, bt.beats);
     nlohmann::json j = {{"tempo_bpm", bt.tempo_bpm},
                         {"beats", bt.beats},
+                        {"confidence", bt.confidence},
+                        {"beats_per_bar", bars.beats_per_bar},
+                        {"downbeats", bars.downbeats},
+                        {"beat_in_bar", bars.beat_in_bar},
+                        {"phrase_starts", bars.phrase_starts},
                         {"sample_rate", audio::kSampleRate},
                         {"duration_s", an.duration()}};
     text = j.dump() + "\n";
@@ -47,7 +60,10 @@ const Command command{"beats", "Beat times (seconds) of a music file", kBeats, [
                         sub.add_option("music", a->music, "Music file (WAV, FLAC, OGG, MP3, ...)")->required();
                         sub.add_option("--out", a->out, "Write to this file instead of stdout");
                         sub.add_flag("--json", a->json,
-                                     "Print {\"tempo_bpm\", \"beats\", \"sample_rate\", \"duration_s\"}");
+                                     "Print {tempo_bpm, beats, confidence, beats_per_bar, downbeats, beat_in_bar, "
+                                     "phrase_starts, sample_rate, duration_s}");
+                        sub.add_option("--tempo", a->tempo, "Track at this tempo (BPM) instead of estimating it")
+                            ->check(CLI::Range(30.0, 400.0));
                         return [a] { return run(*a); };
                       }};
 

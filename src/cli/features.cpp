@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
@@ -32,6 +33,7 @@ int run(const Args& a) {
     std::fprintf(stderr, "dancenet: warning: %s: no beat found; beat and interval features are empty\n",
                  a.music.c_str());
   using namespace audio;
+  const BarTrack bars = track_bars(an, bt.beats);
   nlohmann::json j = {
       {"music", a.music},
       {"sample_rate", kSampleRate},
@@ -41,6 +43,9 @@ int run(const Args& a) {
       {"duration_s", an.duration()},
       {"tempo_bpm", bt.tempo_bpm},
       {"beats", bt.beats},
+      {"beats_per_bar", bars.beats_per_bar},
+      {"beat_in_bar", bars.beat_in_bar},
+      {"beat_in_phrase", bars.beat_in_phrase},
       {"sub_windows", a.sub_windows},
       {"layout",
        {{"mfcc", {kMfccOffset, kMfccOffset + kMfcc}},

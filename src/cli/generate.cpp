@@ -1,6 +1,6 @@
 // `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|bvh|json|png) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
-// [--slopes knots|model] [--feet planted|free]`: a song in, a
+// [--slopes knots|model] [--feet planted|free] [--tempo BPM | --beats FILE]`: a song in, a
 // dance out. Option parsing and the summary line only; the pipeline is generate/song_file.hpp.
 #include "cli/command.hpp"
 
@@ -50,6 +50,10 @@ const Command command{
       sub.add_option("--feet", a->feet, "Feet: planted (held by leg IK where they bear weight) or free (as generated)")
           ->capture_default_str()
           ->check(CLI::IsMember({"planted", "free"}));
+      auto* tempo = sub.add_option("--tempo", f.tempo_bpm, "Track the beats at this tempo (BPM) instead of estimating it")
+                        ->check(CLI::Range(30.0, 400.0));
+      sub.add_option("--beats", f.beats_file, "Dance on these beat times (a file `dancenet beats` writes, or JSON)")
+          ->excludes(tempo);
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "glTF keys: linear (per frame) or curves (CUBICSPLINE; .glb/.gltf only)")
           ->check(CLI::IsMember({"linear", "curves"}));

@@ -2,12 +2,14 @@
 #include "dancenet/generate/song_file.hpp"
 
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/beats_file.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/model/checkpoint.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -17,6 +19,24 @@ namespace fs = std::filesystem;
 
 std::string default_model_path() { return std::string(DANCENET_SOURCE_DIR) + "/data/default_model.safetensors"; }
 
+namespace {
+
+// The dance's beats: the user's file, else tracked (at the user's tempo if given).
+audio::BeatTrack song_beats(const audio::Analysis& song, const std::vector<double>& given, const SongFileOptions& a) {
+  if (!given.empty()) return audio::beat_track_from_times(given, song.duration(), a.beats_file);
+  audio::BeatOptions opt;
+  opt.bpm = a.tempo_bpm;
+  audio::BeatTrack beats = audio::track_beats(song, opt);
+  if (beats.beats.size() < 2)
+    throw std::runtime_error(a.music + ": no beat found (silence or music without a pulse); nothing written");
+  if (beats.confidence < audio::kLowBeatConfidence)
+    std::fprintf(stderr, "dancenet: warning: %s: unsure of the beat (confidence %.2f); give --tempo or --beats if the dance is off it\n",
+                 a.music.c_str(), beats.confidence);
+  return beats;
+}
+
+}  // namespace
+
 SongFileSummary generate_song_file(const SongFileOptions& a) {
   const fs::path out(a.out);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
@@ -25,10 +45,9 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   eo.gltf.sampling = a.sampling;
   exporter::check_export(a.out, eo);
 
+  const std::vector<double> given = a.beats_file.empty() ? std::vector<double>{} : audio::read_beats_file(a.beats_file);
   const audio::Analysis song = audio::analyze_file(a.music);
-  const audio::BeatTrack beats = audio::track_beats(song);
-  if (beats.beats.size() < 2)
-    throw std::runtime_error(a.music + ": no beat found (silence or music without a pulse); nothing written");
+  const audio::BeatTrack beats = song_beats(song, given, a);
 
   const std::string model_path = a.model.empty() ? default_model_path() : a.model;
   if (a.model.empty() && !fs::exists(model_path))

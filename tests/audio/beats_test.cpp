@@ -203,5 +203,35 @@ TEST(BeatTracker, NoBeatFasterThanTheTempoCeiling) {
   for (size_t i = 1; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i] - b.beats[i - 1], 0.5, 0.03);
 }
 
+// A user's tempo (BeatOptions::bpm): the DP runs at it even where the tracker would choose
+// another octave, and the result is reported as certain.
+TEST(BeatTracker, AGivenTempoIsFollowed) {
+  const synth::GrooveSong song = synth::make_song({.bpm = 100, .seconds = 20, .seed = 3});
+  const Analysis a = analyze(song.samples);
+  BeatOptions opt;
+  opt.bpm = 100;
+  const BeatTrack at = track_beats(a, opt);
+  EXPECT_GE(beat_f_measure(song.beats, at.beats), 0.95);
+  EXPECT_EQ(at.tempo_bpm, 100);
+  EXPECT_EQ(at.confidence, 1.0);
+  opt.bpm = 200;  // the eighth notes, as a user may ask for
+  const BeatTrack twice = track_beats(a, opt);
+  EXPECT_EQ(twice.tempo_bpm, 200);
+  EXPECT_NEAR(double(twice.beats.size()), 2.0 * double(at.beats.size()), 4.0);
+  EXPECT_TRUE(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f)), opt).beats.empty());
+}
+
+// Confidence: high on a clean groove, lower when the pulse wanders (a 30 % accelerando), 0
+// with no beats.
+TEST(BeatTracker, ConfidenceSaysHowClearThePulseIs) {
+  const BeatTrack clean = track_beats(analyze(synth::make_song({.bpm = 120, .seconds = 20, .seed = 4}).samples));
+  EXPECT_GE(clean.confidence, 0.9);
+  EXPECT_LE(clean.confidence, 1.0);
+  const BeatTrack wandering =
+      track_beats(analyze(synth::make_song({.bpm = 120, .end_bpm = 156, .seconds = 20, .seed = 4}).samples));
+  EXPECT_LT(wandering.confidence, kLowBeatConfidence);
+  EXPECT_EQ(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f))).confidence, 0.0);
+}
+
 }  // namespace
 }  // namespace dancenet::audio

@@ -48,6 +48,20 @@ TEST(Cli, BeatsPrintsOneTimePerLineAndJson) {
   EXPECT_EQ(obj["sample_rate"], kSampleRate);
   EXPECT_NEAR(obj["duration_s"].get<double>(), 15.0, 0.01);
   EXPECT_EQ(obj["beats"].size(), beats.size());
+  // Bars and phrases (their accuracy is bars_test's): make_song is in 4/4; each downbeat is
+  // a beat whose beat_in_bar is 0.
+  EXPECT_EQ(obj["beats_per_bar"], 4);
+  ASSERT_EQ(obj["beat_in_bar"].size(), obj["beats"].size());
+  std::vector<double> downbeats;
+  for (size_t i = 0; i < obj["beats"].size(); ++i)
+    if (obj["beat_in_bar"][i] == 0) downbeats.push_back(obj["beats"][i]);
+  EXPECT_EQ(obj["downbeats"].get<std::vector<double>>(), downbeats);
+  EXPECT_FALSE(obj["phrase_starts"].empty());
+  EXPECT_GE(obj["confidence"].get<double>(), kLowBeatConfidence);
+  const test::CommandResult given = run_dancenet("beats " + wav + " --json --tempo 55");
+  ASSERT_EQ(given.status, 0) << given;
+  EXPECT_EQ(nlohmann::json::parse(given.out)["tempo_bpm"], 55.0);
+  EXPECT_NE(run_dancenet("beats " + wav + " --tempo 0").status, 0);
 
   std::string out = dir.file("beats.txt");
   ASSERT_EQ(run_dancenet("beats " + wav + " --out " + out).status, 0);
@@ -95,6 +109,9 @@ TEST(Cli, FeaturesWritesFrameBeatAndIntervalFeatures) {
   EXPECT_EQ(j["interval_features"]["shape"], nlohmann::json({L - 1, 3 * kFeatureDim}));
   EXPECT_EQ(j["interval_features"]["data"][0].size(), size_t(3 * kFeatureDim));
   EXPECT_EQ(j["layout"]["chroma"], nlohmann::json({40, 52}));
+  EXPECT_EQ(j["beats_per_bar"], 4);
+  EXPECT_EQ(int(j["beat_in_bar"].size()), L);
+  EXPECT_EQ(int(j["beat_in_phrase"].size()), L);
 }
 
 }  // namespace

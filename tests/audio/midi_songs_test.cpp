@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/features.hpp"
 
 namespace dancenet::audio {
@@ -50,23 +51,30 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   std::sort(songs.begin(), songs.end());
   ASSERT_GE(songs.size(), 30u);
 
-  double sum_notated = 0, sum_any = 0;
+  double sum_notated = 0, sum_any = 0, sum_down = 0;
   for (const auto& meta : songs) {
     std::ifstream in(meta);
-    const auto truth = nlohmann::json::parse(in)["beats"].get<std::vector<double>>();
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const auto truth = j["beats"].get<std::vector<double>>();
     std::filesystem::path wav = meta;
-    const BeatTrack b = track_beats(analyze_file(wav.replace_extension(".wav").string()));
+    const Analysis a = analyze_file(wav.replace_extension(".wav").string());
+    const BeatTrack b = track_beats(a);
     const double notated = beat_f_measure(truth, b.beats);
     double any = notated;
     for (const auto& level : other_levels(truth)) any = std::max(any, beat_f_measure(level, b.beats));
-    sum_notated += notated, sum_any += any;
-    std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f\n", meta.stem().c_str(), b.tempo_bpm, notated, any);
+    const double down = beat_f_measure(j["downbeats"].get<std::vector<double>>(), track_bars(a, b.beats).downbeats);
+    sum_notated += notated, sum_any += any, sum_down += down;
+    std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f  downbeat F %.3f\n", meta.stem().c_str(), b.tempo_bpm,
+                notated, any, down);
   }
   const double n = double(songs.size());
-  std::printf("mean F %.3f, any level %.3f over %zu pieces\n", sum_notated / n, sum_any / n, songs.size());
+  std::printf("mean F %.3f, any level %.3f, downbeat F %.3f over %zu pieces\n", sum_notated / n, sum_any / n,
+              sum_down / n, songs.size());
   // Before the tempo ceiling and the swing check: 0.654 and 0.782.
   EXPECT_GE(sum_notated / n, 0.72);
   EXPECT_GE(sum_any / n, 0.82);
+  // Downbeats (bars.hpp) measured 0.420 (0.616 on the notated beats); docs/audio.md says why.
+  EXPECT_GE(sum_down / n, 0.40);
 }
 
 }  // namespace

@@ -176,6 +176,39 @@ TEST(GenerateCommand, SlopesAndFeetOptionsTakeEffect) {
   }
 }
 
+// A user's beats (--beats FILE) are the dance's beats; --tempo tracks at the given tempo; a
+// beats file that is malformed or runs past the song is refused before anything is written.
+TEST(GenerateCommand, BeatsAndTempoOptionsSetTheDancesBeats) {
+  const Fixture& f = fixture();
+  const std::string base = "generate " + f.song.string() + " --model " + f.model.string();
+  const fs::path mine = f.dir / "my_beats.txt", json = f.dir / "beats_given.json";
+  std::ofstream(mine) << "# every 0.6 s from 0.5 s\n";
+  std::vector<double> given;
+  for (double t = 0.5; t < 11.5; t += 0.6) given.push_back(t), std::ofstream(mine, std::ios::app) << t << "\n";
+  ASSERT_EQ(run(base + " --beats " + mine.string() + " --out " + json.string()), 0);
+  const auto beats = nlohmann::json::parse(std::ifstream(json))["beats"].get<std::vector<double>>();
+  ASSERT_EQ(beats.size(), given.size());
+  for (size_t i = 0; i < beats.size(); ++i) EXPECT_NEAR(beats[i], given[i], 1e-6) << i;
+
+  const fs::path fast = f.dir / "tempo240.json";
+  ASSERT_EQ(run(base + " --tempo 240 --out " + fast.string()), 0);  // the song is at 120 BPM
+  const auto twice = nlohmann::json::parse(std::ifstream(fast))["beats"].get<std::vector<double>>();
+  ASSERT_GT(twice.size(), 10u);
+  EXPECT_NEAR((twice.back() - twice.front()) / double(twice.size() - 1), 0.25, 0.01);
+
+  const fs::path never = f.dir / "never_beats.json";
+  const fs::path late = f.dir / "late.txt", bad = f.dir / "bad.txt";
+  std::ofstream(late) << "1.0\n2.0\n30.0\n";
+  std::ofstream(bad) << "1.0\nbeat\n";
+  EXPECT_TRUE(test::fails_with_one_clear_line(test::run_dancenet(base + " --beats " + late.string() + " --out " + never.string()),
+                                              late.string(), "after the end of the song"));
+  EXPECT_TRUE(test::fails_with_one_clear_line(test::run_dancenet(base + " --beats " + bad.string() + " --out " + never.string()),
+                                              bad.string(), "line 2 is not a time"));
+  EXPECT_NE(run(base + " --tempo 5 --out " + never.string()), 0);
+  EXPECT_NE(run(base + " --tempo 120 --beats " + mine.string() + " --out " + never.string()), 0);
+  EXPECT_FALSE(fs::exists(never));
+}
+
 TEST(GenerateCommand, WritesGltfInBothSamplingsAndBvh) {
   const Fixture& f = fixture();
   const std::string base = "generate " + f.song.string() + " --model " + f.model.string();

@@ -35,6 +35,9 @@ TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions
 
 struct BeatOptions {
   TempoOptions tempo;
+  // A known tempo (BPM; > 0, e.g. a user's `--tempo`): the DP runs at it, and neither the tempo
+  // estimate nor the octave and swing checks second-guess it; only silence gives no beats.
+  double bpm = 0;
   double tightness = 100.0;  // Ellis's α: how strongly beat spacing is held to the period
   bool trim = true;          // drop weak beats at the start and end
   double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
@@ -59,7 +62,13 @@ struct BeatTrack {
   double tempo_bpm = 0;
   std::vector<double> beats;  // seconds, increasing
   std::vector<int> frames;    // the same beats as frame indices
+  // 0..1, how sure the tracker is: the tempo's clarity (0 at min_clarity, 1 from 0.4) times the
+  // steadiness of the beat intervals (1 up to a 3 % coefficient of variation, 0 from 8 %). Low
+  // for music without a clear pulse or with a wandering one; it does not detect a steady track
+  // at the wrong tempo octave (those are confident). 1 for a tempo the caller gave (bpm > 0).
+  double confidence = 0;
 };
+inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn on stderr
 
 // Ellis's dynamic programme: local score = the normalised onset envelope smoothed with a
 // Gaussian of the period's width; each frame's cumulative score adds the best predecessor

@@ -23,6 +23,8 @@ struct SongFileOptions {
   float variation = DanceOptions{}.variation;
   bool knot_slopes = DanceOptions{}.knot_slopes;  // curve slopes from the knots (DanceOptions)
   bool plant_feet = DanceOptions{}.plant_feet;    // feet planted by IK where they bear weight
+  double tempo_bpm = 0;    // > 0: the beats are tracked at this tempo (audio::BeatOptions::bpm)
+  std::string beats_file;  // not empty: the dance's beats are these (audio::read_beats_file)
 };
 
 struct SongFileSummary {
@@ -37,7 +39,9 @@ std::string default_model_path();
 // Writes options.out (atomically; nothing on failure). The output path and its format's
 // options are checked before the song is read. Throws std::runtime_error naming the input
 // and the problem: a missing folder, an unknown format or an option it cannot honour,
-// unreadable music, no beats, a wrong or missing model, a start pose off the SMPL skeleton.
+// unreadable music, no beats, a bad beats file or one with beats past the song's end, a wrong
+// or missing model, a start pose off the SMPL skeleton. Warns on stderr when the tracker is
+// unsure of the beat (BeatTrack::confidence).
 SongFileSummary generate_song_file(const SongFileOptions& options);
 
 }  // namespace dancenet::generate

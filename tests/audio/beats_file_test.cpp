@@ -1,0 +1,100 @@
+// A user's beat times (beats_file.hpp): the formats `dancenet beats` writes and JSON read back;
+// every malformed file refused with one line naming it; random bytes never crash the reader.
+#include "dancenet/audio/beats_file.hpp"
+
+#include "common/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+namespace dancenet::audio {
+namespace {
+
+std::string write(const test::TempDir& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir.file(name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// The message of read_beats_file's error ("" if it reads).
+std::string error_of(const std::string& path) {
+  try {
+    read_beats_file(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BeatsFile, ReadsTextAndJson) {
+  const test::TempDir dir;
+  const std::vector<double> want = {0.5, 1.0, 1.52};
+  EXPECT_EQ(read_beats_file(write(dir, "a.txt", "# my beats\n0.500\n\n1.000\r\n 1.52  # last\n")), want);
+  EXPECT_EQ(read_beats_file(write(dir, "b.json", R"({"tempo_bpm": 118, "beats": [0.5, 1.0, 1.52]})")), want);
+  EXPECT_EQ(read_beats_file(write(dir, "c.json", " [0.5, 1, 1.52]")), want);
+}
+
+TEST(BeatsFile, BadFilesFailWithOneLineNamingThem) {
+  const test::TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "empty file"},
+      {"  \n\n", "empty file"},
+      {"0.5\nabc\n", "line 2 is not a time"},
+      {"0.5 0.7\n", "line 1 is not a time"},
+      {"1.0\n0.5\n", "not after the beat before it"},
+      {"1.0\n1.0\n", "not after the beat before it"},
+      {"-0.5\n1.0\n", "negative or not finite"},
+      {"0.5\n1e9\n", "3-hour limit"},
+      {"0.5\n", "1 beat(s)"},
+      {"{\"tempo\": 120}", "without a \"beats\" array"},
+      {"{\"beats\": 3}", "not an array"},
+      {"{\"beats\": [0.5, \"x\"]}", "beat 2 is not a number"},
+      {"[0.5, 1.0", "not valid JSON"},
+  };
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = write(dir, "bad" + std::to_string(i), cases[i].first);
+    const std::string e = error_of(path);
+    EXPECT_EQ(e.rfind(path + ": ", 0), 0u) << e;
+    EXPECT_NE(e.find(cases[i].second), std::string::npos) << "file \"" << cases[i].first << "\": " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of(dir.file("missing.txt")).find("cannot open"), std::string::npos);
+}
+
+TEST(BeatsFile, TrackFromTimesChecksTheSongLength) {
+  const BeatTrack t = beat_track_from_times({1.0, 1.5, 2.0, 2.6}, 10.0, "b.txt");
+  EXPECT_NEAR(t.tempo_bpm, 120.0, 1e-9);  // the median interval
+  EXPECT_EQ(t.frames.size(), 4u);
+  EXPECT_EQ(t.frames[1], int(std::lround(1.5 * kFrameRate)));
+  EXPECT_EQ(t.confidence, 1.0);
+  try {
+    beat_track_from_times({1.0, 12.0}, 10.0, "b.txt");
+    FAIL() << "a beat past the song's end was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("after the end of the song"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BeatsFile, RandomBytesNeverCrash) {
+  const test::TempDir dir;
+  std::mt19937 rng(7);
+  const std::string alphabet = "0123456789.-+eE#[]{}\",: \n\tbeatsnanif";
+  for (int i = 0; i < 400; ++i) {
+    std::string text(rng() % 64, ' ');
+    for (char& c : text) c = i % 2 ? char(rng() % 256) : alphabet[rng() % alphabet.size()];
+    const std::string path = write(dir, "fuzz", text);
+    try {
+      const std::vector<double> b = read_beats_file(path);
+      ASSERT_GE(b.size(), 2u);
+      for (size_t k = 1; k < b.size(); ++k) ASSERT_GT(b[k], b[k - 1]);
+    } catch (const std::runtime_error& e) {
+      ASSERT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dancenet::audio
