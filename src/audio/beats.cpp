@@ -8,49 +8,22 @@
 #include <numeric>
 
 #include "dancenet/audio/features.hpp"
+#include "dancenet/audio/tempogram.hpp"
 
 namespace dancenet::audio {
 namespace {
 
-// Mean over windows of the local autocorrelation of the mean-removed envelope, each
-// normalised by its lag-0 value. Removing the mean makes an aperiodic envelope's
-// autocorrelation ≈ 0 at every lag (not the window's taper), so peaks measure periodicity.
-// Windows far quieter than the loudest (silence, a held note) are left out.
-std::vector<double> mean_local_autocorrelation(const std::vector<float>& onset, int win) {
-  const int T = int(onset.size()), half = win / 2;
-  const int step = std::max(1, int(std::lround(kFrameRate)));
-  std::vector<double> w(win), seg(win), acc(win, 0.0);
-  for (int i = 0; i < win; ++i) w[i] = 0.5 - 0.5 * std::cos(2.0 * M_PI * i / win);
-  auto fill = [&](int centre) {  // the window's mean-removed, Hann-weighted envelope
-    double sum = 0;
-    int n = 0;
-    for (int i = 0; i < win; ++i) {
-      int t = centre - half + i;
-      if (t >= 0 && t < T) sum += onset[t], ++n;
-    }
-    const double mean = n ? sum / n : 0.0;
-    double energy = 0;
-    for (int i = 0; i < win; ++i) {
-      int t = centre - half + i;
-      seg[i] = (t >= 0 && t < T) ? w[i] * (onset[t] - mean) : 0.0;
-      energy += seg[i] * seg[i];
-    }
-    return energy;
-  };
-  double loudest = 0;
-  for (int centre = 0; centre < T; centre += step) loudest = std::max(loudest, fill(centre));
-  if (loudest <= 1e-12) return acc;
+// Mean over the used windows of the tempogram (tempogram.hpp). Removing each window's mean
+// makes an aperiodic envelope's autocorrelation ≈ 0 at every lag (not the window's taper),
+// so peaks measure periodicity.
+std::vector<double> mean_local_autocorrelation(const Tempogram& tg) {
+  std::vector<double> acc(tg.window, 0.0);
   int used = 0;
-  for (int centre = 0; centre < T; centre += step) {
-    const double energy = fill(centre);
-    if (energy < 1e-4 * loudest) continue;
-    for (int lag = 0; lag < win; ++lag) {
-      double s = 0;
-      for (int i = lag; i < win; ++i) s += seg[i] * seg[i - lag];
-      acc[lag] += s / energy;
+  for (size_t k = 0; k < tg.acf.size(); ++k)
+    if (tg.used[k]) {
+      for (int lag = 0; lag < tg.window; ++lag) acc[lag] += tg.acf[k][lag];
+      ++used;
     }
-    ++used;
-  }
   if (used > 0)
     for (double& v : acc) v /= used;
   return acc;
@@ -60,12 +33,13 @@ double value_at(const std::vector<double>& x, int i) {
   return (i >= 0 && i < int(x.size())) ? x[i] : 0.0;
 }
 
-}  // namespace
+int tempo_window(const TempoOptions& opt) { return std::max(16, int(opt.window_s * kFrameRate)); }
 
-TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions& opt) {
+// estimate_tempo on a tempogram made with tempo_window(opt).
+TempoEstimate estimate_tempo(const Tempogram& tg, const TempoOptions& opt) {
   TempoEstimate est;
-  const int win = std::max(16, int(opt.window_s * kFrameRate));
-  std::vector<double> ac = mean_local_autocorrelation(onset, win);
+  const int win = tg.window;
+  std::vector<double> ac = mean_local_autocorrelation(tg);
   if (ac[0] <= 0) return est;
   const double fps = kFrameRate;
   const int lag_lo = std::max(1, int(std::ceil(60.0 * fps / opt.max_bpm)));
@@ -103,12 +77,24 @@ TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions
   return est;
 }
 
+}  // namespace
+
+TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions& opt) {
+  return estimate_tempo(tempogram(onset, tempo_window(opt)), opt);
+}
+
 namespace {
 
-// Ellis's dynamic programme at a fixed period (frames) over the sd-normalised onset
-// envelope: returns the beat frames, trimmed of weak beats at either end when `trim`.
-std::vector<int> track_at_period(const std::vector<double>& onset, double period, const BeatOptions& opt) {
+// Ellis's dynamic programme over the sd-normalised onset envelope, with the beat period
+// (frames) given at every frame (tempogram.hpp's local_period; constant for a steady song):
+// returns the beat frames, trimmed of weak beats at either end when `trim`.
+std::vector<int> track_at_period(const std::vector<double>& onset, const std::vector<double>& periods,
+                                 const BeatOptions& opt) {
   const int T = int(onset.size());
+  // The local score's smoothing uses the song's median period.
+  std::vector<double> sorted_periods = periods;
+  std::nth_element(sorted_periods.begin(), sorted_periods.begin() + T / 2, sorted_periods.end());
+  const double period = sorted_periods[T / 2];
   const int p = std::max(1, int(std::lround(period)));
   // Local score: onsets smoothed with a Gaussian of σ = period/32 (Ellis; librosa).
   std::vector<double> g(2 * p + 1), local(T, 0.0);
@@ -118,13 +104,21 @@ std::vector<int> track_at_period(const std::vector<double>& onset, double period
       if (t + k >= 0 && t + k < T) local[t] += g[k + p] * onset[t + k];
   const double local_max = *std::max_element(local.begin(), local.end());
 
-  const int back_far = int(std::lround(2 * period)), back_near = std::max(1, int(std::lround(period / 2)));
-  std::vector<double> penalty(back_far + 1, 0.0);
-  for (int d = back_near; d <= back_far; ++d) penalty[d] = -opt.tightness * std::pow(std::log(d / period), 2);
+  // The penalty of a beat interval d at period P, −tightness·log(d/P)², tabulated for a steady
+  // song (every frame's period the same) and computed per frame otherwise.
+  const bool steady = std::all_of(periods.begin(), periods.end(), [&](double q) { return q == periods[0]; });
+  const int far_max = int(std::lround(2 * *std::max_element(periods.begin(), periods.end())));
+  std::vector<double> penalty(far_max + 1, 0.0);
+  auto fill_penalty = [&](double q, int near, int far) {
+    for (int d = near; d <= far; ++d) penalty[d] = -opt.tightness * std::pow(std::log(d / q), 2);
+  };
+  if (steady) fill_penalty(periods[0], std::max(1, int(std::lround(periods[0] / 2))), far_max);
   std::vector<double> cum(T);
   std::vector<int> backlink(T, -1);
   bool first_beat = true;
   for (int t = 0; t < T; ++t) {
+    const int back_far = int(std::lround(2 * periods[t])), back_near = std::max(1, int(std::lround(periods[t] / 2)));
+    if (!steady) fill_penalty(periods[t], back_near, back_far);
     double best = -INFINITY;
     int arg = -1;
     for (int d = back_near; d <= back_far; ++d) {
@@ -218,8 +212,9 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 // Tempo octave checks on the accent envelope (low bands: kick, snare, bass) at the tracked
 // beats, at the points halfway between them, and at every other beat: may track again at twice
 // the tempo or keep every other beat (BeatOptions::halfway_ratio, subdivision_ratio).
-void check_tempo_octave(std::vector<int>& beats, double& bpm, const std::vector<double>& normalised,
-                        const std::vector<float>& accent, const BeatOptions& opt) {
+void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double>& periods,
+                        const std::vector<double>& normalised, const std::vector<float>& accent,
+                        const BeatOptions& opt) {
   const int n = int(beats.size());
   if (n < 8) return;
   double alternate[2] = {0, 0};
@@ -239,7 +234,8 @@ void check_tempo_octave(std::vector<int>& beats, double& bpm, const std::vector<
     // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes)
     // are as strong as the tracked ones. Track again at twice the tempo.
     bpm *= 2;
-    beats = track_at_period(normalised, 60.0 * kFrameRate / bpm, opt);
+    for (double& q : periods) q /= 2;
+    beats = track_at_period(normalised, periods, opt);
   } else if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
     // Every other beat much weaker than its neighbours: the tracker is following a
     // subdivision (eighth-note hi-hats at a slow tempo); keep the strong beats.
@@ -247,17 +243,21 @@ void check_tempo_octave(std::vector<int>& beats, double& bpm, const std::vector<
     for (int i = even >= odd ? 0 : 1; i < n; i += 2) strong.push_back(beats[i]);
     beats = std::move(strong);
     bpm /= 2;
+    for (double& q : periods) q *= 2;
   }
 }
 
-// BeatTrack::confidence: the tempo's clarity and the steadiness of the tracked intervals.
-double confidence(double clarity, const std::vector<double>& beats, double min_clarity) {
+// BeatTrack::confidence: the tempo's clarity and the steadiness of the tracked intervals, each
+// measured against the local period at its beat (so a followed tempo change is steady).
+double confidence(double clarity, const std::vector<int>& beats, const std::vector<double>& periods,
+                  double min_clarity) {
   if (beats.size() < 3) return 0.0;
   double mean = 0, var = 0;
   const size_t n = beats.size() - 1;
-  for (size_t i = 0; i < n; ++i) mean += beats[i + 1] - beats[i];
+  std::vector<double> ratio(n);
+  for (size_t i = 0; i < n; ++i) ratio[i] = (beats[i + 1] - beats[i]) / periods[beats[i]], mean += ratio[i];
   mean /= double(n);
-  for (size_t i = 0; i < n; ++i) var += std::pow(beats[i + 1] - beats[i] - mean, 2);
+  for (double r : ratio) var += (r - mean) * (r - mean);
   const double cv = std::sqrt(var / double(n)) / mean;
   const double clear = std::clamp((clarity - min_clarity) / (0.4 - min_clarity), 0.0, 1.0);
   const double steady = std::clamp(1.0 - (cv - 0.03) / 0.05, 0.0, 1.0);
@@ -282,25 +282,34 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   std::nth_element(sorted.begin(), sorted.begin() + size_t(0.9 * T), sorted.end());
   if (!(sorted[size_t(0.9 * T)] > opt.min_onset_p90)) return out;
   TempoEstimate tempo;
+  const Tempogram tg = tempogram(onset, tempo_window(opt.tempo));
   if (opt.bpm > 0) {
     tempo = {opt.bpm, 1.0};
   } else {
-    tempo = estimate_tempo(onset, opt.tempo);
+    tempo = estimate_tempo(tg, opt.tempo);
     if (tempo.bpm <= 0 || tempo.clarity < opt.min_clarity) return out;
   }
 
   std::vector<double> normalised(T);
   for (int t = 0; t < T; ++t) normalised[t] = onset[t] / sd;
   double bpm = tempo.bpm;
-  std::vector<int> beats = track_at_period(normalised, 60.0 * kFrameRate / bpm, opt);
+  const double period = 60.0 * kFrameRate / bpm;
+  std::vector<double> periods = opt.local_tempo ? local_period(tg, T, period, opt.tempo) : std::vector<double>(T, period);
+  std::vector<int> beats = track_at_period(normalised, periods, opt);
   if (opt.bpm <= 0) {
-    check_tempo_octave(beats, bpm, normalised, accent, opt);
+    check_tempo_octave(beats, bpm, periods, normalised, accent, opt);
     move_off_swung_offbeat(beats, accent, opt.swing_ratio);
   }
-  out.tempo_bpm = beats.empty() ? 0.0 : bpm;
   out.frames = beats;
   for (int b : beats) out.beats.push_back(frame_time(b));
-  out.confidence = opt.bpm > 0 ? 1.0 : confidence(tempo.clarity, out.beats, opt.min_clarity);
+  out.confidence = opt.bpm > 0 ? 1.0 : confidence(tempo.clarity, beats, periods, opt.min_clarity);
+  // The song's main tempo: the estimate's (after the octave checks), or with a tempo change the
+  // median of the local one.
+  if (std::any_of(periods.begin(), periods.end(), [&](double q) { return q != periods[0]; })) {
+    std::nth_element(periods.begin(), periods.begin() + T / 2, periods.end());
+    bpm = 60.0 * kFrameRate / periods[T / 2];
+  }
+  out.tempo_bpm = beats.empty() ? 0.0 : bpm;
   return out;
 }
 

@@ -221,15 +221,17 @@ TEST(BeatTracker, AGivenTempoIsFollowed) {
   EXPECT_TRUE(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f)), opt).beats.empty());
 }
 
-// Confidence: high on a clean groove, lower when the pulse wanders (a 30 % accelerando), 0
-// with no beats.
+// Confidence: high on a clean groove, low when noise as loud as the music blurs the pulse
+// (measured: F 0.92 at 0 dB, 0 at +6 dB), 0 with no beats.
 TEST(BeatTracker, ConfidenceSaysHowClearThePulseIs) {
   const BeatTrack clean = track_beats(analyze(synth::make_song({.bpm = 120, .seconds = 20, .seed = 4}).samples));
   EXPECT_GE(clean.confidence, 0.9);
   EXPECT_LE(clean.confidence, 1.0);
-  const BeatTrack wandering =
-      track_beats(analyze(synth::make_song({.bpm = 120, .end_bpm = 156, .seconds = 20, .seed = 4}).samples));
-  EXPECT_LT(wandering.confidence, kLowBeatConfidence);
+  for (double noise_db : {0.0, 6.0}) {
+    const BeatTrack noisy =
+        track_beats(analyze(synth::make_song({.bpm = 120, .seconds = 20, .noise_db = noise_db, .seed = 4}).samples));
+    EXPECT_LT(noisy.confidence, kLowBeatConfidence) << noise_db << " dB";
+  }
   EXPECT_EQ(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f))).confidence, 0.0);
 }
 

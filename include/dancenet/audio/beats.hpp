@@ -38,6 +38,9 @@ struct BeatOptions {
   // A known tempo (BPM; > 0, e.g. a user's `--tempo`): the DP runs at it, and neither the tempo
   // estimate nor the octave and swing checks second-guess it; only silence gives no beats.
   double bpm = 0;
+  // Follow tempo changes inside the song (tempogram.hpp's local_period): the DP's period
+  // changes where the tempogram shows a lasting change; a steady song is tracked as without.
+  bool local_tempo = true;
   double tightness = 100.0;  // Ellis's α: how strongly beat spacing is held to the period
   bool trim = true;          // drop weak beats at the start and end
   double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
