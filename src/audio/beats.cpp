@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "dancenet/audio/attacks.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/tempogram.hpp"
 
@@ -314,7 +315,18 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
 }
 
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
-  return track_beats(analysis.onset, opt, analysis.accent);
+  BeatTrack track = track_beats(analysis.onset, opt, analysis.accent);
+  if (!opt.align_attacks || track.beats.empty()) return track;
+  const double shift = attack_latency(analysis.block_energy, track.beats);
+  std::vector<double> beats;
+  std::vector<int> frames;
+  for (double b : track.beats)
+    if (b + shift >= 0 && b + shift <= analysis.duration()) {
+      beats.push_back(b + shift);
+      frames.push_back(std::clamp(int(std::lround(beats.back() * kFrameRate)), 0, analysis.num_frames() - 1));
+    }
+  track.beats = std::move(beats), track.frames = std::move(frames);
+  return track;
 }
 
 double beat_f_measure(const std::vector<double>& reference, const std::vector<double>& estimated,

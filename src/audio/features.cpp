@@ -54,6 +54,8 @@ struct FrameAnalyzer::Impl {
   // an hour never pays for a doubling vector's spare half and its copy.
   static constexpr int kRow = kMelBands + kChroma + 1;
   std::deque<float> rows;
+  std::vector<float> block_energy;
+  double block_sum = 0;  // Σ x² of the block being filled (total % kEnergyBlock samples so far)
   size_t frames_done = 0;
   bool finished = false;
 
@@ -100,6 +102,10 @@ void FrameAnalyzer::push(const float* samples, size_t count) {
       throw std::runtime_error("audio analysis: sample " + std::to_string(impl_->total + i) +
                                " is not finite (NaN or infinite)");
   impl_->pending.insert(impl_->pending.end(), samples, samples + count);
+  for (size_t i = 0; i < count; ++i) {
+    impl_->block_sum += double(samples[i]) * samples[i];
+    if ((impl_->total + i + 1) % kEnergyBlock == 0) impl_->block_energy.push_back(float(impl_->block_sum)), impl_->block_sum = 0;
+  }
   impl_->total += count;
   if (impl_->pending.size() >= 64 * kNfft) impl_->drain();
 }
@@ -118,6 +124,8 @@ Analysis FrameAnalyzer::finish() {
 
   Analysis a;
   a.samples = s.total;
+  if (s.total % kEnergyBlock) s.block_energy.push_back(float(s.block_sum));
+  a.block_energy = std::move(s.block_energy);
   const int T = int(frames);
   a.log_mel.resize(T, kMelBands);
   a.frames.resize(T, kFeatureDim);

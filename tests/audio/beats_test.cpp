@@ -132,7 +132,7 @@ TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
   EXPECT_NEAR(b.beats.front(), 7.3, 0.07);  // nothing is placed in the silence
   EXPECT_NEAR(b.beats.back(), song.beats.back(), 0.6);
   EXPECT_NEAR(b.tempo_bpm, 128, 2);
-  for (size_t i = 0; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i], frame_time(b.frames[i]), 1e-12);
+  for (size_t i = 0; i < b.beats.size(); ++i) EXPECT_LE(std::abs(b.beats[i] - frame_time(b.frames[i])), 0.5 / kFrameRate);
 }
 
 TEST(BeatTracker, SilenceNoiseAndSustainedTonesHaveNoBeats) {

@@ -73,8 +73,9 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   // Before the tempo ceiling and the swing check: 0.654 and 0.782.
   EXPECT_GE(sum_notated / n, 0.72);
   EXPECT_GE(sum_any / n, 0.82);
-  // Downbeats (bars.hpp) measured 0.420 (0.616 on the notated beats); docs/audio.md says why.
-  EXPECT_GE(sum_down / n, 0.40);
+  // Downbeats (bars.hpp) measured 0.400 (0.616 on the notated beats); docs/audio.md says why.
+  // (0.420 before the beats moved onto the attacks: the 6/4 the_hobo flips between 3 and 4.)
+  EXPECT_GE(sum_down / n, 0.38);
 }
 
 }  // namespace

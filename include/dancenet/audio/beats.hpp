@@ -41,6 +41,10 @@ struct BeatOptions {
   // Follow tempo changes inside the song (tempogram.hpp's local_period): the DP's period
   // changes where the tempogram shows a lasting change; a steady song is tracked as without.
   bool local_tempo = true;
+  // Move every beat by the song's attack latency (attacks.hpp), so beats land where the notes
+  // start rather than where the onset envelope peaks. Needs Analysis::block_energy (the
+  // track_beats(Analysis) form).
+  bool align_attacks = true;
   double tightness = 100.0;  // Ellis's α: how strongly beat spacing is held to the period
   bool trim = true;          // drop weak beats at the start and end
   double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
@@ -64,7 +68,7 @@ struct BeatOptions {
 struct BeatTrack {
   double tempo_bpm = 0;
   std::vector<double> beats;  // seconds, increasing
-  std::vector<int> frames;    // the same beats as frame indices
+  std::vector<int> frames;    // the analysis frame nearest to each beat
   // 0..1, how sure the tracker is: the tempo's clarity (0 at min_clarity, 1 from 0.4) times the
   // steadiness of the beat intervals (1 up to a 3 % coefficient of variation, 0 from 8 %). Low
   // for music without a clear pulse or with a wandering one; it does not detect a steady track

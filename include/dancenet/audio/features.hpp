@@ -29,12 +29,17 @@
 
 namespace dancenet::audio {
 
+inline constexpr int kEnergyBlock = 64;  // samples per Analysis::block_energy entry
+
 // Everything the analysis of one signal yields. T = number of frames.
 struct Analysis {
   Matrix log_mel;            // T × 40, dB
   Matrix frames;             // T × 52: [MFCC 13 | Δ 13 | ΔΔ 13 | log energy 1 | chroma 12]
   std::vector<float> onset;  // T, onset strength (dB per band, ≥ 0)
   std::vector<float> accent; // T, the same over the bands below ≈ 2.9 kHz (kAccentBands)
+  // Σ x² over consecutive blocks of kEnergyBlock samples (≈ 2.9 ms): the time resolution at
+  // which beats are moved onto the notes' attacks (beats.hpp, BeatOptions::align_attacks).
+  std::vector<float> block_energy;
   size_t samples = 0;        // length of the analysed 22050 Hz signal
   double duration() const { return double(samples) / kSampleRate; }
   int num_frames() const { return int(frames.rows()); }
