@@ -1,4 +1,4 @@
-// `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|bvh|json|png) [--seed K]
+// `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|fbx|bvh|json|png) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
 // [--slopes knots|model] [--feet planted|free]`: a song in, a
 // dance out. Option parsing and the summary line only; the pipeline is generate/song_file.hpp.
@@ -32,7 +32,7 @@ int run_generate(GenerateArgs a) {
 }
 
 const Command command{
-    "generate", "Generate a dance for a song (glTF, BVH, JSON or a PNG contact sheet)", kGenerate,
+    "generate", "Generate a dance for a song (glTF, FBX, BVH, JSON or a PNG contact sheet)", kGenerate,
     [](CLI::App& sub) -> Runner {
       auto a = std::make_shared<GenerateArgs>();
       generate::SongFileOptions& f = a->file;
@@ -51,7 +51,7 @@ const Command command{
           ->capture_default_str()
           ->check(CLI::IsMember({"planted", "free"}));
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
-      sub.add_option("--sampling", a->sampling, "glTF keys: linear (per frame) or curves (CUBICSPLINE; .glb/.gltf only)")
+      sub.add_option("--sampling", a->sampling, "Animation keys: linear (per frame) or curves (glTF CUBICSPLINE, FBX cubic keys; .glb/.gltf/.fbx only)")
           ->check(CLI::IsMember({"linear", "curves"}));
       return [a] { return run_generate(*a); };
     }};

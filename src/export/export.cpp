@@ -2,6 +2,7 @@
 #include "dancenet/export/export.hpp"
 
 #include "dancenet/core/text.hpp"
+#include "dancenet/export/fbx.hpp"
 #include "dancenet/motion/formats.hpp"
 
 #include <filesystem>
@@ -9,38 +10,40 @@
 
 namespace dancenet::exporter {
 
-const char* export_formats() { return ".glb, .gltf, .bvh, .json, .png"; }
+const char* export_formats() { return ".glb, .gltf, .fbx, .bvh, .json, .png"; }
 
 namespace {
 
 bool is_gltf(const std::string& ext) { return ext == ".glb" || ext == ".gltf"; }
+// The formats that carry animation curves (gltf.sampling applies to them).
+bool has_curves(const std::string& ext) { return is_gltf(ext) || ext == ".fbx"; }
 
 }  // namespace
 
 void check_export(const std::string& path, const ExportOptions& options) {
   const std::string ext = core::lower_extension(path);
-  if (!is_gltf(ext) && ext != ".bvh" && ext != ".json" && ext != ".png")
+  if (!has_curves(ext) && ext != ".bvh" && ext != ".json" && ext != ".png")
     throw std::runtime_error("cannot write '" + path + "': unknown output format '" + ext + "' (want one of " +
                              export_formats() + ")");
   // BVH, JSON and PNG hold frames only; writing them would quietly drop the curves asked for.
-  if (!is_gltf(ext) && options.gltf.sampling != Sampling::linear)
+  if (!has_curves(ext) && options.gltf.sampling != Sampling::linear)
     throw std::runtime_error("cannot write '" + path + "': sampling '" + sampling_name(options.gltf.sampling) +
-                             "' applies to .glb and .gltf only, not to " + ext);
+                             "' applies to .glb, .gltf and .fbx only, not to " + ext);
 }
 
 void export_motion(const std::string& path, const motion::Motion& motion, const ExportOptions& options) {
   check_export(path, options);
   const std::string ext = core::lower_extension(path);
-  if (is_gltf(ext)) {
-    if (options.gltf.sampling != Sampling::curves || options.gltf.tracks || !options.curves)
-      return write_gltf(path, motion, options.gltf);
+  if (has_curves(ext)) {
+    auto write = [&](const GltfOptions& o) { return is_gltf(ext) ? write_gltf(path, motion, o) : write_fbx(path, motion, o); };
+    if (options.gltf.sampling != Sampling::curves || options.gltf.tracks || !options.curves) return write(options.gltf);
     const MotionTracks tracks = tracks_from_curves(*options.curves, motion.skeleton.joints());
     GltfOptions gltf = options.gltf;
     gltf.tracks = &tracks;
-    return write_gltf(path, motion, gltf);
+    return write(gltf);
   }
   if (ext == ".bvh") return motion::write_bvh(path, motion);
-  if (ext == ".json") return motion::write_motion_json(path, motion);
+  if (ext == ".json") return motion::write_motion_json(path, motion, options.curves, options.gltf.song);
   write_preview_png(path, motion, options.preview);
 }
 

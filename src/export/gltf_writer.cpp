@@ -10,6 +10,7 @@
 #include "dancenet/core/text.hpp"
 #include "dancenet/export/body_mesh.hpp"
 #include "dancenet/motion/formats.hpp"
+#include "motion_checks.hpp"
 
 #include <tiny_gltf.h>
 
@@ -73,48 +74,11 @@ class BufferBuilder {
   tinygltf::Model& model_;
 };
 
-void check_motion(const Motion& m, const GltfOptions& o) {
-  // Rotations get normalised on the way out, so they need only be near unit length.
-  motion::validate_motion(m, "glTF export", 1e-2f);
-  const Skeleton& s = m.skeleton;
-  const int J = s.joints();
-  if (m.frames() == 0) throw std::runtime_error("glTF export: the motion has no frames");
-  if (o.sampling == Sampling::curves) {
-    if (!o.tracks) throw std::runtime_error("glTF export: sampling 'curves' needs the motion's Hermite tracks");
-    if (o.tracks->local_rotation.size() != size_t(J))
-      throw std::runtime_error("glTF export: the Hermite tracks have " + std::to_string(o.tracks->local_rotation.size()) +
-                                  " joints, the skeleton " + std::to_string(J));
-    for (const auto& tr : o.tracks->root_position) tr.validate("pelvis position");
-    for (int j = 0; j < J; ++j)
-      for (const auto& tr : o.tracks->local_rotation[j]) tr.validate(s.names[j].c_str());
-  }
-}
-
 // Frame t's rotation of joint j, normalised, on the same hemisphere as `previous`.
 Eigen::Quaternionf aligned(const Eigen::Quaternionf& q, const Eigen::Quaternionf* previous) {
   Eigen::Quaternionf r = q.normalized();
   if (previous && previous->dot(r) < 0) r.coeffs() = -r.coeffs();
   return r;
-}
-
-// The tracks must describe the same motion: checked at every frame (1e-3: metres and
-// quaternion components), so a caller cannot ship curves that disagree with its frames.
-void check_tracks_match(const Motion& m, const MotionTracks& tr) {
-  const int J = m.skeleton.joints();
-  for (int t = 0; t < m.frames(); ++t) {
-    const double time = t / double(m.fps);
-    for (int c = 0; c < 3; ++c)
-      if (std::abs(tr.root_position[c].value(time) - m.root_positions[t][c]) > 1e-3)
-        throw std::runtime_error("glTF export: the Hermite tracks' pelvis position differs from the motion at frame " +
-                                    std::to_string(t));
-    for (int j = 0; j < J; ++j) {
-      Eigen::Quaternionf q(float(tr.local_rotation[j][3].value(time)), float(tr.local_rotation[j][0].value(time)),
-                           float(tr.local_rotation[j][1].value(time)), float(tr.local_rotation[j][2].value(time)));
-      if (std::abs(std::abs(q.normalized().dot(m.rotation(t, j).normalized())) - 1) > 1e-3)
-        throw std::runtime_error("glTF export: the Hermite tracks' rotation of " + m.skeleton.names[j] +
-                                    " differs from the motion at frame " + std::to_string(t));
-    }
-  }
 }
 
 void add_channel(tinygltf::Animation& anim, int input, int output, const char* interpolation, int node,
@@ -145,7 +109,7 @@ tinygltf::Animation build_animation(BufferBuilder& buf, const Motion& m, const G
   tinygltf::Animation anim;
   anim.name = "dance";
   if (o.sampling == Sampling::curves) {
-    check_tracks_match(m, *o.tracks);
+    check_tracks_match(m, *o.tracks, "glTF export");
     add_cubic_channel(buf, anim, o.tracks->root_position.data(), 0, false);
     for (int j = 0; j < J; ++j) add_cubic_channel(buf, anim, o.tracks->local_rotation[j].data(), j, true);
     return anim;
@@ -235,7 +199,7 @@ tinygltf::Value asset_extras(const Motion& m, const GltfOptions& o) {
 }
 
 tinygltf::Model build_model(const Motion& m, const GltfOptions& o) {
-  check_motion(m, o);
+  check_animation_input(m, o, "glTF export");
   const Skeleton& s = m.skeleton;
   const int J = s.joints();
   const BodyMesh body = make_body_mesh(s);

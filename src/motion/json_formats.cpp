@@ -232,7 +232,35 @@ Motion read_motion_json(const std::string& path) {
   return m;
 }
 
-void write_motion_json(const std::string& path, const Motion& m) {
+namespace {
+
+json curves_json(const CurveFit& fit, const Motion& m, const std::string& path) {
+  const size_t C = size_t(7 * m.skeleton.joints());
+  if (fit.intervals.empty() || size_t(fit.parameters()) != C)
+    throw std::runtime_error("cannot write '" + path + "': the curves have " + std::to_string(fit.parameters()) +
+                             " parameters, the skeleton needs " + std::to_string(C));
+  const double origin = fit.intervals.front().begin_s;
+  json intervals = json::array();
+  for (const CurveInterval& iv : fit.intervals) {
+    if (iv.curves.size() != C) throw std::runtime_error("cannot write '" + path + "': an interval has the wrong curve count");
+    json f = {{"begin_s", iv.begin_s - origin}, {"end_s", iv.end_s - origin}};
+    const char* names[] = {"p1", "u2", "p2", "u3", "p3", "p4", "s1", "s2", "s3", "s4"};
+    for (int k = 0; k < 10; ++k) {
+      json column = json::array();
+      for (const HermiteCurve& c : iv.curves) {
+        const float v[] = {c.p1, c.u2, c.p2, c.u3, c.p3, c.p4, c.s1, c.s2, c.s3, c.s4};
+        column.push_back(v[k]);
+      }
+      f[names[k]] = std::move(column);
+    }
+    intervals.push_back(std::move(f));
+  }
+  return {{"layout", "pose vector: 7 per joint, position x y z then rotation x y z w"}, {"intervals", intervals}};
+}
+
+}  // namespace
+
+void write_motion_json(const std::string& path, const Motion& m, const CurveFit* curves, const std::string& song) {
   validate_motion(m, path);
   const WorldPose w = forward_kinematics(m);
   const int J = m.skeleton.joints();
@@ -255,6 +283,8 @@ void write_motion_json(const std::string& path, const Motion& m) {
   json out = {{"bone_name", m.skeleton.names}, {"root_positions", roots},   {"rotations", rots},
               {"fps", m.fps},                  {"beats", m.beats},          {"parents", m.skeleton.parents},
               {"offsets", offsets},            {"local_rotations", locals}, {"joint_positions", joints}};
+  if (curves) out["curves"] = curves_json(*curves, m, path);
+  if (!song.empty()) out["song"] = song;
   core::write_file_atomically(path, out.dump());
 }
 

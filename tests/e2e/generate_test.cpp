@@ -204,7 +204,7 @@ TEST(GenerateCommand, BadInputFailsAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// Curves exist only in glTF: asking for them with a frames-only format is a one-line error
+// Curves exist only in glTF and FBX: asking for them with a frames-only format is a one-line error
 // naming the option and the format before any work, not a file without the curves.
 TEST(GenerateCommand, SamplingCurvesWithAFramesOnlyFormatIsAnError) {
   const Fixture& f = fixture();
@@ -212,7 +212,7 @@ TEST(GenerateCommand, SamplingCurvesWithAFramesOnlyFormatIsAnError) {
     const fs::path out = f.dir / ("curves" + ext);
     const test::CommandResult r = test::run_dancenet("generate " + f.song.string() + " --model " + f.model.string() +
                                                      " --sampling curves --out " + out.string());
-    EXPECT_TRUE(test::fails_with_one_clear_line(r, out.string(), "sampling 'curves' applies to .glb and .gltf only, not to " + ext));
+    EXPECT_TRUE(test::fails_with_one_clear_line(r, out.string(), "sampling 'curves' applies to .glb, .gltf and .fbx only, not to " + ext));
     EXPECT_FALSE(fs::exists(out)) << ext;
   }
 }

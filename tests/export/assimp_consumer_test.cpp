@@ -26,14 +26,6 @@ namespace {
 
 using namespace testing;
 
-// assimp's reading of `path` (its assjson dump).
-nlohmann::json assimp(const std::string& path) {
-  const std::string out = path + ".assjson";
-  run_consumer("assimp export '" + path + "' '" + out + "' -fassjson", "assimp");
-  std::ifstream f(out);
-  return nlohmann::json::parse(f);
-}
-
 // Node name → (parent name, local translation), over the whole tree.
 struct NodeInfo {
   std::string parent;

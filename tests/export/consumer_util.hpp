@@ -1,7 +1,7 @@
 // What the consumer tests (three.js, Blender) compare a player's numbers with: our forward
 // kinematics of a motion or of Hermite tracks at any time, read the way each player
 // interpolates between frames, the rigid skinning of our body, and running a consumer
-// process or `dancenet generate`.
+// process (assimp's scene dump among them) or `dancenet generate`.
 #pragma once
 
 #include "dancenet/audio/io.hpp"
@@ -16,9 +16,11 @@
 #include "common/command.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -89,6 +91,14 @@ inline std::string run_consumer(const std::string& cmd, const std::string& what)
     throw std::runtime_error(what + " failed (run tools/setup): " + cmd + "\n" +
                              r.out.substr(r.out.size() > 3000 ? r.out.size() - 3000 : 0));
   return r.out;
+}
+
+// assimp's reading of `path` (its assjson dump, `path`.assjson).
+inline nlohmann::json assimp(const std::string& path) {
+  const std::string out = path + ".assjson";
+  run_consumer("assimp export '" + path + "' '" + out + "' -fassjson", "assimp");
+  std::ifstream f(out);
+  return nlohmann::json::parse(f);
 }
 
 // `dancenet generate` with the shipped model on a short synthetic song (6 s, seed default)

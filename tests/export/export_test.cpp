@@ -49,7 +49,7 @@ TEST(ExportMotion, TheExtensionPicksTheFormat) {
     export_motion(dir + "/f.fbx", m);
     ADD_FAILURE() << "no error for .fbx";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(".glb, .gltf, .bvh, .json, .png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(".glb, .gltf, .fbx, .bvh, .json, .png"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir + "/f.fbx"));
 }

@@ -1,5 +1,5 @@
-# Loads our files with Blender's own importers (glTF 2.0: io_scene_gltf2; BVH: io_anim_bvh,
-# both bundled with Blender) and samples the animation the way Blender plays it: scene frame
+# Loads our files with Blender's own importers (glTF 2.0: io_scene_gltf2; BVH: io_anim_bvh;
+# FBX: io_scene_fbx; all bundled with Blender) and samples the animation the way Blender plays it: scene frame
 # set, depsgraph evaluated, bones posed, armature modifier applied to the skinned mesh.
 #
 # Usage (Blender 3.4, headless):
@@ -14,13 +14,13 @@
 #   rate                scene frames per second (fps / fps_base) while sampling
 #   bones               [{name, parent (index into bones, -1 at the top), rest: [x,y,z] world
 #                       head position before any animation}], the armature's bones in
-#                       Blender's order. Names are the glTF node / BVH joint names, which
-#                       are ours.
+#                       Blender's order. Names are the glTF node / FBX model / BVH joint
+#                       names, which are ours.
 #   keys                [first, last] key time of the imported action, s
 #   interpolation       the keyframes' interpolation modes in Blender (sorted)
 #   times               the requested times, s
 #   positions           per time, per bone, world head position [x,y,z]
-#   skin                (glTF, --skin-stride N > 0) per skinned mesh, every N-th vertex:
+#   skin                (glTF, FBX, --skin-stride N > 0) per skinned mesh, every N-th vertex:
 #                       {mesh, vertices (count), bind: [[x,y,z]] world position of the rest
 #                       mesh, joint: [name of the vertex group with the largest weight],
 #                       positions: per time [[x,y,z]] world position after the armature
@@ -34,6 +34,9 @@
 # fps_base; factory settings: 24 fps, fps_base 1), so time t is sampled at that frame. The BVH
 # importer, with update_scene_fps, sets the scene to the file's frame rate and keys BVH frame
 # k at frame_start + k (frame_start 1); time t is sampled at frame 1 + t · fps / fps_base.
+# The FBX importer sets the scene's rate from the file (TimeMode) and keys FBX time t at frame
+# 1 + t · scene.render.fps (its default anim_offset 1); time t is sampled there. FBX is imported
+# with the importer's defaults: the file's own axes (Y up) and units (cm, so a scale of 0.01).
 # Fractional frames are evaluated as subframes.
 #
 # Exit status 0, or 2 with a one-line message on stderr when a file cannot be loaded.
@@ -93,8 +96,15 @@ def import_file(path):
 
         def frame(t):
             return 1 + t * rate
+    elif lower.endswith(".fbx"):
+        result = bpy.ops.import_scene.fbx(filepath=path)
+        importer = addon_version("io_scene_fbx")
+        fps = scene.render.fps
+
+        def frame(t):
+            return 1 + t * fps
     else:
-        raise RuntimeError("not a .glb, .gltf or .bvh file")
+        raise RuntimeError("not a .glb, .gltf, .fbx or .bvh file")
     if result != {"FINISHED"}:
         raise RuntimeError(f"importer returned {result}")
     armatures = [o for o in scene.objects if o.type == "ARMATURE"]

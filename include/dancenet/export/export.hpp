@@ -1,5 +1,6 @@
 // One entry point for writing a dance to any output format, chosen by the file extension:
 //   .glb / .gltf  glTF 2.0 (gltf.hpp: skeleton, skin, capsule body, animation)
+//   .fbx          FBX 7.4 binary (fbx.hpp: the same scene, Euler-angle curves)
 //   .bvh          BVH of the motion's skeleton (motion::write_bvh)
 //   .json         docs/design.md's JSON motion (motion::write_motion_json)
 //   .png          a contact sheet of poses (preview.hpp)
@@ -18,19 +19,20 @@
 namespace dancenet::exporter {
 
 struct ExportOptions {
-  GltfOptions gltf;        // .glb / .gltf only
+  GltfOptions gltf;        // .glb / .gltf, and .fbx (write_fbx takes the same options); song: also .json
   PreviewOptions preview;  // .png only
   // The curves `motion` was sampled from (motion::curves_to_motion, same skeleton), or null.
-  // With gltf.sampling = curves and no gltf.tracks, the CUBICSPLINE tracks are built from
-  // them (tracks_from_curves); the other formats write the motion's frames.
+  // With gltf.sampling = curves and no gltf.tracks, the glTF/FBX curve tracks are built from
+  // them (tracks_from_curves); .json stores them beside the frames (motion::write_motion_json);
+  // the other formats write the motion's frames.
   const motion::CurveFit* curves = nullptr;
 };
 
-// The formats export_motion accepts, for help texts: ".glb, .gltf, .bvh, .json, .png".
+// The formats export_motion accepts, for help texts: ".glb, .gltf, .fbx, .bvh, .json, .png".
 const char* export_formats();
 
 // Checks, before any work, that `path`'s extension names a known format and that `options`
-// apply to it: gltf.sampling = curves is for .glb / .gltf only. Throws std::runtime_error
+// apply to it: gltf.sampling = curves is for .glb / .gltf / .fbx only. Throws std::runtime_error
 // with a one-line message naming the path and the problem.
 void check_export(const std::string& path, const ExportOptions& options = {});
 

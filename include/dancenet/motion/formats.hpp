@@ -6,6 +6,7 @@
 // Details and conventions: docs/motion.md.
 #pragma once
 
+#include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
@@ -32,8 +33,19 @@ void write_phantomdance(const std::string& path, const Motion& motion);
 // The reader needs `fps` (that is how it tells ours from PhantomDance) and takes the
 // skeleton from bone_name/parents/offsets (or SMPL, by name, when those are absent) and
 // rotations from local_rotations (or from the world rotations when absent).
+// Two optional fields, written when given and ignored by the reader (older files lack them):
+// `song` (the song's file name) and `curves`, the Hermite curves the frames were sampled
+// from (hermite.hpp's CurveFit, as curves_to_motion samples them), so that tools can
+// rebuild editable curves (tools/blender/dancenet_import.py does):
+//   "curves": {"layout": "pose vector: 7 per joint, position x y z then rotation x y z w",
+//              "intervals": [{"begin_s", "end_s", "p1", "u2", "p2", "u3", "p3", "p4",
+//                             "s1", "s2", "s3", "s4"}, ...]}
+// with each interval's times in seconds from the motion's first frame and every field but
+// the times a list of one number per pose parameter (7·J), in hermite.hpp's terms (u in
+// [0, 1], slopes per unit of u).
 Motion read_motion_json(const std::string& path);
-void write_motion_json(const std::string& path, const Motion& motion);
+void write_motion_json(const std::string& path, const Motion& motion, const CurveFit* curves = nullptr,
+                       const std::string& song = "");
 
 // Reads by extension and content: .bvh → read_bvh, .pkl → read_aistpp, .json → ours when
 // it has "fps", else PhantomDance.
