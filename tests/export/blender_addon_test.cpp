@@ -1,0 +1,121 @@
+// The Blender add-on tools/blender/dancenet_import.py, installed and run headless in Debian's
+// Blender 3.4 (tools/consumers/blender_addon_sample.py installs it as Preferences > Add-ons >
+// Install does, imports a dance and reports the result): its quaternion F-curves, evaluated
+// by Blender between keys, are our Hermite curves (1e-4 per component); the posed armature's
+// joints are where our forward kinematics puts them (1 mm); the beat markers and the song's
+// sound strip exist; a broken file is refused. One Blender start.
+#include "dancenet/audio/io.hpp"
+#include "dancenet/export/export.hpp"
+#include "dancenet/export/hermite.hpp"
+#include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/hermite.hpp"
+#include "dancenet/motion/pose.hpp"
+
+#include "export/consumer_util.hpp"
+#include "export/export_test_util.hpp"
+
+#include "common/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace dancenet::exporter {
+namespace {
+
+using namespace testing;
+
+TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
+  // A dance as generate makes one: curves per beat interval (fitted to a smooth motion,
+  // knots off the frame grid at thirds), the motion sampled from them.
+  const motion::Motion src = smooth_motion(91, 30, 33, 1.0f);
+  const motion::CurveFit fit =
+      motion::fit_curves(motion::to_pose_vectors(src), 30, {0, 15, 30, 45, 60, 75, 90}, motion::FitMethod::kThirds);
+  motion::Motion m = motion::curves_to_motion(fit, src.skeleton, 30);
+  m.beats = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+  const auto& s = m.skeleton;
+  const MotionTracks tracks = tracks_from_curves(fit, s.joints());
+
+  const test::TempDir tmp;
+  const std::string dir = tmp.path();
+  ExportOptions o;
+  o.curves = &fit;
+  o.gltf.song = "song.wav";
+  export_motion(dir + "/dance.json", m, o);
+  // The curves are an addition the motion reader does not need: the file still reads as before.
+  EXPECT_EQ(motion::read_motion_json(dir + "/dance.json").frames(), m.frames());
+  std::vector<float> tone(22050);
+  for (size_t i = 0; i < tone.size(); ++i) tone[i] = 0.2f * std::sin(0.05f * float(i));
+  audio::write_audio(dir + "/song.wav", tone, 22050);
+  std::ofstream(dir + "/bad.json") << R"({"fps": 30})";
+
+  std::vector<double> times;
+  for (double t = 0.013; t < 3.0; t += 0.0371) times.push_back(t);  // between keys, off the frames
+  std::string cmd = "BLENDER_USER_SCRIPTS='" + dir + "/scripts' blender -b --factory-startup --python-exit-code 3 --python '"
+                    DANCENET_SOURCE_DIR "/tools/consumers/blender_addon_sample.py' -- '" DANCENET_SOURCE_DIR
+                    "/tools/blender/dancenet_import.py' '" + dir + "/dance.json' '" + dir + "/bad.json' '" + dir + "/out.json'";
+  for (double t : times) cmd += " " + std::to_string(t);
+  run_consumer(cmd, "blender_addon_sample.py");
+  std::ifstream f(dir + "/out.json");
+  const nlohmann::json b = nlohmann::json::parse(f);
+
+  EXPECT_EQ(b["result"], nlohmann::json::array({"FINISHED"}));
+  EXPECT_EQ(b["bad_result"], nlohmann::json::array({"CANCELLED"}));
+  EXPECT_NE(b.value("bad_error", "").find("bad.json' is no dancenet motion: no 'bone_name'"), std::string::npos) << b.value("bad_error", "");
+  // Blender orders bones its own way: `at[j]` is joint j's place in its lists.
+  ASSERT_EQ(b["bones"].size(), size_t(s.joints()));
+  std::vector<int> at(s.joints(), -1);
+  for (size_t i = 0; i < b["bones"].size(); ++i) {
+    const int j = s.index(b["bones"][i]["name"]);
+    ASSERT_GE(j, 0) << b["bones"][i]["name"];
+    at[j] = int(i);
+  }
+  for (int j = 1; j < s.joints(); ++j)
+    EXPECT_EQ(b["bones"][b["bones"][at[j]]["parent"].get<int>()]["name"], s.names[s.parents[j]]) << s.names[j];
+  // Keys at the curves' knots, Bezier with free handles on every quaternion F-curve.
+  for (int j = 0; j < s.joints(); ++j)
+    for (int c = 0; c < 4; ++c) {
+      const auto& k = b["keys"]["pose.bones[\"" + s.names[j] + "\"].rotation_quaternion[" + std::to_string(c) + "]"];
+      EXPECT_GE(k["keys"].get<int>(), tracks.local_rotation[j][0].knots()) << s.names[j];
+      EXPECT_EQ(k["interpolation"], nlohmann::json::array({"BEZIER"}));
+      EXPECT_EQ(k["handles"], nlohmann::json::array({"FREE"}));
+    }
+
+  double rot_err = 0, loc_err = 0, pos_err = 0;
+  for (size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    for (int j = 0; j < s.joints(); ++j)
+      for (int c = 0; c < 4; ++c)
+        rot_err = std::max(rot_err, std::abs(b["rotation"][i][at[j]][c].get<double>() - tracks.local_rotation[j][c].value(t)));
+    for (int c = 0; c < 3; ++c)
+      loc_err = std::max(loc_err, std::abs(b["location"][i][c].get<double>() - tracks.root_position[c].value(t)));
+    const Pose want = track_pose(s, tracks, t);
+    // The add-on stands the rest pose with its feet on the floor; the pelvis path is the file's.
+    for (int j = 0; j < s.joints(); ++j) {
+      const auto& p = b["positions"][i][at[j]];
+      const Eigen::Vector3d got(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+      pos_err = std::max(pos_err, (got - want.positions[j].cast<double>()).norm());
+    }
+  }
+  std::printf("[blender add-on] %zu times between keys: quaternion F-curves within %.2e of the Hermite curves, pelvis "
+              "location %.2e m, joints %.2e m from our forward kinematics\n",
+              times.size(), rot_err, loc_err, pos_err);
+  EXPECT_LT(rot_err, 1e-4);
+  EXPECT_LT(loc_err, 1e-4);
+  EXPECT_LT(pos_err, 1e-3);
+
+  ASSERT_EQ(b["markers"].size(), m.beats.size());
+  for (size_t i = 0; i < m.beats.size(); ++i) {
+    EXPECT_EQ(b["markers"][i][0], "beat " + std::to_string(i + 1));
+    EXPECT_EQ(b["markers"][i][1].get<int>(), int(std::lround(1 + m.beats[i] * 30)));
+  }
+  ASSERT_EQ(b["sounds"].size(), 1u);
+  EXPECT_EQ(b["sounds"][0][1], dir + "/song.wav");
+  EXPECT_EQ(b["sounds"][0][2].get<int>(), 1);
+}
+
+}  // namespace
+}  // namespace dancenet::exporter
