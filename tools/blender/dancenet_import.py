@@ -319,12 +319,13 @@ def load(context, path, song="", body=True):
     song = song or d.get("song", "")
     if song and not os.path.isabs(song):
         song = os.path.join(os.path.dirname(os.path.abspath(path)), song)
-    if song:
-        if not os.path.isfile(song):
-            raise DanceError(f"song '{song}' not found (pick it in the importer's Song field)")
+    warnings = []
+    if song and not os.path.isfile(song):  # the dance is still worth having without its music
+        warnings.append(f"song '{song}' not found; pick it in the importer's Song field")
+    elif song:
         scene.sequence_editor_create()
         scene.sequence_editor.sequences.new_sound(os.path.basename(song), song, 1, 1)
-    return arm
+    return warnings
 
 
 class ImportDancenetDance(bpy.types.Operator, ImportHelper):
@@ -341,9 +342,13 @@ class ImportDancenetDance(bpy.types.Operator, ImportHelper):
 
     def execute(self, context):
         try:
-            load(context, self.filepath, self.song, self.body)
+            for warning in load(context, self.filepath, self.song, self.body):
+                self.report({"WARNING"}, warning)
         except DanceError as e:
             self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        except (KeyError, TypeError, ValueError, IndexError, ZeroDivisionError) as e:  # wrong shapes or types inside
+            self.report({"ERROR"}, f"'{self.filepath}' is a malformed dancenet motion ({type(e).__name__}: {e})")
             return {"CANCELLED"}
         return {"FINISHED"}
 
