@@ -3,12 +3,14 @@
 // Install does, imports a dance and reports the result): its quaternion F-curves, evaluated
 // by Blender between keys, are our Hermite curves (1e-4 per component); the posed armature's
 // joints are where our forward kinematics puts them (1 mm); the beat markers and the song's
-// sound strip exist; a broken file is refused. One Blender start.
+// sound strip exist; a broken file is refused; a `dancenet generate` JSON imports to its own
+// frames. One Blender start.
 #include "dancenet/audio/io.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/export/hermite.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/hermite.hpp"
+#include "dancenet/motion/kinematics.hpp"
 #include "dancenet/motion/pose.hpp"
 
 #include "export/consumer_util.hpp"
@@ -21,12 +23,28 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 namespace dancenet::exporter {
 namespace {
 
 using namespace testing;
+
+// Blender orders bones its own way: element j is joint j's place in the result's lists; the
+// parents must be the skeleton's.
+std::vector<int> bone_places(const nlohmann::json& r, const motion::Skeleton& s) {
+  EXPECT_EQ(r["bones"].size(), size_t(s.joints()));
+  std::vector<int> at(s.joints(), 0);
+  for (size_t i = 0; i < r["bones"].size(); ++i) {
+    const int j = s.index(r["bones"][i]["name"]);
+    EXPECT_GE(j, 0) << r["bones"][i]["name"];
+    if (j >= 0) at[j] = int(i);
+  }
+  for (int j = 1; j < s.joints(); ++j)
+    EXPECT_EQ(r["bones"][r["bones"][at[j]]["parent"].get<int>()]["name"], s.names[s.parents[j]]) << s.names[j];
+  return at;
+}
 
 TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
   // A dance as generate makes one: curves per beat interval (fitted to a smooth motion,
@@ -52,29 +70,32 @@ TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
   audio::write_audio(dir + "/song.wav", tone, 22050);
   std::ofstream(dir + "/bad.json") << R"({"fps": 30})";
 
-  std::vector<double> times;
+  // And the whole CLI path: `dancenet generate` to JSON (its curves and song written by
+  // generate_song_file), sampled at every 5th frame.
+  const std::string gen_dir = dir + "/gen";
+  std::filesystem::create_directory(gen_dir);
+  const double gen_duration = generate_dances(gen_dir, {"dance.json"});
+  const motion::Motion gen = motion::read_motion_json(gen_dir + "/dance.json");
+  std::vector<double> times, gen_times;
   for (double t = 0.013; t < 3.0; t += 0.0371) times.push_back(t);  // between keys, off the frames
-  std::string cmd = "BLENDER_USER_SCRIPTS='" + dir + "/scripts' blender -b --factory-startup --python-exit-code 3 --python '"
-                    DANCENET_SOURCE_DIR "/tools/consumers/blender_addon_sample.py' -- '" DANCENET_SOURCE_DIR
-                    "/tools/blender/dancenet_import.py' '" + dir + "/dance.json' '" + dir + "/bad.json' '" + dir + "/out.json'";
-  for (double t : times) cmd += " " + std::to_string(t);
-  run_consumer(cmd, "blender_addon_sample.py");
+  for (int k = 0; k / 30.0 <= gen_duration + 1e-9; k += 5) gen_times.push_back(k / 30.0);
+  const nlohmann::json jobs = {{"addon", DANCENET_SOURCE_DIR "/tools/blender/dancenet_import.py"},
+                               {"bad", dir + "/bad.json"},
+                               {"dances", {{{"file", dir + "/dance.json"}, {"times", times}},
+                                           {{"file", gen_dir + "/dance.json"}, {"times", gen_times}}}}};
+  std::ofstream(dir + "/jobs.json") << jobs.dump();
+  run_consumer("BLENDER_USER_SCRIPTS='" + dir + "/scripts' blender -b --factory-startup --python-exit-code 3 --python '"
+               DANCENET_SOURCE_DIR "/tools/consumers/blender_addon_sample.py' -- '" + dir + "/jobs.json' '" + dir + "/out.json'",
+               "blender_addon_sample.py");
   std::ifstream f(dir + "/out.json");
-  const nlohmann::json b = nlohmann::json::parse(f);
+  const nlohmann::json out = nlohmann::json::parse(f);
+  EXPECT_EQ(out["bad_result"], nlohmann::json::array({"CANCELLED"}));
+  EXPECT_NE(out.value("bad_error", "").find("bad.json' is no dancenet motion: no 'bone_name'"), std::string::npos)
+      << out.value("bad_error", "");
+  const nlohmann::json& b = out["dances"][0];
 
   EXPECT_EQ(b["result"], nlohmann::json::array({"FINISHED"}));
-  EXPECT_EQ(b["bad_result"], nlohmann::json::array({"CANCELLED"}));
-  EXPECT_NE(b.value("bad_error", "").find("bad.json' is no dancenet motion: no 'bone_name'"), std::string::npos) << b.value("bad_error", "");
-  // Blender orders bones its own way: `at[j]` is joint j's place in its lists.
-  ASSERT_EQ(b["bones"].size(), size_t(s.joints()));
-  std::vector<int> at(s.joints(), -1);
-  for (size_t i = 0; i < b["bones"].size(); ++i) {
-    const int j = s.index(b["bones"][i]["name"]);
-    ASSERT_GE(j, 0) << b["bones"][i]["name"];
-    at[j] = int(i);
-  }
-  for (int j = 1; j < s.joints(); ++j)
-    EXPECT_EQ(b["bones"][b["bones"][at[j]]["parent"].get<int>()]["name"], s.names[s.parents[j]]) << s.names[j];
+  const std::vector<int> at = bone_places(b, s);
   // Keys at the curves' knots, Bezier with free handles on every quaternion F-curve.
   for (int j = 0; j < s.joints(); ++j)
     for (int c = 0; c < 4; ++c) {
@@ -115,6 +136,34 @@ TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
   ASSERT_EQ(b["sounds"].size(), 1u);
   EXPECT_EQ(b["sounds"][0][1], dir + "/song.wav");
   EXPECT_EQ(b["sounds"][0][2].get<int>(), 1);
+
+  // The generated dance: at its frames the F-curves' rotations are the file's frames (either
+  // sign, normalised as Blender poses them) and the joints its joint positions.
+  const nlohmann::json& g = out["dances"][1];
+  EXPECT_EQ(g["result"], nlohmann::json::array({"FINISHED"}));
+  const std::vector<int> gat = bone_places(g, gen.skeleton);
+  const motion::WorldPose world = motion::forward_kinematics(gen);
+  double gen_rot = 0, gen_pos = 0;
+  for (size_t i = 0; i < gen_times.size(); ++i) {
+    const int k = int(std::lround(gen_times[i] * 30));
+    for (int j = 0; j < gen.skeleton.joints(); ++j) {
+      const auto& q = g["rotation"][i][gat[j]];
+      const Eigen::Vector4d got = Eigen::Vector4d(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>()).normalized();
+      const Eigen::Vector4d want = gen.rotation(k, j).cast<double>().coeffs();
+      gen_rot = std::max(gen_rot, std::min((got - want).cwiseAbs().maxCoeff(), (got + want).cwiseAbs().maxCoeff()));
+      const auto& p = g["positions"][i][gat[j]];
+      const Eigen::Vector3d at_frame(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+      gen_pos = std::max(gen_pos, (at_frame - world.positions[size_t(k) * gen.skeleton.joints() + j].cast<double>()).norm());
+    }
+  }
+  std::printf("[blender add-on] generated dance.json: %zu frames, rotations within %.2e of its frames, joints %.2e m of its "
+              "joint positions; %zu beat markers, %zu sound strips\n",
+              gen_times.size(), gen_rot, gen_pos, g["markers"].size(), g["sounds"].size());
+  EXPECT_LT(gen_rot, 1e-4);
+  EXPECT_LT(gen_pos, 1e-3);
+  EXPECT_EQ(g["markers"].size(), gen.beats.size());
+  ASSERT_EQ(g["sounds"].size(), 1u);
+  EXPECT_EQ(g["sounds"][0][1], gen_dir + "/song.wav");
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // PhantomDance JSON (Unity convention) and our JSON format: round trips, the handedness
 // proof, the bone list under either of PhantomDance's keys, and clear errors for bad files.
 #include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/kinematics.hpp"
+#include "dancenet/motion/pose.hpp"
 #include "dancenet/motion/skeleton.hpp"
 #include "test_util.hpp"
 
@@ -12,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <utility>
 #include <fstream>
 
@@ -93,6 +96,37 @@ TEST(MotionJson, RoundTripsEveryField) {
   json k = j;
   k.erase("local_rotations");
   expect_same_motion(m, read_motion_json(dir.write("world_only.json", k.dump())), 1e-3f, 1e-6f);
+}
+
+TEST(MotionJson, CarriesTheCurvesAndTheSongWhenGiven) {
+  const test::TempDir dir;
+  const Motion src = testing::smooth_motion(smpl_skeleton(), 31, 30, 4);
+  const CurveFit fit = fit_curves(to_pose_vectors(src), 30, {0, 15, 30}, FitMethod::kThirds);
+  const Motion m = curves_to_motion(fit, src.skeleton, 30);
+  const std::string p = dir.file("curves.json");
+  write_motion_json(p, m, &fit, "song.wav");
+  const json j = json::parse(std::ifstream(p));
+  EXPECT_EQ(j["song"], "song.wav");
+  ASSERT_EQ(j["curves"]["intervals"].size(), 2u);
+  const json& second = j["curves"]["intervals"][1];
+  EXPECT_DOUBLE_EQ(second["begin_s"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(second["end_s"].get<double>(), 1.0);
+  ASSERT_EQ(second["s3"].size(), size_t(7 * 24));
+  for (size_t c = 0; c < 7 * 24; c += 17) {
+    EXPECT_EQ(second["u2"][c].get<float>(), fit.intervals[1].curves[c].u2);
+    EXPECT_EQ(second["p4"][c].get<float>(), fit.intervals[1].curves[c].p4);
+    EXPECT_EQ(second["s3"][c].get<float>(), fit.intervals[1].curves[c].s3);
+  }
+  expect_same_motion(m, read_motion(p), 1e-4f, 1e-6f);  // the reader ignores the additions
+  write_motion_json(dir.file("plain.json"), m);           // and without them, none are written
+  const json plain = json::parse(std::ifstream(dir.file("plain.json")));
+  EXPECT_FALSE(plain.contains("curves") || plain.contains("song"));
+  // Curves of another skeleton are refused before anything is written.
+  CurveFit wrong = fit;
+  for (auto& iv : wrong.intervals) iv.curves.pop_back();
+  EXPECT_TRUE(test::throws_one_clear_line([&] { write_motion_json(dir.file("wrong.json"), m, &wrong); },
+                                          dir.file("wrong.json"), "the curves have 167 parameters"));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("wrong.json")));
 }
 
 // read_motion refuses the file with one line that names it and says `problem`.

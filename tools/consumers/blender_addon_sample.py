@@ -4,10 +4,11 @@
 #
 # Usage (Blender 3.4, headless; BLENDER_USER_SCRIPTS pointing at a scratch folder keeps the
 # install out of the user's own add-ons):
-#   blender -b --factory-startup --python blender_addon_sample.py -- ADDON.py DANCE.json BAD.json OUT.json T1 T2 ...
-# OUT.json:
-#   result, bad_result   the operator's return value for DANCE.json and for BAD.json
-#   bad_error            the error BAD.json raised (the operator's report)
+#   blender -b --factory-startup --python blender_addon_sample.py -- JOBS.json OUT.json
+# JOBS.json: {"addon": path, "bad": a file the add-on must refuse, "dances": [{"file", "times": [s]}]}.
+# OUT.json: {"bad_result", "bad_error" (the operator's report), "dances": [one result per dance,
+# each imported into an emptied scene]}, a result being
+#   result               the operator's return value
 #   bones                [{name, parent (index, -1 at the top)}] in the armature's order
 #   keys                 per F-curve data path and index: {keys, interpolation: [...], handles: [...]}
 #   rotation             per time, per bone: the F-curves evaluated at the time's frame
@@ -30,21 +31,18 @@ def ours(v):
     return [v[0], v[2], -v[1]]
 
 
-def main():
-    argv = sys.argv[sys.argv.index("--") + 1:]
-    addon, dance, bad, out_path = argv[:4]
-    times = [float(t) for t in argv[4:]]
-    bpy.ops.preferences.addon_install(filepath=addon, overwrite=True)
-    bpy.ops.preferences.addon_enable(module="dancenet_import")
+def clear_scene():
     for o in list(bpy.data.objects):
         bpy.data.objects.remove(o)
+    scene = bpy.context.scene
+    scene.timeline_markers.clear()
+    if scene.sequence_editor:
+        scene.sequence_editor_clear()
 
-    # An operator that reports an error raises it when Blender runs a script.
-    try:
-        out = {"bad_result": sorted(bpy.ops.import_scene.dancenet(filepath=bad))}
-    except RuntimeError as e:
-        out = {"bad_result": ["CANCELLED"], "bad_error": str(e)}
-    out["result"] = sorted(bpy.ops.import_scene.dancenet(filepath=dance))
+
+def sample(path, times):
+    clear_scene()
+    out = {"result": sorted(bpy.ops.import_scene.dancenet(filepath=path))}
     scene = bpy.context.scene
     arm = bpy.data.objects["dancenet"]
     action = arm.animation_data.action
@@ -83,7 +81,23 @@ def main():
     out["markers"] = sorted(([m.name, m.frame] for m in scene.timeline_markers), key=lambda m: (m[1], m[0]))
     seqs = scene.sequence_editor.sequences_all if scene.sequence_editor else []
     out["sounds"] = [[s.name, bpy.path.abspath(s.sound.filepath), s.frame_start] for s in seqs if s.type == "SOUND"]
-    with open(out_path, "w") as f:
+    return out
+
+
+def main():
+    argv = sys.argv[sys.argv.index("--") + 1:]
+    with open(argv[0]) as f:
+        jobs = json.load(f)
+    bpy.ops.preferences.addon_install(filepath=jobs["addon"], overwrite=True)
+    bpy.ops.preferences.addon_enable(module="dancenet_import")
+    clear_scene()
+    # An operator that reports an error raises it when Blender runs a script.
+    try:
+        out = {"bad_result": sorted(bpy.ops.import_scene.dancenet(filepath=jobs["bad"]))}
+    except RuntimeError as e:
+        out = {"bad_result": ["CANCELLED"], "bad_error": str(e)}
+    out["dances"] = [sample(d["file"], [float(t) for t in d["times"]]) for d in jobs["dances"]]
+    with open(argv[1], "w") as f:
         json.dump(out, f)
 
 
