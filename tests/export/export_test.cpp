@@ -33,12 +33,13 @@ TEST(ExportMotion, TheExtensionPicksTheFormat) {
   const auto m = smooth_motion(30, 30, 31);
   const test::TempDir tmp;
   const std::string dir = tmp.path();
-  for (const char* name : {"a.glb", "b.GLTF", "c.bvh", "d.json", "e.png"}) export_motion(dir + "/" + name, m);
+  for (const char* name : {"a.glb", "b.GLTF", "c.bvh", "d.json", "e.png", "g.fbx"}) export_motion(dir + "/" + name, m);
   EXPECT_EQ(head(dir + "/a.glb", 4), "glTF");
   EXPECT_EQ(head(dir + "/b.GLTF", 1), "{");
   EXPECT_TRUE(fs::exists(dir + "/b.bin"));
   EXPECT_EQ(head(dir + "/c.bvh", 9), "HIERARCHY");
   EXPECT_EQ(head(dir + "/e.png", 4), "\x89PNG");
+  EXPECT_EQ(head(dir + "/g.fbx", 18), "Kaydara FBX Binary");
   // The BVH and JSON writers are the motion module's: they read back as the same motion.
   for (const char* name : {"c.bvh", "d.json"}) {
     const auto back = motion::read_motion(dir + "/" + name);
@@ -46,12 +47,12 @@ TEST(ExportMotion, TheExtensionPicksTheFormat) {
     EXPECT_LT((back.root_positions[7] - m.root_positions[7]).norm(), 1e-3) << name;
   }
   try {
-    export_motion(dir + "/f.fbx", m);
-    ADD_FAILURE() << "no error for .fbx";
+    export_motion(dir + "/f.usd", m);
+    ADD_FAILURE() << "no error for .usd";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(".glb, .gltf, .fbx, .bvh, .json, .png"), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(fs::exists(dir + "/f.fbx"));
+  EXPECT_FALSE(fs::exists(dir + "/f.usd"));
 }
 
 TEST(ExportMotion, FittedCurvesExportAsCubicSplinesThatMatchTheirMotion) {
