@@ -2,8 +2,8 @@
 // and adaptive cubic keys.
 #include "dancenet/export/euler_keys.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -53,10 +53,7 @@ double hermite(double t0, double t1, double v0, double v1, double m0, double m1,
 class Builder {
  public:
   Builder(const HermiteTrack* xyzw, double tolerance) : tol_(tolerance) {
-    std::set<double> all;
-    for (int c = 0; c < 4; ++c) all.insert(xyzw[c].times.begin(), xyzw[c].times.end());
-    if (all.size() == 1) all.insert(*all.begin() + 1.0);  // a held pose still gets two keys
-    knots_.assign(all.begin(), all.end());
+    knots_ = shared_knots(xyzw, 4);
     for (int c = 0; c < 4; ++c) tracks_[c] = xyzw[c].split_at(knots_);
   }
 

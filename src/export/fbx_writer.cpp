@@ -9,11 +9,11 @@
 #include "dancenet/export/fbx_binary.hpp"
 #include "motion_checks.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -360,10 +360,7 @@ class SceneBuilder {
   // The pelvis tracks exactly: keys at the union of the components' knots, where each
   // component is one cubic per segment (split_at), with its values and one-sided slopes.
   static Channel cubic_translation(const HermiteTrack* xyz) {
-    std::set<double> all;
-    for (int c = 0; c < 3; ++c) all.insert(xyz[c].times.begin(), xyz[c].times.end());
-    if (all.size() == 1) all.insert(*all.begin() + 1.0);
-    const std::vector<double> knots(all.begin(), all.end());
+    const std::vector<double> knots = shared_knots(xyz, 3);
     Channel ch;
     ch.cubic = true;
     for (double t : knots) ch.times.push_back(ticks(t));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -165,6 +166,13 @@ HermiteTrack round_times_to_float(const HermiteTrack& track) {
     out.out_slopes.push_back(track.out_slopes[k]);
   }
   return out;
+}
+
+std::vector<double> shared_knots(const HermiteTrack* tracks, int n) {
+  std::set<double> all;
+  for (int c = 0; c < n; ++c) all.insert(tracks[c].times.begin(), tracks[c].times.end());
+  if (all.size() == 1) all.insert(*all.begin() + 1.0);
+  return {all.begin(), all.end()};
 }
 
 }  // namespace dancenet::exporter

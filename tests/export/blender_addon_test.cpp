@@ -3,8 +3,8 @@
 // Install does, imports a dance and reports the result): its quaternion F-curves, evaluated
 // by Blender between keys, are our Hermite curves (1e-4 per component); the posed armature's
 // joints are where our forward kinematics puts them (1 mm); the beat markers and the song's
-// sound strip exist; a broken file is refused; a `dancenet generate` JSON imports to its own
-// frames. One Blender start.
+// sound strip exist; a broken file is refused; a `dancenet generate` JSON, and an older one
+// without curves, import to their own frames. One Blender start.
 #include "dancenet/audio/io.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/export/hermite.hpp"
@@ -69,6 +69,7 @@ TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
   for (size_t i = 0; i < tone.size(); ++i) tone[i] = 0.2f * std::sin(0.05f * float(i));
   audio::write_audio(dir + "/song.wav", tone, 22050);
   std::ofstream(dir + "/bad.json") << R"({"fps": 30})";
+  motion::write_motion_json(dir + "/frames.json", m);  // an older file: frames, no curves
 
   // And the whole CLI path: `dancenet generate` to JSON (its curves and song written by
   // generate_song_file), sampled at every 5th frame.
@@ -82,7 +83,8 @@ TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
   const nlohmann::json jobs = {{"addon", DANCENET_SOURCE_DIR "/tools/blender/dancenet_import.py"},
                                {"bad", dir + "/bad.json"},
                                {"dances", {{{"file", dir + "/dance.json"}, {"times", times}},
-                                           {{"file", gen_dir + "/dance.json"}, {"times", gen_times}}}}};
+                                           {{"file", gen_dir + "/dance.json"}, {"times", gen_times}},
+                                           {{"file", dir + "/frames.json"}, {"times", frame_times(m, 4)}}}}};
   std::ofstream(dir + "/jobs.json") << jobs.dump();
   run_consumer("BLENDER_USER_SCRIPTS='" + dir + "/scripts' blender -b --factory-startup --python-exit-code 3 --python '"
                DANCENET_SOURCE_DIR "/tools/consumers/blender_addon_sample.py' -- '" + dir + "/jobs.json' '" + dir + "/out.json'",
@@ -164,6 +166,24 @@ TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
   EXPECT_EQ(g["markers"].size(), gen.beats.size());
   ASSERT_EQ(g["sounds"].size(), 1u);
   EXPECT_EQ(g["sounds"][0][1], gen_dir + "/song.wav");
+
+  // A file without curves: one linear key per frame, the frames exactly.
+  const nlohmann::json& fr = out["dances"][2];
+  EXPECT_EQ(fr["result"], nlohmann::json::array({"FINISHED"}));
+  const std::vector<int> fat = bone_places(fr, s);
+  const std::vector<double> ft = frame_times(m, 4);
+  double frame_err = 0;
+  for (size_t i = 0; i < ft.size(); ++i) {
+    const Pose want = motion_pose(m, ft[i]);
+    for (int j = 0; j < s.joints(); ++j) {
+      const auto& p = fr["positions"][i][fat[j]];
+      frame_err = std::max(frame_err, (Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) -
+                                       want.positions[j].cast<double>()).norm());
+    }
+  }
+  EXPECT_EQ(fr["keys"]["pose.bones[\"Pelvis\"].rotation_quaternion[0]"]["interpolation"], nlohmann::json::array({"LINEAR"}));
+  std::printf("[blender add-on] frames-only JSON: joints within %.2e m at %zu frames\n", frame_err, ft.size());
+  EXPECT_LT(frame_err, 1e-3);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 # dancenet dance". Headless: blender -b --python-expr "import bpy;
 # bpy.ops.preferences.addon_install(filepath='dancenet_import.py');
 # bpy.ops.preferences.addon_enable(module='dancenet_import')".
+import bisect
 import json
 import math
 import os
@@ -69,25 +70,15 @@ class Track:
             self.ins.append(s[k] / d)
             self.outs.append(s[k] / d)
 
-    def _segment(self, t):
-        lo, hi = 0, len(self.times) - 1
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if self.times[mid] <= t:
-                lo = mid
-            else:
-                hi = mid
-        return lo
-
     def value_slope(self, t, side):
         """Value at t and the slope just after (side > 0) or before (side < 0) t."""
         n = len(self.times)
         if n == 1 or t < self.times[0] or t > self.times[-1]:
             return (self.values[0] if t < self.times[0] else self.values[-1]), 0.0
-        for i, k in enumerate(self.times):
-            if k == t:
-                return self.values[i], (self.outs[i] if side > 0 else self.ins[i])
-        i = min(self._segment(t), n - 2)
+        i = bisect.bisect_left(self.times, t)
+        if self.times[i] == t:
+            return self.values[i], (self.outs[i] if side > 0 else self.ins[i])
+        i -= 1
         t0, t1 = self.times[i], self.times[i + 1]
         h = t1 - t0
         s = (t - t0) / h
@@ -307,7 +298,7 @@ def load(context, path, song="", body=True):
             inverse = rest.inverted().to_matrix()
             keys = keys_of(tracks[0:3], inverse, -(inverse @ heads[0]))
             add_keys(action, f'pose.bones["{name}"].location', name, keys, fps, frame_of, interpolation)
-    end = max(max(tr.times) for tr in tracks)
+    end = max(tr.times[-1] for tr in tracks if tr.times)  # (frames only fill the channels used)
     scene.frame_start = 1
     scene.frame_end = max(2, math.ceil(frame_of(end)))
 

@@ -61,6 +61,11 @@ struct HermiteTrack {
 void append_interval(HermiteTrack& track, double t0, double t1, double u2, double u3,
                      const std::array<double, 4>& p, const std::array<double, 4>& s);
 
+// The sorted union of `n` tracks' knot times, so that every track, split there (split_at),
+// is one cubic per segment between them. A single time gets a second one a second later:
+// animation formats want two keys even for a held pose.
+std::vector<double> shared_knots(const HermiteTrack* tracks, int n);
+
 // The same track with every knot time rounded to float precision (glTF stores times as
 // 32-bit floats). Knots that collapse onto one float are merged: the first one's value and
 // in-slope, the last one's out-slope. The curve moves by at most one float ulp in time.
