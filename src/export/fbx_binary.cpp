@@ -171,7 +171,7 @@ class Reader {
     n.name.assign(b_.data() + pos_, name_len);
     pos_ += name_len;
     const size_t props_start = pos_;
-    if (props_bytes > end - props_start) fail("properties of '" + n.name + "' overrun the record");
+    if (props_start > end || props_bytes > end - props_start) fail("properties of '" + n.name + "' overrun the record");
     if (count > props_bytes) fail("'" + n.name + "' claims more properties than bytes");
     for (std::uint64_t i = 0; i < count; ++i) n.properties.push_back(property(props_start + props_bytes));
     if (pos_ != props_start + props_bytes) fail("'" + n.name + "' property bytes disagree with its properties");
@@ -222,7 +222,9 @@ class Reader {
     std::vector<T> out(count);
     if (encoding == 0) {
       if (stored != size) fail("raw array of " + std::to_string(count) + " elements in " + std::to_string(stored) + " bytes");
-      std::memcpy(out.data(), b_.data() + pos_, size);
+      if (size) std::memcpy(out.data(), b_.data() + pos_, size);  // (an empty vector's data() may be null)
+    } else if (encoding == 1 && size == 0) {
+      // An empty array, compressed: nothing to inflate into.
     } else if (encoding == 1) {
       // zlib cannot expand by more than ~1032:1, so a small stream claiming a huge array is refused
       // before the allocation matters.

@@ -80,15 +80,21 @@ TEST(FbxBinary, DamageIsOneClearError) {
 }
 
 TEST(FbxBinary, MutatedFilesNeverCrash) {
+  // Our file and Blender's (whose record layout differs: a name running past its record's
+  // end once slipped through, found with AddressSanitizer on this corpus).
   const test::TempDir dir;
   write_fbx(dir.file("dance.fbx"), smooth_motion(4, 30, 5));
-  test::Mutations m;
-  m.seed = 3;
-  m.files = 300;
-  m.max_edits = 6;
-  const test::FuzzOutcome outcome = test::fuzz_mutations(test::read_bytes(dir.file("dance.fbx")), dir.file("mutant.fbx"), m,
-                                                         [](const std::string& p) { fbx::decode(test::read_bytes(p), p); });
-  EXPECT_GT(outcome.rejected, 0);
+  const std::string originals[] = {test::read_bytes(dir.file("dance.fbx")),
+                                   test::read_bytes(DANCENET_TEST_DATA "/export/blender_armature.fbx")};
+  for (unsigned i = 0; i < 2; ++i) {
+    test::Mutations m;
+    m.seed = 3 + i;
+    m.files = 300;
+    m.max_edits = 6;
+    const test::FuzzOutcome outcome = test::fuzz_mutations(originals[i], dir.file("mutant.fbx"), m,
+                                                           [](const std::string& p) { fbx::decode(test::read_bytes(p), p); });
+    EXPECT_GT(outcome.rejected, 0);
+  }
 }
 
 TEST(EulerKeys, ConversionRoundTripsAndStaysContinuous) {
