@@ -15,9 +15,9 @@ namespace dancenet::generate {
 struct SongFileOptions {
   std::string music;       // WAV, FLAC, OGG or MP3, any rate
   std::string model;       // checkpoint with both stages; empty: default_model_path()
-  std::string out;         // .glb, .gltf, .bvh, .json or .png (exporter::export_formats)
+  std::string out;         // .glb, .gltf, .fbx, .bvh, .json or .png (exporter::export_formats)
   std::string start_pose;  // motion file whose first frame starts the dance; empty: by seed
-  exporter::Sampling sampling = exporter::Sampling::linear;  // glTF keys; curves: .glb/.gltf only
+  exporter::Sampling sampling = exporter::Sampling::linear;  // glTF/FBX keys; curves: .glb/.gltf/.fbx only
   uint64_t seed = 0;
   int fps = 30;
   float variation = DanceOptions{}.variation;
