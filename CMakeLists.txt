@@ -56,11 +56,12 @@ set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
 set(DANCENET_EXTERNAL_synth  Eigen3::Eigen OpenMP::OpenMP_CXX PkgConfig::FLUIDSYNTH)
 set(DANCENET_EXTERNAL_data   OpenMP::OpenMP_CXX)
 set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB)
+set(DANCENET_EXTERNAL_retarget TinyGLTF::TinyGLTF)
 
 # Module → the project modules it includes (a module uses only those above it in docs/design.md):
 # PUBLIC those its public headers include, PRIVATE those only its sources include. Exactly
 # what the #include lines say; tests/e2e/module_deps_test.cpp checks it both ways.
-set(DANCENET_MODULES core audio motion model data synth train eval export generate)
+set(DANCENET_MODULES core audio motion model data synth train eval export generate retarget)
 set(DANCENET_MODULE_DEPS_audio    PRIVATE core)
 set(DANCENET_MODULE_DEPS_motion   PRIVATE core)
 set(DANCENET_MODULE_DEPS_model    PUBLIC core)
@@ -70,6 +71,7 @@ set(DANCENET_MODULE_DEPS_train    PUBLIC core model data)
 set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
 set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core)
 set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
+set(DANCENET_MODULE_DEPS_retarget PUBLIC motion PRIVATE core data)
 
 set(DANCENET_LIBS "")
 foreach(mod IN LISTS DANCENET_MODULES)

@@ -1,11 +1,12 @@
 // `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|bvh|json|png) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
-// [--slopes knots|model] [--feet planted|free]`: a song in, a
-// dance out. Option parsing and the summary line only; the pipeline is generate/song_file.hpp.
+// [--slopes knots|model] [--feet planted|free] [--character FILE [--bone-map FILE]]`: a song
+// in, a dance out (on the user's own character with --character: retarget/dance_file.hpp). Option parsing and the summary line only; the pipeline is generate/song_file.hpp.
 #include "cli/command.hpp"
 
 #include "dancenet/export/export.hpp"
 #include "dancenet/generate/song_file.hpp"
+#include "dancenet/retarget/dance_file.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -19,12 +20,18 @@ struct GenerateArgs {
   std::string sampling = exporter::sampling_name(generate::SongFileOptions{}.sampling);
   std::string slopes = "knots";
   std::string feet = "planted";
+  std::string character, bone_map;
 };
 
 int run_generate(GenerateArgs a) {
   a.file.sampling = exporter::parse_sampling(a.sampling);
   a.file.knot_slopes = a.slopes == "knots";
   a.file.plant_feet = a.feet == "planted";
+  std::shared_ptr<retarget::CharacterTarget> target;
+  if (!a.character.empty()) {
+    target = std::make_shared<retarget::CharacterTarget>(retarget::prepare_character(a.character, a.bone_map, a.file.out));
+    a.file.write = [target, &a](const motion::Motion& m) { retarget::write_dance(*target, m, a.file.music); };
+  }
   const generate::SongFileSummary s = generate::generate_song_file(a.file);
   std::fprintf(stderr, "dancenet: %s: %zu beats at %.1f BPM, %d frames at %d fps -> %s\n", a.file.music.c_str(),
                s.beats, s.tempo_bpm, s.frames, a.file.fps, a.file.out.c_str());
@@ -53,6 +60,8 @@ const Command command{
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "glTF keys: linear (per frame) or curves (CUBICSPLINE; .glb/.gltf only)")
           ->check(CLI::IsMember({"linear", "curves"}));
+      sub.add_option("--character", a->character, "Your rigged character (.glb, .gltf, .vrm): the dance is added to it; --out .glb, .gltf or .vrm");
+      sub.add_option("--bone-map", a->bone_map, "With --character: JSON {\"SMPL or VRM joint\": \"bone name\"} overriding the mapping");
       return [a] { return run_generate(*a); };
     }};
 

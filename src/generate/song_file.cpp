@@ -23,7 +23,7 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   if (!fs::is_directory(dir)) throw std::runtime_error(a.out + ": folder " + dir.string() + " does not exist");
   exporter::ExportOptions eo;
   eo.gltf.sampling = a.sampling;
-  exporter::check_export(a.out, eo);
+  if (!a.write) exporter::check_export(a.out, eo);
 
   const audio::Analysis song = audio::analyze_file(a.music);
   const audio::BeatTrack beats = audio::track_beats(song);
@@ -54,7 +54,10 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   eo.gltf.song = fs::path(a.music).filename().string();
   eo.gltf.tempo_bpm = dance.tempo_bpm;
   eo.curves = &dance.curves;
-  exporter::export_motion(a.out, dance.motion, eo);
+  if (a.write)
+    a.write(dance.motion);
+  else
+    exporter::export_motion(a.out, dance.motion, eo);
   return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames()};
 }
 

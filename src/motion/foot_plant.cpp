@@ -31,27 +31,9 @@ void reach(Motion& m, const WorldPose& w, int t, const Leg& leg, const Eigen::Ve
   const int J = m.skeleton.joints();
   auto P = [&](int j) { return w.positions[size_t(t) * J + j]; };
   auto R = [&](int j) { return w.rotations[size_t(t) * J + j]; };
-  const Eigen::Vector3f H = P(leg.hip), K = P(leg.knee), A = P(leg.ankle);
-  const float l1 = (K - H).norm(), l2 = (A - K).norm();
-  const float d = std::clamp((target - H).norm(), std::abs(l1 - l2) + 1e-4f, l1 + l2 - 1e-4f);
-  // The knee's interior angle that puts the ankle at distance d from the hip.
-  const float want = std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0f, 1.0f));
-  const float now = std::acos(std::clamp((H - K).normalized().dot((A - K).normalized()), -1.0f, 1.0f));
-  Eigen::Vector3f axis = (K - H).cross(A - K);
-  axis = axis.norm() > 1e-6f ? Eigen::Vector3f(axis.normalized()) : Eigen::Vector3f(R(leg.hip) * Eigen::Vector3f::UnitX());
-  // Opening the knee about the bend axis: try both senses, keep the one that reaches `want`.
-  Eigen::Quaternionf bend = Eigen::Quaternionf::Identity();
-  float best = 1e9f;
-  for (float sign : {1.0f, -1.0f}) {
-    const Eigen::Quaternionf q(Eigen::AngleAxisf(sign * (now - want), axis));
-    const Eigen::Vector3f a2 = K + q * (A - K);
-    const float got = std::acos(std::clamp((H - K).normalized().dot((a2 - K).normalized()), -1.0f, 1.0f));
-    if (std::abs(got - want) < best) best = std::abs(got - want), bend = q;
-  }
-  const Eigen::Vector3f A2 = K + bend * (A - K);
-  const Eigen::Quaternionf swing = Eigen::Quaternionf::FromTwoVectors(A2 - H, target - H);
-  const Eigen::Quaternionf hip_w = (swing * R(leg.hip)).normalized();
-  const Eigen::Quaternionf knee_w = (swing * bend * R(leg.knee)).normalized();
+  const LimbIk ik = solve_limb_ik(P(leg.hip), P(leg.knee), P(leg.ankle), target, R(leg.hip) * Eigen::Vector3f::UnitX());
+  const Eigen::Quaternionf hip_w = (ik.swing * R(leg.hip)).normalized();
+  const Eigen::Quaternionf knee_w = (ik.swing * ik.bend * R(leg.knee)).normalized();
   const int parent = m.skeleton.parents[leg.hip];
   m.rotation(t, leg.hip) = (R(parent).conjugate() * hip_w).normalized();
   m.rotation(t, leg.knee) = (hip_w.conjugate() * knee_w).normalized();
@@ -59,6 +41,29 @@ void reach(Motion& m, const WorldPose& w, int t, const Leg& leg, const Eigen::Ve
 }
 
 }  // namespace
+
+LimbIk solve_limb_ik(const Eigen::Vector3f& H, const Eigen::Vector3f& K, const Eigen::Vector3f& A,
+                     const Eigen::Vector3f& target, const Eigen::Vector3f& fallback_axis) {
+  const float l1 = (K - H).norm(), l2 = (A - K).norm();
+  const float d = std::clamp((target - H).norm(), std::abs(l1 - l2) + 1e-4f, l1 + l2 - 1e-4f);
+  // The middle joint's interior angle that puts the end at distance d from the root.
+  const float want = std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0f, 1.0f));
+  const float now = std::acos(std::clamp((H - K).normalized().dot((A - K).normalized()), -1.0f, 1.0f));
+  Eigen::Vector3f axis = (K - H).cross(A - K);
+  axis = axis.norm() > 1e-6f ? Eigen::Vector3f(axis.normalized()) : Eigen::Vector3f(fallback_axis.normalized());
+  // Opening the joint about the bend axis: try both senses, keep the one that reaches `want`.
+  LimbIk ik{Eigen::Quaternionf::Identity(), Eigen::Quaternionf::Identity()};
+  float best = 1e9f;
+  for (float sign : {1.0f, -1.0f}) {
+    const Eigen::Quaternionf q(Eigen::AngleAxisf(sign * (now - want), axis));
+    const Eigen::Vector3f a2 = K + q * (A - K);
+    const float got = std::acos(std::clamp((H - K).normalized().dot((a2 - K).normalized()), -1.0f, 1.0f));
+    if (std::abs(got - want) < best) best = std::abs(got - want), ik.bend = q;
+  }
+  const Eigen::Vector3f A2 = K + ik.bend * (A - K);
+  ik.swing = Eigen::Quaternionf::FromTwoVectors(A2 - H, target - H);
+  return ik;
+}
 
 std::vector<float> sole_heights(const Motion& m) {
   check_smpl(m);
@@ -68,14 +73,16 @@ std::vector<float> sole_heights(const Motion& m) {
   return out;
 }
 
-void plant_feet(Motion& m, const FootPlantOptions& o) {
+FootTargets foot_targets(const Motion& m, const FootPlantOptions& o) {
   check_smpl(m);
   const int T = m.frames(), J = m.skeleton.joints();
-  if (T < o.min_run) return;
+  FootTargets ft;
+  for (int side = 0; side < 2; ++side) {
+    ft.target[side].assign(T, Eigen::Vector3f::Zero());
+    ft.weight[side].assign(T, 0.0f);
+  }
+  if (T < o.min_run) return ft;
   const WorldPose w = forward_kinematics(m);
-  // Per leg: contact frames and their locked ankle positions; then one IK pass per frame.
-  std::vector<Eigen::Vector3f> target[2];
-  std::vector<float> weight[2];
   for (int side = 0; side < 2; ++side) {
     const Leg& leg = kLegs[side];
     auto P = [&](int t, int j) { return w.positions[size_t(t) * J + j]; };
@@ -85,8 +92,8 @@ void plant_feet(Motion& m, const FootPlantOptions& o) {
       const Eigen::Vector3f v = (P(b, leg.ankle) - P(a, leg.ankle)) * m.fps / float(b - a);
       contact[t] = sole_height(w, J, t, leg) < o.floor + o.contact_height && std::hypot(v.x(), v.z()) < o.contact_speed;
     }
-    target[side].assign(T, Eigen::Vector3f::Zero());
-    weight[side].assign(T, 0.0f);
+    std::vector<Eigen::Vector3f>& target = ft.target[side];
+    std::vector<float>& weight = ft.weight[side];
     for (int t0 = 0; t0 < T;) {
       if (!contact[t0]) { ++t0; continue; }
       int t1 = t0;
@@ -105,21 +112,29 @@ void plant_feet(Motion& m, const FootPlantOptions& o) {
         for (int t = std::max(0, t0 - o.ramp); t <= std::min(T - 1, t1 + o.ramp); ++t) {
           const int outside = t < t0 ? t0 - t : t > t1 ? t - t1 : 0;
           const float wt = 1.0f - float(outside) / (o.ramp + 1);
-          if (wt <= weight[side][t]) continue;
-          weight[side][t] = wt;
+          if (wt <= weight[t]) continue;
+          weight[t] = wt;
           const Eigen::Vector3f& h = hold[std::clamp(t, t0, t1) - t0];
-          target[side][t] = Eigen::Vector3f(h.x(), P(t, leg.ankle).y(), h.z());
+          target[t] = Eigen::Vector3f(h.x(), P(t, leg.ankle).y(), h.z());
         }
       }
       t0 = t1 + 1;
     }
   }
+  return ft;
+}
+
+void plant_feet(Motion& m, const FootPlantOptions& o) {
+  const FootTargets ft = foot_targets(m, o);
+  const int T = m.frames(), J = m.skeleton.joints();
+  if (T < o.min_run) return;
+  const WorldPose w = forward_kinematics(m);
   for (int t = 0; t < T; ++t)
     for (int side = 0; side < 2; ++side) {
-      const float wt = weight[side][t];
+      const float wt = ft.weight[side][t];
       if (wt <= 0) continue;
       const Eigen::Vector3f now = w.positions[size_t(t) * J + kLegs[side].ankle];
-      reach(m, w, t, kLegs[side], now + wt * (target[side][t] - now));
+      reach(m, w, t, kLegs[side], now + wt * (ft.target[side][t] - now));
     }
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace dancenet::generate {
@@ -23,6 +24,9 @@ struct SongFileOptions {
   float variation = DanceOptions{}.variation;
   bool knot_slopes = DanceOptions{}.knot_slopes;  // curve slopes from the knots (DanceOptions)
   bool plant_feet = DanceOptions{}.plant_feet;    // feet planted by IK where they bear weight
+  // When set, the dance goes here instead of to `out`'s format (`dancenet generate
+  // --character` puts it on a character); the caller has checked `out`.
+  std::function<void(const motion::Motion&)> write;
 };
 
 struct SongFileSummary {

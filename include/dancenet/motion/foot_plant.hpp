@@ -16,6 +16,9 @@
 #include "dancenet/motion/motion.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
 
 namespace dancenet::motion {
 
@@ -34,6 +37,25 @@ struct FootPlantOptions {
 
 // Plants both feet, in place. Throws std::runtime_error for a motion not on the SMPL skeleton.
 void plant_feet(Motion& motion, const FootPlantOptions& options = {});
+
+// Where plant_feet holds each ankle: per leg (0 left, 1 right) and frame, the world target of
+// the ankle and the weight (0..1, ramped) with which it is pulled there; weight 0 outside
+// contacts. Retargeting onto another character plants its feet on these targets, scaled.
+struct FootTargets {
+  std::vector<Eigen::Vector3f> target[2];
+  std::vector<float> weight[2];
+};
+FootTargets foot_targets(const Motion& motion, const FootPlantOptions& options = {});
+
+// Two-bone IK for a limb root H → middle K → end A: the world-frame rotations that bring A
+// to `target` (as far as the limb's length allows). `bend` turns the lower bone about K,
+// `swing` then the whole limb about H: the new world rotations are swing·upper and
+// swing·bend·lower. `fallback_axis` is the bend axis when the limb is straight.
+struct LimbIk {
+  Eigen::Quaternionf swing, bend;
+};
+LimbIk solve_limb_ik(const Eigen::Vector3f& H, const Eigen::Vector3f& K, const Eigen::Vector3f& A,
+                     const Eigen::Vector3f& target, const Eigen::Vector3f& fallback_axis);
 
 // Per frame, the height of the lowest sole point of either foot (m), T values.
 std::vector<float> sole_heights(const Motion& motion);

@@ -60,8 +60,10 @@ Motion read_bvh(const std::string& path);
 void write_bvh(const std::string& path, const Motion& motion);
 
 // For each of the 24 SMPL joints, the index of the joint of `skeleton` that plays its part
-// (by name: Poser/DAZ "lShldr", Reallusion "CC_Base_L_Upperarm", Mixamo "LeftArm",
-// Bandai "UpperArm_L", SMPL's own names, ...), or -1 where the names do not tell.
+// (by name: Poser/DAZ "lShldr", Reallusion "CC_Base_L_Upperarm", Mixamo "LeftArm" (and Ready
+// Player Me, which uses Mixamo's names), Bandai "UpperArm_L", Unreal "upperarm_l", Rigify
+// "DEF-upper_arm.L" / metarig "spine.003", VRoid "J_Bip_L_UpperArm", Blender ".L"/"_L",
+// SMPL's own names, ...), or -1 where the names do not tell.
 std::vector<int> smpl_joint_map(const Skeleton& skeleton);
 
 

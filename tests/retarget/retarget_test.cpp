@@ -1,0 +1,144 @@
+// Retargeting onto characters made by the tests themselves (character_util.hpp): a VRM 1.0
+// and a VRM 0.x avatar whose bone names say nothing (the humanoid extension maps them), in an
+// A-pose; a rig without a chest bone; other proportions. The written file is read back with
+// the tests' own glTF reader and compared with the SMPL dance; the rest of the file must be
+// as it was.
+#include "dancenet/motion/formats.hpp"
+#include "dancenet/retarget/dance_file.hpp"
+#include "dancenet/retarget/write_character.hpp"
+
+#include "export/export_test_util.hpp"
+#include "retarget/character_util.hpp"
+
+#include "common/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+namespace dancenet::retarget {
+namespace {
+
+using namespace testing;
+
+// Bone names no rule knows: only the VRM humanoid can map them.
+CharacterSpec opaque_names(int vrm) {
+  CharacterSpec spec;
+  for (int j = 0; j < 24; ++j) spec.names[motion::smpl_skeleton().names[j]] = "b" + std::to_string(100 + j);
+  spec.arm_down_deg = 40;
+  spec.size = 0.9f;
+  spec.vrm = vrm;
+  return spec;
+}
+
+std::vector<int> all_frames(int n) {
+  std::vector<int> f(n);
+  for (int i = 0; i < n; ++i) f[i] = i;
+  return f;
+}
+
+std::vector<double> times_of(const std::vector<int>& frames, float fps) {
+  std::vector<double> t;
+  for (int k : frames) t.push_back(k / double(fps));
+  return t;
+}
+
+TEST(Retarget, Vrm1AvatarMapsByItsHumanoidAndFollowsTheDance) {
+  const test::TempDir dir;
+  const CharacterSpec spec = opaque_names(1);
+  const std::string in = write_test_character(dir.file("avatar.vrm"), spec);
+  const Character c = load_character(in);
+  const BoneMap map = map_bones(c, "");
+  EXPECT_EQ(map.source, "VRM 1.0 humanoid");
+  for (int j = 0; j < 24; ++j) EXPECT_EQ(c.names[map.node[j]], "b" + std::to_string(100 + j));
+
+  const motion::Motion dance = exporter::testing::smooth_motion(60, 30, 7);
+  CharacterTarget target = prepare_character(in, "", dir.file("dance.vrm"));
+  const CharacterAnimation a = write_dance(target, dance, "smooth");
+  EXPECT_NEAR(a.scale, 0.9, 1e-3);
+  const std::vector<int> frames = all_frames(60);
+  const Follow f = check_follows(read_view(dir.file("dance.vrm"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
+  EXPECT_LT(f.worst_hand_head, 0.05);
+}
+
+TEST(Retarget, Vrm0AvatarMapsByItsHumanoid) {
+  const test::TempDir dir;
+  const Character c = load_character(write_test_character(dir.file("avatar.vrm"), opaque_names(10)));
+  const BoneMap map = map_bones(c, "");
+  EXPECT_EQ(map.source, "VRM 0.x humanoid");
+  for (int j = 0; j < 24; ++j) EXPECT_EQ(c.names[map.node[j]], "b" + std::to_string(100 + j));
+}
+
+TEST(Retarget, TheRestOfTheFileIsUntouchedAndTheDanceIsANewAnimation) {
+  const test::TempDir dir;
+  const std::string in = write_test_character(dir.file("avatar.vrm"), opaque_names(1));
+  const motion::Motion dance = exporter::testing::smooth_motion(20, 30, 8);
+  CharacterTarget target = prepare_character(in, "", dir.file("out.vrm"));
+  target.animation_name = "my dance";
+  write_dance(target, dance, "smooth");
+  const Glb before = split_glb(test::read_bytes(in)), after = split_glb(test::read_bytes(dir.file("out.vrm")));
+  for (const char* key : {"meshes", "materials", "skins", "scenes", "extensions", "extensionsUsed", "asset"})
+    EXPECT_EQ(before.json[key], after.json[key]) << key;
+  for (size_t i = 0; i < before.json["accessors"].size(); ++i) EXPECT_EQ(before.json["accessors"][i], after.json["accessors"][i]);
+  for (size_t i = 0; i < before.json["bufferViews"].size(); ++i)
+    EXPECT_EQ(before.json["bufferViews"][i], after.json["bufferViews"][i]);
+  EXPECT_EQ(after.bin.substr(0, before.bin.size()), before.bin);  // the old bytes, the keys after them
+  ASSERT_EQ(after.json["animations"].size(), 2u);
+  EXPECT_EQ(before.json["animations"][0], after.json["animations"][0]);
+  EXPECT_EQ(after.json["animations"][1]["name"], "my dance");
+  // Asking for the same name again is refused: two animations of one name confuse players.
+  CharacterTarget again = prepare_character(dir.file("out.vrm"), "", dir.file("again.vrm"));
+  again.animation_name = "my dance";
+  EXPECT_THROW(write_dance(again, dance, "smooth"), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("again.vrm")));
+}
+
+TEST(Retarget, GltfOutputCarriesTheBinaryBesideIt) {
+  const test::TempDir dir;
+  CharacterSpec spec;
+  spec.names = {{"Pelvis", "mixamorig:Hips"}, {"L_Shoulder", "mixamorig:LeftArm"}};
+  const std::string in = write_test_character(dir.file("rig.glb"), spec);
+  std::filesystem::create_directories(dir.file("sub"));
+  CharacterTarget target = prepare_character(in, "", dir.file("sub/out.gltf"));
+  const motion::Motion dance = exporter::testing::smooth_motion(30, 30, 9);
+  write_dance(target, dance, "smooth");
+  ASSERT_TRUE(std::filesystem::exists(dir.file("sub/out.bin")));
+  const std::vector<int> frames = all_frames(30);
+  const Follow f = check_follows(read_view(dir.file("sub/out.gltf"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
+  // And back from the .gltf to a .glb.
+  CharacterTarget back = prepare_character(dir.file("sub/out.gltf"), "", dir.file("back.glb"));
+  back.animation_name = "second";
+  write_dance(back, dance, "smooth");
+  EXPECT_EQ(load_character(dir.file("back.glb")).animations, 3);
+}
+
+TEST(Retarget, MissingOptionalJointsAreAbsorbed) {
+  const test::TempDir dir;
+  CharacterSpec spec;
+  spec.dropped = {"Spine2", "Spine3", "L_Collar", "R_Collar", "L_Hand", "R_Hand", "L_Foot", "R_Foot"};
+  spec.size = 1.2f;
+  const std::string in = write_test_character(dir.file("rig.glb"), spec);
+  CharacterTarget target = prepare_character(in, "", dir.file("out.glb"));
+  const motion::Motion dance = exporter::testing::smooth_motion(40, 30, 10);
+  const CharacterAnimation a = write_dance(target, dance, "smooth");
+  EXPECT_EQ(a.nodes.size(), 16u);
+  const std::vector<int> frames = all_frames(40);
+  const Follow f = check_follows(read_view(dir.file("out.glb"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
+  EXPECT_LT(f.worst_hand_head, 0.05);
+}
+
+TEST(Retarget, RefusesDancesOffTheSmplSkeletonOrEmpty) {
+  const test::TempDir dir;
+  const Character c = load_character(write_test_character(dir.file("rig.glb"), {}));
+  const BoneMap map = map_bones(c, "");
+  motion::Motion empty;
+  empty.skeleton = motion::smpl_skeleton();
+  EXPECT_THROW(retarget_motion(empty, c, map), std::runtime_error);
+  motion::Motion other = exporter::testing::smooth_motion(5, 30, 1);
+  other.skeleton.names[3] = "Other";
+  EXPECT_THROW(retarget_motion(other, c, map), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace dancenet::retarget
