@@ -94,6 +94,8 @@ std::vector<int> drivers(const motion::Skeleton& smpl, const motion::Skeleton& s
 
 }  // namespace
 
+int next_mapped_joint(const std::vector<int>& map, int j) { return next_mapped(motion::smpl_skeleton(), map, j); }
+
 std::vector<Eigen::Quaternionf> rest_corrections(const motion::Skeleton& source, const std::vector<int>& map) {
   const motion::Skeleton& smpl = motion::smpl_skeleton();
   const int J = smpl.joints();

@@ -100,7 +100,7 @@ TEST(BoneNames, MixamoReadyPlayerMeUnrealVroidBlender) {
 // A rig whose head and left hand bear names no rule knows.
 CharacterSpec odd_rig() {
   CharacterSpec spec;
-  spec.names = {{"Head", "noggin"}, {"L_Wrist", "paw_sinister"}};
+  spec.names = {{"Head", "noggin"}, {"L_Wrist", "paw_sinister"}, {"L_Hand", "claw_sinister"}};
   return spec;
 }
 
@@ -128,7 +128,7 @@ TEST(BoneMap, AFileNamesTheBonesTheRulesMiss) {
   EXPECT_TRUE(test::throws_one_clear_line([&] { map_bones(c, dir.write("d.json", "{")); }, dir.file("d.json")));
   EXPECT_TRUE(test::throws_one_clear_line([&] { map_bones(c, dir.file("none.json")); }, dir.file("none.json")));
   // A map that turns the body upside down is not a humanoid.
-  EXPECT_TRUE(test::throws_one_clear_line([&] { map_bones(c, dir.write("e.json", R"({"Head": "L_Knee", "L_Knee": "noggin"})")); },
+  EXPECT_TRUE(test::throws_one_clear_line([&] { map_bones(c, dir.write("e.json", R"({"Head": "L_Knee", "L_Knee": "noggin", "L_Wrist": "paw_sinister"})")); },
                                           dir.file("odd.glb"), "does not hang below"));
 }
 

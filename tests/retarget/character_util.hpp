@@ -171,9 +171,12 @@ inline std::vector<std::vector<Eigen::Vector3d>> smpl_positions(const motion::Mo
 
 // What the checks found, for the test's assertions and messages.
 struct Follow {
-  double worst_angle_deg = 0;    // bone directions vs SMPL's
+  double worst_angle_deg = 0;    // bone directions vs SMPL's, legs apart
   std::string worst_bone;
+  double worst_leg_deg = 0;      // the thighs' and shins' directions (the leg IK bends them)
+  std::string worst_leg;
   double worst_hand_head = 0;    // hand and head position error over the limb's length
+  std::string worst_limb;
   double worst_plant_m = 0;      // the most a planted character ankle moved within one plant
   int plants = 0;                // SMPL foot plants checked
 };
@@ -184,6 +187,8 @@ inline Follow check_follows(const CharacterView& v, const motion::Motion& dance,
                             const std::map<std::string, std::string>& bone) {
   const motion::Skeleton& smpl = motion::smpl_skeleton();
   const auto sp = smpl_positions(dance, frames);
+  for (const auto& [joint, name] : bone)
+    if (v.index(name) < 0) ADD_FAILURE() << "the view has no bone '" << name << "' (" << joint << ")";
   auto node = [&](const std::string& j) {
     const auto it = bone.find(j);
     return it == bone.end() ? -1 : v.index(it->second);
@@ -210,7 +215,9 @@ inline Follow check_follows(const CharacterView& v, const motion::Motion& dance,
       if (d < 0 || a < 0) continue;
       const Eigen::Vector3d mine = cp[node(smpl.names[d])] - cp[a], theirs = sp[i][d] - sp[i][j];
       const double deg = std::acos(std::clamp(mine.normalized().dot(theirs.normalized()), -1.0, 1.0)) * 180 / M_PI;
-      if (deg > f.worst_angle_deg) f.worst_angle_deg = deg, f.worst_bone = smpl.names[j] + " at frame " + std::to_string(frames[i]);
+      const bool leg = j == 1 || j == 2 || j == 4 || j == 5;
+      double& worst = leg ? f.worst_leg_deg : f.worst_angle_deg;
+      if (deg > worst) worst = deg, (leg ? f.worst_leg : f.worst_bone) = smpl.names[j] + " at frame " + std::to_string(frames[i]);
     }
     // Hands from the shoulders, scaled by arm length; the head from the pelvis, by the spine's.
     auto limb = [&](const std::vector<int>& chain) {
@@ -221,7 +228,8 @@ inline Follow check_follows(const CharacterView& v, const motion::Motion& dance,
       }
       const Eigen::Vector3d want = mine / theirs * (sp[i][chain.back()] - sp[i][chain.front()]);
       const Eigen::Vector3d got = cp[node(smpl.names[chain.back()])] - cp[node(smpl.names[chain.front()])];
-      f.worst_hand_head = std::max(f.worst_hand_head, (got - want).norm() / mine);
+      const double err = (got - want).norm() / mine;
+      if (err > f.worst_hand_head) f.worst_hand_head = err, f.worst_limb = smpl.names[chain.back()] + " at frame " + std::to_string(frames[i]);
     };
     limb({16, 18, 20});
     limb({17, 19, 21});

@@ -21,6 +21,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cstring>
+#include <cstdio>
 #include <fstream>
 
 namespace dancenet::retarget {
@@ -33,6 +36,10 @@ struct Rig {
   std::string name;                            // file stem
   nlohmann::json spec;                         // blender_rigs.py's rig entry (without "out")
   std::map<std::string, std::string> bones;    // SMPL joint → bone, for the checks
+  // With every bone's direction SMPL's, a hand lands off SMPL's scaled one by as much as the
+  // rig's forearm-to-upper-arm ratio differs from SMPL's: Rigify's metarig's arm is made
+  // otherwise (its wrist lands up to 5.7 % of the arm's length off on a bent elbow).
+  double hand_head = 0.05;
 };
 
 std::map<std::string, std::string> named(const std::vector<std::string>& names) {
@@ -69,7 +76,7 @@ std::vector<Rig> rigs() {
   r.push_back({"centimetres", {{"kind", "joints"}, {"names", named(unreal)}, {"units", 100}, {"size", 1.05},
                                {"extras", {{"upperarm_twist_01_l", "upperarm_l", {0.1, 0, 0}}, {"hair", "head", {0, 0.1, -0.05}}}}},
                named(unreal)});
-  r.push_back({"rigify", {{"kind", "rigify"}}, named(rigify)});
+  r.push_back({"rigify", {{"kind", "rigify"}}, named(rigify), 0.08});
   return r;
 }
 
@@ -161,11 +168,27 @@ CharacterView three(const std::string& path, const std::vector<double>& times) {
   return from_consumer(nlohmann::json::parse(run_consumer(cmd + " 2>/dev/null", "three-sample.mjs on " + path)));
 }
 
-void expect_follows(const CharacterView& v, const std::map<std::string, std::string>& bones, const std::string& who) {
+// three.js's name for a node (PropertyBinding.sanitizeNodeName: white space to '_', no "[].:/").
+std::map<std::string, std::string> three_names(std::map<std::string, std::string> bones) {
+  for (auto& [joint, name] : bones) {
+    std::string n;
+    for (char ch : name)
+      if (std::isspace(static_cast<unsigned char>(ch))) n += '_';
+      else if (!std::strchr("[].:/", ch)) n += ch;
+    name = n;
+  }
+  return bones;
+}
+
+void expect_follows(const CharacterView& v, const std::map<std::string, std::string>& bones, double hand_head, const std::string& who) {
   const Fixture& f = fixture();
   const Follow r = check_follows(v, f.dance, f.frames, bones);
   EXPECT_LT(r.worst_angle_deg, 5.0) << who << ": " << r.worst_bone;
-  EXPECT_LT(r.worst_hand_head, 0.05) << who;
+  EXPECT_LT(r.worst_leg_deg, 5.0) << who << ": " << r.worst_leg;
+  std::printf("%s: worst bone %.2f° (%s), legs %.2f° (%s), hands/head %.2f %% of the limb (%s), %d plants, worst %.2f mm\n",
+              who.c_str(), r.worst_angle_deg, r.worst_bone.c_str(), r.worst_leg_deg, r.worst_leg.c_str(), 100 * r.worst_hand_head,
+              r.worst_limb.c_str(), r.plants, 1000 * r.worst_plant_m);
+  EXPECT_LT(r.worst_hand_head, hand_head) << who << ": " << r.worst_limb;
   EXPECT_GT(r.plants, 2) << who;
   EXPECT_LT(r.worst_plant_m, 0.01) << who;
 }
@@ -185,9 +208,9 @@ TEST_P(Consumers, ValidatorOursBlenderAndThreeSeeTheDanceFollowSmpl) {
   const nlohmann::json issues = validate(out);
   EXPECT_EQ(issues["numErrors"], 0) << issues.dump(1);
   const CharacterView ours = read_view(out, 0, f.times());
-  expect_follows(ours, rig.bones, "our reading of " + out);
-  expect_follows(from_consumer(f.blender.at(out)), rig.bones, "Blender on " + out);
-  expect_follows(three(out, f.times()), rig.bones, "three.js on " + out);
+  expect_follows(ours, rig.bones, rig.hand_head, "our reading of " + rig.name);
+  expect_follows(from_consumer(f.blender.at(out)), rig.bones, rig.hand_head, "Blender on " + rig.name);
+  expect_follows(three(out, f.times()), three_names(rig.bones), rig.hand_head, "three.js on " + rig.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rigs, Consumers, ::testing::Range(0, 4), [](const auto& info) { return rigs()[info.param].name; });

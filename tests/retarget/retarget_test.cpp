@@ -57,6 +57,7 @@ TEST(Retarget, Vrm1AvatarMapsByItsHumanoidAndFollowsTheDance) {
   const std::vector<int> frames = all_frames(60);
   const Follow f = check_follows(read_view(dir.file("dance.vrm"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
+  EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
   EXPECT_LT(f.worst_hand_head, 0.05);
 }
 
@@ -105,6 +106,7 @@ TEST(Retarget, GltfOutputCarriesTheBinaryBesideIt) {
   const std::vector<int> frames = all_frames(30);
   const Follow f = check_follows(read_view(dir.file("sub/out.gltf"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
+  EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
   // And back from the .gltf to a .glb.
   CharacterTarget back = prepare_character(dir.file("sub/out.gltf"), "", dir.file("back.glb"));
   back.animation_name = "second";
@@ -116,6 +118,7 @@ TEST(Retarget, MissingOptionalJointsAreAbsorbed) {
   const test::TempDir dir;
   CharacterSpec spec;
   spec.dropped = {"Spine2", "Spine3", "L_Collar", "R_Collar", "L_Hand", "R_Hand", "L_Foot", "R_Foot"};
+  spec.names = {{"L_Shoulder", "upperarm_l"}, {"R_Shoulder", "upperarm_r"}};  // "shoulder" alone is a collar in most rigs
   spec.size = 1.2f;
   const std::string in = write_test_character(dir.file("rig.glb"), spec);
   CharacterTarget target = prepare_character(in, "", dir.file("out.glb"));
@@ -125,6 +128,7 @@ TEST(Retarget, MissingOptionalJointsAreAbsorbed) {
   const std::vector<int> frames = all_frames(40);
   const Follow f = check_follows(read_view(dir.file("out.glb"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
+  EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
   EXPECT_LT(f.worst_hand_head, 0.05);
 }
 

@@ -49,4 +49,8 @@ motion::Motion retarget_to_smpl(const motion::Motion& source, const std::string&
 // `source` with joint map `map` (motion::smpl_joint_map); identity for unmapped joints.
 std::vector<Eigen::Quaternionf> rest_corrections(const motion::Skeleton& source, const std::vector<int>& map);
 
+// The next SMPL joint along j's bone chain that `map` maps (the one rest_corrections aligns
+// j's bone with: Spine1 onwards for the pelvis, Neck for Spine3, else the only child), or -1.
+int next_mapped_joint(const std::vector<int>& map, int j);
+
 }  // namespace dancenet::data

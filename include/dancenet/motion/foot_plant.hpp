@@ -40,7 +40,7 @@ void plant_feet(Motion& motion, const FootPlantOptions& options = {});
 
 // Where plant_feet holds each ankle: per leg (0 left, 1 right) and frame, the world target of
 // the ankle and the weight (0..1, ramped) with which it is pulled there; weight 0 outside
-// contacts. Retargeting onto another character plants its feet on these targets, scaled.
+// contacts. Retargeting onto another character pulls its ankles with these weights.
 struct FootTargets {
   std::vector<Eigen::Vector3f> target[2];
   std::vector<float> weight[2];

@@ -15,9 +15,12 @@
 // The root: the hips node's world position is s·p_pelvis(t) + δ, s the character's leg length
 // (hip → knee → ankle, both legs, world units at rest) over SMPL's, δ the offset that puts the
 // character standing at rest where SMPL stands at rest (floor and place kept). The feet: where
-// SMPL's foot bears weight (motion::foot_targets), the character's ankle is pulled by two-bone
-// leg IK to SMPL's held ankle target mapped the same way (its own rest ankle height kept), the
-// foot keeping its world orientation; so a planted foot stays planted and on the floor.
+// SMPL's foot bears weight (motion::foot_targets' contact weights, ramped in and out), the
+// character's ankle is pulled by two-bone leg IK to SMPL's ankle mapped the same way (lifted
+// to the character's own rest ankle height), the foot keeping its world orientation; so where
+// SMPL's foot is planted the character's is, on its floor, whatever its hip width or leg
+// proportions. (SMPL's own ankle, not plant_feet's held target: a dance whose foot slides a
+// little keeps its bone directions rather than bending the leg away from them.)
 #pragma once
 
 #include "dancenet/motion/foot_plant.hpp"
