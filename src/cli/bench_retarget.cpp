@@ -78,7 +78,8 @@ const BenchKind kind{"retarget", "A 3-minute 30 fps dance onto a 50k-vertex char
                        retarget::CharacterAnimation a;
                        BenchResult r;
                        r.cpp_ms = time_median_ms(opts.repeats, [&] {
-                         const retarget::CharacterTarget target = retarget::prepare_character(character, "", out);
+                         retarget::CharacterTarget target = retarget::prepare_character(character, "", out);
+                         target.animation_name = "retargeted";  // write_gltf's own is "dance"
                          a = retarget::write_dance(target, dance, "bench");
                        });
                        int ik_frames = 0;

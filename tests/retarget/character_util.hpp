@@ -62,6 +62,7 @@ struct CharacterSpec {
   std::vector<std::string> dropped;          // SMPL joints the rig lacks (their children hang on)
   float arm_down_deg = 0;                    // A-pose: arms turned down about the front axis
   float size = 1;                            // uniform proportion
+  float hip_width = 1;                       // factor on the hips' sideways offsets from the pelvis
   int vrm = 0;                               // 0: plain glTF; 1: VRM 1.0 humanoid (VRMC_vrm); 10: VRM 0.x
 };
 
@@ -71,7 +72,11 @@ struct CharacterSpec {
 inline std::string write_test_character(const std::string& path, const CharacterSpec& spec) {
   const motion::Skeleton& smpl = motion::smpl_skeleton();
   std::vector<Eigen::Vector3f> pos(24);
-  for (int j = 0; j < 24; ++j) pos[j] = (j ? pos[smpl.parents[j]] : Eigen::Vector3f::Zero()) + spec.size * smpl.offsets[j];
+  for (int j = 0; j < 24; ++j) {
+    Eigen::Vector3f offset = spec.size * smpl.offsets[j];
+    if (j == 1 || j == 2) offset.x() *= spec.hip_width;
+    pos[j] = (j ? pos[smpl.parents[j]] : Eigen::Vector3f::Zero()) + offset;
+  }
   for (const char* side : {"L_", "R_"}) {
     const float sign = side[0] == 'L' ? 1.0f : -1.0f;
     const Eigen::Vector3f pivot = pos[smpl.index(std::string(side) + "Shoulder")];

@@ -3,7 +3,9 @@
 // A-pose; a rig without a chest bone; other proportions. The written file is read back with
 // the tests' own glTF reader and compared with the SMPL dance; the rest of the file must be
 // as it was.
+#include "dancenet/motion/foot_plant.hpp"
 #include "dancenet/motion/formats.hpp"
+#include "dancenet/motion/kinematics.hpp"
 #include "dancenet/retarget/dance_file.hpp"
 #include "dancenet/retarget/write_character.hpp"
 
@@ -130,6 +132,48 @@ TEST(Retarget, MissingOptionalJointsAreAbsorbed) {
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
   EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
   EXPECT_LT(f.worst_hand_head, 0.05);
+}
+
+// SMPL turns 90° on its planted left foot. A character with hips 60 % wider swings its wider
+// pelvis round the same foot: without the leg IK its foot would slide (~4 cm); with it, the
+// foot stays within 1 cm while the other bones keep SMPL's directions.
+TEST(Retarget, APlantedFootStaysPlantedWhenTheBodyTurnsOnIt) {
+  const test::TempDir dir;
+  CharacterSpec spec;
+  spec.hip_width = 1.6f;
+  const Character c = load_character(write_test_character(dir.file("wide.glb"), spec));
+  const BoneMap map = map_bones(c, "");
+  motion::Motion turn;
+  turn.skeleton = motion::smpl_skeleton();
+  std::vector<Eigen::Quaternionf> rest(24, Eigen::Quaternionf::Identity());
+  std::vector<Eigen::Vector3f> p(24);
+  std::vector<Eigen::Quaternionf> r(24);
+  motion::forward_kinematics_frame(turn.skeleton, Eigen::Vector3f::Zero(), rest.data(), p.data(), r.data());
+  motion::Motion still;
+  still.skeleton = turn.skeleton;
+  still.root_positions = {Eigen::Vector3f::Zero()};
+  still.local_rotations = rest;
+  const Eigen::Vector3f lift(0, -motion::sole_heights(still)[0], 0), ankle = p[7] + lift;
+  const int T = 40;
+  for (int t = 0; t < T; ++t) {
+    const Eigen::Quaternionf yaw(Eigen::AngleAxisf(float(M_PI / 2) * std::min(1.0f, t / 30.0f), Eigen::Vector3f::UnitY()));
+    turn.root_positions.push_back(ankle + yaw * (lift - ankle));
+    turn.local_rotations.push_back(yaw);
+    turn.local_rotations.insert(turn.local_rotations.end(), rest.begin() + 1, rest.end());
+  }
+  std::vector<int> frames = all_frames(T);
+  for (bool ik : {true, false}) {
+    RetargetOptions o;
+    o.plant_feet = ik;
+    write_character(dir.file("turn.glb"), c, retarget_motion(turn, c, map, o), "turn");
+    const Follow f = check_follows(read_view(dir.file("turn.glb"), 1, times_of(frames, 30)), turn, frames, bones_of(spec));
+    EXPECT_GE(f.plants, 1);
+    EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
+    if (ik)
+      EXPECT_LT(f.worst_plant_m, 0.01);
+    else
+      EXPECT_GT(f.worst_plant_m, 0.02);  // what the IK is for
+  }
 }
 
 TEST(Retarget, RefusesDancesOffTheSmplSkeletonOrEmpty) {
