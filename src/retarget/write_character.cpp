@@ -116,7 +116,18 @@ void write_character(const std::string& path, const Character& c, const Characte
       buffer = static_cast<int>(doc["buffers"].size()) - 1;
     }
   }
-  const std::string bin_name = fs::path(path).stem().string() + ".bin";
+  // <stem>.bin, unless the file already refers to a file of that name (writing over it would
+  // lose that buffer or image): then <stem>_dance.bin, <stem>_dance2.bin, ...
+  auto referenced = [&](const std::string& name) {
+    for (const char* list : {"buffers", "images"})
+      if (doc.contains(list) && doc[list].is_array())
+        for (const json& item : doc[list])
+          if (item.is_object() && item.value("uri", "") == name) return true;
+    return false;
+  };
+  std::string bin_name = fs::path(path).stem().string() + ".bin";
+  for (int k = 1; referenced(bin_name); ++k)
+    bin_name = fs::path(path).stem().string() + "_dance" + (k > 1 ? std::to_string(k) : "") + ".bin";
   doc["buffers"][buffer]["byteLength"] = blob.size();
   if (!binary) doc["buffers"][buffer]["uri"] = bin_name;
 

@@ -21,10 +21,17 @@ namespace {
 
 using namespace testing;
 
-// Bone names no rule knows: only the VRM humanoid can map them.
+// Bone names no rule knows ("b100" ...): only the VRM humanoid can map them. (Appended, not
+// "b" + to_string: GCC 12 warns falsely about the latter, bug 105329.)
+std::string opaque_name(int j) {
+  std::string n = "b";
+  n += std::to_string(100 + j);
+  return n;
+}
+
 CharacterSpec opaque_names(int vrm) {
   CharacterSpec spec;
-  for (int j = 0; j < 24; ++j) spec.names[motion::smpl_skeleton().names[j]] = "b" + std::to_string(100 + j);
+  for (int j = 0; j < 24; ++j) spec.names[motion::smpl_skeleton().names[j]] = opaque_name(j);
   spec.arm_down_deg = 40;
   spec.size = 0.9f;
   spec.vrm = vrm;
@@ -50,7 +57,7 @@ TEST(Retarget, Vrm1AvatarMapsByItsHumanoidAndFollowsTheDance) {
   const Character c = load_character(in);
   const BoneMap map = map_bones(c, "");
   EXPECT_EQ(map.source, "VRM 1.0 humanoid");
-  for (int j = 0; j < 24; ++j) EXPECT_EQ(c.names[map.node[j]], "b" + std::to_string(100 + j));
+  for (int j = 0; j < 24; ++j) EXPECT_EQ(c.names[map.node[j]], opaque_name(j));
 
   const motion::Motion dance = exporter::testing::smooth_motion(60, 30, 7);
   CharacterTarget target = prepare_character(in, "", dir.file("dance.vrm"));
@@ -68,7 +75,7 @@ TEST(Retarget, Vrm0AvatarMapsByItsHumanoid) {
   const Character c = load_character(write_test_character(dir.file("avatar.vrm"), opaque_names(10)));
   const BoneMap map = map_bones(c, "");
   EXPECT_EQ(map.source, "VRM 0.x humanoid");
-  for (int j = 0; j < 24; ++j) EXPECT_EQ(c.names[map.node[j]], "b" + std::to_string(100 + j));
+  for (int j = 0; j < 24; ++j) EXPECT_EQ(c.names[map.node[j]], opaque_name(j));
 }
 
 TEST(Retarget, TheRestOfTheFileIsUntouchedAndTheDanceIsANewAnimation) {
@@ -109,11 +116,19 @@ TEST(Retarget, GltfOutputCarriesTheBinaryBesideIt) {
   const Follow f = check_follows(read_view(dir.file("sub/out.gltf"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
   EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
+  // Written over itself, the .gltf keeps its old .bin and puts the new keys beside it.
+  CharacterTarget again = prepare_character(dir.file("sub/out.gltf"), "", dir.file("sub/out.gltf"));
+  again.animation_name = "again";
+  write_dance(again, dance, "smooth");
+  EXPECT_TRUE(std::filesystem::exists(dir.file("sub/out_dance.bin")));
+  EXPECT_EQ(load_character(dir.file("sub/out.gltf")).animations, 3);
   // And back from the .gltf to a .glb.
   CharacterTarget back = prepare_character(dir.file("sub/out.gltf"), "", dir.file("back.glb"));
   back.animation_name = "second";
   write_dance(back, dance, "smooth");
-  EXPECT_EQ(load_character(dir.file("back.glb")).animations, 3);
+  EXPECT_EQ(load_character(dir.file("back.glb")).animations, 4);
+  const Follow g = check_follows(read_view(dir.file("back.glb"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  EXPECT_LT(g.worst_angle_deg, 5.0) << g.worst_bone;
 }
 
 TEST(Retarget, MissingOptionalJointsAreAbsorbed) {
