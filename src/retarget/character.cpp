@@ -110,8 +110,6 @@ Character load_character(const std::string& path) {
   if (!c.document.is_object()) throw std::runtime_error(path + ": the glTF JSON is not an object");
 
   const int N = static_cast<int>(model.nodes.size());
-  c.skins = static_cast<int>(model.skins.size());
-  c.meshes = static_cast<int>(model.meshes.size());
   c.animations = static_cast<int>(model.animations.size());
   c.names.resize(N);
   c.parents.assign(N, -1);

@@ -36,7 +36,7 @@ struct Character {
   std::vector<RestTransform> rest;     // per node
   std::vector<int> order;              // every node, parents before children
   std::vector<int> joints;             // the skin's joint nodes (the skin with the most joints)
-  int skins = 0, meshes = 0, animations = 0;
+  int animations = 0;                  // how many the file has (the dance is added after them)
 
   // Per node, its world position (metres, as the file's units and scales make them),
   // rotation and uniform scale at rest (the scene's default pose).

@@ -10,17 +10,19 @@
 // so its bone points where SMPL's points and twists as SMPL's twists, whether the character
 // stands in a T- or an A-pose and whatever roll its bones have. Nodes mapped to no SMPL joint
 // keep their rest rotation relative to their parent. A SMPL joint without a node (a rig with
-// no chest) is absorbed: the nodes around it follow their own joints.
+// no chest) is absorbed: the mapped joint below it turns further, so that its bone points
+// along SMPL's from it to the next mapped joint.
 //
-// The root: the hips node's world position is s·p_pelvis(t) + δ, s the character's leg length
-// (hip → knee → ankle, both legs, world units at rest) over SMPL's, δ the offset that puts the
-// character standing at rest where SMPL stands at rest (floor and place kept). The feet: where
+// The root: the midpoint of the character's hip joints goes where SMPL's goes, scaled by s,
+// the character's leg length (hip → knee → ankle, both legs, world units at rest) over SMPL's,
+// plus the offset that puts it, posed like SMPL's rest pose, with its ankles at their own rest
+// height (its floor and place kept); the hips node follows from its rotation. The feet: where
 // SMPL's foot bears weight (motion::foot_targets' contact weights, ramped in and out), the
-// character's ankle is pulled by two-bone leg IK to SMPL's ankle mapped the same way (lifted
-// to the character's own rest ankle height), the foot keeping its world orientation; so where
-// SMPL's foot is planted the character's is, on its floor, whatever its hip width or leg
-// proportions. (SMPL's own ankle, not plant_feet's held target: a dance whose foot slides a
-// little keeps its bone directions rather than bending the leg away from them.)
+// character's ankle is pulled by two-bone leg IK to SMPL's ankle mapped the same way (at the
+// character's own ankle height), the foot keeping its world orientation: where SMPL's foot is
+// planted the character's is, on its floor. The ankle is kept under SMPL's, not at the
+// character's own stance width, so that it holds still when the body turns on it; a rig with
+// a wider or narrower pelvis than SMPL's (scaled) splays its legs a little there (docs/retarget.md).
 #pragma once
 
 #include "dancenet/motion/foot_plant.hpp"
