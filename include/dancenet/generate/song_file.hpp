@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace dancenet::generate {
@@ -25,6 +26,9 @@ struct SongFileOptions {
   bool plant_feet = DanceOptions{}.plant_feet;    // feet planted by IK where they bear weight
   double tempo_bpm = 0;    // > 0: the beats are tracked at this tempo (audio::BeatOptions::bpm)
   std::string beats_file;  // not empty: the dance's beats are these (audio::read_beats_file)
+  // When set, the dance goes here instead of to `out`'s format (`dancenet generate
+  // --character` puts it on a character); the caller has checked `out`.
+  std::function<void(const motion::Motion&)> write;
 };
 
 struct SongFileSummary {
