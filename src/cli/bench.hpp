@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dancenet/motion/motion.hpp"
+
 #include <functional>
 #include <optional>
 #include <string>
@@ -51,5 +53,10 @@ struct ChildRun {
   double peak_rss_mb = 0, seconds = 0;
 };
 std::optional<ChildRun> run_child(const std::vector<std::string>& args);
+
+// A synthetic 3-minute dance on the SMPL skeleton at `fps` for the benchmarks that need one
+// (fit, retarget): the root circles and bobs `bounce` m at 2 Hz; every joint swings `swing`
+// rad about an axis of its own at 0.5–2.1 Hz, plus `flutter` rad at 4 Hz.
+motion::Motion bench_dance(float fps, float swing, float flutter, float bounce);
 
 }  // namespace dancenet::cli

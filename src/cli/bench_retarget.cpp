@@ -8,7 +8,6 @@
 #include "cli/bench.hpp"
 #include "dancenet/export/gltf.hpp"
 #include "dancenet/motion/foot_plant.hpp"
-#include "dancenet/motion/quaternion.hpp"
 #include "dancenet/motion/skeleton.hpp"
 #include "dancenet/retarget/dance_file.hpp"
 #include "dancenet/retarget/write_character.hpp"
@@ -25,19 +24,8 @@ namespace {
 using namespace dancenet::motion;
 
 Motion three_minute_dance() {
-  Motion m;
-  m.skeleton = smpl_skeleton();
-  m.fps = 30;
-  const int T = 180 * 30, J = m.skeleton.joints();
-  for (int t = 0; t < T; ++t) {
-    const float s = t / 30.0f;
-    m.root_positions.emplace_back(0.3f * std::sin(0.5f * s), 0.9f + 0.03f * std::sin(12.566f * s), 0.3f * std::cos(0.4f * s));
-    for (int j = 0; j < J; ++j) {
-      const Eigen::Vector3f axis = Eigen::Vector3f(std::sin(j + 1.0f), std::cos(2.0f * j), 0.5f).normalized();
-      const float angle = 0.25f * std::sin(6.283f * (0.5f + 0.07f * j) * s + j);
-      m.local_rotations.push_back(from_axis_angle(axis * angle));
-    }
-  }
+  Motion m = bench_dance(30, 0.25f, 0.0f, 0.03f);
+  const int T = m.frames();
   // Feet to the floor: the root lowered by the median height of the lowest sole.
   std::vector<float> soles = sole_heights(m);
   std::nth_element(soles.begin(), soles.begin() + T / 2, soles.end());
