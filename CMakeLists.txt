@@ -21,6 +21,8 @@ option(DANCENET_NATIVE "Optimise for the building machine's CPU (-march=native)"
 option(DANCENET_TESTS "Build the GoogleTest suites" ON)
 option(DANCENET_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 
+include(GNUInstallDirs)
+
 # -Wno-maybe-uninitialized: GCC 12 reports false positives inside Eigen's AVX-512 intrinsics
 # (thousands of lines per build) that would bury real warnings.
 add_compile_options(-Wall -Wextra -Wno-sign-compare -Wno-maybe-uninitialized)
@@ -95,6 +97,14 @@ foreach(mod IN LISTS DANCENET_MODULES)
   target_compile_definitions(dancenet_${mod} PUBLIC DANCENET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   list(APPEND DANCENET_LIBS dancenet_${mod})
 endforeach()
+
+# Where an installed tree keeps share/dancenet relative to its bin/ and lib/ folders (the
+# default GNU layout: ../share/dancenet), so core::resource_path finds it wherever the tree
+# is installed (cmake --install --prefix P) or moved.
+file(RELATIVE_PATH DANCENET_BIN_TO_SHARE ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/dancenet)
+file(RELATIVE_PATH DANCENET_LIB_TO_SHARE ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/dancenet)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/resources.cpp PROPERTIES COMPILE_DEFINITIONS
+  "DANCENET_BIN_TO_SHARE=\"${DANCENET_BIN_TO_SHARE}\";DANCENET_LIB_TO_SHARE=\"${DANCENET_LIB_TO_SHARE}\"")
 
 # ---- the command-line binary ----------------------------------------------------------
 # CLI sources are compiled straight into the executable (not a static library), so each

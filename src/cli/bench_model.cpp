@@ -11,6 +11,7 @@
 #include "cli/bench.hpp"
 
 #include "dancenet/core/optim.hpp"
+#include "dancenet/core/resources.hpp"
 #include "dancenet/core/rng.hpp"
 #include "dancenet/core/threads.hpp"
 #include "dancenet/model/generate.hpp"
@@ -70,7 +71,7 @@ Timing time_runs(int repeats, const std::function<void()>& work) {
 }
 
 std::string config_path(const BenchOptions& o) {
-  return o.config.empty() ? std::string(DANCENET_SOURCE_DIR) + "/configs/small.json" : o.config;
+  return o.config.empty() ? core::resource_path("configs/small.json") : o.config;
 }
 
 std::string shell_quote(const std::string& s) {

@@ -2,6 +2,7 @@
 #include "dancenet/data/mocap_clips.hpp"
 
 #include "dancenet/core/json_file.hpp"
+#include "dancenet/core/resources.hpp"
 #include "dancenet/data/retarget.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
@@ -56,6 +57,6 @@ motion::Motion load_clip(const std::string& dir, const ClipInfo& clip) {
   return retarget_to_smpl(m, path);
 }
 
-std::string shipped_clip_dir() { return std::string(DANCENET_SOURCE_DIR) + "/data/mocap"; }
+std::string shipped_clip_dir() { return core::resource_path("data/mocap"); }
 
 }  // namespace dancenet::data

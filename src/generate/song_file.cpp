@@ -3,6 +3,7 @@
 
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
+#include "dancenet/core/resources.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/model/checkpoint.hpp"
 #include "dancenet/motion/formats.hpp"
@@ -15,7 +16,7 @@ namespace dancenet::generate {
 
 namespace fs = std::filesystem;
 
-std::string default_model_path() { return std::string(DANCENET_SOURCE_DIR) + "/data/default_model.safetensors"; }
+std::string default_model_path() { return core::resource_path("data/default_model.safetensors"); }
 
 SongFileSummary generate_song_file(const SongFileOptions& a) {
   const fs::path out(a.out);

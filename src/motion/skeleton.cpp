@@ -2,6 +2,7 @@
 #include "dancenet/motion/skeleton.hpp"
 
 #include "dancenet/core/json_file.hpp"
+#include "dancenet/core/resources.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -66,7 +67,7 @@ Skeleton load_skeleton(const std::string& path) {
 }
 
 const Skeleton& smpl_skeleton() {
-  static const Skeleton s = load_skeleton(std::string(DANCENET_SOURCE_DIR) + "/data/smpl_skeleton.json");
+  static const Skeleton s = load_skeleton(core::resource_path("data/smpl_skeleton.json"));
   return s;
 }
 

@@ -41,7 +41,7 @@ std::vector<ClipInfo> read_clip_catalogue(const std::string& dir);
 // retargeted (retarget_to_smpl). Throws std::runtime_error naming the file.
 motion::Motion load_clip(const std::string& dir, const ClipInfo& clip);
 
-// The folder of clips this repository ships (DANCENET_SOURCE_DIR/data/mocap).
+// The folder of clips the project ships (data/mocap, core::resource_path).
 std::string shipped_clip_dir();
 
 }  // namespace dancenet::data

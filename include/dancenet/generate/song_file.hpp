@@ -31,7 +31,8 @@ struct SongFileSummary {
   int frames = 0;
 };
 
-// The default model: data/default_model.safetensors of the source tree this was built from.
+// The default model: data/default_model.safetensors of the installed tree this runs from, else
+// of the source tree it was built from (core::resource_path).
 std::string default_model_path();
 
 // Writes options.out (atomically; nothing on failure). The output path and its format's

@@ -15,7 +15,7 @@ namespace dancenet::motion {
 // offsets, duplicate names, or parents that do not come before their children.
 Skeleton load_skeleton(const std::string& json_path);
 
-// The SMPL skeleton of this repository (DANCENET_SOURCE_DIR/data/smpl_skeleton.json),
+// The SMPL skeleton the project ships (data/smpl_skeleton.json, core::resource_path),
 // loaded once on first use.
 const Skeleton& smpl_skeleton();
 
