@@ -18,27 +18,27 @@ namespace fs = std::filesystem;
 
 std::string default_model_path() { return core::resource_path("data/default_model.safetensors"); }
 
-SongFileSummary generate_song_file(const SongFileOptions& a) {
-  const fs::path out(a.out);
+void check_dance_output(const std::string& out_path, exporter::Sampling sampling) {
+  const fs::path out(out_path);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir)) throw std::runtime_error(a.out + ": folder " + dir.string() + " does not exist");
+  if (!fs::is_directory(dir)) throw std::runtime_error(out_path + ": folder " + dir.string() + " does not exist");
   exporter::ExportOptions eo;
-  eo.gltf.sampling = a.sampling;
-  exporter::check_export(a.out, eo);
+  eo.gltf.sampling = sampling;
+  exporter::check_export(out_path, eo);
+}
 
-  const audio::Analysis song = audio::analyze_file(a.music);
-  const audio::BeatTrack beats = audio::track_beats(song);
-  if (beats.beats.size() < 2)
-    throw std::runtime_error(a.music + ": no beat found (silence or music without a pulse); nothing written");
-
-  const std::string model_path = a.model.empty() ? default_model_path() : a.model;
-  if (a.model.empty() && !fs::exists(model_path))
+model::Checkpoint load_dance_checkpoint(const std::string& path) {
+  const std::string model_path = path.empty() ? default_model_path() : path;
+  if (path.empty() && !fs::exists(model_path))
     throw std::runtime_error(model_path + ": the default model is missing; tools/train-default makes it");
-  const model::Checkpoint ckpt = model::load_checkpoint(model_path);
+  model::Checkpoint ckpt = model::load_checkpoint(model_path);
   if (!ckpt.stage1 || !ckpt.stage2)
     throw std::runtime_error(model_path + ": a dance needs both stages, the file holds only stage " +
                              std::to_string(ckpt.stage1 ? 1 : 2));
+  return ckpt;
+}
 
+DanceOptions dance_options(const SongFileOptions& a) {
   DanceOptions opt;
   opt.fps = float(a.fps);
   opt.seed = a.seed;
@@ -50,12 +50,32 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
     if (m.skeleton.joints() != 24) throw std::runtime_error(a.start_pose + ": the start pose must be on the SMPL skeleton");
     opt.start_pose = motion::to_pose_vectors(m).row(0).transpose();
   }
-  const Dance dance = generate_dance(ckpt, song, beats, opt);
+  return opt;
+}
 
-  eo.gltf.song = fs::path(a.music).filename().string();
+audio::BeatTrack song_beats(const audio::Analysis& song, const std::string& name) {
+  audio::BeatTrack beats = audio::track_beats(song);
+  if (beats.beats.size() < 2)
+    throw std::runtime_error(name + ": no beat found (silence or music without a pulse); nothing written");
+  return beats;
+}
+
+void export_dance(const std::string& out, const Dance& dance, const std::string& song_file, exporter::Sampling sampling) {
+  exporter::ExportOptions eo;
+  eo.gltf.sampling = sampling;
+  eo.gltf.song = fs::path(song_file).filename().string();
   eo.gltf.tempo_bpm = dance.tempo_bpm;
   eo.curves = &dance.curves;
-  exporter::export_motion(a.out, dance.motion, eo);
+  exporter::export_motion(out, dance.motion, eo);
+}
+
+SongFileSummary generate_song_file(const SongFileOptions& a) {
+  check_dance_output(a.out, a.sampling);
+  const audio::Analysis song = audio::analyze_file(a.music);
+  const audio::BeatTrack beats = song_beats(song, a.music);  // before the model: no pulse, no load
+  const model::Checkpoint ckpt = load_dance_checkpoint(a.model);
+  const Dance dance = generate_dance(ckpt, song, beats, dance_options(a));
+  export_dance(a.out, dance, a.music, a.sampling);
   return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames()};
 }
 

@@ -39,6 +39,29 @@ std::string default_model_path();
 // options are checked before the song is read. Throws std::runtime_error naming the input
 // and the problem: a missing folder, an unknown format or an option it cannot honour,
 // unreadable music, no beats, a wrong or missing model, a start pose off the SMPL skeleton.
+// It is the steps below, in this order, and generate_dance; the C API (dancenet/dancenet.h)
+// calls the same.
 SongFileSummary generate_song_file(const SongFileOptions& options);
+
+// Checks, before any work, that `out`'s folder exists and its format takes `sampling`.
+void check_dance_output(const std::string& out, exporter::Sampling sampling);
+
+// The checkpoint generation reads: `path`, or the default model when it is empty. Throws
+// naming the file when it is missing, unreadable, or lacks one of the two stages.
+model::Checkpoint load_dance_checkpoint(const std::string& path);
+
+// options' generation settings (fps, seed, variation, slopes, feet) as DanceOptions, with the
+// start pose read from options.start_pose when it is set (first frame, SMPL skeleton).
+DanceOptions dance_options(const SongFileOptions& options);
+
+// The beats of a song's analysis (audio::track_beats). Throws naming `song` (the file, or what
+// the samples are called) when fewer than 2 are found: no dance can be made.
+audio::BeatTrack song_beats(const audio::Analysis& analysis, const std::string& song);
+
+// Writes `dance` to `out` as generate does (format by extension, exporter::export_motion):
+// glTF keys by `sampling` (curves: the dance's own curves), the glTF asset naming the song's
+// file name (`song_file`'s last component; empty: none) and tempo.
+void export_dance(const std::string& out, const Dance& dance, const std::string& song_file,
+                  exporter::Sampling sampling);
 
 }  // namespace dancenet::generate
