@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -47,6 +48,27 @@ void check_file(const std::string& path) {
   if (ec || !fs::exists(status)) fail(path, "no such file");
   if (fs::is_directory(status)) fail(path, "is a directory, not an audio file");
   if (fs::file_size(path, ec) == 0) fail(path, "empty file (0 bytes)");
+}
+
+// The channel count and rate of a source (a file's header, a caller's buffer).
+void check_layout(const std::string& what, int channels, double rate) {
+  if (channels <= 0 || channels > 64) fail(what, "unsupported channel count " + std::to_string(channels));
+  if (!(rate > 0 && rate <= 768000)) {
+    char hz[32];
+    std::snprintf(hz, sizeof hz, "%.10g", rate);  // a file's integer rate as it is; NaN as "nan"
+    fail(what, std::string("unsupported sample rate ") + hz + " Hz");
+  }
+}
+
+// `frames` interleaved frames of `channels` samples → their mean (librosa's to_mono).
+void mix_to_mono(const std::string& what, const float* interleaved, size_t frames, int channels, float* mono) {
+  for (size_t i = 0; i < frames; ++i) {
+    float s = 0;
+    for (int c = 0; c < channels; ++c) s += interleaved[i * channels + c];
+    s /= float(channels);
+    if (!std::isfinite(s)) fail(what, "contains non-finite (NaN or infinite) samples");
+    mono[i] = s;
+  }
 }
 
 // Pushes mono input at the file's rate through soxr (or straight through when the rates
@@ -117,10 +139,7 @@ size_t stream_audio(const std::string& path, const SampleSink& sink, int target_
   SF_INFO info{};
   SndfileHandle file(sf_open(path.c_str(), SFM_READ, &info));
   if (!file) fail(path, std::string("not a readable audio file (") + sf_strerror(nullptr) + ")");
-  if (info.channels <= 0 || info.channels > 64)
-    fail(path, "unsupported channel count " + std::to_string(info.channels));
-  if (info.samplerate <= 0 || info.samplerate > 768000)
-    fail(path, "unsupported sample rate " + std::to_string(info.samplerate) + " Hz");
+  check_layout(path, info.channels, info.samplerate);
   // info.frames is the header's claim (unknown for some streams: then it is huge or 0);
   // the decoded count is what is checked, as the samples arrive.
   const double max_frames = kMaxDurationSeconds * info.samplerate;
@@ -137,13 +156,7 @@ size_t stream_audio(const std::string& path, const SampleSink& sink, int target_
   for (;;) {
     sf_count_t got = sf_readf_float(file.get(), interleaved.data(), kChunkFrames);
     if (got <= 0) break;
-    for (sf_count_t i = 0; i < got; ++i) {
-      float s = 0;
-      for (int c = 0; c < ch; ++c) s += interleaved[size_t(i) * ch + c];
-      s /= float(ch);
-      if (!std::isfinite(s)) fail(path, "contains non-finite (NaN or infinite) samples");
-      mono[i] = s;
-    }
+    mix_to_mono(path, interleaved.data(), size_t(got), ch, mono.data());
     decoded += double(got);
     if (decoded > max_frames)
       fail(path, "audio is longer than the limit of " + std::to_string(int(kMaxDurationSeconds / 60)) +
@@ -155,6 +168,29 @@ size_t stream_audio(const std::string& path, const SampleSink& sink, int target_
   if (decoded == 0) fail(path, "contains no audio samples (zero-length audio)");
   resampler.finish();
   return resampler.delivered();
+}
+
+Audio pcm_to_audio(const std::string& what, const float* interleaved, size_t frames, int channels, double sample_rate,
+                   int target_rate) {
+  check_rate("target rate", target_rate);
+  check_layout(what, channels, sample_rate);
+  if (!interleaved || frames == 0) fail(what, "contains no audio samples (zero-length audio)");
+  if (double(frames) > kMaxDurationSeconds * sample_rate)
+    fail(what, "audio is longer than the limit of " + std::to_string(int(kMaxDurationSeconds / 60)) + " minutes");
+  Audio audio;
+  audio.sample_rate = target_rate;
+  const SampleSink sink = [&](const float* p, size_t n) { audio.samples.insert(audio.samples.end(), p, p + n); };
+  Resampler resampler(what, sample_rate, target_rate, sink);
+  constexpr size_t kChunkFrames = 8192;
+  std::vector<float> mono(kChunkFrames);
+  for (size_t at = 0; at < frames; at += kChunkFrames) {
+    const size_t n = std::min(kChunkFrames, frames - at);
+    mix_to_mono(what, interleaved + at * channels, n, channels, mono.data());
+    resampler.push(mono.data(), n);
+  }
+  resampler.finish();
+  if (audio.samples.empty()) fail(what, "too short to resample to " + std::to_string(target_rate) + " Hz");
+  return audio;
 }
 
 Audio load_audio(const std::string& path, int target_rate) {

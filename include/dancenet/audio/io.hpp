@@ -27,6 +27,14 @@ struct Audio {
 // samples, non-finite samples, or audio longer than kMaxDurationSeconds.
 Audio load_audio(const std::string& path, int target_rate = kSampleRate);
 
+// A caller's PCM buffer as load_audio reads a file: `frames` frames of `channels`
+// interleaved float samples (1: mono, 2: stereo L R L R ..., up to 64) at `sample_rate` Hz
+// (any rate in (0, 768000]), mixed to mono and resampled to `target_rate` Hz. `what` names the
+// buffer in errors. Throws on a null or empty buffer, a bad channel count or rate, non-finite
+// samples, or audio longer than kMaxDurationSeconds.
+Audio pcm_to_audio(const std::string& what, const float* interleaved, size_t frames, int channels,
+                   double sample_rate, int target_rate = kSampleRate);
+
 // Writes a mono signal, format chosen by the extension: .wav (PCM 16), .flac (PCM 16),
 // .ogg (Vorbis), .mp3 (MPEG layer III). Samples outside [-1, 1] are clipped. Written to a
 // temporary file in the same folder and renamed, so a failed write leaves nothing behind.
