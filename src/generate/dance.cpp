@@ -160,6 +160,25 @@ motion::CurveFit curves_from_layout(const float* key, const float* cur, const st
   return fit;
 }
 
+std::vector<float> key_poses(const Dance& d) {
+  const std::vector<motion::CurveInterval>& in = d.curves.intervals;
+  const int P = d.curves.parameters();
+  std::vector<float> out(d.motion.beats.size() * size_t(P));
+  size_t i = 0;
+  for (size_t b = 0; b < d.motion.beats.size(); ++b) {
+    const double t = d.motion.beats[b];
+    while (i + 1 < in.size() && in[i].end_s <= t) ++i;  // the interval that starts at the beat, else ends there
+    const float u = float(std::clamp((t - in[i].begin_s) / (in[i].end_s - in[i].begin_s), 0.0, 1.0));
+    float* pose = out.data() + b * P;
+    motion::evaluate_interval(in[i], &u, 1, pose);
+    for (int j = 0; j < P / kChannels; ++j) {
+      Eigen::Map<Eigen::Vector4f> q(pose + j * kChannels + 3);
+      q.normalize();
+    }
+  }
+  return out;
+}
+
 namespace {
 
 // A corrected copy of the dance's motion written into its curves, so the exported curves and

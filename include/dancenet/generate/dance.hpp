@@ -117,6 +117,12 @@ Dance generate_dance(const model::Checkpoint& model, const audio::Matrix& beat_f
                      const audio::Matrix& interval_features, const std::vector<double>& beats,
                      double duration_s, const DanceOptions& options = {});
 
+// The dance's pose at each of its beats (motion.beats), read from its curves, which hold the
+// key poses after every post-processing step: L × 168 pose vectors, row-major (the cache's
+// key-pose layout), quaternions unit. The positions of joints other than the root are the
+// model's auxiliary prediction (post-processing revises only the root and the rotations).
+std::vector<float> key_poses(const Dance& dance);
+
 // Key poses (L × 168 pose vectors) at `beats` and curve numbers ((L−1) × 1344, the cache's
 // layout) → curves from 0 to `duration_s`: the key poses held before the first beat and
 // after the last, inner knots clamped to 0 < u2 < u3 < 1. Used for generated dances and for
