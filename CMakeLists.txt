@@ -62,7 +62,7 @@ set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF
 # Module → the project modules it includes (a module uses only those above it in docs/design.md):
 # PUBLIC those its public headers include, PRIVATE those only its sources include. Exactly
 # what the #include lines say; tests/e2e/module_deps_test.cpp checks it both ways.
-set(DANCENET_MODULES core audio motion model data synth train eval export generate)
+set(DANCENET_MODULES core audio motion model data synth train eval export generate capi)
 set(DANCENET_MODULE_DEPS_audio    PRIVATE core)
 set(DANCENET_MODULE_DEPS_motion   PRIVATE core)
 set(DANCENET_MODULE_DEPS_model    PUBLIC core)
@@ -72,17 +72,30 @@ set(DANCENET_MODULE_DEPS_train    PUBLIC core model data)
 set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
 set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core)
 set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
+set(DANCENET_MODULE_DEPS_capi     PRIVATE core audio motion model export generate)
 
+# Every module is position-independent with hidden symbols: libdancenet (the capi module,
+# include/dancenet/dancenet.h) links them into one shared library that exports only the C API.
+# The capi module is that library, not one of DANCENET_LIBS (the program does not link it).
 set(DANCENET_LIBS "")
 foreach(mod IN LISTS DANCENET_MODULES)
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${mod}/*.cpp)
   if(NOT srcs)
     continue()
   endif()
-  add_library(dancenet_${mod} STATIC ${srcs})
-  target_include_directories(dancenet_${mod} PUBLIC ${PROJECT_SOURCE_DIR}/include
+  set(kind STATIC)
+  set(scope PUBLIC)
+  if(mod STREQUAL "capi")
+    set(kind SHARED)
+    set(scope PRIVATE)  # the C header needs none of the modules' include paths or definitions
+  endif()
+  add_library(dancenet_${mod} ${kind} ${srcs})
+  set_target_properties(dancenet_${mod} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(dancenet_${mod} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                              PRIVATE ${CLI11_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
-  target_link_libraries(dancenet_${mod} PUBLIC ${DANCENET_EXTERNAL_${mod}} Eigen3::Eigen nlohmann_json::nlohmann_json)
+  target_link_libraries(dancenet_${mod} ${scope} ${DANCENET_EXTERNAL_${mod}} Eigen3::Eigen nlohmann_json::nlohmann_json)
   set(deps "")
   foreach(dep IN LISTS DANCENET_MODULE_DEPS_${mod})
     if(dep STREQUAL "PUBLIC" OR dep STREQUAL "PRIVATE")
@@ -94,8 +107,10 @@ foreach(mod IN LISTS DANCENET_MODULES)
   if(deps)
     target_link_libraries(dancenet_${mod} ${deps})
   endif()
-  target_compile_definitions(dancenet_${mod} PUBLIC DANCENET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  list(APPEND DANCENET_LIBS dancenet_${mod})
+  target_compile_definitions(dancenet_${mod} ${scope} DANCENET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(NOT mod STREQUAL "capi")
+    list(APPEND DANCENET_LIBS dancenet_${mod})
+  endif()
 endforeach()
 
 # Where an installed tree keeps share/dancenet relative to its bin/ and lib/ folders (the
@@ -106,6 +121,17 @@ file(RELATIVE_PATH DANCENET_LIB_TO_SHARE ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_IN
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/resources.cpp PROPERTIES COMPILE_DEFINITIONS
   "DANCENET_BIN_TO_SHARE=\"${DANCENET_BIN_TO_SHARE}\";DANCENET_LIB_TO_SHARE=\"${DANCENET_LIB_TO_SHARE}\"")
 
+# libdancenet: soname libdancenet.so.MAJOR; exports the dancenet_* functions only (a version
+# script, since template instantiations of libstdc++ keep default visibility otherwise).
+if(TARGET dancenet_capi)
+  set_target_properties(dancenet_capi PROPERTIES OUTPUT_NAME dancenet EXPORT_NAME dancenet
+                        VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  target_compile_definitions(dancenet_capi PRIVATE DANCENET_BUILDING_LIBRARY DANCENET_VERSION="${PROJECT_VERSION}")
+  set(exports ${PROJECT_SOURCE_DIR}/src/capi/exports.map)
+  target_link_options(dancenet_capi PRIVATE "LINKER:--version-script=${exports}" "LINKER:--no-undefined")
+  set_property(TARGET dancenet_capi APPEND PROPERTY LINK_DEPENDS ${exports})
+endif()
+
 # ---- the command-line binary ----------------------------------------------------------
 # CLI sources are compiled straight into the executable (not a static library), so each
 # subcommand file's self-registration object is always linked in.
@@ -114,6 +140,33 @@ add_executable(dancenet ${cli_srcs})
 target_include_directories(dancenet PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src
                            ${CLI11_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(dancenet PRIVATE ${DANCENET_LIBS})
+
+# ---- install: cmake --install build --prefix P ----------------------------------------
+# P/bin/dancenet, P/lib/libdancenet.so (+ soname link), P/include/dancenet/dancenet.h, the
+# files the program reads under P/share/dancenet (core::resource_path), a CMake package
+# (find_package(DanceNet) → DanceNet::dancenet) and P/lib/pkgconfig/dancenet.pc. Only the C
+# header is installed: the library exports the C API and nothing of the C++ modules.
+include(CMakePackageConfigHelpers)
+install(TARGETS dancenet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS dancenet_capi EXPORT DanceNetTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/include/dancenet/dancenet.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dancenet)
+install(FILES ${PROJECT_SOURCE_DIR}/data/default_model.safetensors ${PROJECT_SOURCE_DIR}/data/smpl_skeleton.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet/data)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mocap DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet/data)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet)
+set(DANCENET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/DanceNet)
+install(EXPORT DanceNetTargets NAMESPACE DanceNet:: DESTINATION ${DANCENET_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/DanceNetConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/DanceNetConfig.cmake INSTALL_DESTINATION ${DANCENET_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/DanceNetConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/DanceNetConfig.cmake ${PROJECT_BINARY_DIR}/DanceNetConfigVersion.cmake
+        DESTINATION ${DANCENET_CMAKE_DIR})
+# dancenet.pc names its prefix relative to its own folder (${pcfiledir}), so it is right for
+# any --prefix given at install time.
+file(RELATIVE_PATH DANCENET_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(${PROJECT_SOURCE_DIR}/cmake/dancenet.pc.in ${PROJECT_BINARY_DIR}/dancenet.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/dancenet.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # ---- tests ----------------------------------------------------------------------------
 if(DANCENET_TESTS)
@@ -133,6 +186,13 @@ if(DANCENET_TESTS)
       DANCENET_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/fixtures"
       DANCENET_BINARY="$<TARGET_FILE:dancenet>")
     add_dependencies(test_${mod} dancenet)
+    if(mod STREQUAL "capi")  # the C API's tests call the shared library, as its users do
+      target_link_libraries(test_capi PRIVATE dancenet_capi)
+      target_compile_definitions(test_capi PRIVATE DANCENET_BUILD_DIR="${PROJECT_BINARY_DIR}"
+        DANCENET_LIBRARY="$<TARGET_FILE:dancenet_capi>" DANCENET_PROJECT_VERSION="${PROJECT_VERSION}"
+        DANCENET_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}" DANCENET_CMAKE="${CMAKE_COMMAND}"
+        DANCENET_C_COMPILER="${CMAKE_C_COMPILER}" DANCENET_PKG_CONFIG="${PKG_CONFIG_EXECUTABLE}")
+    endif()
     gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${mod})
   endforeach()
 endif()

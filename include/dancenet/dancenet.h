@@ -1,0 +1,158 @@
+/* dancenet's C API: music in, a 3D dance out, for programs that call native code through a C
+ * ABI (C, C++, Unity's P/Invoke, Unreal, Godot, Python's ctypes). It is libdancenet's whole
+ * interface: the shared library exports these functions and nothing else.
+ *
+ * C99, no C++ types. Objects are opaque handles made by a dancenet_*_open / generate / new
+ * call and released by the matching dancenet_*_free (free(NULL)-style: a null handle is a
+ * no-op). Arrays the library hands out are either read-only views into a handle (valid until
+ * the handle is freed) or, where the call says so, blocks to release with dancenet_free.
+ *
+ * Errors: every call except the free functions, dancenet_version and dancenet_last_error
+ * returns a dancenet_status. On failure the outputs are left untouched (output handles set to
+ * NULL) and dancenet_last_error() holds a one-line message naming the input and the problem,
+ * the same message the command line prints. No C++ exception, abort or exit crosses this
+ * boundary; an out-of-memory condition is DANCENET_ERROR_MEMORY.
+ *
+ * Thread safety: every function may be called from any thread. A dancenet_model is
+ * read-only once open: several threads may generate with one model at once. A dancenet_dance
+ * is read-only once made: any number of threads may read and export it at once. Freeing a
+ * handle while another thread uses it is the caller's race. The error message is per thread.
+ *
+ * Conventions (docs/design.md): right-handed, +Y up, metres, seconds; quaternions x, y, z, w;
+ * the SMPL skeleton of 24 joints, a parent before its children.
+ */
+#ifndef DANCENET_DANCENET_H
+#define DANCENET_DANCENET_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(DANCENET_BUILDING_LIBRARY)
+#define DANCENET_API __attribute__((visibility("default")))
+#else
+#define DANCENET_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum dancenet_status {
+  DANCENET_OK = 0,
+  DANCENET_ERROR_ARGUMENT = 1, /* a null pointer, a size or option out of range, a NaN sample */
+  DANCENET_ERROR_IO = 2,       /* a file that is missing, unreadable, corrupt, or cannot be written */
+  DANCENET_ERROR_FAILED = 3,   /* valid input the library cannot make a dance of (no beats, ...) */
+  DANCENET_ERROR_MEMORY = 4    /* out of memory */
+} dancenet_status;
+
+/* The library's version, "MAJOR.MINOR.PATCH" (static storage). */
+DANCENET_API const char* dancenet_version(void);
+
+/* The message of the last failed call on this thread ("" when none failed yet). Valid until
+ * the next dancenet call on this thread. */
+DANCENET_API const char* dancenet_last_error(void);
+
+/* Releases a block the library allocated for the caller (dancenet_export_memory, dancenet_beats,
+ * dancenet_features). NULL is a no-op. */
+DANCENET_API void dancenet_free(void* block);
+
+/* ---- models ------------------------------------------------------------------------- */
+
+typedef struct dancenet_model dancenet_model;
+
+/* Opens a checkpoint (`dancenet train`'s model.safetensors) with both stages; `path` NULL or
+ * "" opens the default model shipped with the library (share/dancenet/data). */
+DANCENET_API dancenet_status dancenet_model_open(const char* path, dancenet_model** model);
+DANCENET_API void dancenet_model_free(dancenet_model* model);
+
+/* ---- generation --------------------------------------------------------------------- */
+
+typedef struct dancenet_options {
+  uint64_t seed;   /* different seeds, different dances; 0: the rest start pose */
+  int fps;         /* output frame rate, 30 or 60 */
+  float variation; /* spread of the key-pose sampling, 0..3 (0: the model's mean dance) */
+  int knot_slopes; /* nonzero: curve slopes through the predicted knots; 0: as predicted */
+  int plant_feet;  /* nonzero: feet held by leg IK where they bear weight; 0: as generated */
+} dancenet_options;
+
+/* The defaults of `dancenet generate`: seed 0, 30 fps, variation 0.25, knot slopes, planted feet. */
+DANCENET_API dancenet_status dancenet_options_init(dancenet_options* options);
+
+typedef struct dancenet_dance dancenet_dance;
+
+/* A dance for a music file (WAV, FLAC, OGG, MP3; any rate and channel count). `options` NULL:
+ * the defaults. The same song, model and options give the dance `dancenet generate` writes. */
+DANCENET_API dancenet_status dancenet_generate_file(const dancenet_model* model, const char* music_path,
+                                                    const dancenet_options* options, dancenet_dance** dance);
+
+/* A dance for PCM samples: `frames` frames of `channels` interleaved floats (1: mono,
+ * 2: stereo L R L R ...) at `sample_rate` Hz (any rate in (0, 768000]), nominally in [-1, 1]. */
+DANCENET_API dancenet_status dancenet_generate_pcm(const dancenet_model* model, const float* samples, size_t frames,
+                                                   int channels, double sample_rate, const dancenet_options* options,
+                                                   dancenet_dance** dance);
+DANCENET_API void dancenet_dance_free(dancenet_dance* dance);
+
+/* ---- reading a dance ---------------------------------------------------------------- */
+
+typedef struct dancenet_dance_info {
+  int frames;       /* T: frame k is at k / fps seconds of the song */
+  int fps;
+  int joints;       /* J (24) */
+  int beats;        /* L: beat times and key poses */
+  double tempo_bpm; /* the song's tempo */
+} dancenet_dance_info;
+
+DANCENET_API dancenet_status dancenet_dance_get_info(const dancenet_dance* dance, dancenet_dance_info* info);
+
+/* The skeleton: joint `joint`'s name (static to the dance), its parent (-1 for the root) and its
+ * rest offset from the parent (3 floats). `parent` or `offset` may be NULL. */
+DANCENET_API dancenet_status dancenet_dance_joint(const dancenet_dance* dance, int joint, const char** name,
+                                                  int* parent, float offset[3]);
+
+/* Views into the dance (valid until dancenet_dance_free), each with its number of floats:
+ *   root positions  T × 3: the root joint's world position per frame
+ *   rotations       T × J × 4: each joint's rotation relative to its parent (x, y, z, w)
+ *   beat times      L: seconds
+ *   key poses       L × J × 7: the pose at each beat, docs/design.md's pose vector: per joint a
+ *                   position x, y, z (the root's in the world; the others' relative to the
+ *                   root's, the model's own prediction, which the post-processing of the
+ *                   feet and root does not revise) then its parent-relative rotation x, y, z, w */
+DANCENET_API dancenet_status dancenet_dance_root_positions(const dancenet_dance* dance, const float** data, size_t* count);
+DANCENET_API dancenet_status dancenet_dance_rotations(const dancenet_dance* dance, const float** data, size_t* count);
+DANCENET_API dancenet_status dancenet_dance_beat_times(const dancenet_dance* dance, const double** data, size_t* count);
+DANCENET_API dancenet_status dancenet_dance_key_poses(const dancenet_dance* dance, const float** data, size_t* count);
+
+/* ---- export ------------------------------------------------------------------------- */
+
+typedef enum dancenet_sampling {
+  DANCENET_SAMPLING_LINEAR = 0, /* glTF: one LINEAR key per frame (what Blender and assimp read exactly) */
+  DANCENET_SAMPLING_CURVES = 1  /* glTF: CUBICSPLINE keys carrying the Hermite curves (.glb/.gltf only) */
+} dancenet_sampling;
+
+/* Writes the dance to `path` in the format its extension names (.glb, .gltf, .bvh, .json, .png),
+ * atomically (nothing half-written on failure); byte for byte what `dancenet generate` writes. */
+DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path,
+                                                  dancenet_sampling sampling);
+
+/* The same file's bytes in memory: `format` is an extension ("glb", ".json", ...; .gltf, two
+ * files, is not offered). *data is a block to release with dancenet_free. */
+DANCENET_API dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* format,
+                                                    dancenet_sampling sampling, void** data, size_t* size);
+
+/* ---- analysis of a buffer (PCM as for dancenet_generate_pcm) -------------------------- */
+
+/* Beat times in seconds: *times is a block of *count doubles to release with dancenet_free. */
+DANCENET_API dancenet_status dancenet_beats(const float* samples, size_t frames, int channels, double sample_rate,
+                                            double** times, size_t* count);
+
+/* Frame features (`dancenet features`' frame_features): *rows frames (frame t centred at
+ * t * 512 / 22050 s) × *cols (52: 13 MFCC, 13 delta, 13 delta-delta, log energy, 12 chroma),
+ * row-major, in a block to release with dancenet_free. */
+DANCENET_API dancenet_status dancenet_features(const float* samples, size_t frames, int channels, double sample_rate,
+                                               float** features, size_t* rows, size_t* cols);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* DANCENET_DANCENET_H */

@@ -1,0 +1,91 @@
+// Export: a dance to a file or to memory in any of export's formats, as `dancenet generate`
+// writes it (generate::export_dance). Memory goes through a file in a private temporary
+// folder, so both are the same bytes by construction.
+#include "boundary.hpp"
+#include "handles.hpp"
+
+#include "dancenet/generate/song_file.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace dancenet::capi {
+namespace {
+
+namespace fs = std::filesystem;
+
+exporter::Sampling sampling_of(dancenet_sampling s) {
+  if (s == DANCENET_SAMPLING_LINEAR) return exporter::Sampling::linear;
+  if (s == DANCENET_SAMPLING_CURVES) return exporter::Sampling::curves;
+  throw Failure(DANCENET_ERROR_ARGUMENT, "sampling " + std::to_string(int(s)) + " is neither linear (0) nor curves (1)");
+}
+
+void export_to(const dancenet_dance& d, const std::string& path, dancenet_sampling sampling) {
+  const exporter::Sampling s = sampling_of(sampling);
+  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s); });
+  with_status(DANCENET_ERROR_IO, [&] { generate::export_dance(path, d.dance, d.song_file, s); });
+}
+
+// A folder of its own under the system's temporary folder, removed with everything in it.
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() {
+    std::string tmpl = (fs::temp_directory_path() / "dancenet-export-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw Failure(DANCENET_ERROR_IO, "cannot make a temporary folder in " + fs::temp_directory_path().string());
+    path = tmpl;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+}  // namespace
+}  // namespace dancenet::capi
+
+using dancenet::capi::boundary;
+using dancenet::capi::Failure;
+using dancenet::capi::require;
+
+extern "C" {
+
+dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path, dancenet_sampling sampling) {
+  return boundary([&] {
+    require(dance, "dance");
+    require(path, "path");
+    dancenet::capi::export_to(*dance, path, sampling);
+  });
+}
+
+dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* format, dancenet_sampling sampling,
+                                       void** data, size_t* size) {
+  return boundary([&] {
+    require(data, "data");
+    *data = nullptr;
+    require(dance, "dance");
+    require(format, "format");
+    require(size, "size");
+    std::string ext = format;
+    if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+    if (ext.empty() || ext.find_first_of("/.") != std::string::npos)
+      throw Failure(DANCENET_ERROR_ARGUMENT, "format '" + std::string(format) + "' is not an extension such as glb or json");
+    if (ext == "gltf") throw Failure(DANCENET_ERROR_ARGUMENT, "format gltf is two files; use glb in memory");
+    const dancenet::capi::ScratchDir dir;
+    const std::filesystem::path file = dir.path / ("dance." + ext);
+    dancenet::capi::export_to(*dance, file.string(), sampling);
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) throw Failure(DANCENET_ERROR_IO, file.string() + ": cannot read the export back");
+    void* block = std::malloc(bytes.size() ? bytes.size() : 1);
+    if (!block) throw std::bad_alloc();
+    std::memcpy(block, bytes.data(), bytes.size());
+    *data = block;
+    *size = bytes.size();
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,35 @@
+// What the C API's opaque handles hold, and the steps its calls share. Private to src/capi.
+#pragma once
+
+#include "dancenet/dancenet.h"
+
+#include "dancenet/audio/features.hpp"
+#include "dancenet/generate/dance.hpp"
+#include "dancenet/model/checkpoint.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+struct dancenet_model {
+  dancenet::model::Checkpoint checkpoint;  // both stages (generate::load_dance_checkpoint)
+};
+
+struct dancenet_dance {
+  dancenet::generate::Dance dance;
+  std::string song_file;           // the music file's path, for the glTF asset; empty for PCM
+  std::vector<float> roots;        // T × 3
+  std::vector<float> rotations;    // T × J × 4, x y z w
+  std::vector<float> key_poses;    // L × J × 7 (generate::key_poses)
+};
+
+namespace dancenet::capi {
+
+// The analysis of a caller's PCM buffer (audio::pcm_to_audio, then audio::analyze); a bad
+// buffer is an argument failure.
+audio::Analysis analyze_pcm(const float* samples, size_t frames, int channels, double sample_rate);
+
+// What the C API's PCM buffers are called in messages.
+inline constexpr const char* kPcmName = "PCM buffer";
+
+}  // namespace dancenet::capi

@@ -1,0 +1,172 @@
+// The C API given bad input: every call returns a status and leaves a one-line message naming
+// the input and the problem, outputs cleared; nothing crashes, aborts or throws across.
+#include "capi_song.hpp"
+#include "common/one_line.hpp"
+#include "common/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace dancenet {
+namespace {
+
+using test::capi_default_model;
+using test::capi_song;
+
+// `status` is `want` and the thread's message is one clear line naming `input` and `problem`.
+::testing::AssertionResult fails(dancenet_status status, dancenet_status want, const std::string& input,
+                                 const std::string& problem = "") {
+  if (status != want)
+    return ::testing::AssertionFailure() << "status " << status << ", want " << want << " (" << dancenet_last_error() << ")";
+  return test::is_one_clear_line(dancenet_last_error(), input, problem);
+}
+
+const std::vector<float> kSecond(22050, 0.1f);
+
+TEST(CApiBadInput, NullPointersAreArgumentErrors) {
+  dancenet_dance* d = reinterpret_cast<dancenet_dance*>(1);
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), nullptr, nullptr, &d), DANCENET_ERROR_ARGUMENT,
+                    "music_path", "must not be NULL"));
+  EXPECT_EQ(d, nullptr);
+  EXPECT_TRUE(fails(dancenet_generate_file(nullptr, capi_song().c_str(), nullptr, &d), DANCENET_ERROR_ARGUMENT, "model"));
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), nullptr, nullptr),
+                    DANCENET_ERROR_ARGUMENT, "dance"));
+  EXPECT_TRUE(fails(dancenet_generate_pcm(capi_default_model(), nullptr, 100, 1, 22050, nullptr, &d),
+                    DANCENET_ERROR_ARGUMENT, "samples"));
+  EXPECT_TRUE(fails(dancenet_model_open(nullptr, nullptr), DANCENET_ERROR_ARGUMENT, "model"));
+  EXPECT_TRUE(fails(dancenet_options_init(nullptr), DANCENET_ERROR_ARGUMENT, "options"));
+  dancenet_dance_info info;
+  EXPECT_TRUE(fails(dancenet_dance_get_info(nullptr, &info), DANCENET_ERROR_ARGUMENT, "dance"));
+  const float* view = nullptr;
+  size_t n = 0;
+  EXPECT_TRUE(fails(dancenet_dance_rotations(nullptr, &view, &n), DANCENET_ERROR_ARGUMENT, "dance"));
+  EXPECT_TRUE(fails(dancenet_export_file(nullptr, "x.glb", DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, "dance"));
+  double* times = reinterpret_cast<double*>(1);
+  EXPECT_TRUE(fails(dancenet_beats(nullptr, 10, 1, 22050, &times, &n), DANCENET_ERROR_ARGUMENT, "samples"));
+  EXPECT_EQ(times, nullptr);
+  EXPECT_TRUE(fails(dancenet_features(kSecond.data(), kSecond.size(), 1, 22050, nullptr, &n, &n), DANCENET_ERROR_ARGUMENT,
+                    "features"));
+  dancenet_model_free(nullptr);  // no-ops
+  dancenet_dance_free(nullptr);
+  dancenet_free(nullptr);
+}
+
+TEST(CApiBadInput, BadBuffersAreArgumentErrorsNamingTheBuffer) {
+  std::vector<float> nan = kSecond;
+  nan[1000] = std::numeric_limits<float>::quiet_NaN();
+  dancenet_dance* d = nullptr;
+  double* times = nullptr;
+  size_t n = 0;
+  const dancenet_model* m = capi_default_model();
+  ASSERT_NE(m, nullptr) << dancenet_last_error();
+  EXPECT_TRUE(fails(dancenet_generate_pcm(m, kSecond.data(), 0, 1, 22050, nullptr, &d), DANCENET_ERROR_ARGUMENT,
+                    "PCM buffer", "no audio samples"));
+  EXPECT_TRUE(fails(dancenet_generate_pcm(m, nan.data(), nan.size(), 1, 22050, nullptr, &d), DANCENET_ERROR_ARGUMENT,
+                    "PCM buffer", "non-finite"));
+  EXPECT_TRUE(fails(dancenet_beats(nan.data(), nan.size() / 2, 2, 44100, &times, &n), DANCENET_ERROR_ARGUMENT,
+                    "PCM buffer", "non-finite"));
+  for (double rate : {0.0, -44100.0, std::nan(""), 1e12, std::numeric_limits<double>::infinity()})
+    EXPECT_TRUE(fails(dancenet_beats(kSecond.data(), kSecond.size(), 1, rate, &times, &n), DANCENET_ERROR_ARGUMENT,
+                      "PCM buffer", "unsupported sample rate"))
+        << rate;
+  EXPECT_TRUE(fails(dancenet_beats(kSecond.data(), kSecond.size(), 1, 1.0, &times, &n), DANCENET_ERROR_ARGUMENT,
+                    "PCM buffer", "longer than the limit"));  // 22050 samples at 1 Hz: six hours
+  for (int channels : {0, -1, 65})
+    EXPECT_TRUE(fails(dancenet_beats(kSecond.data(), kSecond.size(), channels, 22050, &times, &n), DANCENET_ERROR_ARGUMENT,
+                      "PCM buffer", "channel count"))
+        << channels;
+  EXPECT_EQ(d, nullptr);
+  EXPECT_EQ(times, nullptr);
+}
+
+TEST(CApiBadInput, SilenceHasNoBeatsToDanceTo) {
+  const std::vector<float> silence(22050 * 4, 0.0f);
+  dancenet_dance* d = nullptr;
+  EXPECT_TRUE(fails(dancenet_generate_pcm(capi_default_model(), silence.data(), silence.size(), 1, 22050, nullptr, &d),
+                    DANCENET_ERROR_FAILED, "PCM buffer", "no beat found"));
+  EXPECT_EQ(d, nullptr);
+}
+
+TEST(CApiBadInput, BadOptionsAreArgumentErrors) {
+  dancenet_options o;
+  dancenet_options_init(&o);
+  o.fps = 45;
+  dancenet_dance* d = nullptr;
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_ERROR_ARGUMENT,
+                    "options.fps", "30 or 60"));
+  dancenet_options_init(&o);
+  o.variation = std::nanf("");
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_ERROR_ARGUMENT,
+                    "options.variation"));
+  EXPECT_EQ(d, nullptr);
+}
+
+TEST(CApiBadInput, MissingAndCorruptFilesAreIoErrorsNamingTheFile) {
+  const test::TempDir tmp;
+  dancenet_model* m = reinterpret_cast<dancenet_model*>(1);
+  const std::string garbage = tmp.write("garbage.safetensors", std::string(5000, 'x'));
+  EXPECT_TRUE(fails(dancenet_model_open(garbage.c_str(), &m), DANCENET_ERROR_IO, garbage));
+  EXPECT_EQ(m, nullptr);
+  // The shipped model cut short: a header that promises more bytes than there are.
+  std::ifstream in(DANCENET_SOURCE_DIR "/data/default_model.safetensors", std::ios::binary);
+  std::string head(100000, '\0');
+  in.read(head.data(), head.size());
+  const std::string truncated = tmp.write("truncated.safetensors", head);
+  EXPECT_TRUE(fails(dancenet_model_open(truncated.c_str(), &m), DANCENET_ERROR_IO, truncated));
+  const std::string missing = tmp.file("missing.safetensors");
+  EXPECT_TRUE(fails(dancenet_model_open(missing.c_str(), &m), DANCENET_ERROR_IO, missing));
+  dancenet_dance* d = nullptr;
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), missing.c_str(), nullptr, &d), DANCENET_ERROR_IO, missing,
+                    "no such file"));
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), garbage.c_str(), nullptr, &d), DANCENET_ERROR_IO, garbage));
+  EXPECT_EQ(d, nullptr);
+}
+
+TEST(CApiBadInput, BadExportsAreErrorsAndWriteNothing) {
+  const test::TempDir tmp;
+  dancenet_dance* d = nullptr;
+  ASSERT_EQ(dancenet_generate_file(capi_default_model(), capi_song().c_str(), nullptr, &d), DANCENET_OK) << dancenet_last_error();
+  const std::string nofolder = tmp.file("no/such/dance.glb");
+  EXPECT_TRUE(fails(dancenet_export_file(d, nofolder.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, nofolder,
+                    "does not exist"));
+  const std::string fbx = tmp.file("dance.fbx"), bvh = tmp.file("dance.bvh");
+  EXPECT_TRUE(fails(dancenet_export_file(d, fbx.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, fbx));
+  EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), DANCENET_SAMPLING_CURVES), DANCENET_ERROR_ARGUMENT, bvh));
+  EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), dancenet_sampling(7)), DANCENET_ERROR_ARGUMENT, "sampling 7"));
+  EXPECT_TRUE(std::filesystem::is_empty(tmp.path()));
+  void* data = reinterpret_cast<void*>(1);
+  size_t size = 0;
+  EXPECT_TRUE(fails(dancenet_export_memory(d, "gltf", DANCENET_SAMPLING_LINEAR, &data, &size), DANCENET_ERROR_ARGUMENT,
+                    "gltf"));
+  EXPECT_EQ(data, nullptr);
+  for (const char* format : {"", "../x.glb", "fbx"})
+    EXPECT_TRUE(fails(dancenet_export_memory(d, format, DANCENET_SAMPLING_LINEAR, &data, &size), DANCENET_ERROR_ARGUMENT,
+                      "")) << format;
+  const char* name = nullptr;
+  EXPECT_TRUE(fails(dancenet_dance_joint(d, 24, &name, nullptr, nullptr), DANCENET_ERROR_ARGUMENT, "joint 24"));
+  dancenet_dance_free(d);
+}
+
+TEST(CApiBadInput, TheMessageIsPerThread) {
+  dancenet_options_init(nullptr);
+  const std::string here = dancenet_last_error();
+  std::string there = "unset";
+  std::thread([&] { there = dancenet_last_error(); }).join();
+  EXPECT_EQ(there, "");
+  EXPECT_EQ(dancenet_last_error(), here);
+  EXPECT_NE(here, "");
+}
+
+TEST(CApi, TheVersionIsTheProjects) {
+  EXPECT_STREQ(dancenet_version(), DANCENET_PROJECT_VERSION);
+}
+
+}  // namespace
+}  // namespace dancenet

@@ -1,0 +1,183 @@
+// The C API against the command line and the library it wraps: a dance from a file is the one
+// `dancenet generate` writes, byte for byte; from PCM the same as from the file it was read
+// from; the views agree with the dance; memory export equals file export; beats and features
+// equal the audio module's; two threads generating with one model both get the right dance.
+#include "capi_song.hpp"
+#include "common/command.hpp"
+#include "common/files.hpp"
+#include "common/temp_dir.hpp"
+
+#include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/features.hpp"
+#include "dancenet/motion/skeleton.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace dancenet {
+namespace {
+
+using test::capi_default_model;
+using test::capi_song;
+
+struct DanceDeleter {
+  void operator()(dancenet_dance* d) const { dancenet_dance_free(d); }
+};
+using DancePtr = std::unique_ptr<dancenet_dance, DanceDeleter>;
+
+DancePtr dance_of_file(uint64_t seed) {
+  dancenet_options o;
+  EXPECT_EQ(dancenet_options_init(&o), DANCENET_OK);
+  o.seed = seed;
+  dancenet_dance* d = nullptr;
+  EXPECT_EQ(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_OK) << dancenet_last_error();
+  return DancePtr(d);
+}
+
+template <class T>
+std::vector<T> copy(dancenet_status (*get)(const dancenet_dance*, const T**, size_t*), const dancenet_dance* d) {
+  const T* p = nullptr;
+  size_t n = 0;
+  EXPECT_EQ(get(d, &p, &n), DANCENET_OK) << dancenet_last_error();
+  return std::vector<T>(p, p + n);
+}
+
+TEST(CApiGenerate, AFileDanceIsWhatTheCommandLineWritesByteForByte) {
+  ASSERT_NE(capi_default_model(), nullptr) << dancenet_last_error();
+  const test::TempDir tmp;
+  const DancePtr d = dance_of_file(5);
+  ASSERT_TRUE(d);
+  for (const char* ext : {".glb", ".json", ".bvh"}) {
+    const std::string cli = tmp.file(std::string("cli") + ext), api = tmp.file(std::string("api") + ext);
+    const test::CommandResult r = test::run_dancenet("generate '" + capi_song() + "' --seed 5 --out '" + cli + "'");
+    ASSERT_EQ(r.status, 0) << r;
+    ASSERT_EQ(dancenet_export_file(d.get(), api.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_OK) << dancenet_last_error();
+    EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api)) << ext << " differs from the command line's";
+  }
+  const std::string cli = tmp.file("cli_curves.glb"), api = tmp.file("api_curves.glb");
+  ASSERT_EQ(test::run_dancenet("generate '" + capi_song() + "' --seed 5 --sampling curves --out '" + cli + "'").status, 0);
+  ASSERT_EQ(dancenet_export_file(d.get(), api.c_str(), DANCENET_SAMPLING_CURVES), DANCENET_OK) << dancenet_last_error();
+  EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api));
+}
+
+TEST(CApiGenerate, MemoryExportIsTheFileExport) {
+  const test::TempDir tmp;
+  const DancePtr d = dance_of_file(2);
+  ASSERT_TRUE(d);
+  for (const char* format : {"glb", ".json", "bvh", "png"}) {
+    const std::string path = tmp.file(std::string("dance.") + (format[0] == '.' ? format + 1 : format));
+    ASSERT_EQ(dancenet_export_file(d.get(), path.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_OK) << dancenet_last_error();
+    void* data = nullptr;
+    size_t size = 0;
+    ASSERT_EQ(dancenet_export_memory(d.get(), format, DANCENET_SAMPLING_LINEAR, &data, &size), DANCENET_OK)
+        << dancenet_last_error();
+    const std::string bytes = test::read_bytes(path);
+    EXPECT_EQ(size, bytes.size()) << format;
+    EXPECT_TRUE(size == bytes.size() && std::memcmp(data, bytes.data(), size) == 0) << format;
+    dancenet_free(data);
+  }
+}
+
+TEST(CApiGenerate, PcmMonoAndStereoGiveTheFileDance) {
+  const audio::Audio a = audio::load_audio(capi_song(), 22050);  // the file's own rate: the samples as decoded
+  const DancePtr file = dance_of_file(3);
+  ASSERT_TRUE(file);
+  std::vector<float> stereo(a.samples.size() * 2);
+  for (size_t i = 0; i < a.samples.size(); ++i) stereo[2 * i] = stereo[2 * i + 1] = a.samples[i];
+  dancenet_options o;
+  dancenet_options_init(&o);
+  o.seed = 3;
+  for (int channels : {1, 2}) {
+    dancenet_dance* raw = nullptr;
+    ASSERT_EQ(dancenet_generate_pcm(capi_default_model(), channels == 1 ? a.samples.data() : stereo.data(),
+                                    a.samples.size(), channels, 22050.0, &o, &raw),
+              DANCENET_OK)
+        << dancenet_last_error();
+    const DancePtr pcm(raw);
+    EXPECT_EQ(copy(dancenet_dance_root_positions, pcm.get()), copy(dancenet_dance_root_positions, file.get())) << channels;
+    EXPECT_EQ(copy(dancenet_dance_rotations, pcm.get()), copy(dancenet_dance_rotations, file.get())) << channels;
+    EXPECT_EQ(copy(dancenet_dance_beat_times, pcm.get()), copy(dancenet_dance_beat_times, file.get())) << channels;
+  }
+}
+
+TEST(CApiGenerate, TheViewsDescribeTheDance) {
+  const DancePtr d = dance_of_file(4);
+  ASSERT_TRUE(d);
+  dancenet_dance_info info{};
+  ASSERT_EQ(dancenet_dance_get_info(d.get(), &info), DANCENET_OK);
+  EXPECT_EQ(info.fps, 30);
+  EXPECT_EQ(info.joints, 24);
+  EXPECT_NEAR(info.frames, 6.3 * 30, 2);
+  EXPECT_NEAR(info.tempo_bpm, 120, 2);
+  const auto roots = copy(dancenet_dance_root_positions, d.get());
+  const auto rot = copy(dancenet_dance_rotations, d.get());
+  const auto beats = copy(dancenet_dance_beat_times, d.get());
+  const auto keys = copy(dancenet_dance_key_poses, d.get());
+  ASSERT_EQ(roots.size(), size_t(info.frames) * 3);
+  ASSERT_EQ(rot.size(), size_t(info.frames) * 24 * 4);
+  ASSERT_EQ(beats.size(), size_t(info.beats));
+  ASSERT_EQ(keys.size(), size_t(info.beats) * 24 * 7);
+  EXPECT_GE(info.beats, 10);
+  for (size_t q = 0; q < rot.size(); q += 4)
+    ASSERT_NEAR(std::hypot(std::hypot(rot[q], rot[q + 1]), std::hypot(rot[q + 2], rot[q + 3])), 1.0, 1e-4);
+  // Each key pose is the dance at its beat: the frame nearest the beat is within half a frame.
+  for (int b = 0; b < info.beats; ++b) {
+    const int f = std::min(info.frames - 1, int(std::lround(beats[b] * info.fps)));
+    const float* key = &keys[size_t(b) * 168];
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(key[a], roots[size_t(f) * 3 + a], 0.05) << "beat " << b;
+    for (int j = 0; j < 24; ++j) {
+      const float* q = &rot[(size_t(f) * 24 + j) * 4];
+      const float* k = key + j * 7 + 3;
+      EXPECT_GT(std::abs(q[0] * k[0] + q[1] * k[1] + q[2] * k[2] + q[3] * k[3]), 0.98) << "beat " << b << " joint " << j;
+    }
+  }
+  const motion::Skeleton& smpl = motion::smpl_skeleton();
+  for (int j = 0; j < 24; ++j) {
+    const char* name = nullptr;
+    int parent = 7;
+    float offset[3];
+    ASSERT_EQ(dancenet_dance_joint(d.get(), j, &name, &parent, offset), DANCENET_OK);
+    EXPECT_EQ(name, smpl.names[j]);
+    EXPECT_EQ(parent, smpl.parents[j]);
+    EXPECT_EQ(offset[1], smpl.offsets[j].y());
+  }
+}
+
+TEST(CApiAnalysis, BeatsAndFeaturesOfABufferAreTheAudioModules) {
+  const audio::Audio a = audio::load_audio(capi_song(), 22050);
+  const audio::Analysis ref = audio::analyze_file(capi_song());
+  const audio::BeatTrack track = audio::track_beats(ref);
+  double* times = nullptr;
+  size_t n = 0;
+  ASSERT_EQ(dancenet_beats(a.samples.data(), a.samples.size(), 1, 22050, &times, &n), DANCENET_OK) << dancenet_last_error();
+  EXPECT_EQ(std::vector<double>(times, times + n), track.beats);
+  dancenet_free(times);
+  float* f = nullptr;
+  size_t rows = 0, cols = 0;
+  ASSERT_EQ(dancenet_features(a.samples.data(), a.samples.size(), 1, 22050, &f, &rows, &cols), DANCENET_OK);
+  ASSERT_EQ(rows, size_t(ref.frames.rows()));
+  ASSERT_EQ(cols, 52u);
+  EXPECT_EQ(std::memcmp(f, ref.frames.data(), rows * cols * sizeof(float)), 0);
+  dancenet_free(f);
+}
+
+TEST(CApiGenerate, TwoThreadsGenerateWithOneModelAtOnce) {
+  const std::vector<float> want1 = copy(dancenet_dance_rotations, dance_of_file(11).get());
+  const std::vector<float> want2 = copy(dancenet_dance_rotations, dance_of_file(12).get());
+  ASSERT_NE(want1, want2);
+  std::vector<float> got1, got2;
+  std::thread t1([&] { got1 = copy(dancenet_dance_rotations, dance_of_file(11).get()); });
+  std::thread t2([&] { got2 = copy(dancenet_dance_rotations, dance_of_file(12).get()); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(got1, want1);
+  EXPECT_EQ(got2, want2);
+}
+
+}  // namespace
+}  // namespace dancenet
