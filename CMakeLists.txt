@@ -72,7 +72,7 @@ set(DANCENET_MODULE_DEPS_train    PUBLIC core model data)
 set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
 set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core)
 set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
-set(DANCENET_MODULE_DEPS_capi     PRIVATE core audio motion model export generate)
+set(DANCENET_MODULE_DEPS_capi     PRIVATE audio model generate)
 
 # Every module is position-independent with hidden symbols: libdancenet (the capi module,
 # include/dancenet/dancenet.h) links them into one shared library that exports only the C API.
@@ -168,6 +168,28 @@ file(RELATIVE_PATH DANCENET_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/dancenet.pc.in ${PROJECT_BINARY_DIR}/dancenet.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/dancenet.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+# ---- the Python module: import dancenet (src/python), when pybind11 is installed -----------
+# (tools/setup --tests installs pybind11-dev; a build without it has no module, as before.)
+# A layer over libdancenet's C API, so it carries the same dances and messages.
+option(DANCENET_PYTHON "Build the Python module when pybind11 is found" ON)
+if(DANCENET_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+endif()
+if(DANCENET_PYTHON AND pybind11_FOUND)
+  pybind11_add_module(dancenet_python NO_EXTRAS ${PROJECT_SOURCE_DIR}/src/python/module.cpp)  # NO_EXTRAS: no LTO
+  set_target_properties(dancenet_python PROPERTIES OUTPUT_NAME dancenet
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  target_link_libraries(dancenet_python PRIVATE dancenet_capi)
+  set(DANCENET_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+      "Where cmake --install puts the Python module, relative to the prefix")
+  file(RELATIVE_PATH python_to_lib ${CMAKE_INSTALL_PREFIX}/${DANCENET_PYTHON_DIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set_target_properties(dancenet_python PROPERTIES INSTALL_RPATH "$ORIGIN/${python_to_lib}")
+  install(TARGETS dancenet_python LIBRARY DESTINATION ${DANCENET_PYTHON_DIR})
+endif()
+
 # ---- tests ----------------------------------------------------------------------------
 if(DANCENET_TESTS)
   enable_testing()
@@ -192,9 +214,21 @@ if(DANCENET_TESTS)
         DANCENET_LIBRARY="$<TARGET_FILE:dancenet_capi>" DANCENET_PROJECT_VERSION="${PROJECT_VERSION}"
         DANCENET_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}" DANCENET_CMAKE="${CMAKE_COMMAND}"
         DANCENET_C_COMPILER="${CMAKE_C_COMPILER}" DANCENET_PKG_CONFIG="${PKG_CONFIG_EXECUTABLE}")
+      if(TARGET dancenet_python)  # defined below; the install test imports the installed module
+        target_compile_definitions(test_capi PRIVATE DANCENET_PYTHON="${Python3_EXECUTABLE}"
+          DANCENET_PYTHON_DIR="${DANCENET_PYTHON_DIR}")
+      endif()
     endif()
     gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${mod})
   endforeach()
+endif()
+
+# pytest tests of the Python module (tests/python), run by ctest like the others.
+if(DANCENET_TESTS AND TARGET dancenet_python)
+  add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS python ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DANCENET_BINARY=$<TARGET_FILE:dancenet>;DANCENET_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
 # ---- micro-benchmarks -----------------------------------------------------------------

@@ -53,7 +53,7 @@ DANCENET_API const char* dancenet_version(void);
 DANCENET_API const char* dancenet_last_error(void);
 
 /* Releases a block the library allocated for the caller (dancenet_export_memory, dancenet_beats,
- * dancenet_features). NULL is a no-op. */
+ * dancenet_features, dancenet_load_audio). NULL is a no-op. */
 DANCENET_API void dancenet_free(void* block);
 
 /* ---- models ------------------------------------------------------------------------- */
@@ -139,7 +139,12 @@ DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, c
 DANCENET_API dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* format,
                                                     dancenet_sampling sampling, void** data, size_t* size);
 
-/* ---- analysis of a buffer (PCM as for dancenet_generate_pcm) -------------------------- */
+/* ---- audio: decoding a file, analysing a buffer (PCM as for dancenet_generate_pcm) ------ */
+
+/* Decodes a music file (WAV, FLAC, OGG, MP3), mixes it to mono and resamples it to
+ * `sample_rate` Hz (8000..192000; 0: 22050, the analysis rate): *samples is a block of *count
+ * floats to release with dancenet_free. */
+DANCENET_API dancenet_status dancenet_load_audio(const char* path, int sample_rate, float** samples, size_t* count);
 
 /* Beat times in seconds: *times is a block of *count doubles to release with dancenet_free. */
 DANCENET_API dancenet_status dancenet_beats(const float* samples, size_t frames, int channels, double sample_rate,

@@ -1,12 +1,15 @@
-// Analysis of a caller's buffer: beat times (`dancenet beats`) and frame features
-// (`dancenet features`' frame_features), in blocks the caller releases with dancenet_free.
+// Audio for callers: a file decoded (audio::load_audio), and the analysis of a buffer: beat
+// times (`dancenet beats`) and frame features (`dancenet features`' frame_features), in
+// blocks the caller releases with dancenet_free.
 #include "boundary.hpp"
 #include "handles.hpp"
 
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/io.hpp"
 
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 namespace {
 
@@ -23,8 +26,25 @@ T* copy_out(const T* values, size_t n) {
 
 using dancenet::capi::boundary;
 using dancenet::capi::require;
+using dancenet::capi::with_status;
 
 extern "C" {
+
+dancenet_status dancenet_load_audio(const char* path, int sample_rate, float** samples, size_t* count) {
+  return boundary([&] {
+    require(samples, "samples");
+    *samples = nullptr;
+    require(count, "count");
+    require(path, "path");
+    const int rate = sample_rate == 0 ? dancenet::audio::kSampleRate : sample_rate;
+    if (rate < 8000 || rate > 192000)
+      throw dancenet::capi::Failure(DANCENET_ERROR_ARGUMENT, "sample_rate " + std::to_string(sample_rate) +
+                                                                 " Hz is outside 8000..192000 Hz");
+    const dancenet::audio::Audio a = with_status(DANCENET_ERROR_IO, [&] { return dancenet::audio::load_audio(path, rate); });
+    *samples = copy_out(a.samples.data(), a.samples.size());
+    *count = a.samples.size();
+  });
+}
 
 dancenet_status dancenet_beats(const float* samples, size_t frames, int channels, double sample_rate, double** times,
                                size_t* count) {

@@ -127,6 +127,11 @@ TEST(CApiBadInput, MissingAndCorruptFilesAreIoErrorsNamingTheFile) {
                     "no such file"));
   EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), garbage.c_str(), nullptr, &d), DANCENET_ERROR_IO, garbage));
   EXPECT_EQ(d, nullptr);
+  float* samples = reinterpret_cast<float*>(1);
+  size_t n = 0;
+  EXPECT_TRUE(fails(dancenet_load_audio(missing.c_str(), 0, &samples, &n), DANCENET_ERROR_IO, missing, "no such file"));
+  EXPECT_EQ(samples, nullptr);
+  EXPECT_TRUE(fails(dancenet_load_audio(capi_song().c_str(), 7, &samples, &n), DANCENET_ERROR_ARGUMENT, "sample_rate 7"));
 }
 
 TEST(CApiBadInput, BadExportsAreErrorsAndWriteNothing) {

@@ -166,6 +166,17 @@ TEST(CApiAnalysis, BeatsAndFeaturesOfABufferAreTheAudioModules) {
   dancenet_free(f);
 }
 
+TEST(CApiAnalysis, LoadAudioIsTheAudioModules) {
+  for (int rate : {0, 44100}) {
+    const audio::Audio a = audio::load_audio(capi_song(), rate ? rate : 22050);
+    float* samples = nullptr;
+    size_t n = 0;
+    ASSERT_EQ(dancenet_load_audio(capi_song().c_str(), rate, &samples, &n), DANCENET_OK) << dancenet_last_error();
+    EXPECT_EQ(std::vector<float>(samples, samples + n), a.samples) << rate;
+    dancenet_free(samples);
+  }
+}
+
 TEST(CApiGenerate, TwoThreadsGenerateWithOneModelAtOnce) {
   const std::vector<float> want1 = copy(dancenet_dance_rotations, dance_of_file(11).get());
   const std::vector<float> want2 = copy(dancenet_dance_rotations, dance_of_file(12).get());

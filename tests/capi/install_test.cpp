@@ -108,5 +108,23 @@ TEST(Install, TheInstalledProgramReadsItsOwnPrefix) {
   EXPECT_NE(r.err.find(in.model), std::string::npos) << "the installed program did not read its prefix's model:\n" << r;
 }
 
+#ifdef DANCENET_PYTHON
+TEST(Install, TheInstalledPythonModuleUsesItsPrefix) {
+  const Installed in;
+  const std::string out = in.dir.file("py.json");
+  const std::string py = "PYTHONPATH=" + q(in.prefix + "/" DANCENET_PYTHON_DIR) + " " + q(DANCENET_PYTHON) + " -c " +
+                         q("import sys, dancenet; dancenet.export(dancenet.generate(sys.argv[1], seed=8), sys.argv[2]); "
+                           "print(dancenet.__file__)") + " " + q(capi_song()) + " " + q(out);
+  test::CommandResult r = test::run_command(py);
+  ASSERT_EQ(r.status, 0) << r;
+  EXPECT_EQ(r.out.rfind(in.prefix, 0), 0u) << "imported another module: " << r.out;
+  EXPECT_TRUE(test::read_bytes(out) == reference(in.dir, 8, ".json"));
+  test::write_bytes(in.model, "not a model");
+  r = test::run_command(py);
+  EXPECT_NE(r.status, 0) << r;
+  EXPECT_NE(r.err.find("OSError: " + in.model), std::string::npos) << r;
+}
+#endif
+
 }  // namespace
 }  // namespace dancenet
