@@ -178,7 +178,8 @@ if(DANCENET_PYTHON)
     find_package(pybind11 CONFIG QUIET)
   endif()
 endif()
-if(DANCENET_PYTHON AND pybind11_FOUND)
+# Not in a sanitizer build: a Python interpreter cannot load the sanitizer runtimes first.
+if(DANCENET_PYTHON AND pybind11_FOUND AND NOT DANCENET_SANITIZE)
   pybind11_add_module(dancenet_python NO_EXTRAS ${PROJECT_SOURCE_DIR}/src/python/module.cpp)  # NO_EXTRAS: no LTO
   set_target_properties(dancenet_python PROPERTIES OUTPUT_NAME dancenet
                         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
@@ -209,11 +210,17 @@ if(DANCENET_TESTS)
       DANCENET_BINARY="$<TARGET_FILE:dancenet>")
     add_dependencies(test_${mod} dancenet)
     if(mod STREQUAL "capi")  # the C API's tests call the shared library, as its users do
+      # Programs built against a sanitized libdancenet must load the sanitizer runtimes first.
+      set(consumer_flags "")
+      if(DANCENET_SANITIZE)
+        set(consumer_flags "-fsanitize=address,undefined")
+      endif()
       target_link_libraries(test_capi PRIVATE dancenet_capi)
       target_compile_definitions(test_capi PRIVATE DANCENET_BUILD_DIR="${PROJECT_BINARY_DIR}"
         DANCENET_LIBRARY="$<TARGET_FILE:dancenet_capi>" DANCENET_PROJECT_VERSION="${PROJECT_VERSION}"
         DANCENET_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}" DANCENET_CMAKE="${CMAKE_COMMAND}"
-        DANCENET_C_COMPILER="${CMAKE_C_COMPILER}" DANCENET_PKG_CONFIG="${PKG_CONFIG_EXECUTABLE}")
+        DANCENET_C_COMPILER="${CMAKE_C_COMPILER}" DANCENET_PKG_CONFIG="${PKG_CONFIG_EXECUTABLE}"
+        DANCENET_CONSUMER_FLAGS="${consumer_flags}")
       if(TARGET dancenet_python)  # defined below; the install test imports the installed module
         target_compile_definitions(test_capi PRIVATE DANCENET_PYTHON="${Python3_EXECUTABLE}"
           DANCENET_PYTHON_DIR="${DANCENET_PYTHON_DIR}")

@@ -66,7 +66,8 @@ TEST(Install, ACppProgramUsingFindPackageWritesTheCommandLinesDance) {
   const std::string build = in.dir.file("cpp-build"), out = in.dir.file("cpp.glb");
   test::CommandResult r = test::run_command(q(DANCENET_CMAKE) + " -S " + q(DANCENET_SOURCE_DIR "/tests/capi/consumers/cpp") +
                                             " -B " + q(build) + " -DCMAKE_PREFIX_PATH=" + q(in.prefix) +
-                                            " -DCMAKE_BUILD_TYPE=Release >/dev/null && " + q(DANCENET_CMAKE) +
+                                            " -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=" + q(DANCENET_CONSUMER_FLAGS) +
+                                            " >/dev/null && " + q(DANCENET_CMAKE) +
                                             " --build " + q(build) + " >/dev/null");
   ASSERT_EQ(r.status, 0) << r;
   r = test::run_command("ldd " + q(build + "/dance_cpp"));
@@ -81,7 +82,7 @@ TEST(Install, ACProgramUsingPkgConfigWritesTheCommandLinesDance) {
   const std::string exe = in.dir.file("dance_c"), out = in.dir.file("c.json");
   const std::string flags = "$(PKG_CONFIG_PATH=" + q(in.lib + "/pkgconfig") + " " + q(DANCENET_PKG_CONFIG) +
                             " --cflags --libs dancenet)";
-  test::CommandResult r = test::run_command(q(DANCENET_C_COMPILER) + " -std=c99 -Wall -Wextra -Werror -pedantic " +
+  test::CommandResult r = test::run_command(q(DANCENET_C_COMPILER) + " -std=c99 -Wall -Wextra -Werror -pedantic " DANCENET_CONSUMER_FLAGS " " +
                                             q(DANCENET_SOURCE_DIR "/tests/capi/consumers/c/dance_c.c") + " " + flags +
                                             " -o " + q(exe));
   ASSERT_EQ(r.status, 0) << r;
