@@ -221,7 +221,7 @@ if(DANCENET_TESTS)
         DANCENET_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}" DANCENET_CMAKE="${CMAKE_COMMAND}"
         DANCENET_C_COMPILER="${CMAKE_C_COMPILER}" DANCENET_PKG_CONFIG="${PKG_CONFIG_EXECUTABLE}"
         DANCENET_CONSUMER_FLAGS="${consumer_flags}")
-      if(TARGET dancenet_python)  # defined below; the install test imports the installed module
+      if(TARGET dancenet_python)  # the install test imports the installed module too
         target_compile_definitions(test_capi PRIVATE DANCENET_PYTHON="${Python3_EXECUTABLE}"
           DANCENET_PYTHON_DIR="${DANCENET_PYTHON_DIR}")
       endif()
