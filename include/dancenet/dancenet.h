@@ -2,14 +2,15 @@
  * ABI (C, C++, Unity's P/Invoke, Unreal, Godot, Python's ctypes). It is libdancenet's whole
  * interface: the shared library exports these functions and nothing else.
  *
- * C99, no C++ types. Objects are opaque handles made by a dancenet_*_open / generate / new
- * call and released by the matching dancenet_*_free (free(NULL)-style: a null handle is a
+ * C99, no C++ types. Objects are opaque handles made by dancenet_model_open and
+ * dancenet_generate_* and released by the matching dancenet_*_free (a null handle is a
  * no-op). Arrays the library hands out are either read-only views into a handle (valid until
  * the handle is freed) or, where the call says so, blocks to release with dancenet_free.
  *
  * Errors: every call except the free functions, dancenet_version and dancenet_last_error
- * returns a dancenet_status. On failure the outputs are left untouched (output handles set to
- * NULL) and dancenet_last_error() holds a one-line message naming the input and the problem,
+ * returns a dancenet_status. On failure an output handle or block is set to NULL (when the
+ * pointer to it is not itself NULL), other outputs are left as they were, and
+ * dancenet_last_error() holds a one-line message naming the input and the problem,
  * the same message the command line prints. No C++ exception, abort or exit crosses this
  * boundary; an out-of-memory condition is DANCENET_ERROR_MEMORY.
  *
