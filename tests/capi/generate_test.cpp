@@ -105,6 +105,22 @@ TEST(CApiGenerate, PcmMonoAndStereoGiveTheFileDance) {
   }
 }
 
+TEST(CApiGenerate, PcmAtAnotherRateIsResampledAsTheFileIs) {
+  const test::TempDir tmp;
+  const std::string song44 = tmp.file("song44.wav");
+  audio::write_audio(song44, audio::load_audio(capi_song(), 44100).samples, 44100);
+  const audio::Audio decoded = audio::load_audio(song44, 44100);  // its own rate: as decoded, not resampled
+  dancenet_dance *file = nullptr, *pcm = nullptr;
+  ASSERT_EQ(dancenet_generate_file(capi_default_model(), song44.c_str(), nullptr, &file), DANCENET_OK) << dancenet_last_error();
+  ASSERT_EQ(dancenet_generate_pcm(capi_default_model(), decoded.samples.data(), decoded.samples.size(), 1, 44100.0, nullptr,
+                                  &pcm),
+            DANCENET_OK)
+      << dancenet_last_error();
+  const DancePtr f(file), p(pcm);
+  EXPECT_EQ(copy(dancenet_dance_rotations, p.get()), copy(dancenet_dance_rotations, f.get()));
+  EXPECT_EQ(copy(dancenet_dance_beat_times, p.get()), copy(dancenet_dance_beat_times, f.get()));
+}
+
 TEST(CApiGenerate, TheViewsDescribeTheDance) {
   const DancePtr d = dance_of_file(4);
   ASSERT_TRUE(d);
