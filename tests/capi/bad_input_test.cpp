@@ -9,7 +9,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -157,6 +159,37 @@ TEST(CApiBadInput, BadExportsAreErrorsAndWriteNothing) {
   const char* name = nullptr;
   EXPECT_TRUE(fails(dancenet_dance_joint(d, 24, &name, nullptr, nullptr), DANCENET_ERROR_ARGUMENT, "joint 24"));
   dancenet_dance_free(d);
+}
+
+// Random buffers, layouts and rates (NaN, infinities, huge values among the samples): a valid
+// buffer is analysed, any other is an argument error with a message; nothing crashes.
+TEST(CApiBadInput, RandomBuffersNeverCrash) {
+  std::mt19937 rng(22);
+  const double rates[] = {0, -1, std::nan(""), INFINITY, 1e9, 8000, 22050, 44100, 96000};
+  const float specials[] = {NAN, INFINITY, -INFINITY, 1e30f, -1e30f, 0};
+  int analysed = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int channels = int(rng() % 5) - 1 + (rng() % 10 == 0 ? 64 : 0);
+    const size_t frames = rng() % 3000;
+    const double rate = rates[rng() % std::size(rates)];
+    std::vector<float> x(std::max<size_t>(1, frames * std::max(channels, 1)));
+    std::normal_distribution<float> normal(0, 0.3f);
+    for (float& v : x) v = normal(rng);
+    if (rng() % 3 == 0) x[rng() % x.size()] = specials[rng() % std::size(specials)];  // one odd sample
+    double* times = nullptr;
+    size_t n = 0;
+    bool finite = true;
+    for (size_t i = 0; i < frames * std::max(channels, 0); ++i) finite = finite && std::isfinite(x[i]);
+    const bool valid = channels >= 1 && channels <= 64 && rate > 0 && rate <= 768000 && frames > 0 && finite;
+    const dancenet_status s = dancenet_beats(x.data(), frames, channels, rate, &times, &n);
+    ASSERT_EQ(s, valid ? DANCENET_OK : DANCENET_ERROR_ARGUMENT) << trial << ": " << dancenet_last_error();
+    analysed += valid;
+    if (s == DANCENET_OK) EXPECT_NE(times, nullptr);
+    else EXPECT_TRUE(test::is_one_clear_line(dancenet_last_error(), "PCM buffer")) << trial;
+    dancenet_free(times);
+  }
+  EXPECT_GE(analysed, 20);  // both kinds were drawn
+  EXPECT_LE(analysed, 130);
 }
 
 TEST(CApiBadInput, TheMessageIsPerThread) {
