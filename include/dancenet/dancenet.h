@@ -130,15 +130,18 @@ typedef enum dancenet_sampling {
   DANCENET_SAMPLING_CURVES = 1  /* glTF: CUBICSPLINE keys carrying the Hermite curves (.glb/.gltf only) */
 } dancenet_sampling;
 
+/* `sampling` is a dancenet_sampling value, passed as an int so that any value a caller sends
+ * (an out-of-range one is an argument error) is well defined on both sides of the ABI. */
+
 /* Writes the dance to `path` in the format its extension names (.glb, .gltf, .bvh, .json, .png),
  * atomically (nothing half-written on failure); byte for byte what `dancenet generate` writes. */
 DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path,
-                                                  dancenet_sampling sampling);
+                                                  int sampling);
 
 /* The same file's bytes in memory: `format` is an extension ("glb", ".json", ...; .gltf, two
  * files, is not offered). *data is a block to release with dancenet_free. */
 DANCENET_API dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* format,
-                                                    dancenet_sampling sampling, void** data, size_t* size);
+                                                    int sampling, void** data, size_t* size);
 
 /* ---- audio: decoding a file, analysing a buffer (PCM as for dancenet_generate_pcm) ------ */
 

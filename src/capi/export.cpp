@@ -18,13 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-exporter::Sampling sampling_of(dancenet_sampling s) {
+exporter::Sampling sampling_of(int s) {
   if (s == DANCENET_SAMPLING_LINEAR) return exporter::Sampling::linear;
   if (s == DANCENET_SAMPLING_CURVES) return exporter::Sampling::curves;
-  throw Failure(DANCENET_ERROR_ARGUMENT, "sampling " + std::to_string(int(s)) + " is neither linear (0) nor curves (1)");
+  throw Failure(DANCENET_ERROR_ARGUMENT, "sampling " + std::to_string(s) + " is neither linear (0) nor curves (1)");
 }
 
-void export_to(const dancenet_dance& d, const std::string& path, dancenet_sampling sampling) {
+void export_to(const dancenet_dance& d, const std::string& path, int sampling) {
   const exporter::Sampling s = sampling_of(sampling);
   with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s); });
   with_status(DANCENET_ERROR_IO, [&] { generate::export_dance(path, d.dance, d.song_file, s); });
@@ -53,7 +53,7 @@ using dancenet::capi::require;
 
 extern "C" {
 
-dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path, dancenet_sampling sampling) {
+dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path, int sampling) {
   return boundary([&] {
     require(dance, "dance");
     require(path, "path");
@@ -61,7 +61,7 @@ dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* pa
   });
 }
 
-dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* format, dancenet_sampling sampling,
+dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* format, int sampling,
                                        void** data, size_t* size) {
   return boundary([&] {
     require(data, "data");

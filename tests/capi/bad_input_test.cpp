@@ -146,7 +146,8 @@ TEST(CApiBadInput, BadExportsAreErrorsAndWriteNothing) {
   const std::string fbx = tmp.file("dance.fbx"), bvh = tmp.file("dance.bvh");
   EXPECT_TRUE(fails(dancenet_export_file(d, fbx.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, fbx));
   EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), DANCENET_SAMPLING_CURVES), DANCENET_ERROR_ARGUMENT, bvh));
-  EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), dancenet_sampling(7)), DANCENET_ERROR_ARGUMENT, "sampling 7"));
+  EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), 7), DANCENET_ERROR_ARGUMENT, "sampling 7"));
+  EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), -1), DANCENET_ERROR_ARGUMENT, "sampling -1"));
   EXPECT_TRUE(std::filesystem::is_empty(tmp.path()));
   void* data = reinterpret_cast<void*>(1);
   size_t size = 0;
