@@ -37,7 +37,8 @@ struct SongFileSummary {
   int frames = 0;
 };
 
-// The default model: data/default_model.safetensors of the source tree this was built from.
+// The default model: data/default_model.safetensors of the installed tree this runs from, else
+// of the source tree it was built from (core::resource_path).
 std::string default_model_path();
 
 // Writes options.out (atomically; nothing on failure). The output path and its format's
@@ -45,7 +46,31 @@ std::string default_model_path();
 // and the problem: a missing folder, an unknown format or an option it cannot honour,
 // unreadable music, no beats, a bad beats file or one with beats past the song's end, a wrong
 // or missing model, a start pose off the SMPL skeleton. Warns on stderr when the tracker is
-// unsure of the beat (BeatTrack::confidence).
+// unsure of the beat (BeatTrack::confidence). It is the steps below, in this order, and
+// generate_dance; the C API (dancenet/dancenet.h) calls the same.
 SongFileSummary generate_song_file(const SongFileOptions& options);
+
+// Checks, before any work, that `out`'s folder exists and its format takes `sampling`.
+void check_dance_output(const std::string& out, exporter::Sampling sampling);
+
+// The checkpoint generation reads: `path`, or the default model when it is empty. Throws
+// naming the file when it is missing, unreadable, or lacks one of the two stages.
+model::Checkpoint load_dance_checkpoint(const std::string& path);
+
+// options' generation settings (fps, seed, variation, slopes, feet) as DanceOptions, with the
+// start pose read from options.start_pose when it is set (first frame, SMPL skeleton).
+DanceOptions dance_options(const SongFileOptions& options);
+
+// The beats of a song's analysis (audio::track_beats with `options`). Throws naming `song` (the
+// file, or what the samples are called) when fewer than 2 are found: no dance can be made;
+// warns on stderr when the tracker is unsure (BeatTrack::confidence below kLowBeatConfidence).
+audio::BeatTrack song_beats(const audio::Analysis& analysis, const std::string& song,
+                            const audio::BeatOptions& options = {});
+
+// Writes `dance` to `out` as generate does (format by extension, exporter::export_motion):
+// glTF keys by `sampling` (curves: the dance's own curves), the glTF asset naming the song's
+// file name (`song_file`'s last component; empty: none) and tempo.
+void export_dance(const std::string& out, const Dance& dance, const std::string& song_file,
+                  exporter::Sampling sampling);
 
 }  // namespace dancenet::generate
