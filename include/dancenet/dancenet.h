@@ -127,13 +127,13 @@ DANCENET_API dancenet_status dancenet_dance_key_poses(const dancenet_dance* danc
 
 typedef enum dancenet_sampling {
   DANCENET_SAMPLING_LINEAR = 0, /* glTF: one LINEAR key per frame (what Blender and assimp read exactly) */
-  DANCENET_SAMPLING_CURVES = 1  /* glTF: CUBICSPLINE keys carrying the Hermite curves (.glb/.gltf only) */
+  DANCENET_SAMPLING_CURVES = 1  /* glTF: CUBICSPLINE keys carrying the Hermite curves; FBX: cubic keys (.glb/.gltf/.fbx only) */
 } dancenet_sampling;
 
 /* `sampling` is a dancenet_sampling value, passed as an int so that any value a caller sends
  * (an out-of-range one is an argument error) is well defined on both sides of the ABI. */
 
-/* Writes the dance to `path` in the format its extension names (.glb, .gltf, .bvh, .json, .png),
+/* Writes the dance to `path` in the format its extension names (.glb, .gltf, .fbx, .bvh, .json, .png),
  * atomically (nothing half-written on failure); byte for byte what `dancenet generate` writes. */
 DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path,
                                                   int sampling);

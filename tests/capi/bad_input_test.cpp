@@ -143,8 +143,8 @@ TEST(CApiBadInput, BadExportsAreErrorsAndWriteNothing) {
   const std::string nofolder = tmp.file("no/such/dance.glb");
   EXPECT_TRUE(fails(dancenet_export_file(d, nofolder.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, nofolder,
                     "does not exist"));
-  const std::string fbx = tmp.file("dance.fbx"), bvh = tmp.file("dance.bvh");
-  EXPECT_TRUE(fails(dancenet_export_file(d, fbx.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, fbx));
+  const std::string usd = tmp.file("dance.usd"), bvh = tmp.file("dance.bvh");  // .usd: no such writer
+  EXPECT_TRUE(fails(dancenet_export_file(d, usd.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, usd));
   EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), DANCENET_SAMPLING_CURVES), DANCENET_ERROR_ARGUMENT, bvh));
   EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), 7), DANCENET_ERROR_ARGUMENT, "sampling 7"));
   EXPECT_TRUE(fails(dancenet_export_file(d, bvh.c_str(), -1), DANCENET_ERROR_ARGUMENT, "sampling -1"));
@@ -154,7 +154,7 @@ TEST(CApiBadInput, BadExportsAreErrorsAndWriteNothing) {
   EXPECT_TRUE(fails(dancenet_export_memory(d, "gltf", DANCENET_SAMPLING_LINEAR, &data, &size), DANCENET_ERROR_ARGUMENT,
                     "gltf"));
   EXPECT_EQ(data, nullptr);
-  for (const char* format : {"", "../x.glb", "fbx"})
+  for (const char* format : {"", "../x.glb", "usd"})
     EXPECT_TRUE(fails(dancenet_export_memory(d, format, DANCENET_SAMPLING_LINEAR, &data, &size), DANCENET_ERROR_ARGUMENT,
                       "")) << format;
   const char* name = nullptr;
