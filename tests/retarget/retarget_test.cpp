@@ -50,6 +50,13 @@ std::vector<double> times_of(const std::vector<int>& frames, float fps) {
   return t;
 }
 
+// How the dance written to `file` (its animation 1, read back by our reader) follows `dance`,
+// at every frame.
+Follow follows_at_every_frame(const std::string& file, const motion::Motion& dance, const CharacterSpec& spec) {
+  const std::vector<int> frames = all_frames(dance.frames());
+  return check_follows(read_view(file, 1, times_of(frames, dance.fps)), dance, frames, bones_of(spec));
+}
+
 TEST(Retarget, Vrm1AvatarMapsByItsHumanoidAndFollowsTheDance) {
   const test::TempDir dir;
   const CharacterSpec spec = opaque_names(1);
@@ -63,8 +70,7 @@ TEST(Retarget, Vrm1AvatarMapsByItsHumanoidAndFollowsTheDance) {
   CharacterTarget target = prepare_character(in, "", dir.file("dance.vrm"));
   const CharacterAnimation a = write_dance(target, dance, "smooth");
   EXPECT_NEAR(a.scale, 0.9, 1e-3);
-  const std::vector<int> frames = all_frames(60);
-  const Follow f = check_follows(read_view(dir.file("dance.vrm"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  const Follow f = follows_at_every_frame(dir.file("dance.vrm"), dance, spec);
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
   EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
   EXPECT_LT(f.worst_hand_head, 0.05);
@@ -112,8 +118,7 @@ TEST(Retarget, GltfOutputCarriesTheBinaryBesideIt) {
   const motion::Motion dance = exporter::testing::smooth_motion(30, 30, 9);
   write_dance(target, dance, "smooth");
   ASSERT_TRUE(std::filesystem::exists(dir.file("sub/out.bin")));
-  const std::vector<int> frames = all_frames(30);
-  const Follow f = check_follows(read_view(dir.file("sub/out.gltf"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  const Follow f = follows_at_every_frame(dir.file("sub/out.gltf"), dance, spec);
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
   EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
   // Written over itself, the .gltf keeps its old .bin and puts the new keys beside it.
@@ -127,7 +132,7 @@ TEST(Retarget, GltfOutputCarriesTheBinaryBesideIt) {
   back.animation_name = "second";
   write_dance(back, dance, "smooth");
   EXPECT_EQ(load_character(dir.file("back.glb")).animations, 4);
-  const Follow g = check_follows(read_view(dir.file("back.glb"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  const Follow g = follows_at_every_frame(dir.file("back.glb"), dance, spec);
   EXPECT_LT(g.worst_angle_deg, 5.0) << g.worst_bone;
 }
 
@@ -142,8 +147,7 @@ TEST(Retarget, MissingOptionalJointsAreAbsorbed) {
   const motion::Motion dance = exporter::testing::smooth_motion(40, 30, 10);
   const CharacterAnimation a = write_dance(target, dance, "smooth");
   EXPECT_EQ(a.nodes.size(), 16u);
-  const std::vector<int> frames = all_frames(40);
-  const Follow f = check_follows(read_view(dir.file("out.glb"), 1, times_of(frames, 30)), dance, frames, bones_of(spec));
+  const Follow f = follows_at_every_frame(dir.file("out.glb"), dance, spec);
   EXPECT_LT(f.worst_angle_deg, 5.0) << f.worst_bone;
   EXPECT_LT(f.worst_leg_deg, 5.0) << f.worst_leg;
   EXPECT_LT(f.worst_hand_head, 0.05);
