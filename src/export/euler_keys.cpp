@@ -2,6 +2,8 @@
 // and adaptive cubic keys.
 #include "dancenet/export/euler_keys.hpp"
 
+#include "dancenet/motion/quaternion.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -118,9 +120,7 @@ Eigen::Quaterniond euler_xyz_to_quaternion(const Eigen::Vector3d& a) {
 }
 
 Eigen::Vector3d quaternion_to_euler_xyz(const Eigen::Quaterniond& q, const Eigen::Vector3d& near) {
-  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();  // = Rz · Ry · Rx
-  const Eigen::Vector3d a(std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)),
-                          std::atan2(r(1, 0), r(0, 0)));
+  const Eigen::Vector3d a = motion::euler_xyz(q);  // R = Rz · Ry · Rx
   const Eigen::Vector3d first = nearest_turns(a, near);
   const Eigen::Vector3d second = nearest_turns(Eigen::Vector3d(a[0] + M_PI, M_PI - a[1], a[2] + M_PI), near);
   return (first - near).squaredNorm() <= (second - near).squaredNorm() ? first : second;

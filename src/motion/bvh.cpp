@@ -306,22 +306,10 @@ Motion read_bvh(const std::string& path) {
 
 namespace {
 
-// R = Rz(a)·Ry(b)·Rx(c) → (a, b, c) in degrees, b in [−90, 90]. In double: asin is
-// ill-conditioned near ±90°, where float rounding would cost ~0.05°.
+// R = Rz(a)·Ry(b)·Rx(c) → (a, b, c) in degrees, b in [−90, 90] (motion::euler_xyz).
 Eigen::Vector3d euler_zyx_degrees(const Eigen::Quaternionf& qf) {
-  const Eigen::Matrix3d r = qf.cast<double>().normalized().toRotationMatrix();
-  const double sb = std::clamp(-r(2, 0), -1.0, 1.0);
-  double a, b, c;
-  if (std::abs(sb) < 0.9999999) {
-    b = std::asin(sb);
-    a = std::atan2(r(1, 0), r(0, 0));
-    c = std::atan2(r(2, 1), r(2, 2));
-  } else {  // gimbal lock: only a ∓ c is defined; put it all in a
-    b = std::copysign(M_PI / 2, sb);
-    c = 0;
-    a = std::atan2(-r(0, 1), r(1, 1));
-  }
-  return Eigen::Vector3d(a, b, c) * (180.0 / M_PI);
+  const Eigen::Vector3d xyz = euler_xyz(qf.cast<double>());
+  return Eigen::Vector3d(xyz[2], xyz[1], xyz[0]) * (180.0 / M_PI);
 }
 
 void write_joint(std::ostringstream& o, const Skeleton& s, const std::vector<std::vector<int>>& kids, int j, int depth) {

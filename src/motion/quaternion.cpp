@@ -54,6 +54,13 @@ Eigen::Quaternionf from_matrix(const Eigen::Matrix3f& r) {
 
 Eigen::Matrix3f to_matrix(const Eigen::Quaternionf& q) { return qnormalise(q).toRotationMatrix(); }
 
+Eigen::Vector3d euler_xyz(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  const double sy = std::clamp(-r(2, 0), -1.0, 1.0);
+  if (std::abs(sy) < 0.9999999) return {std::atan2(r(2, 1), r(2, 2)), std::asin(sy), std::atan2(r(1, 0), r(0, 0))};
+  return {0.0, std::copysign(M_PI / 2, sy), std::atan2(-r(0, 1), r(1, 1))};
+}
+
 float angle_between(const Eigen::Quaternionf& a, const Eigen::Quaternionf& b) {
   // atan2 of the relative rotation's parts: acos(dot) loses everything below ~1e-3 rad in float.
   const Eigen::Quaternionf r = qnormalise(a).conjugate() * qnormalise(b);

@@ -27,6 +27,12 @@ Eigen::Vector3f to_axis_angle(const Eigen::Quaternionf& q);
 Eigen::Quaternionf from_matrix(const Eigen::Matrix3f& r);
 Eigen::Matrix3f to_matrix(const Eigen::Quaternionf& q);
 
+// The Euler angles (x, y, z) in radians with R = Rz(z)·Ry(y)·Rx(x), y in [−π/2, π/2]; at
+// gimbal lock (|y| = π/2, where only x ∓ z is defined) x = 0. In double: asin is
+// ill-conditioned near ±90°, where float rounding would cost ~0.05°. The one decomposition
+// the BVH writer (ZYX channels) and the FBX writer (XYZ order) share.
+Eigen::Vector3d euler_xyz(const Eigen::Quaterniond& q);
+
 // The angle in radians between two rotations, in [0, π] (q and −q are the same rotation).
 float angle_between(const Eigen::Quaternionf& a, const Eigen::Quaternionf& b);
 
