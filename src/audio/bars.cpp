@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/constants.hpp"
 
 namespace dancenet::audio {
@@ -19,13 +20,6 @@ std::vector<double> zscore(std::vector<double> x) {
   const double sd = std::sqrt(var / double(x.size()));
   for (double& v : x) v = sd > 1e-12 ? (v - mean) / sd : 0.0;
   return x;
-}
-
-// The envelope's maximum within ±2 frames of frame t (beats sit a frame or two off the peak).
-double peak_at(const std::vector<float>& env, int t) {
-  float p = 0;
-  for (int k = std::max(0, t - 2); k <= std::min(int(env.size()) - 1, t + 2); ++k) p = std::max(p, env[k]);
-  return p;
 }
 
 // Per beat: 1 − cosine similarity of the mean chroma of the beat's interval with the previous
@@ -67,7 +61,7 @@ BarTrack track_bars(const Analysis& a, const std::vector<double>& beats, const B
 
   const std::vector<float> bass = onset_strength(a.log_mel, kBassBands);
   std::vector<double> bass_at(n), onset_at(n);
-  for (int i = 0; i < n; ++i) bass_at[i] = peak_at(bass, frames[i]), onset_at[i] = peak_at(a.onset, frames[i]);
+  for (int i = 0; i < n; ++i) bass_at[i] = peak_near(bass, frames[i]), onset_at[i] = peak_near(a.onset, frames[i]);
   const std::vector<double> harmony = zscore(harmony_change(a, frames));
   bass_at = zscore(bass_at), onset_at = zscore(onset_at);
   std::vector<double> score(n);

@@ -179,14 +179,6 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
   return std::vector<int>(beats.begin() + lo, beats.begin() + hi + 1);
 }
 
-// The envelope's peak within ±2 frames (≈ ±23 ms) of frame t: beats and onsets are
-// a frame or two apart after smoothing and jitter.
-float peak_near(const std::vector<float>& env, int t) {
-  float peak = 0;
-  for (int k = -2; k <= 2; ++k)
-    if (t + k >= 0 && t + k < int(env.size())) peak = std::max(peak, env[t + k]);
-  return peak;
-}
 
 // The swing check (BeatOptions::swing_ratio): a shuffle's beat is long–short (accents at the
 // beat and two thirds of the way to the next); a tracker on the swung note sees short–long
@@ -266,6 +258,14 @@ double confidence(double clarity, const std::vector<int>& beats, const std::vect
 }
 
 }  // namespace
+
+// Beats and onsets are a frame or two apart after smoothing and jitter (beats.hpp).
+float peak_near(const std::vector<float>& env, int t) {
+  float peak = 0;
+  for (int k = -2; k <= 2; ++k)
+    if (t + k >= 0 && t + k < int(env.size())) peak = std::max(peak, env[t + k]);
+  return peak;
+}
 
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
   const std::vector<float>& accent = accent_in.size() == onset.size() ? accent_in : onset;

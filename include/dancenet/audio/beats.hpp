@@ -95,6 +95,10 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = 
 // tempo octave checks. Every caller that has an Analysis should use this form.
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt = {});
 
+// The envelope's peak within ±2 frames (≈ ±23 ms) of frame t (0 outside it): where the
+// tempo octave, swing and bar checks read an envelope at a beat.
+float peak_near(const std::vector<float>& envelope, int t);
+
 // mir_eval's beat.f_measure: beats within ±window s of each other are matched one to one
 // (each reference beat to at most one estimate); F = 2PR/(P+R). As in mir_eval, beats
 // before min_time (default 5 s) are ignored in both lists; F is 0 if either list is empty.
