@@ -6,6 +6,7 @@
 // pipeline is generate/song_file.hpp.
 #include "cli/command.hpp"
 
+#include "dancenet/audio/beats.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/generate/song_file.hpp"
 #include "dancenet/retarget/dance_file.hpp"
@@ -37,6 +38,9 @@ int run_generate(GenerateArgs a) {
   const generate::SongFileSummary s = generate::generate_song_file(a.file);
   std::fprintf(stderr, "dancenet: %s: %zu beats at %.1f BPM, %d frames at %d fps -> %s\n", a.file.music.c_str(),
                s.beats, s.tempo_bpm, s.frames, a.file.fps, a.file.out.c_str());
+  if (s.beat_confidence < audio::kLowBeatConfidence)
+    std::fprintf(stderr, "dancenet: warning: %s: unsure of the beat (confidence %.2f); give --tempo or --beats if the dance is off it\n",
+                 a.file.music.c_str(), s.beat_confidence);
   return 0;
 }
 

@@ -10,7 +10,6 @@
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
 
-#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -59,9 +58,6 @@ audio::BeatTrack song_beats(const audio::Analysis& song, const std::string& name
   audio::BeatTrack beats = audio::track_beats(song, opt);
   if (beats.beats.size() < 2)
     throw std::runtime_error(name + ": no beat found (silence or music without a pulse); nothing written");
-  if (beats.confidence < audio::kLowBeatConfidence)
-    std::fprintf(stderr, "dancenet: warning: %s: unsure of the beat (confidence %.2f); give --tempo or --beats if the dance is off it\n",
-                 name.c_str(), beats.confidence);
   return beats;
 }
 
@@ -90,7 +86,7 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
     a.write(dance.motion);
   else
     export_dance(a.out, dance, a.music, a.sampling);
-  return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames()};
+  return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames(), beats.confidence};
 }
 
 }  // namespace dancenet::generate

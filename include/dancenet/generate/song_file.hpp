@@ -35,6 +35,7 @@ struct SongFileSummary {
   size_t beats = 0;
   double tempo_bpm = 0;
   int frames = 0;
+  double beat_confidence = 0;  // the tracker's BeatTrack::confidence; 1 for the user's beats
 };
 
 // The default model: data/default_model.safetensors of the installed tree this runs from, else
@@ -45,8 +46,8 @@ std::string default_model_path();
 // options are checked before the song is read. Throws std::runtime_error naming the input
 // and the problem: a missing folder, an unknown format or an option it cannot honour,
 // unreadable music, no beats, a bad beats file or one with beats past the song's end, a wrong
-// or missing model, a start pose off the SMPL skeleton. Warns on stderr when the tracker is
-// unsure of the beat (BeatTrack::confidence). It is the steps below, in this order, and
+// or missing model, a start pose off the SMPL skeleton. The summary carries the beat
+// confidence for the caller to warn on. It is the steps below, in this order, and
 // generate_dance; the C API (dancenet/dancenet.h) calls the same.
 SongFileSummary generate_song_file(const SongFileOptions& options);
 
@@ -62,8 +63,8 @@ model::Checkpoint load_dance_checkpoint(const std::string& path);
 DanceOptions dance_options(const SongFileOptions& options);
 
 // The beats of a song's analysis (audio::track_beats with `options`). Throws naming `song` (the
-// file, or what the samples are called) when fewer than 2 are found: no dance can be made;
-// warns on stderr when the tracker is unsure (BeatTrack::confidence below kLowBeatConfidence).
+// file, or what the samples are called) when fewer than 2 are found: no dance can be made.
+// A library prints nothing: callers warn on BeatTrack::confidence (kLowBeatConfidence).
 audio::BeatTrack song_beats(const audio::Analysis& analysis, const std::string& song,
                             const audio::BeatOptions& options = {});
 
