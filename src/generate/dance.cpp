@@ -182,61 +182,22 @@ std::vector<float> key_poses(const Dance& d) {
 namespace {
 
 // A corrected copy of the dance's motion written into its curves, so the exported curves and
-// frames stay one dance: every knot of the root's position moves by the root's correction
-// there, and every knot of a joint in `joints` takes the joint's corrected rotation there (the
-// correction, a relative rotation, interpolated between frames and applied to the curves'
-// quaternion at the knot's time); the slopes of those channels are taken through the knots
-// again and the motion is re-evaluated from the curves. `corrected` has the dance's frames.
+// frames stay one dance: the root's position and the rotations of the joints in `joints` are
+// refitted to the corrected frames with every knot time held (motion::refit_curves: the key
+// poses stay on the beats, the curves stay C1), and the motion is re-evaluated from the
+// curves. Writing only the knots' values would lose what the correction does between them (a
+// planted foot held at the knots slides in between). `corrected` has the dance's frames.
 void write_into_curves(Dance& d, const motion::Motion& corrected, const std::vector<int>& joints, float fps) {
-  const motion::Motion& m = d.motion;
-  const double begin = d.curves.intervals.front().begin_s;
-  const int last = m.frames() - 1, J = m.skeleton.joints();
-  struct At { int f0, f1; float w; };
-  auto at = [&](double t) {  // the frames around time t
-    const double f = std::clamp((t - begin) * fps, 0.0, double(last));
-    const int f0 = std::min(int(f), std::max(0, last - 1));
-    return At{f0, std::min(f0 + 1, last), float(f - f0)};
-  };
-  auto root_shift = [&](double t) {
-    const At a = at(t);
-    const Eigen::Vector3f c0 = corrected.root_positions[a.f0] - m.root_positions[a.f0];
-    const Eigen::Vector3f c1 = corrected.root_positions[a.f1] - m.root_positions[a.f1];
-    return Eigen::Vector3f((1 - a.w) * c0 + a.w * c1);
-  };
-  auto rotation_fix = [&](double t, int j) {
-    const At a = at(t);
-    auto fix = [&](int f) { return corrected.local_rotations[size_t(f) * J + j] * m.local_rotations[size_t(f) * J + j].conjugate(); };
-    return fix(a.f0).slerp(a.w, fix(a.f1));
-  };
-  for (motion::CurveInterval& in : d.curves.intervals) {
-    const double span = in.end_s - in.begin_s;
-    for (int a = 0; a < 3; ++a) {  // joint 0's position (pose-vector columns 0, 1, 2)
-      motion::HermiteCurve& c = in.curves[a];
-      c.p1 += root_shift(in.begin_s)[a];
-      c.p2 += root_shift(in.begin_s + c.u2 * span)[a];
-      c.p3 += root_shift(in.begin_s + c.u3 * span)[a];
-      c.p4 += root_shift(in.end_s)[a];
-    }
-    for (int j : joints) {
-      const int q0 = j * kChannels + 3;  // the joint's x, y, z, w
-      const std::vector<motion::HermiteCurve> before(in.curves.begin() + q0, in.curves.begin() + q0 + 4);
-      auto fixed = [&](float u) {  // the corrected quaternion at the interval's normalised time u
-        const Eigen::Quaternionf q(before[3](u), before[0](u), before[1](u), before[2](u));
-        Eigen::Vector4f c = (rotation_fix(in.begin_s + u * span, j) * q).coeffs();  // x, y, z, w
-        return Eigen::Vector4f(c.dot(q.coeffs()) < 0 ? -c : c);  // the curves' hemisphere
-      };
-      for (int k = 0; k < 4; ++k) {
-        motion::HermiteCurve& c = in.curves[q0 + k];
-        c.p1 = fixed(0)[k];
-        c.p2 = fixed(before[k].u2)[k];
-        c.p3 = fixed(before[k].u3)[k];
-        c.p4 = fixed(1)[k];
-      }
-    }
+  Eigen::MatrixXf target = motion::to_pose_vectors(corrected);
+  const Eigen::MatrixXf now = motion::evaluate_curves(d.curves, fps);
+  motion::refit_curves(d.curves, target, fps, 0, 3);  // joint 0's position (pose-vector columns 0, 1, 2)
+  for (int j : joints) {
+    const int q0 = j * kChannels + 3;  // the joint's x, y, z, w
+    for (int t = 0; t < target.rows(); ++t)  // onto the curves' hemisphere
+      if (target.row(t).segment<4>(q0).dot(now.row(t).segment<4>(q0)) < 0) target.row(t).segment<4>(q0) *= -1;
+    motion::refit_curves(d.curves, target, fps, q0, 4);
   }
-  motion::knot_slopes(d.curves, 0, 3);
-  for (int j : joints) motion::knot_slopes(d.curves, j * kChannels + 3, 4);
-  const std::vector<double> beats = m.beats;
+  const std::vector<double> beats = d.motion.beats;
   d.motion = motion::curves_to_motion(d.curves, motion::smpl_skeleton(), fps);
   d.motion.beats = beats;
 }
@@ -254,7 +215,12 @@ void carry_root_with_feet(Dance& d, float fps) {
 // dancer has a foot down most of the time), the body is raised wherever a sole would be below
 // it, and the feet are then planted on it (motion::plant_feet, the legs solved by IK). A
 // network's feet slide faster than a dancer's, so a foot counts as down by its height (within
-// 3 cm, and slower than 2 m/s: not a swing through) and is held for up to 10 cm of pull.
+// 3 cm, and slower than 2 m/s: not a swing through) and is held for up to 50 cm of pull, but
+// only while the leg reaches it without locking straight (99.5 % of its length, or as
+// straight as the generated leg is); it is let go no faster than 2 m/s, with smooth blends.
+// On the 31 real songs this takes the planted ankle from 0.24 to 0.14 m/s (README): a 10 cm
+// leash with linear 4-frame blends, written only into the knots, held it at 0.24; a 30 cm
+// leash with those blends snapped the ankle at each release.
 void plant_generated_feet(Dance& d, float fps) {
   const std::vector<float> soles = motion::sole_heights(d.motion);
   std::vector<float> sorted = soles;
@@ -263,7 +229,9 @@ void plant_generated_feet(Dance& d, float fps) {
   o.floor = sorted[sorted.size() / 2];
   o.contact_height = 0.03f;
   o.contact_speed = 2.0f;
-  o.leash = 0.10f;
+  o.leash = 0.50f;
+  o.release_speed = 2.0f;
+  o.reach = 0.995f;
   motion::Motion grounded = d.motion;
   for (int t = 0; t < grounded.frames(); ++t) grounded.root_positions[t].y() += std::max(0.0f, o.floor - soles[t]);
   motion::plant_feet(grounded, o);

@@ -12,6 +12,7 @@ namespace {
 
 struct Leg { int hip, knee, ankle, foot; };
 constexpr Leg kLegs[2] = {{1, 4, 7, 10}, {2, 5, 8, 11}};  // SMPL: left, right
+constexpr float kReachPastOwn = 0.01f;  // m: how much further than the motion's own leg `reach` allows
 
 void check_smpl(const Motion& m) {
   if (m.skeleton.joints() != 24 || m.skeleton.parents[10] != 7 || m.skeleton.parents[11] != 8)
@@ -38,6 +39,25 @@ void reach(Motion& m, const WorldPose& w, int t, const Leg& leg, const Eigen::Ve
   m.rotation(t, leg.hip) = (R(parent).conjugate() * hip_w).normalized();
   m.rotation(t, leg.knee) = (hip_w.conjugate() * knee_w).normalized();
   m.rotation(t, leg.ankle) = (knee_w.conjugate() * R(leg.ankle)).normalized();
+}
+
+// The leg's length in frame t (hip to knee to ankle).
+float leg_length(const WorldPose& w, int J, int t, const Leg& leg) {
+  auto P = [&](int j) { return w.positions[size_t(t) * J + j]; };
+  return (P(leg.knee) - P(leg.hip)).norm() + (P(leg.ankle) - P(leg.knee)).norm();
+}
+
+// How far (0..1) a held ankle at `at` (x, z; at height y) must move towards `now` to come
+// within `radius` of the hip: the smaller root s of |at + s·(now − at) − hip| = radius, 0 when
+// it is within already, 1 when even `now` is not.
+float within_reach(const Eigen::Vector3f& hip, float radius, const Eigen::Vector2f& at, const Eigen::Vector2f& now, float y) {
+  const Eigen::Vector3f e = Eigen::Vector3f(at.x(), y, at.y()) - hip, d(now.x() - at.x(), 0, now.y() - at.y());
+  const float c = e.squaredNorm() - radius * radius;
+  if (c <= 0) return 0.0f;
+  const float a = d.squaredNorm(), b = e.dot(d), disc = b * b - a * c;
+  if (a <= 0 || disc < 0) return 1.0f;
+  const float s = (-b - std::sqrt(disc)) / a;
+  return s >= 0 && s <= 1 ? s : 1.0f;
 }
 
 }  // namespace
@@ -100,26 +120,46 @@ FootTargets foot_targets(const Motion& m, const FootPlantOptions& o) {
       while (t1 + 1 < T && contact[t1 + 1]) ++t1;
       if (t1 - t0 + 1 >= o.min_run) {
         // The foot stays where it landed until the body pulls the unplanted ankle more than
-        // the leash away; then it is dragged along at that distance (a pivot or a slide).
+        // the leash away (or, with `reach`, takes the hip too far from it); then it is dragged
+        // along at that distance (a pivot or a slide).
         std::vector<Eigen::Vector3f> hold(t1 - t0 + 1);
         Eigen::Vector2f at(P(t0, leg.ankle).x(), P(t0, leg.ankle).z());
         for (int t = t0; t <= t1; ++t) {
           const Eigen::Vector2f now(P(t, leg.ankle).x(), P(t, leg.ankle).z());
           const float d = (now - at).norm();
           if (d > o.leash) at += (d - o.leash) / d * (now - at);
+          if (o.reach > 0) {
+            // A leg the motion holds that straight already may stay so (and a little more).
+            const float own = (P(t, leg.ankle) - P(t, leg.hip)).norm(), length = leg_length(w, J, t, leg);
+            const float radius = std::max(o.reach * length, std::min(length, own + kReachPastOwn));
+            at += within_reach(P(t, leg.hip), radius, at, now, P(t, leg.ankle).y()) * (now - at);
+          }
           hold[t - t0] = Eigen::Vector3f(at.x(), 0, at.y());
         }
-        for (int t = std::max(0, t0 - o.ramp); t <= std::min(T - 1, t1 + o.ramp); ++t) {
+        auto gap = [&](int t) {  // between the held ankle at the release and the motion's
+          const Eigen::Vector3f d = hold.back() - P(t, leg.ankle);
+          return std::hypot(d.x(), d.z());
+        };
+        int ramp_out = o.ramp;
+        if (o.release_speed > 0)
+          while (ramp_out < int(m.fps) && t1 + ramp_out < T - 1 && gap(t1 + ramp_out) * m.fps > o.release_speed * ramp_out)
+            ++ramp_out;
+        for (int t = std::max(0, t0 - o.ramp); t <= std::min(T - 1, t1 + ramp_out); ++t) {
           const int outside = t < t0 ? t0 - t : t > t1 ? t - t1 : 0;
-          const float wt = 1.0f - float(outside) / (o.ramp + 1);
-          if (wt <= weight[t]) continue;
-          weight[t] = wt;
+          float wt = 1.0f - float(outside) / ((t < t0 ? o.ramp : ramp_out) + 1);
+          if (o.release_speed > 0) wt = wt * wt * (3 - 2 * wt);  // smoothstep: no kink in the ankle's path
           const Eigen::Vector3f& h = hold[std::clamp(t, t0, t1) - t0];
-          target[t] = Eigen::Vector3f(h.x(), P(t, leg.ankle).y(), h.z());
+          weight[t] += wt;
+          target[t] += wt * Eigen::Vector3f(h.x(), P(t, leg.ankle).y(), h.z());
         }
       }
       t0 = t1 + 1;
     }
+    // Where one contact's blend out overlaps the next one's blend in, the ankle is pulled to
+    // the weighted mean of the two holds: the target moves on continuously from one to the
+    // other (taking either alone would make it jump).
+    for (int t = 0; t < T; ++t)
+      if (weight[t] > 0) target[t] /= weight[t], weight[t] = std::min(1.0f, weight[t]);
   }
   return ft;
 }

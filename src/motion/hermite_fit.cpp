@@ -75,24 +75,28 @@ void paper_knots(const RowMatrix& x, const RowMatrix& m, int a, int N, std::vect
 
 namespace detail {
 
-void lsq_design(int N, float ui, float uj, Eigen::MatrixXf& A, Eigen::VectorXf& c1, Eigen::VectorXf& c4) {
-  A.setZero(N - 1, 6);
-  c1.setZero(N - 1);
-  c4.setZero(N - 1);
-  for (int k = 1; k < N; ++k) {
-    const float u = float(k) / N;
-    const int r = k - 1;
-    if (u <= ui) {
-      const Basis w = basis(u / ui, ui);
+void lsq_design(const float* u, int n, float ui, float uj, Eigen::MatrixXf& A, Eigen::VectorXf& c1, Eigen::VectorXf& c4) {
+  A.setZero(n, 6);
+  c1.setZero(n);
+  c4.setZero(n);
+  for (int r = 0; r < n; ++r) {
+    if (u[r] <= ui) {
+      const Basis w = basis(u[r] / ui, ui);
       c1(r) = w.h00, A(r, 2) = w.h10, A(r, 0) = w.h01, A(r, 3) = w.h11;
-    } else if (u <= uj) {
-      const Basis w = basis((u - ui) / (uj - ui), uj - ui);
+    } else if (u[r] <= uj) {
+      const Basis w = basis((u[r] - ui) / (uj - ui), uj - ui);
       A(r, 0) = w.h00, A(r, 3) = w.h10, A(r, 1) = w.h01, A(r, 4) = w.h11;
     } else {
-      const Basis w = basis((u - uj) / (1 - uj), 1 - uj);
+      const Basis w = basis((u[r] - uj) / (1 - uj), 1 - uj);
       A(r, 1) = w.h00, A(r, 4) = w.h10, c4(r) = w.h01, A(r, 5) = w.h11;
     }
   }
+}
+
+void lsq_design(int N, float ui, float uj, Eigen::MatrixXf& A, Eigen::VectorXf& c1, Eigen::VectorXf& c4) {
+  std::vector<float> u(N - 1);
+  for (int k = 1; k < N; ++k) u[k - 1] = float(k) / N;
+  lsq_design(u.data(), N - 1, ui, uj, A, c1, c4);
 }
 
 double ridge_weight(double trace_AtA) { return 1e-5 * trace_AtA / 6 + 1e-12; }

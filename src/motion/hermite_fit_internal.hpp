@@ -26,6 +26,8 @@ inline Basis basis(float tau, float len) {
 // the in-between frames over θ = (p2, p3, s1, s2, s3, s4), and the weights c1, c4 of the key
 // values p1 and p4 in those frames.
 void lsq_design(int N, float ui, float uj, Eigen::MatrixXf& A, Eigen::VectorXf& c1, Eigen::VectorXf& c4);
+// The same for n samples at any normalised times u[0..n) of the interval (refit_curves).
+void lsq_design(const float* u, int n, float ui, float uj, Eigen::MatrixXf& A, Eigen::VectorXf& c1, Eigen::VectorXf& c4);
 
 // The ridge weight for a design A: tiny relative to AᵀA, so it only decides the directions
 // the frames leave free (short intervals have fewer in-between frames than unknowns).

@@ -40,6 +40,10 @@ struct Rig {
   // rig's forearm-to-upper-arm ratio differs from SMPL's: Rigify's metarig's arm is made
   // otherwise (its wrist lands up to 5.7 % of the arm's length off on a bent elbow).
   double hand_head = 0.05;
+  // Where a foot bears weight the leg IK keeps it under SMPL's scaled foot, so a rig whose hips
+  // are wider than SMPL's scaled ones splays its legs: Rigify's metarig's (2.5 cm a side) up to
+  // 8° (docs/retarget.md), by as much as the dance holds its feet apart from under its hips.
+  double legs_deg = 5.0;
 };
 
 std::map<std::string, std::string> named(const std::vector<std::string>& names) {
@@ -76,7 +80,7 @@ std::vector<Rig> rigs() {
   r.push_back({"centimetres", {{"kind", "joints"}, {"names", named(unreal)}, {"units", 100}, {"size", 1.05},
                                {"extras", {{"upperarm_twist_01_l", "upperarm_l", {0.1, 0, 0}}, {"hair", "head", {0, 0.1, -0.05}}}}},
                named(unreal)});
-  r.push_back({"rigify", {{"kind", "rigify"}}, named(rigify), 0.08});
+  r.push_back({"rigify", {{"kind", "rigify"}}, named(rigify), 0.08, 8.0});
   return r;
 }
 
@@ -180,11 +184,12 @@ std::map<std::string, std::string> three_names(std::map<std::string, std::string
   return bones;
 }
 
-void expect_follows(const CharacterView& v, const std::map<std::string, std::string>& bones, double hand_head, const std::string& who) {
+void expect_follows(const CharacterView& v, const std::map<std::string, std::string>& bones, double hand_head, double legs_deg,
+                    const std::string& who) {
   const Fixture& f = fixture();
   const Follow r = check_follows(v, f.dance, f.frames, bones);
   EXPECT_LT(r.worst_angle_deg, 5.0) << who << ": " << r.worst_bone;
-  EXPECT_LT(r.worst_leg_deg, 5.0) << who << ": " << r.worst_leg;
+  EXPECT_LT(r.worst_leg_deg, legs_deg) << who << ": " << r.worst_leg;
   std::printf("%s: worst bone %.2f° (%s), legs %.2f° (%s), hands/head %.2f %% of the limb (%s), %d plants, worst %.2f mm\n",
               who.c_str(), r.worst_angle_deg, r.worst_bone.c_str(), r.worst_leg_deg, r.worst_leg.c_str(), 100 * r.worst_hand_head,
               r.worst_limb.c_str(), r.plants, 1000 * r.worst_plant_m);
@@ -208,9 +213,9 @@ TEST_P(Consumers, ValidatorOursBlenderAndThreeSeeTheDanceFollowSmpl) {
   const nlohmann::json issues = validate(out);
   EXPECT_EQ(issues["numErrors"], 0) << issues.dump(1);
   const CharacterView ours = read_view(out, 0, f.times());
-  expect_follows(ours, rig.bones, rig.hand_head, "our reading of " + rig.name);
-  expect_follows(from_consumer(f.blender.at(out)), rig.bones, rig.hand_head, "Blender on " + rig.name);
-  expect_follows(three(out, f.times()), three_names(rig.bones), rig.hand_head, "three.js on " + rig.name);
+  expect_follows(ours, rig.bones, rig.hand_head, rig.legs_deg, "our reading of " + rig.name);
+  expect_follows(from_consumer(f.blender.at(out)), rig.bones, rig.hand_head, rig.legs_deg, "Blender on " + rig.name);
+  expect_follows(three(out, f.times()), three_names(rig.bones), rig.hand_head, rig.legs_deg, "three.js on " + rig.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rigs, Consumers, ::testing::Range(0, 4), [](const auto& info) { return rigs()[info.param].name; });

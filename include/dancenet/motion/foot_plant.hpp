@@ -10,7 +10,16 @@
 // `leash` away, then dragged along at that distance (a pivot or a slide), with a `ramp`-frame
 // blend in and out; the leg (hip and knee) is solved by two-bone IK to reach it, the foot
 // keeping its world orientation. A target out of the leg's reach is met as far as the
-// straight leg allows.
+// straight leg allows, unless `reach` lets the foot slide first.
+//
+// A long leash holds a foot better but leaves a wide gap between where the foot is held and
+// where the motion would put it, and a linear blend closes that gap at the release in a few
+// frames: the ankle snaps. `release_speed` makes the blends smooth (smoothstep weights) and
+// long enough that the gap closes no faster than that speed; `reach` keeps the held ankle
+// within that fraction of the leg's length from the hip (or 1 cm past the motion's own
+// hip–ankle distance, where the motion's leg is that straight already), so the IK does not
+// lock a bent leg straight to hold a foot the body has left behind: the foot slides instead,
+// as a dancer's would.
 #pragma once
 
 #include "dancenet/motion/motion.hpp"
@@ -33,6 +42,8 @@ struct FootPlantOptions {
   float contact_speed = 0.9f;     // ... and the ankle slower than this (m/s): a contact
   float leash = 0.05f;            // how far the body may pull a planted ankle before it drags (m)
   int min_run = 3, ramp = 4;      // frames
+  float release_speed = 0.0f;     // m/s; > 0: smoothstep blends, each at least gap/release_speed long
+  float reach = 0.0f;             // (0, 1]: hold the ankle within this fraction of the leg's length
 };
 
 // Plants both feet, in place. Throws std::runtime_error for a motion not on the SMPL skeleton.

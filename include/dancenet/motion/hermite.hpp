@@ -111,6 +111,16 @@ Eigen::MatrixXf evaluate_curves(const CurveFit& fit, float fps);
 // Only parameters [first, first + count) when count ≥ 0.
 void knot_slopes(CurveFit& fit, int first = 0, int count = -1);
 
+// Refits parameters [first, first + count) of `fit` to the frames `poses` (T × C, frame k at
+// the fit's first key time + k/fps, as evaluate_curves lays them out), holding every knot
+// time. Per parameter, the key values, the slope at each key (one slope per second shared by
+// the two intervals that meet there, so the curve stays C1) and each interval's p2, p3, s2, s3
+// are one least-squares problem over all frames (block tridiagonal, O(frames)); a tiny ridge
+// towards the current numbers decides what the frames leave free. For motion corrected frame
+// by frame (feet planted by IK): the curves then carry the correction between their knots,
+// not only at them. Throws std::invalid_argument when `poses` has another parameter count.
+void refit_curves(CurveFit& fit, const Eigen::MatrixXf& poses, float fps, int first, int count);
+
 // Fitted curves → motion on `skeleton` (C must be 7·J): evaluate at fps, renormalise the
 // quaternions. The motion starts at the first key time.
 Motion curves_to_motion(const CurveFit& fit, const Skeleton& skeleton, float fps);
