@@ -71,7 +71,7 @@ set(DANCENET_MODULE_DEPS_data     PUBLIC motion PRIVATE core audio)
 set(DANCENET_MODULE_DEPS_synth    PUBLIC motion PRIVATE audio data)
 set(DANCENET_MODULE_DEPS_train    PUBLIC core model data)
 set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
-set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core)
+set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core audio)
 set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
 set(DANCENET_MODULE_DEPS_retarget PUBLIC motion PRIVATE core data)
 set(DANCENET_MODULE_DEPS_capi     PRIVATE audio model generate)
@@ -157,6 +157,15 @@ install(FILES ${PROJECT_SOURCE_DIR}/data/default_model.safetensors ${PROJECT_SOU
         DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet/data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mocap DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet/data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet)
+# The web player's page and script, and the three.js modules it inlines (npm, installed by
+# tools/setup; at the same path below share/dancenet; without them .html output says so).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/player DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet/data)
+set(three_dir tools/consumers/node_modules/three)
+foreach(f package.json build/three.module.js build/three.core.js examples/jsm/loaders/GLTFLoader.js
+          examples/jsm/controls/OrbitControls.js examples/jsm/utils/BufferGeometryUtils.js examples/jsm/utils/SkeletonUtils.js)
+  get_filename_component(sub ${f} DIRECTORY)
+  install(FILES ${PROJECT_SOURCE_DIR}/${three_dir}/${f} DESTINATION ${CMAKE_INSTALL_DATADIR}/dancenet/${three_dir}/${sub} OPTIONAL)
+endforeach()
 set(DANCENET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/DanceNet)
 install(EXPORT DanceNetTargets NAMESPACE DanceNet:: DESTINATION ${DANCENET_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/DanceNetConfig.cmake.in

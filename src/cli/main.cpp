@@ -1,5 +1,5 @@
 // Entry point of the `dancenet` command: collects the self-registered subcommands,
-// parses the command line, and turns any failure into one line on stderr.
+// parses the command line, and turns any failure (a bad command line too) into one line on stderr.
 #include "cli/command.hpp"
 
 #include <algorithm>
@@ -47,8 +47,11 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // a bad command line: one line, like every other error
+    std::fprintf(stderr, "dancenet: %s (see --help)\n", e.what());
+    return e.get_exit_code();
   }
   try {
     for (auto& [sub, run] : runners)

@@ -3,6 +3,7 @@
 
 #include "dancenet/core/text.hpp"
 #include "dancenet/export/fbx.hpp"
+#include "dancenet/export/player.hpp"
 #include "dancenet/motion/formats.hpp"
 
 #include <filesystem>
@@ -10,7 +11,7 @@
 
 namespace dancenet::exporter {
 
-const char* export_formats() { return ".glb, .gltf, .fbx, .bvh, .json, .png"; }
+const char* export_formats() { return ".glb, .gltf, .fbx, .bvh, .json, .png, .html"; }
 
 namespace {
 
@@ -22,10 +23,10 @@ bool has_curves(const std::string& ext) { return is_gltf(ext) || ext == ".fbx"; 
 
 void check_export(const std::string& path, const ExportOptions& options) {
   const std::string ext = core::lower_extension(path);
-  if (!has_curves(ext) && ext != ".bvh" && ext != ".json" && ext != ".png")
+  if (!has_curves(ext) && ext != ".bvh" && ext != ".json" && ext != ".png" && ext != ".html")
     throw std::runtime_error("cannot write '" + path + "': unknown output format '" + ext + "' (want one of " +
                              export_formats() + ")");
-  // BVH, JSON and PNG hold frames only; writing them would quietly drop the curves asked for.
+  // BVH, JSON, PNG and the web player hold frames only; writing them would quietly drop the curves asked for.
   if (!has_curves(ext) && options.gltf.sampling != Sampling::linear)
     throw std::runtime_error("cannot write '" + path + "': sampling '" + sampling_name(options.gltf.sampling) +
                              "' applies to .glb, .gltf and .fbx only, not to " + ext);
@@ -44,6 +45,7 @@ void export_motion(const std::string& path, const motion::Motion& motion, const 
   }
   if (ext == ".bvh") return motion::write_bvh(path, motion);
   if (ext == ".json") return motion::write_motion_json(path, motion, options.curves, options.gltf.song);
+  if (ext == ".html") return write_player(path, {{"dance", &motion}}, options.player);
   write_preview_png(path, motion, options.preview);
 }
 

@@ -275,19 +275,23 @@ Sampling parse_sampling(const std::string& name) {
 
 const char* sampling_name(Sampling sampling) { return sampling == Sampling::curves ? "curves" : "linear"; }
 
+std::string glb_bytes(const Motion& motion, const GltfOptions& options, const std::string& what) {
+  tinygltf::Model model = build_model(motion, options);
+  tinygltf::TinyGLTF writer;
+  std::ostringstream out;
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw std::runtime_error("cannot write '" + what + "': tinygltf failed to serialise the model");
+  return out.str();
+}
+
 void write_gltf(const std::string& path, const Motion& motion, const GltfOptions& options) {
   const std::string ext = core::lower_extension(path);
   if (ext != ".glb" && ext != ".gltf")
     throw std::runtime_error("cannot write '" + path + "': a glTF file name ends in .glb or .gltf");
+  if (ext == ".glb") return core::write_files_atomically({{path, glb_bytes(motion, options, path)}});
   tinygltf::Model model = build_model(motion, options);
   tinygltf::TinyGLTF writer;
   std::ostringstream out;
-  if (ext == ".glb") {
-    if (!writer.WriteGltfSceneToStream(&model, out, false, true))
-      throw std::runtime_error("cannot write '" + path + "': tinygltf failed to serialise the model");
-    core::write_files_atomically({{path, out.str()}});
-    return;
-  }
   // tinygltf's stream writer embeds buffers as base64; a .gltf gets its buffer as a .bin
   // beside it instead, referenced by a relative URI added to the serialised JSON.
   std::vector<unsigned char> bin = std::move(model.buffers[0].data);

@@ -67,6 +67,7 @@ void export_dance(const std::string& out, const Dance& dance, const std::string&
   eo.gltf.song = fs::path(song_file).filename().string();
   eo.gltf.tempo_bpm = dance.tempo_bpm;
   eo.curves = &dance.curves;
+  eo.player.music = song_file;
   exporter::export_motion(out, dance.motion, eo);
 }
 

@@ -4,12 +4,14 @@
 //   .bvh          BVH of the motion's skeleton (motion::write_bvh)
 //   .json         docs/design.md's JSON motion (motion::write_motion_json)
 //   .png          a contact sheet of poses (preview.hpp)
+//   .html         the web player: the dance with its song, one self-contained page (player.hpp)
 // Every writer is atomic (temp file + rename) and throws std::runtime_error with a one-line
 // message naming the path on failure. Export owns the choice of what each format carries:
 // an option that the chosen format cannot honour is an error, never silently dropped.
 #pragma once
 
 #include "dancenet/export/gltf.hpp"
+#include "dancenet/export/player.hpp"
 #include "dancenet/export/preview.hpp"
 #include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/motion.hpp"
@@ -21,6 +23,7 @@ namespace dancenet::exporter {
 struct ExportOptions {
   GltfOptions gltf;        // .glb / .gltf, and .fbx (write_fbx takes the same options); song: also .json
   PreviewOptions preview;  // .png only
+  PlayerOptions player;    // .html only: player.music (the song) is required
   // The curves `motion` was sampled from (motion::curves_to_motion, same skeleton), or null.
   // With gltf.sampling = curves and no gltf.tracks, the glTF/FBX curve tracks are built from
   // them (tracks_from_curves); .json stores them beside the frames (motion::write_motion_json);
@@ -28,7 +31,7 @@ struct ExportOptions {
   const motion::CurveFit* curves = nullptr;
 };
 
-// The formats export_motion accepts, for help texts: ".glb, .gltf, .fbx, .bvh, .json, .png".
+// The formats export_motion accepts, for help texts: ".glb, .gltf, .fbx, .bvh, .json, .png, .html".
 const char* export_formats();
 
 // Checks, before any work, that `path`'s extension names a known format and that `options`

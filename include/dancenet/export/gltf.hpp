@@ -47,6 +47,10 @@ struct GltfOptions {
 void write_gltf(const std::string& path, const motion::Motion& motion,
                 const GltfOptions& options = {});
 
+// The .glb file write_gltf would write, as bytes (the web player embeds it: player.hpp).
+// Throws as write_gltf does for a bad motion, naming `what` (the file it is for).
+std::string glb_bytes(const motion::Motion& motion, const GltfOptions& options, const std::string& what);
+
 // What `dancenet info` prints about a glTF file: read back with tinygltf.
 struct GltfSummary {
   std::string generator;

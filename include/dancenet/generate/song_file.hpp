@@ -70,7 +70,7 @@ audio::BeatTrack song_beats(const audio::Analysis& analysis, const std::string& 
 
 // Writes `dance` to `out` as generate does (format by extension, exporter::export_motion):
 // glTF keys by `sampling` (curves: the dance's own curves), the glTF asset naming the song's
-// file name (`song_file`'s last component; empty: none) and tempo.
+// file name (`song_file`'s last component; empty: none) and tempo; a .html page embeds the song itself.
 void export_dance(const std::string& out, const Dance& dance, const std::string& song_file,
                   exporter::Sampling sampling);
 

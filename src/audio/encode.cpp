@@ -1,0 +1,79 @@
+// encode_ogg_vorbis: libsndfile writing into a growing string through its virtual I/O
+// callbacks, so no temporary file is needed for audio that ends up inside another file.
+#include "dancenet/audio/encode.hpp"
+
+#include <sndfile.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+namespace dancenet::audio {
+namespace {
+
+// The bytes written so far and the write position (the Ogg muxer seeks back to patch pages).
+struct MemoryFile {
+  std::string bytes;
+  sf_count_t pos = 0;
+};
+
+sf_count_t mem_length(void* user) { return sf_count_t(static_cast<MemoryFile*>(user)->bytes.size()); }
+
+sf_count_t mem_seek(sf_count_t offset, int whence, void* user) {
+  auto* f = static_cast<MemoryFile*>(user);
+  const sf_count_t base = whence == SEEK_CUR ? f->pos : whence == SEEK_END ? sf_count_t(f->bytes.size()) : 0;
+  f->pos = std::max<sf_count_t>(0, base + offset);
+  return f->pos;
+}
+
+sf_count_t mem_read(void* out, sf_count_t count, void* user) {
+  auto* f = static_cast<MemoryFile*>(user);
+  const sf_count_t n = std::clamp<sf_count_t>(sf_count_t(f->bytes.size()) - f->pos, 0, count);
+  std::memcpy(out, f->bytes.data() + f->pos, size_t(n));
+  f->pos += n;
+  return n;
+}
+
+sf_count_t mem_write(const void* in, sf_count_t count, void* user) {
+  auto* f = static_cast<MemoryFile*>(user);
+  if (f->pos + count > sf_count_t(f->bytes.size())) f->bytes.resize(size_t(f->pos + count));
+  std::memcpy(f->bytes.data() + f->pos, in, size_t(count));
+  f->pos += count;
+  return count;
+}
+
+sf_count_t mem_tell(void* user) { return static_cast<MemoryFile*>(user)->pos; }
+
+[[noreturn]] void fail(const std::string& what, const std::string& problem) {
+  throw std::runtime_error(what + ": " + problem);
+}
+
+}  // namespace
+
+std::string encode_ogg_vorbis(const std::string& what, const std::vector<float>& mono, int sample_rate, double quality) {
+  if (sample_rate < 8000 || sample_rate > 192000)
+    fail(what, "sample rate " + std::to_string(sample_rate) + " Hz is outside 8000..192000 Hz");
+  if (!(quality >= 0 && quality <= 1)) fail(what, "Vorbis quality must be in [0, 1]");
+  if (mono.empty()) fail(what, "refusing to encode zero-length audio");
+  for (float s : mono)
+    if (!std::isfinite(s)) fail(what, "refusing to encode non-finite (NaN or infinite) samples");
+  SF_VIRTUAL_IO io{mem_length, mem_seek, mem_read, mem_write, mem_tell};
+  MemoryFile file;
+  SF_INFO info{};
+  info.samplerate = sample_rate;
+  info.channels = 1;
+  info.format = SF_FORMAT_OGG | SF_FORMAT_VORBIS;
+  {
+    std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> sf(sf_open_virtual(&io, SFM_WRITE, &info, &file), sf_close);
+    if (!sf) fail(what, std::string("cannot start the Vorbis encoder: ") + sf_strerror(nullptr));
+    sf_command(sf.get(), SFC_SET_VBR_ENCODING_QUALITY, &quality, sizeof quality);
+    sf_command(sf.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
+    if (sf_writef_float(sf.get(), mono.data(), sf_count_t(mono.size())) != sf_count_t(mono.size()))
+      fail(what, std::string("Vorbis encoding failed: ") + sf_strerror(sf.get()));
+  }  // closing flushes the last Ogg pages
+  return std::move(file.bytes);
+}
+
+}  // namespace dancenet::audio
