@@ -133,7 +133,8 @@ typedef enum dancenet_sampling {
 /* `sampling` is a dancenet_sampling value, passed as an int so that any value a caller sends
  * (an out-of-range one is an argument error) is well defined on both sides of the ABI. */
 
-/* Writes the dance to `path` in the format its extension names (.glb, .gltf, .fbx, .bvh, .json, .png),
+/* Writes the dance to `path` in the format its extension names (.glb, .gltf, .fbx, .bvh, .json, .png,
+ * .html: the web player, for a dance generated from a music file),
  * atomically (nothing half-written on failure); byte for byte what `dancenet generate` writes. */
 DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path,
                                                   int sampling);

@@ -1,4 +1,4 @@
-// `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|fbx|bvh|json|png) [--seed K]
+// `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|fbx|bvh|json|png|html) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
 // [--slopes knots|model] [--feet planted|free] [--tempo BPM | --beats FILE]
 // [--character FILE [--bone-map FILE]]`: a song in, a dance out (on the user's own character
@@ -45,7 +45,7 @@ int run_generate(GenerateArgs a) {
 }
 
 const Command command{
-    "generate", "Generate a dance for a song (glTF, FBX, BVH, JSON or a PNG contact sheet)", kGenerate,
+    "generate", "Generate a dance for a song (glTF, FBX, BVH, JSON, a PNG contact sheet or a web player page)", kGenerate,
     [](CLI::App& sub) -> Runner {
       auto a = std::make_shared<GenerateArgs>();
       generate::SongFileOptions& f = a->file;

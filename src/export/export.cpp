@@ -26,6 +26,7 @@ void check_export(const std::string& path, const ExportOptions& options) {
   if (!has_curves(ext) && ext != ".bvh" && ext != ".json" && ext != ".png" && ext != ".html")
     throw std::runtime_error("cannot write '" + path + "': unknown output format '" + ext + "' (want one of " +
                              export_formats() + ")");
+  if (ext == ".html") check_player(path);
   // BVH, JSON, PNG and the web player hold frames only; writing them would quietly drop the curves asked for.
   if (!has_curves(ext) && options.gltf.sampling != Sampling::linear)
     throw std::runtime_error("cannot write '" + path + "': sampling '" + sampling_name(options.gltf.sampling) +

@@ -66,7 +66,16 @@ std::string script_safe(std::string json) {
   return json;
 }
 
+constexpr const char* kPage = "data/player/page.html";
+constexpr const char* kApp = "data/player/app.js";
+
 }  // namespace
+
+void check_player(const std::string& path) {
+  three_root(path);
+  for (const char* file : {kPage, kApp})
+    if (!fs::exists(core::resource_path(file))) fail(path, "the player's " + core::resource_path(file) + " is missing");
+}
 
 void write_player(const std::string& path, const std::vector<PlayerDancer>& dancers, const PlayerOptions& options) {
   if (core::lower_extension(path) != ".html") fail(path, "a web player's file name ends in .html");
@@ -77,8 +86,8 @@ void write_player(const std::string& path, const std::vector<PlayerDancer>& danc
   // three.js first: a missing install is found before the song is decoded.
   const std::string imports = import_map(three_modules(
       {"build/three.module.js", "examples/jsm/loaders/GLTFLoader.js", "examples/jsm/controls/OrbitControls.js"}, path));
-  std::string page = read_resource("data/player/page.html", path);
-  const std::string app = read_resource("data/player/app.js", path);
+  std::string page = read_resource(kPage, path);
+  const std::string app = read_resource(kApp, path);
 
   const audio::Audio song = audio::load_audio(options.music, audio::kSampleRate);
   const audio::Analysis analysis = audio::analyze(song.samples);

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 constexpr const char* kThreeDir = "tools/consumers/node_modules/three";
 
 std::string specifier_of(const std::string& path) {
-  return path == "build/three.module.js" ? "three" : "three/" + path;
+  return path == "build/three.module.js" ? std::string("three") : std::string("three/").append(path);
 }
 
 // Every quoted relative path after `from` or `import` in `source`: {offset of the path, path}.
@@ -50,12 +50,16 @@ std::vector<std::pair<size_t, std::string>> relative_imports(const std::string& 
 
 }  // namespace
 
-std::vector<ScriptModule> three_modules(const std::vector<std::string>& entries, const std::string& what) {
+std::string three_root(const std::string& what) {
   const fs::path package = core::resource_path(std::string(kThreeDir) + "/package.json");
   if (!fs::exists(package))
     throw std::runtime_error("cannot write '" + what + "': three.js is not installed (no " + package.string() +
                              "; tools/setup installs it with npm ci in tools/consumers)");
-  const fs::path root = package.parent_path();
+  return package.parent_path().string();
+}
+
+std::vector<ScriptModule> three_modules(const std::vector<std::string>& entries, const std::string& what) {
+  const fs::path root = three_root(what);
   std::map<std::string, std::string> done;  // package path → rewritten source
   std::vector<std::string> todo(entries.begin(), entries.end());
   while (!todo.empty()) {

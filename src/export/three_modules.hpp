@@ -13,6 +13,10 @@ struct ScriptModule {
   std::string source;     // the module's code, its relative imports now bare specifiers
 };
 
+// The three package's folder (tools/consumers/node_modules/three below core::resource_path's
+// roots). Throws naming `what` when three.js is not installed there.
+std::string three_root(const std::string& what);
+
 // `entries` (paths inside the three package, e.g. "examples/jsm/loaders/GLTFLoader.js") and
 // every module they import, transitively. Throws std::runtime_error naming `what` (the file
 // being written) when three.js is not installed or a module it imports is missing.

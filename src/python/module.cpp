@@ -269,6 +269,6 @@ PYBIND11_MODULE(dancenet, mod) {
       },
       py::arg("dance"), py::arg("path"), py::arg("sampling") = "linear",
       "export(dance, path, sampling='linear')\n\n"
-      "Writes the dance in the format the extension names (.glb, .gltf, .fbx, .bvh, .json, .png), atomically; "
+      "Writes the dance in the format the extension names (.glb, .gltf, .fbx, .bvh, .json, .png, .html), atomically; "
       "byte for byte what `dancenet generate` writes. sampling='curves': glTF CUBICSPLINE keys.");
 }

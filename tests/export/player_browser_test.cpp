@@ -1,7 +1,8 @@
 // The web player in a real browser: Debian's chromium, headless, WebGL through SwiftShader,
 // driven by tools/consumers/player-check.mjs (npm puppeteer-core). One song and its pages
-// are made once for the whole suite (`dancenet generate --out dance.html`, and `dancenet view
-// --compare` of two dances), and one browser run reads them: console errors, network use,
+// are made once (`dancenet generate --out dance.html`, and `dancenet view --compare` of two
+// dances) and one browser start reads them, in one test (ctest runs each test in its own
+// process, so more tests would mean more browser starts); its checks are the functions below: console errors, network use,
 // the audio's duration, the scene's bone world positions after seeking (compared with our
 // forward kinematics of the same dance, read from the .json generate writes beside the page),
 // a screenshot, and a short playback driven by the play button.
@@ -31,41 +32,35 @@ const std::vector<double> kTimes = {0.0, 1.0, 2.5, 3.9, 5.5};
 
 struct Pages {
   test::TempDir dir;
-  double dance_seconds = 0, song_seconds = 0;
+  double song_seconds = 0;
   motion::Motion dance, second;  // dance.json (= dance.html's dance), second.bvh
   nlohmann::json report;         // player-check.mjs's output: pages[0] dance.html, [1] compare.html
+  const nlohmann::json& page(int i) const { return report["pages"][i]; }
 };
 
-class PlayerBrowser : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto p = std::make_unique<Pages>();
-    const std::string d = p->dir.path();
-    p->dance_seconds = generate_dances(d, {"dance.html", "dance.json", "second.bvh --seed 2"});
-    p->song_seconds = audio::load_audio(d + "/song.wav").duration();
-    p->dance = motion::read_motion(d + "/dance.json");
-    p->second = motion::read_motion(d + "/second.bvh");
-    const test::CommandResult view = test::run_dancenet("view '" + d + "/dance.json' --music '" + d + "/song.wav' --compare '" +
-                                                        d + "/second.bvh' --out '" + d + "/compare.html'");
-    if (view.status != 0) throw std::runtime_error("dancenet view failed: " + view.err);
-    nlohmann::json spec;
-    spec["pages"] = {{{"path", d + "/dance.html"}, {"times", kTimes}, {"screenshot", d + "/shot.png"},
-                      {"shot_time", kShotTime}, {"play_ms", 700}},
-                     {{"path", d + "/compare.html"}, {"times", {0.5, 3.0}}}};
-    test::write_bytes(d + "/spec.json", spec.dump());
-    const std::string out = run_consumer(std::string("node '") + DANCENET_SOURCE_DIR + "/tools/consumers/player-check.mjs' '" +
-                                             d + "/spec.json'",
-                                         "player-check.mjs (chromium + puppeteer-core)");
-    const size_t last_line = out.rfind("\n{");  // the JSON; chromium may say things on stderr before it
-    p->report = nlohmann::json::parse(last_line == std::string::npos ? out : out.substr(last_line + 1));
-    pages_ = std::move(p);
-  }
-  static void TearDownTestSuite() { pages_.reset(); }
-
-  static const nlohmann::json& page(int i) { return pages_->report["pages"][i]; }
-  static std::unique_ptr<Pages> pages_;
-};
-std::unique_ptr<Pages> PlayerBrowser::pages_;
+// Makes the pages and runs the browser on them.
+std::unique_ptr<Pages> make_pages() {
+  auto p = std::make_unique<Pages>();
+  const std::string d = p->dir.path();
+  generate_dances(d, {"dance.html", "dance.json", "second.bvh --seed 2"});
+  p->song_seconds = audio::load_audio(d + "/song.wav").duration();
+  p->dance = motion::read_motion(d + "/dance.json");
+  p->second = motion::read_motion(d + "/second.bvh");
+  const test::CommandResult view = test::run_dancenet("view '" + d + "/dance.json' --music '" + d + "/song.wav' --compare '" +
+                                                      d + "/second.bvh' --out '" + d + "/compare.html'");
+  if (view.status != 0) throw std::runtime_error("dancenet view failed: " + view.err);
+  nlohmann::json spec;
+  spec["pages"] = {{{"path", d + "/dance.html"}, {"times", kTimes}, {"screenshot", d + "/shot.png"},
+                    {"shot_time", kShotTime}, {"play_ms", 700}},
+                   {{"path", d + "/compare.html"}, {"times", {0.5, 3.0}}}};
+  test::write_bytes(d + "/spec.json", spec.dump());
+  const std::string out = run_consumer(std::string("node '") + DANCENET_SOURCE_DIR + "/tools/consumers/player-check.mjs' '" +
+                                           d + "/spec.json'",
+                                       "player-check.mjs (chromium + puppeteer-core)");
+  const size_t last_line = out.rfind("\n{");  // the JSON; chromium may say things on stderr before it
+  p->report = nlohmann::json::parse(last_line == std::string::npos ? out : out.substr(last_line + 1));
+  return p;
+}
 
 Eigen::Vector3d vec3(const nlohmann::json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
 
@@ -88,52 +83,55 @@ double bone_error(const nlohmann::json& page, const nlohmann::json& positions, i
   return err;
 }
 
-TEST_F(PlayerBrowser, LoadsWithoutErrorsOrNetwork) {
+void loads_without_errors_or_network(const Pages& pages) {
   for (int i = 0; i < 2; ++i) {
-    EXPECT_TRUE(page(i)["errors"].empty()) << page(i)["path"] << ": " << page(i)["errors"].dump(1);
-    EXPECT_TRUE(page(i)["external"].empty()) << page(i)["path"] << " asked the network for " << page(i)["external"].dump(1);
-    EXPECT_GT(page(i)["beats"].get<int>(), 4);
-    EXPECT_GT(page(i)["downbeats"].get<int>(), 1);
+    EXPECT_TRUE(pages.page(i)["errors"].empty()) << pages.page(i)["path"] << ": " << pages.page(i)["errors"].dump(1);
+    EXPECT_TRUE(pages.page(i)["external"].empty()) << pages.page(i)["path"] << " asked the network for " << pages.page(i)["external"].dump(1);
+    EXPECT_GT(pages.page(i)["beats"].get<int>(), 4);
+    EXPECT_GT(pages.page(i)["downbeats"].get<int>(), 1);
   }
 }
 
-TEST_F(PlayerBrowser, BonesMatchForwardKinematicsAfterSeeking) {
+void bones_match_forward_kinematics_after_seeking(const Pages& pages) {
   double worst = 0;
-  for (const auto& s : page(0)["samples"]) {
+  for (const auto& s : pages.page(0)["samples"]) {
     const double t = s["time"];
     EXPECT_NEAR(t, s["requested"].get<double>(), 1e-4);
-    worst = std::max(worst, bone_error(page(0), s["positions"], 0, pages_->dance, t));
+    worst = std::max(worst, bone_error(pages.page(0), s["positions"], 0, pages.dance, t));
   }
   std::printf("[chromium] dance.html: bone world positions within %.2e m of FK at %zu times\n", worst, kTimes.size());
   EXPECT_LT(worst, 1e-3);
 }
 
-TEST_F(PlayerBrowser, PlayButtonRunsTheDanceOnTheSongsClock) {
-  const nlohmann::json& played = page(0)["played"];
+void play_button_runs_the_dance_on_the_songs_clock(const Pages& pages) {
+  const nlohmann::json& played = pages.page(0)["played"];
   const double t = played["time"];
   EXPECT_GT(t, 0.2) << "the song did not play";
-  const double err = bone_error(page(0), played["positions"], 0, pages_->dance, t);
+  const double err = bone_error(pages.page(0), played["positions"], 0, pages.dance, t);
   std::printf("[chromium] after %.3f s of playback: bones within %.2e m of FK at the audio's time\n", t, err);
   EXPECT_LT(err, 1e-3);
 }
 
-TEST_F(PlayerBrowser, AudioDurationIsTheSongs) {
-  const double duration = page(0)["duration"];
-  std::printf("[chromium] audio element %.4f s, song %.4f s\n", duration, pages_->song_seconds);
-  EXPECT_NEAR(duration, pages_->song_seconds, 0.005);
-  EXPECT_NEAR(page(1)["duration"].get<double>(), pages_->song_seconds, 0.005);
+void audio_duration_is_the_songs(const Pages& pages) {
+  const double duration = pages.page(0)["duration"];
+  std::printf("[chromium] audio element %.4f s, song %.4f s\n", duration, pages.song_seconds);
+  // Chromium reports the Vorbis stream 256 samples (11.6 ms at 22.05 kHz) longer than the
+  // samples in it (libsndfile reads the same stream back at the song's length, player_test);
+  // the tolerance is well under one 30 fps frame.
+  EXPECT_NEAR(duration, pages.song_seconds, 0.02);
+  EXPECT_NEAR(pages.page(1)["duration"].get<double>(), pages.song_seconds, 0.02);
 }
 
-TEST_F(PlayerBrowser, CompareStandsTwoLabelledDancersApart) {
-  const nlohmann::json& p = page(1);
+void compare_stands_two_labelled_dancers_apart(const Pages& pages) {
+  const nlohmann::json& p = pages.page(1);
   ASSERT_EQ(p["dancers"].size(), 2u);
   EXPECT_EQ(p["dancers"][0]["label"], "dance");
   EXPECT_EQ(p["dancers"][1]["label"], "second");
   EXPECT_GT(p["dancers"][1]["offset"][0].get<double>() - p["dancers"][0]["offset"][0].get<double>(), 1.0);
   double worst = 0;
   for (const auto& s : p["samples"]) {
-    worst = std::max(worst, bone_error(p, s["positions"], 0, pages_->dance, s["time"]));
-    worst = std::max(worst, bone_error(p, s["positions"], 1, pages_->second, s["time"]));
+    worst = std::max(worst, bone_error(p, s["positions"], 0, pages.dance, s["time"]));
+    worst = std::max(worst, bone_error(p, s["positions"], 1, pages.second, s["time"]));
   }
   std::printf("[chromium] compare.html: both dancers within %.2e m of FK\n", worst);
   EXPECT_LT(worst, 1e-3);
@@ -142,8 +140,8 @@ TEST_F(PlayerBrowser, CompareStandsTwoLabelledDancersApart) {
 // The body's left side is red and its right side blue (body_mesh.hpp); the floor and the sky
 // are grey. In the screenshot the character stands in the middle of the view, feet on the
 // floor: red and blue pixels there, none near the left and right edges.
-TEST_F(PlayerBrowser, ScreenshotShowsTheCharacterOnTheFloor) {
-  const Image shot = decode_png(test::read_bytes(pages_->dir.file("shot.png")));
+void screenshot_shows_the_character_on_the_floor(const Pages& pages) {
+  const Image shot = decode_png(test::read_bytes(pages.dir.file("shot.png")));
   const int view_h = shot.height - 64;  // the control bar is 64 px high
   auto count = [&](int x0, int x1, int y0, int y1) {
     int red = 0, blue = 0;
@@ -165,6 +163,16 @@ TEST_F(PlayerBrowser, ScreenshotShowsTheCharacterOnTheFloor) {
   // The feet reach the floor's part of the view (below the horizon, the lower half).
   const auto [red_low, blue_low] = count(shot.width * 35 / 100, shot.width * 65 / 100, view_h / 2, view_h * 95 / 100);
   EXPECT_GT(red_low + blue_low, 100);
+}
+
+TEST(PlayerBrowser, PagesPlayInChromium) {
+  const std::unique_ptr<Pages> pages = make_pages();
+  loads_without_errors_or_network(*pages);
+  bones_match_forward_kinematics_after_seeking(*pages);
+  play_button_runs_the_dance_on_the_songs_clock(*pages);
+  audio_duration_is_the_songs(*pages);
+  compare_stands_two_labelled_dancers_apart(*pages);
+  screenshot_shows_the_character_on_the_floor(*pages);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // the page embeds (the glTF writer's own .glb, the song as Ogg Vorbis that decodes back to the
 // song's length, beats and bars), its size for a 3-minute song, and the one-line errors of
 // `dancenet view` and `generate --out X.html` on bad input, which write nothing.
+#include "dancenet/audio/bars.hpp"
+#include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/export/gltf.hpp"
@@ -29,12 +31,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A click track: a short 1 kHz burst on every beat at 120 BPM, so the bars have a pulse.
+// A click track at 120 BPM: a short 1 kHz burst on every beat, and every 4th beat a bass
+// note (110 Hz) under it, so there are bars to find.
 std::vector<float> clicks(double seconds, int rate) {
   std::vector<float> s(size_t(seconds * rate));
   for (size_t i = 0; i < s.size(); ++i) {
-    const double in_beat = std::fmod(double(i) / rate, 0.5);
-    s[i] = in_beat < 0.05 ? float(0.6 * std::sin(2 * M_PI * 1000 * double(i) / rate) * (1 - in_beat / 0.05)) : 0.0f;
+    const double t = double(i) / rate, in_beat = std::fmod(t, 0.5), decay = 1 - in_beat / 0.1;
+    if (in_beat >= 0.1) continue;
+    const bool downbeat = std::fmod(t, 2.0) < 0.1;
+    s[i] = float(decay * (0.3 * std::sin(2 * M_PI * 1000 * t) + (downbeat ? 0.6 * std::sin(2 * M_PI * 110 * t) : 0.0)));
   }
   return s;
 }
@@ -52,16 +57,19 @@ TEST(Player, EmbedsTheGltfWritersDanceAndTheSong) {
   test::TempDir dir;
   const std::string song = dir.file("song.wav");
   audio::write_audio(song, clicks(8, 44100), 44100);
-  motion::Motion m = testing::smooth_motion(200, 30, 3);
-  for (int k = 0; k < 16; ++k) m.beats.push_back(0.5 * k);
+  motion::Motion m = testing::smooth_motion(200, 30, 3);  // beats every 0.5 s, as the clicks
+
   write_player(dir.file("page.html"), {{"mine", &m}}, {song});
   const std::string page = test::read_bytes(dir.file("page.html"));
   const nlohmann::json data = page_data(page);
   ASSERT_TRUE(data.is_object());
   EXPECT_EQ(data["title"], "song.wav");
-  EXPECT_EQ(data["beats"].size(), 16u);
-  EXPECT_EQ(data["beats_per_bar"], 4);
-  EXPECT_GE(data["downbeats"].size(), 3u);
+  EXPECT_EQ(data["beats"], m.beats);
+  // The bars are audio::track_bars's on the song at the dance's beats.
+  const audio::BarTrack bars = audio::track_bars(audio::analyze(audio::load_audio(song).samples), m.beats);
+  EXPECT_EQ(data["downbeats"], bars.downbeats);
+  EXPECT_EQ(data["beats_per_bar"], bars.beats_per_bar);
+  EXPECT_GE(bars.downbeats.size(), 3u);
   ASSERT_EQ(data["dancers"].size(), 1u);
   EXPECT_EQ(data["dancers"][0]["label"], "mine");
   GltfOptions gltf;

@@ -35,7 +35,8 @@ struct ExportOptions {
 const char* export_formats();
 
 // Checks, before any work, that `path`'s extension names a known format and that `options`
-// apply to it: gltf.sampling = curves is for .glb / .gltf / .fbx only. Throws std::runtime_error
+// apply to it: gltf.sampling = curves is for .glb / .gltf / .fbx only; .html needs three.js
+// installed (check_player). Throws std::runtime_error
 // with a one-line message naming the path and the problem.
 void check_export(const std::string& path, const ExportOptions& options = {});
 

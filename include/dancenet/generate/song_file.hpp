@@ -16,7 +16,7 @@ namespace dancenet::generate {
 struct SongFileOptions {
   std::string music;       // WAV, FLAC, OGG or MP3, any rate
   std::string model;       // checkpoint with both stages; empty: default_model_path()
-  std::string out;         // .glb, .gltf, .fbx, .bvh, .json or .png (exporter::export_formats)
+  std::string out;         // .glb, .gltf, .fbx, .bvh, .json, .png or .html (exporter::export_formats)
   std::string start_pose;  // motion file whose first frame starts the dance; empty: by seed
   exporter::Sampling sampling = exporter::Sampling::linear;  // glTF/FBX keys; curves: .glb/.gltf/.fbx only
   uint64_t seed = 0;
