@@ -105,12 +105,15 @@ void write_player(const std::string& path, const std::vector<PlayerDancer>& danc
   for (const PlayerDancer& d : dancers) {
     GltfOptions gltf;
     gltf.song = data["title"];
+    std::string glb;
+    try {
+      glb = glb_bytes(*d.motion, gltf, path);  // checks the motion (frames, finite values, unit rotations)
+    } catch (const std::exception& e) {
+      fail(path, "dance '" + d.label + "': " + e.what());
+    }
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the mean pelvis position: the page centres the dance on it
     for (const Eigen::Vector3f& r : d.motion->root_positions) centre += r.cast<double>() / double(d.motion->frames());
-    data["dancers"].push_back({{"label", d.label},
-                               {"centre", {centre.x(), centre.z()}},
-                               {"seconds", (d.motion->frames() - 1) / double(d.motion->fps)},
-                               {"glb", base64(glb_bytes(*d.motion, gltf, path))}});
+    data["dancers"].push_back({{"label", d.label}, {"centre", {centre.x(), centre.z()}}, {"glb", base64(glb)}});
   }
   data["audio"] = base64(audio::encode_ogg_vorbis(options.music, song.samples, song.sample_rate, options.vorbis_quality));
 

@@ -107,6 +107,12 @@ TEST(Player, WriterRefusesWhatItCannotWrite) {
   EXPECT_TRUE(test::is_one_clear_line(test::error_message([&] { write_player(page, {{"a", &m}}, {}); }), page, "needs the song"));
   EXPECT_TRUE(test::is_one_clear_line(test::error_message([&] { write_player(page, {}, {"x.wav"}); }), page, "no dance"));
   EXPECT_TRUE(test::is_one_clear_line(test::error_message([&] { export_motion(page, m); }), page, "needs the song"));
+  motion::Motion broken = m;
+  broken.root_positions[3].x() = std::nanf("");
+  const std::string song = dir.file("song.wav");
+  audio::write_audio(song, clicks(1, 22050), 22050);
+  EXPECT_TRUE(test::is_one_clear_line(test::error_message([&] { write_player(page, {{"bad", &broken}}, {song}); }), page,
+                                      "dance 'bad'"));
   const std::string missing = dir.file("missing.wav");
   EXPECT_TRUE(test::is_one_clear_line(test::error_message([&] { write_player(page, {{"a", &m}}, {missing}); }), missing));
   EXPECT_FALSE(fs::exists(page));
