@@ -226,6 +226,7 @@ window.dancenet = Object.freeze({
   ready,  // resolves once the characters and the song are loaded
   get duration() { return audio.duration; },  // the song's, from the audio element
   get time() { return audio.currentTime; },
+  get speed() { return audio.playbackRate; },  // 1 or 0.5, as the speed menu sets it
   get dancers() {
     return dancers.map((d) => ({ label: d.label, offset: d.offset.slice(), joints: d.bones.map((b) => b.name) }));
   },

@@ -5,7 +5,7 @@
 // process, so more tests would mean more browser starts); its checks are the functions below: console errors, network use,
 // the audio's duration, the scene's bone world positions after seeking (compared with our
 // forward kinematics of the same dance, read from the .json generate writes beside the page),
-// a screenshot, and a short playback driven by the play button.
+// a screenshot, and a short playback at 0.5× driven by the speed menu and the play button.
 #include "dancenet/export/png.hpp"
 #include "dancenet/motion/formats.hpp"
 
@@ -51,7 +51,7 @@ std::unique_ptr<Pages> make_pages() {
   if (view.status != 0) throw std::runtime_error("dancenet view failed: " + view.err);
   nlohmann::json spec;
   spec["pages"] = {{{"path", d + "/dance.html"}, {"times", kTimes}, {"screenshot", d + "/shot.png"},
-                    {"shot_time", kShotTime}, {"play_ms", 700}},
+                    {"shot_time", kShotTime}, {"play_ms", 700}, {"speed", 0.5}},
                    {{"path", d + "/compare.html"}, {"times", {0.5, 3.0}}}};
   test::write_bytes(d + "/spec.json", spec.dump());
   const std::string out = run_consumer(std::string("node '") + DANCENET_SOURCE_DIR + "/tools/consumers/player-check.mjs' '" +
@@ -103,12 +103,16 @@ void bones_match_forward_kinematics_after_seeking(const Pages& pages) {
   EXPECT_LT(worst, 1e-3);
 }
 
-void play_button_runs_the_dance_on_the_songs_clock(const Pages& pages) {
+void play_button_runs_the_dance_on_the_songs_clock_at_half_speed(const Pages& pages) {
   const nlohmann::json& played = pages.page(0)["played"];
+  // 0.7 s of wall time at 0.5× (picked in the speed menu): the song moved about 0.35 s
+  // (plus the click's latency, ~0.1 s measured at 1×), not the 0.7 s or more of 1×.
   const double t = played["time"];
-  EXPECT_GT(t, 0.2) << "the song did not play";
+  EXPECT_EQ(played["speed"].get<double>(), 0.5);
+  EXPECT_GT(t, 0.15) << "the song did not play";
+  EXPECT_LT(t, 0.65) << "the song did not play at half speed";
   const double err = bone_error(pages.page(0), played["positions"], 0, pages.dance, t);
-  std::printf("[chromium] after %.3f s of playback: bones within %.2e m of FK at the audio's time\n", t, err);
+  std::printf("[chromium] 0.7 s of playback at 0.5x: the song at %.3f s, bones within %.2e m of FK there\n", t, err);
   EXPECT_LT(err, 1e-3);
 }
 
@@ -169,7 +173,7 @@ TEST(PlayerBrowser, PagesPlayInChromium) {
   const std::unique_ptr<Pages> pages = make_pages();
   loads_without_errors_or_network(*pages);
   bones_match_forward_kinematics_after_seeking(*pages);
-  play_button_runs_the_dance_on_the_songs_clock(*pages);
+  play_button_runs_the_dance_on_the_songs_clock_at_half_speed(*pages);
   audio_duration_is_the_songs(*pages);
   compare_stands_two_labelled_dancers_apart(*pages);
   screenshot_shows_the_character_on_the_floor(*pages);

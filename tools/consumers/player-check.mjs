@@ -8,7 +8,8 @@
 //
 // Usage: node player-check.mjs SPEC.json
 //   SPEC = {"pages": [{"path": "/abs/page.html", "times": [0, 1.5],
-//                      "screenshot": "/abs/shot.png", "shot_time": 2.0, "play_ms": 600}]}
+//                      "screenshot": "/abs/shot.png", "shot_time": 2.0,
+//                      "play_ms": 600, "speed": 0.5}]}   (speed: picked in the page's menu first)
 // Environment: CHROMIUM (default /usr/bin/chromium).
 import fs from 'node:fs';
 import { pathToFileURL } from 'node:url';
@@ -53,11 +54,13 @@ try {
     }
     if (p.play_ms) {  // the play button, then pause: the song's clock moved the dance
       await page.evaluate(() => dancenet.seek(0));
+      if (p.speed) await page.select('#speed', String(p.speed));
       await page.click('#play');
       await new Promise((r) => setTimeout(r, p.play_ms));
       await page.click('#play');
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-      out.played = { time: await page.evaluate(() => dancenet.time), positions: await positions() };
+      out.played = { time: await page.evaluate(() => dancenet.time), speed: await page.evaluate(() => dancenet.speed),
+                     positions: await positions() };
     }
     out.errors = errors;
     out.external = external;
