@@ -28,7 +28,8 @@ struct PlayerOptions {
 };
 
 // Writes the page to `path` (.html), atomically. Several dancers stand side by side on one
-// floor, 1.2 m apart, left to right in the order given, each tinted its own colour. The
+// floor, 1.5 m apart, left to right in the order given, each dance centred on its place (its
+// mean pelvis position) and tinted its own colour. The
 // timeline's beats are the first dancer's motion.beats, or the song's tracked beats when it
 // has none (a BVH); its bars come from audio::track_bars on the song. Throws
 // std::runtime_error with one line naming the file and the problem: not .html, no dancer, no
