@@ -2,6 +2,8 @@
 // callbacks, so no temporary file is needed for audio that ends up inside another file.
 #include "dancenet/audio/encode.hpp"
 
+#include "sndfile_blocks.hpp"
+
 #include <sndfile.h>
 
 #include <algorithm>
@@ -70,14 +72,8 @@ std::string encode_ogg_vorbis(const std::string& what, const std::vector<float>&
     if (!sf) fail(what, std::string("cannot start the Vorbis encoder: ") + sf_strerror(nullptr));
     sf_command(sf.get(), SFC_SET_VBR_ENCODING_QUALITY, &quality, sizeof quality);
     sf_command(sf.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
-    // In blocks: libsndfile hands a whole write to libvorbis's analysis buffer at once, and
-    // libvorbis crashes on a minutes-long one (seen with 3 minutes at 22.05 kHz).
-    constexpr size_t kBlock = 1 << 14;
-    for (size_t at = 0; at < mono.size(); at += kBlock) {
-      const sf_count_t n = sf_count_t(std::min(kBlock, mono.size() - at));
-      if (sf_writef_float(sf.get(), mono.data() + at, n) != n)
-        fail(what, std::string("Vorbis encoding failed: ") + sf_strerror(sf.get()));
-    }
+    if (!write_in_blocks(sf.get(), mono.data(), mono.size()))
+      fail(what, std::string("Vorbis encoding failed: ") + sf_strerror(sf.get()));
   }  // closing flushes the last Ogg pages
   return std::move(file.bytes);
 }

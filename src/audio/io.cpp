@@ -3,6 +3,7 @@
 #include "dancenet/audio/io.hpp"
 
 #include "dancenet/core/text.hpp"
+#include "sndfile_blocks.hpp"
 
 #include <sndfile.h>
 #include <unistd.h>
@@ -227,8 +228,7 @@ void write_audio(const std::string& path, const std::vector<float>& mono, int sa
     SndfileHandle file(sf_open(tmp.c_str(), SFM_WRITE, &info));
     if (!file) fail(path, std::string("cannot write: ") + sf_strerror(nullptr));
     sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
-    sf_count_t wrote = sf_writef_float(file.get(), mono.data(), sf_count_t(mono.size()));
-    if (wrote != sf_count_t(mono.size())) {
+    if (!write_in_blocks(file.get(), mono.data(), mono.size())) {
       std::string why = sf_strerror(file.get());
       file.reset();
       fs::remove(tmp);

@@ -74,6 +74,15 @@ TEST(AudioIo, EveryWrittenFormatRoundTrips) {
   }
 }
 
+// A song-length Vorbis file: Debian 12's libsndfile crashes inside libvorbis when it is
+// handed 3 minutes in one write, so write_audio (and encode_ogg_vorbis) write in blocks.
+TEST(AudioIo, ThreeMinutesOfVorbisWriteAndReadBack) {
+  const test::TempDir dir;
+  const std::string path = dir.file("long.ogg");
+  write_audio(path, sine(440, 180.0, kSampleRate), kSampleRate);
+  EXPECT_NEAR(load_audio(path).duration(), 180.0, 1e-3);
+}
+
 TEST(AudioIo, PcmDepthsAndFloatDecodeAlike) {
   const test::TempDir dir;
   auto x = sine(300, 0.5, kSampleRate, 0.7);
