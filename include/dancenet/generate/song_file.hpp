@@ -16,7 +16,7 @@ namespace dancenet::generate {
 struct SongFileOptions {
   std::string music;       // WAV, FLAC, OGG or MP3, any rate
   std::string model;       // checkpoint with both stages; empty: default_model_path()
-  std::string out;         // .glb, .gltf, .fbx, .bvh, .json or .png (exporter::export_formats)
+  std::string out;         // .glb, .gltf, .fbx, .bvh, .json, .png or .html (exporter::export_formats)
   std::string start_pose;  // motion file whose first frame starts the dance; empty: by seed
   exporter::Sampling sampling = exporter::Sampling::linear;  // glTF/FBX keys; curves: .glb/.gltf/.fbx only
   uint64_t seed = 0;
@@ -70,7 +70,7 @@ audio::BeatTrack song_beats(const audio::Analysis& analysis, const std::string& 
 
 // Writes `dance` to `out` as generate does (format by extension, exporter::export_motion):
 // glTF keys by `sampling` (curves: the dance's own curves), the glTF asset naming the song's
-// file name (`song_file`'s last component; empty: none) and tempo.
+// file name (`song_file`'s last component; empty: none) and tempo; a .html page embeds the song itself.
 void export_dance(const std::string& out, const Dance& dance, const std::string& song_file,
                   exporter::Sampling sampling);
 
