@@ -50,6 +50,9 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h PATH_SUFFIXES tinygltf REQUIRED)
 find_package(TinyGLTF REQUIRED CONFIG)  # Debian builds tinygltf's implementation as libtinygltf.so
 find_package(ZLIB REQUIRED)            # PNG previews
+# Video (.mp4: H.264 + AAC, .gif) through FFmpeg's libraries, when their -dev packages are
+# installed; without them the program builds and `.mp4`/`.gif` say the build lacks FFmpeg.
+pkg_check_modules(FFMPEG IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 
 # Which external libraries each module links (PUBLIC: its headers may use them).
 set(DANCENET_EXTERNAL_core   Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
@@ -57,7 +60,10 @@ set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfi
 set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
 set(DANCENET_EXTERNAL_synth  Eigen3::Eigen OpenMP::OpenMP_CXX PkgConfig::FLUIDSYNTH)
 set(DANCENET_EXTERNAL_data   OpenMP::OpenMP_CXX)
-set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB)
+set(DANCENET_EXTERNAL_export Eigen3::Eigen nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB OpenMP::OpenMP_CXX)
+if(FFMPEG_FOUND)
+  list(APPEND DANCENET_EXTERNAL_export PkgConfig::FFMPEG)
+endif()
 set(DANCENET_EXTERNAL_retarget TinyGLTF::TinyGLTF)
 
 # Module → the project modules it includes (a module uses only those above it in docs/design.md):
@@ -71,7 +77,7 @@ set(DANCENET_MODULE_DEPS_data     PUBLIC motion PRIVATE core audio)
 set(DANCENET_MODULE_DEPS_synth    PUBLIC motion PRIVATE audio data)
 set(DANCENET_MODULE_DEPS_train    PUBLIC core model data)
 set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
-set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core)
+set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core audio)
 set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
 set(DANCENET_MODULE_DEPS_retarget PUBLIC motion PRIVATE core data)
 set(DANCENET_MODULE_DEPS_capi     PRIVATE audio model generate)
@@ -110,6 +116,9 @@ foreach(mod IN LISTS DANCENET_MODULES)
     target_link_libraries(dancenet_${mod} ${deps})
   endif()
   target_compile_definitions(dancenet_${mod} ${scope} DANCENET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(mod STREQUAL "export" AND FFMPEG_FOUND)  # the video writer and its tests (export/video.hpp)
+    target_compile_definitions(dancenet_export PUBLIC DANCENET_FFMPEG)
+  endif()
   if(NOT mod STREQUAL "capi")
     list(APPEND DANCENET_LIBS dancenet_${mod})
   endif()

@@ -1,18 +1,22 @@
-// `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|fbx|bvh|json|png) [--seed K]
+// `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|fbx|bvh|json|png|mp4|gif) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
 // [--slopes knots|model] [--feet planted|free] [--tempo BPM | --beats FILE]
-// [--character FILE [--bone-map FILE]]`: a song in, a dance out (on the user's own character
-// with --character: retarget/dance_file.hpp). Option parsing and the summary line only; the
-// pipeline is generate/song_file.hpp.
+// [--character FILE [--bone-map FILE]] [--size WxH] [--seconds S]`: a song in, a dance out
+// (on the user's own character with --character: retarget/dance_file.hpp; a video with the
+// song: export/video.hpp). Option parsing, the video's progress bar and the summary line
+// only; the pipeline is generate/song_file.hpp.
 #include "cli/command.hpp"
 
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/core/text.hpp"
+#include "dancenet/data/progress.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/generate/song_file.hpp"
 #include "dancenet/retarget/dance_file.hpp"
 
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace dancenet::cli {
@@ -24,12 +28,25 @@ struct GenerateArgs {
   std::string slopes = "knots";
   std::string feet = "planted";
   std::string character, bone_map;
+  std::string size;  // --size WxH (videos)
 };
 
 int run_generate(GenerateArgs a) {
   a.file.sampling = exporter::parse_sampling(a.sampling);
   a.file.knot_slopes = a.slopes == "knots";
   a.file.plant_feet = a.feet == "planted";
+  const std::string ext = core::lower_extension(a.file.out);
+  const bool video = ext == ".mp4" || ext == ".gif";
+  if (!video && (!a.size.empty() || a.file.video.seconds > 0))
+    throw std::runtime_error("--size and --seconds apply to .mp4 and .gif only, not to '" + a.file.out + "'");
+  if (!a.size.empty()) exporter::parse_video_size(a.size, a.file.video);
+  std::unique_ptr<data::Progress> progress;
+  if (video)
+    a.file.video.progress = [&progress](int done, int total) {
+      if (!progress) progress = std::make_unique<data::Progress>("video", total);
+      progress->update(done);
+      if (done == total) progress->finish();
+    };
   std::shared_ptr<retarget::CharacterTarget> target;
   if (!a.character.empty()) {
     target = std::make_shared<retarget::CharacterTarget>(retarget::prepare_character(a.character, a.bone_map, a.file.out));
@@ -45,7 +62,7 @@ int run_generate(GenerateArgs a) {
 }
 
 const Command command{
-    "generate", "Generate a dance for a song (glTF, FBX, BVH, JSON or a PNG contact sheet)", kGenerate,
+    "generate", "Generate a dance for a song (glTF, FBX, BVH, JSON, a PNG contact sheet or a video)", kGenerate,
     [](CLI::App& sub) -> Runner {
       auto a = std::make_shared<GenerateArgs>();
       generate::SongFileOptions& f = a->file;
@@ -72,6 +89,9 @@ const Command command{
           ->check(CLI::IsMember({"linear", "curves"}));
       sub.add_option("--character", a->character, "Your rigged character (.glb, .gltf, .vrm): the dance is added to it; --out .glb, .gltf or .vrm");
       sub.add_option("--bone-map", a->bone_map, "With --character: JSON {\"SMPL or VRM joint\": \"bone name\"} overriding the mapping");
+      sub.add_option("--size", a->size, "Video size WIDTHxHEIGHT (.mp4, .gif; default 1280x720)");
+      sub.add_option("--seconds", f.video.seconds, "Video: only the first S seconds (default: .mp4 the whole song, .gif 4)")
+          ->check(CLI::Range(0.0, 36000.0));
       return [a] { return run_generate(*a); };
     }};
 

@@ -10,22 +10,24 @@
 
 namespace dancenet::exporter {
 
-const char* export_formats() { return ".glb, .gltf, .fbx, .bvh, .json, .png"; }
+const char* export_formats() { return ".glb, .gltf, .fbx, .bvh, .json, .png, .mp4, .gif"; }
 
 namespace {
 
 bool is_gltf(const std::string& ext) { return ext == ".glb" || ext == ".gltf"; }
 // The formats that carry animation curves (gltf.sampling applies to them).
 bool has_curves(const std::string& ext) { return is_gltf(ext) || ext == ".fbx"; }
+bool is_video(const std::string& ext) { return ext == ".mp4" || ext == ".gif"; }
 
 }  // namespace
 
 void check_export(const std::string& path, const ExportOptions& options) {
   const std::string ext = core::lower_extension(path);
-  if (!has_curves(ext) && ext != ".bvh" && ext != ".json" && ext != ".png")
+  if (!has_curves(ext) && !is_video(ext) && ext != ".bvh" && ext != ".json" && ext != ".png")
     throw std::runtime_error("cannot write '" + path + "': unknown output format '" + ext + "' (want one of " +
                              export_formats() + ")");
-  // BVH, JSON and PNG hold frames only; writing them would quietly drop the curves asked for.
+  if (is_video(ext)) check_video(path, options.video);
+  // BVH, JSON, PNG and video hold frames only; writing them would quietly drop the curves asked for.
   if (!has_curves(ext) && options.gltf.sampling != Sampling::linear)
     throw std::runtime_error("cannot write '" + path + "': sampling '" + sampling_name(options.gltf.sampling) +
                              "' applies to .glb, .gltf and .fbx only, not to " + ext);
@@ -44,6 +46,7 @@ void export_motion(const std::string& path, const motion::Motion& motion, const 
   }
   if (ext == ".bvh") return motion::write_bvh(path, motion);
   if (ext == ".json") return motion::write_motion_json(path, motion, options.curves, options.gltf.song);
+  if (is_video(ext)) return write_video(path, motion, options.video);
   write_preview_png(path, motion, options.preview);
 }
 

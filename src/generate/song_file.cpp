@@ -19,12 +19,13 @@ namespace fs = std::filesystem;
 
 std::string default_model_path() { return core::resource_path("data/default_model.safetensors"); }
 
-void check_dance_output(const std::string& out_path, exporter::Sampling sampling) {
+void check_dance_output(const std::string& out_path, exporter::Sampling sampling, const exporter::VideoOptions& video) {
   const fs::path out(out_path);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   if (!fs::is_directory(dir)) throw std::runtime_error(out_path + ": folder " + dir.string() + " does not exist");
   exporter::ExportOptions eo;
   eo.gltf.sampling = sampling;
+  eo.video = video;
   exporter::check_export(out_path, eo);
 }
 
@@ -61,8 +62,11 @@ audio::BeatTrack song_beats(const audio::Analysis& song, const std::string& name
   return beats;
 }
 
-void export_dance(const std::string& out, const Dance& dance, const std::string& song_file, exporter::Sampling sampling) {
+void export_dance(const std::string& out, const Dance& dance, const std::string& song_file, exporter::Sampling sampling,
+                  const exporter::VideoOptions& video) {
   exporter::ExportOptions eo;
+  eo.video = video;
+  if (eo.video.music.empty()) eo.video.music = song_file;
   eo.gltf.sampling = sampling;
   eo.gltf.song = fs::path(song_file).filename().string();
   eo.gltf.tempo_bpm = dance.tempo_bpm;
@@ -71,7 +75,9 @@ void export_dance(const std::string& out, const Dance& dance, const std::string&
 }
 
 SongFileSummary generate_song_file(const SongFileOptions& a) {
-  if (!a.write) check_dance_output(a.out, a.sampling);
+  exporter::VideoOptions video = a.video;
+  if (video.music.empty()) video.music = a.music;
+  if (!a.write) check_dance_output(a.out, a.sampling, video);
   const std::vector<double> given = a.beats_file.empty() ? std::vector<double>{} : audio::read_beats_file(a.beats_file);
   const audio::Analysis song = audio::analyze_file(a.music);
   audio::BeatOptions tracking;
@@ -85,7 +91,7 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   if (a.write)
     a.write(dance.motion);
   else
-    export_dance(a.out, dance, a.music, a.sampling);
+    export_dance(a.out, dance, a.music, a.sampling, video);
   return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames(), beats.confidence};
 }
 

@@ -4,6 +4,7 @@
 //   .bvh          BVH of the motion's skeleton (motion::write_bvh)
 //   .json         docs/design.md's JSON motion (motion::write_motion_json)
 //   .png          a contact sheet of poses (preview.hpp)
+//   .mp4 / .gif   a video with the song / a short silent loop (video.hpp; needs FFmpeg)
 // Every writer is atomic (temp file + rename) and throws std::runtime_error with a one-line
 // message naming the path on failure. Export owns the choice of what each format carries:
 // an option that the chosen format cannot honour is an error, never silently dropped.
@@ -11,6 +12,7 @@
 
 #include "dancenet/export/gltf.hpp"
 #include "dancenet/export/preview.hpp"
+#include "dancenet/export/video.hpp"
 #include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/motion.hpp"
 
@@ -21,6 +23,7 @@ namespace dancenet::exporter {
 struct ExportOptions {
   GltfOptions gltf;        // .glb / .gltf, and .fbx (write_fbx takes the same options); song: also .json
   PreviewOptions preview;  // .png only
+  VideoOptions video;      // .mp4 / .gif only (an .mp4 needs video.music)
   // The curves `motion` was sampled from (motion::curves_to_motion, same skeleton), or null.
   // With gltf.sampling = curves and no gltf.tracks, the glTF/FBX curve tracks are built from
   // them (tracks_from_curves); .json stores them beside the frames (motion::write_motion_json);
@@ -28,11 +31,12 @@ struct ExportOptions {
   const motion::CurveFit* curves = nullptr;
 };
 
-// The formats export_motion accepts, for help texts: ".glb, .gltf, .fbx, .bvh, .json, .png".
+// The formats export_motion accepts, for help texts: ".glb, .gltf, .fbx, .bvh, .json, .png, .mp4, .gif".
 const char* export_formats();
 
 // Checks, before any work, that `path`'s extension names a known format and that `options`
-// apply to it: gltf.sampling = curves is for .glb / .gltf / .fbx only. Throws std::runtime_error
+// apply to it: gltf.sampling = curves is for .glb / .gltf / .fbx only; a video passes
+// check_video (video.hpp: FFmpeg in the build, size, the song). Throws std::runtime_error
 // with a one-line message naming the path and the problem.
 void check_export(const std::string& path, const ExportOptions& options = {});
 

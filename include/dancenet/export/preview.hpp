@@ -1,11 +1,10 @@
-// Previews of a dance without a 3D viewer: the procedural body (body_mesh.hpp) posed by
-// forward kinematics and drawn by a small software rasteriser (z-buffer, Lambert shading,
-// 2×2 supersampling) into a PNG contact sheet of poses.
+// Previews of a dance without a 3D viewer: a PNG contact sheet of poses drawn by the
+// software renderer (render.hpp: capsule body, floor, shadow, 2×2 supersampling).
 //
-// The camera faces the character's front (the SMPL body faces +z), swung `yaw_degrees`
-// toward +x (the character's left) and raised `elevation_degrees`; orthographic, the same
-// scale in every tile, each tile centred on the pelvis of its frame, a floor at y = 0. Left body parts are warm red, right ones blue, the centre grey
-// (side_colour), so a viewer facing the character sees its left side on the image's right.
+// Orthographic, the camera of render.hpp's View (front, swung `yaw_degrees` toward the
+// character's left, raised `elevation_degrees`), the same scale in every tile, each tile
+// centred on the pelvis of its frame, so a viewer facing the character sees its left side
+// (red) on the image's right.
 #pragma once
 
 #include "dancenet/export/png.hpp"

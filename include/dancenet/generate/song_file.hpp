@@ -4,6 +4,7 @@
 #pragma once
 
 #include "dancenet/export/gltf.hpp"
+#include "dancenet/export/video.hpp"
 #include "dancenet/generate/dance.hpp"
 
 #include <cstddef>
@@ -16,7 +17,7 @@ namespace dancenet::generate {
 struct SongFileOptions {
   std::string music;       // WAV, FLAC, OGG or MP3, any rate
   std::string model;       // checkpoint with both stages; empty: default_model_path()
-  std::string out;         // .glb, .gltf, .fbx, .bvh, .json or .png (exporter::export_formats)
+  std::string out;         // .glb, .gltf, .fbx, .bvh, .json, .png, .mp4 or .gif (exporter::export_formats)
   std::string start_pose;  // motion file whose first frame starts the dance; empty: by seed
   exporter::Sampling sampling = exporter::Sampling::linear;  // glTF/FBX keys; curves: .glb/.gltf/.fbx only
   uint64_t seed = 0;
@@ -26,6 +27,7 @@ struct SongFileOptions {
   bool plant_feet = DanceOptions{}.plant_feet;    // feet planted by IK where they bear weight
   double tempo_bpm = 0;    // > 0: the beats are tracked at this tempo (audio::BeatOptions::bpm)
   std::string beats_file;  // not empty: the dance's beats are these (audio::read_beats_file)
+  exporter::VideoOptions video;  // .mp4 / .gif: size, seconds, progress; music: `music` when empty
   // When set, the dance goes here instead of to `out`'s format (`dancenet generate
   // --character` puts it on a character); the caller has checked `out`.
   std::function<void(const motion::Motion&)> write;
@@ -51,8 +53,9 @@ std::string default_model_path();
 // generate_dance; the C API (dancenet/dancenet.h) calls the same.
 SongFileSummary generate_song_file(const SongFileOptions& options);
 
-// Checks, before any work, that `out`'s folder exists and its format takes `sampling`.
-void check_dance_output(const std::string& out, exporter::Sampling sampling);
+// Checks, before any work, that `out`'s folder exists and its format takes `sampling` (and,
+// for a video, `video`: exporter::check_video).
+void check_dance_output(const std::string& out, exporter::Sampling sampling, const exporter::VideoOptions& video = {});
 
 // The checkpoint generation reads: `path`, or the default model when it is empty. Throws
 // naming the file when it is missing, unreadable, or lacks one of the two stages.
@@ -70,8 +73,9 @@ audio::BeatTrack song_beats(const audio::Analysis& analysis, const std::string& 
 
 // Writes `dance` to `out` as generate does (format by extension, exporter::export_motion):
 // glTF keys by `sampling` (curves: the dance's own curves), the glTF asset naming the song's
-// file name (`song_file`'s last component; empty: none) and tempo.
+// file name (`song_file`'s last component; empty: none) and tempo; a video with `video`, its
+// sound `song_file` unless video.music names another.
 void export_dance(const std::string& out, const Dance& dance, const std::string& song_file,
-                  exporter::Sampling sampling);
+                  exporter::Sampling sampling, const exporter::VideoOptions& video = {});
 
 }  // namespace dancenet::generate
