@@ -1,7 +1,7 @@
 // `dancenet bench video`: a 3-minute dance (bench_dance) with a 3-minute song to a 1280×720
 // .mp4, as `dancenet generate --out dance.mp4` writes it: every frame rendered, encoded
 // (H.264 + AAC) and muxed. The target is real time: `realtime_factor` = song seconds / wall
-// seconds ≥ 1. Each timed run is a whole video, so there is no warm-up run (nothing in it
+// seconds ≥ 1; cpu_s is the CPU time it took (all threads). Each timed run is a whole video, so there is no warm-up run (nothing in it
 // warms: the renderer allocates per thread, the encoders start afresh).
 #include "cli/bench.hpp"
 
@@ -10,6 +10,7 @@
 #include "dancenet/export/video.hpp"
 #include "dancenet/synth/groove_song.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +24,12 @@ namespace dancenet::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+double cpu_seconds() {  // user + system time of this process, all threads
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
 
 const BenchKind kind{
     "video", "3-minute dance + song to a 1280x720 .mp4 (render, H.264, AAC); real time is realtime_factor >= 1",
@@ -43,9 +50,12 @@ const BenchKind kind{
       const motion::Motion dance = bench_dance(30, 0.6f, 0.05f, 0.05f);
       const std::string out = (dir / "dance.mp4").string();
       std::vector<double> ms;
+      double cpu = 0;
       for (int i = 0; i < opt.repeats; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpu_seconds();
         exporter::write_video(out, dance, v);
+        cpu += cpu_seconds() - c0;
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       }
       std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
@@ -59,6 +69,9 @@ const BenchKind kind{
       r.details["frames_per_s"] = std::lround(song_s * exporter::kVideoFps) / (r.cpp_ms / 1000);
       r.details["mp4_bytes"] = fs::file_size(out);
       r.details["threads"] = core::num_threads();
+      // CPU seconds per run: on a machine shared with other work the wall time says more
+      // about the neighbours; cpu_s / threads is the wall time the video needs on idle cores.
+      r.details["cpu_s"] = cpu / opt.repeats;
       return r;
     }};
 

@@ -1,5 +1,5 @@
 // The software renderer: the body posed and projected once, then band by band of rows:
-// floor pass (per pixel, analytic), body pass (z-buffered Lambert), shadow pass (the body's
+// floor pass (per output pixel, analytic and filtered), body pass (z-buffered Lambert), shadow pass (the body's
 // triangles flattened onto the floor), and the supersampled band averaged down to the image.
 #include "dancenet/export/render.hpp"
 
@@ -82,37 +82,70 @@ void raster(const Canvas& c, const Eigen::Vector3f (&v)[3], Pixel&& pixel) {
   }
 }
 
-// The floor y = 0 under an orthographic camera, over the background: each row of pixels
-// meets the floor at one depth along the view direction, so the hit point moves linearly
-// along the row. Sets every pixel.
-void draw_floor(Canvas& c, const Camera& cam, float lambert) {
+// A checkerboard of unit tiles at `p` (tile units), box-filtered over a footprint of `w`
+// tiles (per axis): 0 or 1 on a tile, blending toward 0.5 where tiles get smaller than a
+// pixel, so the floor is smooth without supersampling it.
+float filtered_checker(float px, float pz, float wx, float wz) {
+  auto side = [](float p, float w) {  // the integral of a ±1 square wave of period 2, averaged over w
+    auto tri = [](float x) { return std::abs(x * 0.5f - std::floor(x * 0.5f) - 0.5f); };
+    return 2 * (tri(p - 0.5f * w) - tri(p + 0.5f * w)) / w;
+  };
+  return 0.5f - 0.5f * side(px, std::max(wx, 1e-4f)) * side(pz, std::max(wz, 1e-4f));
+}
+
+// The floor y = 0 under an orthographic camera, over the background: each row meets the
+// floor at one depth along the view direction, so the hit point moves linearly along the
+// row. The colour is computed once per output pixel (filtered_checker, fog) and given to
+// its ss × ss samples; the depth per sample row. Sets every sample of the band.
+void draw_floor(Canvas& c, const Camera& cam, float lambert, int ss) {
   const Eigen::Vector3f tile_a = Eigen::Vector3f(0.66f, 0.68f, 0.64f) * lambert;
   const Eigen::Vector3f tile_b = Eigen::Vector3f(0.57f, 0.59f, 0.55f) * lambert;
   const bool seen = cam.towards.y() >= 1e-3f;  // looking level or from below: no floor in view
-  for (int y = c.top; y < c.top + c.h; ++y) {
-    const float b = (cam.cy - (y + 0.5f)) / cam.scale;
-    const Eigen::Vector3f row = cam.target + b * cam.up;
-    const float t = seen ? row.y() / cam.towards.y() : 0;  // from the image plane to the floor, along -towards
-    const Eigen::Vector3f start = row - t * cam.towards;
-    const Eigen::Vector3f bg = background(float(y), float(c.full_h));
-    // The hit point and its offset from the target move by (right.x, right.z) / scale per pixel.
-    const float step_x = cam.right.x() / cam.scale, step_z = cam.right.z() / cam.scale;
-    const float first = (0.5f - cam.cx);
-    float hx = start.x() + first * step_x, hz = start.z() + first * step_z;
-    for (int x = 0; x < c.w; ++x, hx += step_x, hz += step_z) {
-      const size_t at = size_t(y - c.top) * c.w + x;
+  // Raw pointers: a store through the byte flags may alias anything, so through the vectors
+  // every store would reload their data pointers.
+  Eigen::Vector3f* colour = c.colour.data();
+  float* depth = c.depth.data();
+  std::uint8_t* floor = c.floor.data();
+  const int width = c.w / ss;
+  std::vector<Eigen::Vector3f> row_colour(width);
+  std::vector<std::uint8_t> row_floor(width);
+  // Where the sight line through sample position (sx, sy) meets the floor, and how far it
+  // is from the image plane (along -towards).
+  auto hit = [&](float sx, float sy, float& t) {
+    const Eigen::Vector3f on_plane = cam.target + ((sx - cam.cx) / cam.scale) * cam.right + ((cam.cy - sy) / cam.scale) * cam.up;
+    t = seen ? on_plane.y() / cam.towards.y() : 0;
+    return Eigen::Vector3f(on_plane - t * cam.towards);
+  };
+  for (int top = c.top; top < c.top + c.h; top += ss) {
+    const float centre_y = top + 0.5f * ss;  // the output row's centre, in samples
+    float t;
+    const Eigen::Vector3f start = hit(0.5f * ss, centre_y, t);
+    const Eigen::Vector3f along = hit(1.5f * ss, centre_y, t) - start;  // one output pixel right
+    const Eigen::Vector3f down = hit(0.5f * ss, centre_y + ss, t) - start;  // one output pixel down
+    const float wx = (std::abs(along.x()) + std::abs(down.x())) / kTile, wz = (std::abs(along.z()) + std::abs(down.z())) / kTile;
+    const Eigen::Vector3f bg = background(centre_y, float(c.full_h));
+    for (int x = 0; x < width; ++x) {
+      const float hx = start.x() + x * along.x(), hz = start.z() + x * along.z();
       const float dx = hx - cam.target.x(), dz = hz - cam.target.z(), d2 = dx * dx + dz * dz;
-      if (!seen || d2 >= kFogFar * kFogFar) {
-        c.colour[at] = bg;
-        c.depth[at] = -std::numeric_limits<float>::infinity();
-        c.floor[at] = 0;
+      row_floor[x] = seen && d2 < kFogFar * kFogFar;
+      if (!row_floor[x]) {
+        row_colour[x] = bg;
         continue;
       }
       const float fog = d2 <= kFogNear * kFogNear ? 0 : (std::sqrt(d2) - kFogNear) / (kFogFar - kFogNear);
-      const bool odd = (int(std::floor(hx * (1 / kTile))) + int(std::floor(hz * (1 / kTile)))) & 1;
-      c.colour[at] = (1 - fog) * (odd ? tile_a : tile_b) + fog * bg;
-      c.depth[at] = -t;
-      c.floor[at] = 1;
+      const float k = filtered_checker(hx / kTile, hz / kTile, wx, wz);
+      row_colour[x] = (1 - fog) * (k * tile_a + (1 - k) * tile_b) + fog * bg;
+    }
+    for (int y = top; y < top + ss; ++y) {
+      hit(0, y + 0.5f, t);
+      const size_t first = size_t(y - c.top) * c.w;
+      for (int x = 0; x < width; ++x)
+        for (int dx = 0; dx < ss; ++dx) {
+          const size_t at = first + size_t(x) * ss + dx;
+          colour[at] = row_colour[x];
+          depth[at] = row_floor[x] ? -t : -std::numeric_limits<float>::infinity();
+          floor[at] = row_floor[x];
+        }
     }
   }
 }
@@ -177,7 +210,10 @@ Image PoseRenderer::render(const motion::Motion& m, int frame, const View& view,
   for (int band = 0; band < height; band += kBandRows) {
     const int rows = std::min(kBandRows, height - band);
     canvas.reset(W, rows * ss, band * ss, H);
-    draw_floor(canvas, cam, lambert(Eigen::Vector3f::UnitY()));
+    draw_floor(canvas, cam, lambert(Eigen::Vector3f::UnitY()), ss);
+    Eigen::Vector3f* colour = canvas.colour.data();  // raw, as in draw_floor
+    float* depth = canvas.depth.data();
+    std::uint8_t* floor = canvas.floor.data();
     for (size_t p = 0; p < body_.parts.size(); ++p) {
       const BodyPart& part = body_.parts[p];
       const auto rgb = side_colour(part.side);
@@ -187,10 +223,10 @@ Image PoseRenderer::render(const motion::Motion& m, int frame, const View& view,
         const auto a = part.indices[t], b = part.indices[t + 1], c = part.indices[t + 2];
         const Eigen::Vector3f v[3] = {pr.body[a], pr.body[b], pr.body[c]};
         raster(canvas, v, [&](size_t at, const float* w, float z) {
-          if (z <= canvas.depth[at]) return;
-          canvas.depth[at] = z;
-          canvas.floor[at] = 0;
-          canvas.colour[at] = base * lambert((w[0] * pr.normal[a] + w[1] * pr.normal[b] + w[2] * pr.normal[c]).normalized());
+          if (z <= depth[at]) return;
+          depth[at] = z;
+          floor[at] = 0;
+          colour[at] = base * lambert((w[0] * pr.normal[a] + w[1] * pr.normal[b] + w[2] * pr.normal[c]).normalized());
         });
       }
     }
@@ -201,17 +237,18 @@ Image PoseRenderer::render(const motion::Motion& m, int frame, const View& view,
       for (size_t t = 0; t + 2 < idx.size(); t += 3) {
         const Eigen::Vector3f v[3] = {parts[p].shadow[idx[t]], parts[p].shadow[idx[t + 1]], parts[p].shadow[idx[t + 2]]};
         raster(canvas, v, [&](size_t at, const float*, float) {
-          if (!canvas.floor[at]) return;
-          canvas.colour[at] *= kShadow;
-          canvas.floor[at] = 0;
+          if (!floor[at]) return;
+          colour[at] *= kShadow;
+          floor[at] = 0;
         });
       }
     }
     for (int y = 0; y < rows; ++y) {  // average ss × ss samples per pixel
       std::fill(row.begin(), row.end(), Eigen::Vector3f::Zero());
       for (int dy = 0; dy < ss; ++dy) {
-        const Eigen::Vector3f* from = &canvas.colour[size_t(y * ss + dy) * W];
-        for (int x = 0; x < W; ++x) row[x / ss] += from[x];
+        const Eigen::Vector3f* from = colour + size_t(y * ss + dy) * W;
+        for (int x = 0; x < width; ++x)
+          for (int dx = 0; dx < ss; ++dx) row[x] += *from++;
       }
       std::uint8_t* px = &img.rgb[size_t(band + y) * width * 3];
       for (int x = 0; x < width; ++x)

@@ -98,7 +98,7 @@ TEST(Video, Mp4HasOneH264AndOneAacStreamOfTheSongsLength) {
   EXPECT_NEAR(p.fps, 30, 1e-6);
   const double song_s = 3.3, frame_s = 1.0 / 30;
   EXPECT_EQ(p.pictures.size(), 99u);  // round(3.3 × 30)
-  EXPECT_NEAR(p.video_s, song_s, frame_s);
+  EXPECT_NEAR(p.video_s, song_s, frame_s / 2);  // 99 frames of 1/30 s: the nearest whole number of frames
   EXPECT_NEAR(p.audio_s, song_s, frame_s);
   EXPECT_NEAR(p.file_s, song_s, frame_s);
 }
