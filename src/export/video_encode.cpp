@@ -29,11 +29,6 @@ extern "C" {
 #endif
 
 namespace dancenet::exporter {
-namespace {
-
-bool is_gif(const std::string& path) { return core::lower_extension(path) == ".gif"; }
-
-}  // namespace
 
 void check_video(const std::string& path, const VideoOptions& o) {
   const std::string ext = core::lower_extension(path);
@@ -64,6 +59,8 @@ void write_video(const std::string& path, const motion::Motion&, const VideoOpti
 bool video_supported() { return true; }
 
 namespace {
+
+bool is_gif(const std::string& path) { return core::lower_extension(path) == ".gif"; }
 
 constexpr int kAudioRate = 48000;  // AAC's usual rate; the song is resampled to it (audio::load_audio)
 
