@@ -5,8 +5,8 @@
 #include "dancenet/motion/formats.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace dancenet::exporter {
@@ -24,12 +24,18 @@ int motion_frame_at(const motion::Motion& m, int k, double fps) {
 }  // namespace
 
 void parse_video_size(const std::string& text, VideoOptions& o) {
+  std::string shown = text;  // the message stays one line whatever the option held
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw std::runtime_error("--size '" + text + "': want WIDTHxHEIGHT, e.g. 1280x720");
+  const char* end = text.data() + text.size();
+  const auto [after_w, ew] = std::from_chars(text.data(), end, w);
+  const bool sep = ew == std::errc() && after_w != end && (*after_w == 'x' || *after_w == 'X');
+  const auto [after_h, eh] = sep ? std::from_chars(after_w + 1, end, h) : std::from_chars_result{end, std::errc::invalid_argument};
+  if (!sep || eh != std::errc() || after_h != end || w < 0 || h < 0)
+    throw std::runtime_error("--size '" + shown + "': want WIDTHxHEIGHT, e.g. 1280x720");
   if (w < 64 || h < 64 || w > 3840 || h > 2160 || w % 2 || h % 2)
-    throw std::runtime_error("--size '" + text + "': width and height must be even, 64..3840 × 64..2160");
+    throw std::runtime_error("--size '" + shown + "': width and height must be even, 64..3840 × 64..2160");
   o.width = w;
   o.height = h;
 }

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 namespace dancenet::exporter {
 namespace {
@@ -44,6 +45,37 @@ TEST(VideoSize, ParsesWxHAndRejectsTheRest) {
   EXPECT_EQ(o.height, 360);
   for (const char* bad : {"640", "640x", "x360", "640x360x2", "640*360", "abc", "641x360", "32x32", "100000x100000", "-640x360"})
     EXPECT_TRUE(test::throws_one_clear_line([&] { parse_video_size(bad, o); }, bad, "--size")) << bad;
+}
+
+// The size parser, fuzzed: mutants of a valid size either parse to an allowed size or fail
+// with one line that names the option, never crash or throw anything else.
+TEST(VideoSize, MutantsParseInRangeOrFailInOneLine) {
+  std::mt19937 rng(18);
+  const std::string alphabet = "0123456789xX -+.\n";
+  int parsed = 0, rejected = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::string s = "1280x720";
+    for (int e = 0, edits = 1 + int(rng() % 3); e < edits; ++e) {
+      const size_t at = rng() % (s.size() + 1);
+      const char c = rng() % 2 ? alphabet[rng() % alphabet.size()] : char(rng() % 256);
+      const int kind = int(rng() % 3);
+      if (kind == 0 && at < s.size()) s[at] = c;
+      if (kind == 1) s.insert(s.begin() + at, c);
+      if (kind == 2 && at < s.size()) s.erase(at, 1);
+    }
+    VideoOptions o;
+    try {
+      parse_video_size(s, o);
+      ++parsed;
+      EXPECT_TRUE(o.width >= 64 && o.width <= 3840 && o.height >= 64 && o.height <= 2160 && o.width % 2 == 0 && o.height % 2 == 0)
+          << s;
+    } catch (const std::runtime_error& e) {
+      ++rejected;
+      EXPECT_TRUE(test::is_one_clear_line(e.what(), "--size")) << s;
+    }
+  }
+  EXPECT_GT(parsed, 10);
+  EXPECT_GT(rejected, 1000);
 }
 
 TEST(VideoCamera, FollowsTheDancerWithoutShaking) {
