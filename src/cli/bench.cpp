@@ -32,6 +32,16 @@ std::map<std::string, Kind>& kinds() {
 
 }  // namespace
 
+BenchDir::BenchDir(const std::string& kind)
+    : path(std::filesystem::temp_directory_path() / ("dancenet-bench-" + kind + "-" + std::to_string(::getpid()))) {
+  std::filesystem::create_directories(path);
+}
+
+BenchDir::~BenchDir() {
+  std::error_code ec;  // a destructor must not throw; a folder left in /tmp is harmless
+  std::filesystem::remove_all(path, ec);
+}
+
 std::optional<ChildRun> run_child(const std::vector<std::string>& args) {
   std::vector<char*> argv{const_cast<char*>("dancenet")};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

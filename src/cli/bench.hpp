@@ -10,6 +10,7 @@
 
 #include "dancenet/motion/motion.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -53,6 +54,16 @@ struct ChildRun {
   double peak_rss_mb = 0, seconds = 0;
 };
 std::optional<ChildRun> run_child(const std::vector<std::string>& args);
+
+// A scratch folder of one benchmark run, <temp>/dancenet-bench-<kind>-<pid>, removed with what
+// it holds when the run ends (also when it throws).
+struct BenchDir {
+  explicit BenchDir(const std::string& kind);
+  ~BenchDir();
+  BenchDir(const BenchDir&) = delete;
+  BenchDir& operator=(const BenchDir&) = delete;
+  std::filesystem::path path;
+};
 
 // A synthetic 3-minute dance on the SMPL skeleton at `fps` for the benchmarks that need one
 // (fit, retarget): the root circles and bobs `bounce` m at 2 Hz; every joint swings `swing`

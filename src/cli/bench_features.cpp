@@ -2,7 +2,6 @@
 // 44.1 kHz song (a 16-bit WAV), beside tools/audio_reference.py doing the same work in
 // the same invocation; and the peak memory of `dancenet beats` on an hour, in a child process.
 #include <sndfile.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <ctime>
@@ -53,12 +52,8 @@ audio::BeatTrack decode_analyse_track(const std::string& path, int* frames = nul
 
 const BenchKind kind{
     "features", "decode + features + beats of a 3-minute stereo 44.1 kHz song", [](const BenchOptions& opt) {
-      fs::path dir = fs::temp_directory_path() / ("dancenet-bench-features-" + std::to_string(::getpid()));
-      fs::create_directories(dir);
-      struct Cleanup {
-        fs::path d;
-        ~Cleanup() { fs::remove_all(d); }
-      } cleanup{dir};
+      const BenchDir scratch("features");
+      const fs::path& dir = scratch.path;
       synth::SongSpec spec;
       spec.bpm = 124;
       spec.seconds = 180;

@@ -16,7 +16,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include <unistd.h>
 
 namespace dancenet::cli {
 namespace {
@@ -49,8 +48,8 @@ Skeleton character_skeleton(int extra) {
 const BenchKind kind{"retarget", "A 3-minute 30 fps dance onto a 50k-vertex character (load, map, retarget, write)",
                      [](const BenchOptions& opts) {
                        const Motion dance = three_minute_dance();
-                       const std::string dir = std::filesystem::temp_directory_path() / ("dancenet_bench_retarget_" + std::to_string(::getpid()));
-                       std::filesystem::create_directories(dir);
+                       const BenchDir scratch("retarget");
+                       const std::string dir = scratch.path.string();
                        const std::string character = dir + "/character.glb", out = dir + "/dance.glb";
                        Motion idle;
                        int extra = 0;
@@ -79,7 +78,6 @@ const BenchKind kind{"retarget", "A 3-minute 30 fps dance onto a 50k-vertex char
                                     {"animated_bones", a.nodes.size()},
                                     {"frames_with_leg_ik", ik_frames},
                                     {"output_mb", std::filesystem::file_size(out) / 1e6}};
-                       std::filesystem::remove_all(dir);
                        return r;
                      }};
 

@@ -10,7 +10,6 @@
 #include "dancenet/generate/song_file.hpp"
 #include "dancenet/synth/groove_song.hpp"
 
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -33,12 +32,8 @@ std::string write_song(const fs::path& dir, double seconds) {
 const BenchKind kind{
     "song", "3-minute song to .glb with the default model (features included); 10-minute song's memory",
     [](const BenchOptions& opt) {
-      const fs::path dir = fs::temp_directory_path() / ("dancenet-bench-song-" + std::to_string(::getpid()));
-      fs::create_directories(dir);
-      struct Cleanup {
-        fs::path d;
-        ~Cleanup() { fs::remove_all(d); }
-      } cleanup{dir};
+      const BenchDir scratch("song");
+      const fs::path& dir = scratch.path;
       generate::SongFileOptions a;
       a.model = opt.config.empty() ? generate::default_model_path() : opt.config;  // --config names the model here
       a.music = write_song(dir, 180);

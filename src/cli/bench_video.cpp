@@ -11,7 +11,6 @@
 #include "dancenet/synth/groove_song.hpp"
 
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -35,12 +34,8 @@ const BenchKind kind{
     "video", "3-minute dance + song to a 1280x720 .mp4 (render, H.264, AAC); real time is realtime_factor >= 1",
     [](const BenchOptions& opt) {
       if (!exporter::video_supported()) throw std::runtime_error("bench video: this build lacks FFmpeg");
-      const fs::path dir = fs::temp_directory_path() / ("dancenet-bench-video-" + std::to_string(::getpid()));
-      fs::create_directories(dir);
-      struct Cleanup {
-        fs::path d;
-        ~Cleanup() { fs::remove_all(d); }
-      } cleanup{dir};
+      const BenchDir scratch("video");
+      const fs::path& dir = scratch.path;
       synth::SongSpec spec;
       spec.seconds = 180;
       const synth::GrooveSong song = synth::make_song(spec);
