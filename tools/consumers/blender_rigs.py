@@ -8,7 +8,9 @@
 #   "arm_down": degrees (A-pose: the arms turned down about the body's front axis),
 #   "roll": radians (each bone's roll, varied per bone), "units": u (1: metres, 100: cm with
 #   the armature object scaled by 1/u), "extras": [[bone, parent, [dx,dy,dz]]] (extra bones,
-#   glTF-frame offset from the parent's head)}]}.
+#   glTF-frame offset from the parent's head), "limbs": {bone name or "*": width or [width,
+#   depth]} (optional: each bone's box stretched along the bone, for a body one can see;
+#   tools/render_character.py uses it)}]}.
 # Each bone gets a small box of its own vertices, weighted to it alone, so every bone is a
 # skin joint. A rig of kind "rigify" is Rigify's human metarig (the add-on must be there),
 # skinned the same way. Exits non-zero on any error.
@@ -25,16 +27,26 @@ def blender(p):  # glTF (x, y up, z front) → Blender (x, -y front, z up)
     return Vector((p[0], -p[2], p[1]))
 
 
-def skin_boxes(arm, size):
+def bone_box(arm, bone, size, limbs):
+    """The box's matrix: a cube of edge `size` at the bone's middle, or with `limbs` a box
+    along the bone (in its own axes: y along it), its length at least its width."""
+    if limbs is None:
+        return Matrix.Translation(arm.matrix_world @ ((bone.head_local + bone.tail_local) / 2))
+    w = limbs.get(bone.name, limbs["*"])
+    w, d = (w, w) if isinstance(w, (int, float)) else w
+    shape = Matrix.Diagonal((w, max(bone.length, w, d), d, 1.0))
+    return arm.matrix_world @ bone.matrix_local @ Matrix.Translation((0, bone.length / 2, 0)) @ shape
+
+
+def skin_boxes(arm, size, limbs=None):
     mesh = bpy.data.meshes.new("body")
     obj = bpy.data.objects.new("body", mesh)
     bpy.context.scene.collection.objects.link(obj)
     bm = bmesh.new()
     groups = []
     for bone in arm.data.bones:
-        centre = arm.matrix_world @ ((bone.head_local + bone.tail_local) / 2)
         first = len(bm.verts)
-        bmesh.ops.create_cube(bm, size=size, matrix=Matrix.Translation(centre))
+        bmesh.ops.create_cube(bm, size=1.0 if limbs else size, matrix=bone_box(arm, bone, size, limbs))
         groups.append((bone.name, list(range(first, len(bm.verts)))))
     bm.to_mesh(mesh)
     bm.free()
@@ -132,7 +144,7 @@ def main():
     for spec in job["rigs"]:
         bpy.ops.wm.read_factory_settings(use_empty=True)
         arm = rigify_rig(spec) if spec["kind"] == "rigify" else joints_rig(spec, job["smpl"])
-        skin_boxes(arm, 0.03 * spec.get("size", 1.0))
+        skin_boxes(arm, 0.03 * spec.get("size", 1.0), spec.get("limbs"))
         bpy.ops.export_scene.gltf(filepath=spec["out"], export_format="GLB", export_animations=False)
         print("made", spec["out"], len(arm.data.bones), "bones")
 
