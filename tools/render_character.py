@@ -10,7 +10,6 @@
 # A documentation picture, not a test; exits non-zero on any error.
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
@@ -119,8 +118,17 @@ def main():
     ap.add_argument("--poses", type=int, default=5)
     ap.add_argument("--keep")
     a = ap.parse_args(argv)
-    work = a.keep or tempfile.mkdtemp(prefix="render_character.")
-    os.makedirs(work, exist_ok=True)
+    if a.keep:
+        os.makedirs(a.keep, exist_ok=True)
+        render(a, a.keep)
+    else:
+        with tempfile.TemporaryDirectory(prefix="render_character.") as work:
+            render(a, work)
+
+
+def render(a, work):
+    """Makes the rig and the dancing character in `work`, renders the poses there and writes
+    the strip to a.out."""
     here = os.path.dirname(os.path.abspath(__file__))
 
     rig, dancing = os.path.join(work, "mixamo.glb"), os.path.join(work, "dancing.glb")
@@ -160,15 +168,19 @@ def main():
     strip[:, TILE[0]::TILE[0], :3] = 1.0  # a thin white line between poses
     out = bpy.data.images.new("strip", strip.shape[1], strip.shape[0])
     out.pixels = strip.ravel()
-    out.save_render(os.path.abspath(a.out), scene=scene)  # the scene's PNG settings
+    part = os.path.abspath(a.out) + ".part"
+    out.save_render(part, scene=scene)  # the scene's PNG settings
+    os.replace(part, a.out)             # never a half-written picture
     print("wrote", a.out)
 
 
 try:
     main()
-except BaseException as e:
-    if isinstance(e, SystemExit) and e.code in (0, None):
-        raise
+except SystemExit as e:
+    if e.code not in (0, None):
+        print("render_character.py:", e.code, file=sys.stderr)
+        sys.exit(3)
+except Exception:
     import traceback
     traceback.print_exc()
     sys.exit(3)
