@@ -85,6 +85,7 @@ def scene_setup():
     scene.view_settings.view_transform = "Standard"
     shading = scene.display.shading
     shading.light = "STUDIO"
+    shading.studio_light = "paint.sl"  # lights the floor as well as the body
     shading.color_type = "OBJECT"
     shading.show_shadows = True
     shading.show_cavity = True
