@@ -38,6 +38,14 @@ dancenet_status dancenet_dance_get_info(const dancenet_dance* dance, dancenet_da
   });
 }
 
+dancenet_status dancenet_dance_beat_confidence(const dancenet_dance* dance, double* confidence) {
+  return boundary([&] {
+    require(dance, "dance");
+    require(confidence, "confidence");
+    *confidence = dance->beat_confidence;
+  });
+}
+
 dancenet_status dancenet_dance_joint(const dancenet_dance* dance, int joint, const char** name, int* parent,
                                      float offset[3]) {
   return boundary([&] {

@@ -37,6 +37,7 @@ dancenet_dance* make_dance(const dancenet_model* m, const audio::Analysis& song,
   auto d = std::make_unique<dancenet_dance>();
   d->dance = generate::generate_dance(m->checkpoint, song, beats, opt);
   d->song_file = song_file;
+  d->beat_confidence = beats.confidence;
   const motion::Motion& mo = d->dance.motion;
   d->roots.reserve(size_t(mo.frames()) * 3);
   for (const Eigen::Vector3f& p : mo.root_positions) d->roots.insert(d->roots.end(), p.data(), p.data() + 3);

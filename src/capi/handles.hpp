@@ -21,6 +21,7 @@ struct dancenet_dance {
   std::vector<float> roots;        // T × 3
   std::vector<float> rotations;    // T × J × 4, x y z w
   std::vector<float> key_poses;    // L × J × 7 (generate::key_poses)
+  double beat_confidence = 0;      // the tracker's audio::BeatTrack::confidence for its beats
 };
 
 namespace dancenet::capi {

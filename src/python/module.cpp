@@ -196,6 +196,15 @@ PYBIND11_MODULE(dancenet, mod) {
       .def_property_readonly("fps", [](const Dance& d) { return d.info().fps; })
       .def_property_readonly("frames", [](const Dance& d) { return d.info().frames; })
       .def_property_readonly("tempo_bpm", [](const Dance& d) { return d.info().tempo_bpm; })
+      .def_property_readonly(
+          "beat_confidence",
+          [](const Dance& d) {
+            double c = 0;
+            check(dancenet_dance_beat_confidence(d.get(), &c));
+            return c;
+          },
+          "How sure the beat tracker was of the dance's beats, 0..1: below 0.5 they (and the dance) may be at the "
+          "wrong tempo or on the off-beat.")
       .def_property_readonly("joint_names", &Dance::joint_names, "The 24 SMPL joint names.")
       .def_property_readonly("parents", &Dance::parents, "Each joint's parent index (-1 for the root).")
       .def_property_readonly(

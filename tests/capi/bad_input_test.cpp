@@ -46,6 +46,8 @@ TEST(CApiBadInput, NullPointersAreArgumentErrors) {
   EXPECT_TRUE(fails(dancenet_options_init(nullptr), DANCENET_ERROR_ARGUMENT, "options"));
   dancenet_dance_info info;
   EXPECT_TRUE(fails(dancenet_dance_get_info(nullptr, &info), DANCENET_ERROR_ARGUMENT, "dance"));
+  double confidence = 0;
+  EXPECT_TRUE(fails(dancenet_dance_beat_confidence(nullptr, &confidence), DANCENET_ERROR_ARGUMENT, "dance"));
   const float* view = nullptr;
   size_t n = 0;
   EXPECT_TRUE(fails(dancenet_dance_rotations(nullptr, &view, &n), DANCENET_ERROR_ARGUMENT, "dance"));

@@ -130,6 +130,11 @@ TEST(CApiGenerate, TheViewsDescribeTheDance) {
   EXPECT_EQ(info.joints, 24);
   EXPECT_NEAR(info.frames, 6.3 * 30, 2);
   EXPECT_NEAR(info.tempo_bpm, 120, 2);
+  // The confidence is the tracker's own for the song's beats (a clear groove: well above 0.5).
+  double confidence = -1;
+  ASSERT_EQ(dancenet_dance_beat_confidence(d.get(), &confidence), DANCENET_OK);
+  EXPECT_DOUBLE_EQ(confidence, audio::track_beats(audio::analyze_file(capi_song())).confidence);
+  EXPECT_GT(confidence, DANCENET_LOW_BEAT_CONFIDENCE);
   const auto roots = copy(dancenet_dance_root_positions, d.get());
   const auto rot = copy(dancenet_dance_rotations, d.get());
   const auto beats = copy(dancenet_dance_beat_times, d.get());

@@ -1,6 +1,7 @@
 """pytest tests of `import dancenet` (src/python/module.cpp), run by ctest (label python) with
 PYTHONPATH at the build's module and DANCENET_BINARY at the command line it must agree with:
 results equal the command line's, bad input raises with its message, two threads at once."""
+import json
 import os
 import subprocess
 import threading
@@ -51,6 +52,9 @@ def test_the_arrays_describe_the_dance(song):
     assert d.key_poses.shape == (len(d.beats), 24, 7)
     np.testing.assert_allclose(np.linalg.norm(d.rotations, axis=2), 1.0, atol=1e-4)
     assert not np.array_equal(d.rotations, dancenet.generate(song, seed=2).rotations)
+    # The tracker's confidence, as `dancenet beats --json` reports it for the same song.
+    assert d.beat_confidence == pytest.approx(json.loads(cli("beats", song, "--json").stdout)["confidence"], rel=1e-9)
+    assert 0.5 < d.beat_confidence <= 1
 
 
 def test_samples_give_the_files_dance_and_beats(song):
