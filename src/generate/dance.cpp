@@ -189,12 +189,14 @@ namespace {
 // planted foot held at the knots slides in between). `corrected` has the dance's frames.
 void write_into_curves(Dance& d, const motion::Motion& corrected, const std::vector<int>& joints, float fps) {
   Eigen::MatrixXf target = motion::to_pose_vectors(corrected);
-  const Eigen::MatrixXf now = motion::evaluate_curves(d.curves, fps);
   motion::refit_curves(d.curves, target, fps, 0, 3);  // joint 0's position (pose-vector columns 0, 1, 2)
+  const int J = d.motion.skeleton.joints();
   for (int j : joints) {
     const int q0 = j * kChannels + 3;  // the joint's x, y, z, w
-    for (int t = 0; t < target.rows(); ++t)  // onto the curves' hemisphere
-      if (target.row(t).segment<4>(q0).dot(now.row(t).segment<4>(q0)) < 0) target.row(t).segment<4>(q0) *= -1;
+    // Onto the curves' hemisphere: d.motion holds the curves' quaternions at the frames, normalised.
+    for (int t = 0; t < target.rows(); ++t)
+      if (target.row(t).segment<4>(q0).dot(d.motion.local_rotations[size_t(t) * J + j].coeffs()) < 0)
+        target.row(t).segment<4>(q0) *= -1;
     motion::refit_curves(d.curves, target, fps, q0, 4);
   }
   const std::vector<double> beats = d.motion.beats;
