@@ -153,8 +153,22 @@ std::vector<Event> note_events(const std::vector<Note>& notes, int sr) {
   return ev;
 }
 
+// fluidsynth's soundfont loader shares sample data between synthesisers through one
+// process-wide cache, and prepares it with OpenMP tasks of its own. On two threads, one
+// `synth` run of 240 songs crashed inside it (fluid_voice_optimize_sample, reading sample
+// data that was not there) while other threads' synthesisers came and went; 1200 loads of
+// shorter songs did not. So synthesisers are made, loaded and deleted one at a time across
+// threads; rendering, the long part, stays parallel.
+std::mutex& fluid_lifetime_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 struct SynthDeleter {
-  void operator()(fluid_synth_t* s) const { delete_fluid_synth(s); }
+  void operator()(fluid_synth_t* s) const {
+    const std::lock_guard<std::mutex> lock(fluid_lifetime_mutex());
+    delete_fluid_synth(s);
+  }
   void operator()(fluid_settings_t* s) const { delete_fluid_settings(s); }
 };
 
@@ -202,11 +216,15 @@ std::vector<float> render_song_gm(const SongPlan& plan, const std::vector<Note>&
   set(s, "synth.reverb.level", 0.6);
   set(s, "synth.chorus.active", 1);
   set(s, "synth.chorus.level", 1.0);
-  std::unique_ptr<fluid_synth_t, SynthDeleter> synth(new_fluid_synth(s));
+  std::unique_ptr<fluid_synth_t, SynthDeleter> synth;
+  int font = FLUID_FAILED;
+  {
+    const std::lock_guard<std::mutex> lock(fluid_lifetime_mutex());  // released before a throw deletes the synth
+    synth.reset(new_fluid_synth(s));
+    if (synth) font = fluid_synth_sfload(synth.get(), soundfont.c_str(), 0);
+  }
   if (!synth) throw std::runtime_error("synth: fluidsynth cannot create a synthesiser (" + fluid_reason() + ")");
   fluid_synth_t* fs = synth.get();
-
-  const int font = fluid_synth_sfload(fs, soundfont.c_str(), 0);
   if (font == FLUID_FAILED)
     throw std::runtime_error("synth: soundfont " + soundfont + " cannot be loaded (" + fluid_reason() + ")");
   const std::pair<int, int> programs[] = {
