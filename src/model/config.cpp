@@ -130,9 +130,14 @@ ModelConfig ModelConfig::from_json(const nlohmann::json& j, const std::string& s
       if (!t["normalise"].is_boolean()) throw std::runtime_error(source + ": 'train.normalise' must be true or false");
       c.training.normalise = t["normalise"].get<bool>();
     }
-    if (t.contains("residual_knots")) {
-      if (!t["residual_knots"].is_boolean()) throw std::runtime_error(source + ": 'train.residual_knots' must be true or false");
-      c.training.residual_knots = t["residual_knots"].get<bool>();
+    if (t.contains("residual_knots")) {  // true: the straight line, as model files from before the spline say
+      const auto& k = t["residual_knots"];
+      if (k.is_boolean())
+        c.training.residual_knots = k.get<bool>() ? KeyLine::kStraight : KeyLine::kNone;
+      else if (k == "none" || k == "straight" || k == "spline")
+        c.training.residual_knots = k == "none" ? KeyLine::kNone : k == "straight" ? KeyLine::kStraight : KeyLine::kSpline;
+      else
+        throw std::runtime_error(source + ": 'train.residual_knots' must be \"none\", \"straight\", \"spline\", true or false");
     }
     if (t.contains("adv_loss")) {
       const auto& l = t["adv_loss"];

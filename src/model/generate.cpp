@@ -149,9 +149,10 @@ Generated generate(const StageModel& model, const Tensor& music, const Tensor& s
     prev = out;
     model.norm.output.standardise(prev.data(), B);
   }
-  if (!s1 && model.config().training.residual_knots)  // absolute numbers for the callers
+  if (!s1)  // absolute numbers for the callers
     for (int b = 0; b < B; ++b)
-      add_key_line(g.output.data() + size_t(b) * L * J * dout, start.data() + size_t(b) * (L + 1) * J * 7, L, J * 7);
+      add_key_line(g.output.data() + size_t(b) * L * J * dout, start.data() + size_t(b) * (L + 1) * J * 7, L, J * 7,
+                   model.config().training.residual_knots);
   return g;
 }
 

@@ -31,7 +31,7 @@ std::vector<Window> split_windows(const Cache& cache, Split split) {
   return out;
 }
 
-model::StageNorm stage_norm(const Cache& cache, int stage, bool residual_knots) {
+model::StageNorm stage_norm(const Cache& cache, int stage, model::KeyLine residual_knots) {
   if (stage != 1 && stage != 2) throw std::runtime_error("stage must be 1 or 2");
   StatsAccumulator keys(kPoseDim), curves(kCurveDim);
   for (int i = 0; i < cache.num_songs(); ++i) {
@@ -39,12 +39,8 @@ model::StageNorm stage_norm(const Cache& cache, int stage, bool residual_knots) 
     if (s.split != Split::kTrain) continue;
     keys.add(s.key_poses, s.beats);
     if (stage != 2) continue;
-    if (!residual_knots) {
-      curves.add(s.curves, s.intervals);
-      continue;
-    }
     std::vector<float> relative(s.curves, s.curves + size_t(s.intervals) * kCurveDim);
-    model::subtract_key_line(relative.data(), s.key_poses, s.intervals, kPoseDim);
+    model::subtract_key_line(relative.data(), s.key_poses, s.intervals, kPoseDim, residual_knots);
     curves.add(relative.data(), s.intervals);
   }
   auto from = [](const StatsAccumulator& acc) {  // raw spreads: the constant/floor rule is the model's

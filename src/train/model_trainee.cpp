@@ -44,10 +44,11 @@ namespace {
 // The targets as the model predicts them: stage 2's curve numbers relative to the line
 // between their key poses when the config asks for it (model/key_line.hpp); raw otherwise.
 WindowBatch as_predicted(WindowBatch b, const model::ModelConfig& cfg) {
-  if (b.stage == 2 && cfg.training.residual_knots)
+  if (b.stage == 2)
     for (int i = 0; i < b.batch; ++i)
       model::subtract_key_line(b.target.data() + size_t(i) * b.length * data::kCurveDim,
-                               b.keyposes.data() + size_t(i) * (b.length + 1) * data::kPoseDim, b.length, data::kPoseDim);
+                               b.keyposes.data() + size_t(i) * (b.length + 1) * data::kPoseDim, b.length, data::kPoseDim,
+                               cfg.training.residual_knots);
   return b;
 }
 

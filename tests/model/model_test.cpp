@@ -16,6 +16,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 namespace dancenet::model {
 namespace {
@@ -139,9 +141,10 @@ TEST(Generate, CachedStepsEqualTheTeacherForcedPassOverTheGeneratedInputs) {
     const Tensor music = randn(rng, {B, L, sd.in_dim});
     const Tensor start = stage == 1 ? randn(rng, {B, 24, 7}, 0.5f) : randn(rng, {B, L + 1, 24, 7}, 0.5f);
     Generated g = generate(m, music, start);
-    if (stage == 2 && m.config().training.residual_knots)  // back in the decoder's own terms
+    if (stage == 2)  // back in the decoder's own terms
       for (int b = 0; b < B; ++b)
-        subtract_key_line(g.output.data() + size_t(b) * L * 24 * sd.out, start.data() + size_t(b) * (L + 1) * 24 * 7, L, 24 * 7);
+        subtract_key_line(g.output.data() + size_t(b) * L * 24 * sd.out, start.data() + size_t(b) * (L + 1) * 24 * 7, L, 24 * 7,
+                          m.config().training.residual_knots);
     core::NoGradGuard ng;
     const Tensor tf = m.forward(music, g.dec_in).fake;
     EXPECT_LT(max_abs_diff(g.output.data(), tf.data(), tf.numel()), 1e-5f) << "stage " << stage;
@@ -255,7 +258,7 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   EXPECT_EQ(plain.training.adv_weight, (std::array<double, 2>{1.0, 1.0}));
   EXPECT_EQ(plain.training.adv_warmup_steps, 0);
   EXPECT_FALSE(plain.training.normalise);
-  EXPECT_FALSE(plain.training.residual_knots);
+  EXPECT_EQ(plain.training.residual_knots, KeyLine::kNone);
   EXPECT_EQ(plain.training.adv_loss, "bce");
   EXPECT_EQ(plain.training.scheduled_sampling, (std::array<double, 2>{0.0, 0.0}));
   EXPECT_EQ(plain.disc_kind, ModelConfig::DiscKind::kPaper);
@@ -264,11 +267,18 @@ TEST(ModelConfig, BadConfigsGiveClearErrors) {
   j["discriminator"]["kind"] = "patch";
   EXPECT_THROW(ModelConfig::from_json(j), std::runtime_error);
   for (const nlohmann::json& bad : {nlohmann::json{{"adv_loss", "wgan"}}, {{"normalise", 1}},
-                                    {{"scheduled_sampling", 1.5}}, {{"instance_noise", -0.1}}, {{"residual_knots", 1}},
+                                    {{"scheduled_sampling", 1.5}}, {{"instance_noise", -0.1}}, {{"residual_knots", 1}}, {{"residual_knots", "curved"}},
                                     {{"d_lr_scale", -1}}, {{"key_noise", "x"}}}) {
     j = config("tiny").json;
     j["train"] = bad;
     EXPECT_THROW(ModelConfig::from_json(j), std::runtime_error) << bad.dump();
+  }
+  for (const auto& [value, line] : std::vector<std::pair<nlohmann::json, KeyLine>>{
+           {true, KeyLine::kStraight}, {false, KeyLine::kNone}, {"none", KeyLine::kNone},
+           {"straight", KeyLine::kStraight}, {"spline", KeyLine::kSpline}}) {  // true: model files from before the spline
+    j = config("tiny").json;
+    j["train"] = {{"residual_knots", value}};
+    EXPECT_EQ(ModelConfig::from_json(j).training.residual_knots, line) << value.dump();
   }
   j = config("tiny").json;
   j["train"] = {{"adv_weight", 0.25}, {"adv_warmup_steps", 0}, {"grad_clip", 2.0}};

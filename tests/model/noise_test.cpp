@@ -17,7 +17,7 @@ ModelConfig with_noise(int dim) {
   ModelConfig c = ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json");
   c.noise.dim = dim;
   c.noise.phrase_steps = 4;
-  c.training.residual_knots = false;  // generate is compared with the decoder's own terms (model/key_line.hpp)
+  c.training.residual_knots = model::KeyLine::kNone;  // generate is compared with the decoder's own terms (model/key_line.hpp)
   return c;
 }
 

@@ -20,7 +20,7 @@ namespace {
 // decoder's, which the key-pose line (residual_knots, model/key_line.hpp) would offset.
 ModelConfig tiny() {
   ModelConfig c = ModelConfig::load(std::string(DANCENET_SOURCE_DIR) + "/configs/tiny.json");
-  c.training.residual_knots = false;
+  c.training.residual_knots = model::KeyLine::kNone;
   return c;
 }
 

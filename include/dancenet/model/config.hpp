@@ -2,6 +2,8 @@
 // files as the PyTorch reference's configs/), parsed and validated.
 #pragma once
 
+#include "dancenet/model/key_line.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -66,7 +68,7 @@ struct ModelConfig {
     long adv_warmup_steps = 0;
     double grad_clip = 0.0;
     bool normalise = false;
-    bool residual_knots = false;  // stage 2 predicts its curve numbers relative to the key poses' line (model/key_line.hpp)
+    KeyLine residual_knots = KeyLine::kNone;  // stage 2's curve numbers relative to a line through the key poses (model/key_line.hpp)
     std::string adv_loss = "bce";
     std::array<double, 2> scheduled_sampling{0.0, 0.0}, instance_noise{0.0, 0.0};  // per stage, like adv_weight
     double d_lr_scale = 1.0, key_noise = 0.0, diversity = 0.0;

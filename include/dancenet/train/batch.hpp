@@ -7,6 +7,7 @@
 
 #include "dancenet/data/cache.hpp"
 #include "dancenet/model/normalisation.hpp"
+#include "dancenet/model/key_line.hpp"
 
 #include <span>
 #include <vector>
@@ -35,10 +36,10 @@ struct FeatureNorm {
 
 // The normalisation of a stage's outputs and key poses from the cache's training split
 // (model/normalisation.hpp): stage 1 over its key poses (24×7), stage 2 over its curve
-// numbers (24×56) and, for the key poses it reads, the key poses' statistics. With
-// `residual_knots`, stage 2's curve numbers are taken relative to the line between their key
-// poses (model/key_line.hpp), as the model then predicts them.
-model::StageNorm stage_norm(const data::Cache& cache, int stage, bool residual_knots = false);
+// numbers (24×56) and, for the key poses it reads, the key poses' statistics. Stage 2's curve
+// numbers are taken relative to the `residual_knots` line through their key poses
+// (model/key_line.hpp), as the model then predicts them.
+model::StageNorm stage_norm(const data::Cache& cache, int stage, model::KeyLine residual_knots = model::KeyLine::kNone);
 
 // Builds the batch of `windows[indices[i]]`, i = 0..B−1. Stage 1's start pose is the key
 // pose one beat before the window (the dance's first frame for a window at beat 0), i.e.
