@@ -124,6 +124,20 @@ foreach(mod IN LISTS DANCENET_MODULES)
   endif()
 endforeach()
 
+# Data-parallel training (train/ranks.hpp) over MPI, when CMake finds it (Debian:
+# libopenmpi-dev, which tools/setup installs); without it `dancenet train` is one process,
+# as before, and the MPI tests say they are skipped.
+option(DANCENET_MPI "Data-parallel training over MPI when MPI is found" ON)
+if(DANCENET_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; MPI's C++ bindings are deprecated
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(DANCENET_MPI AND MPI_CXX_FOUND)
+  target_sources(dancenet_train PRIVATE ${PROJECT_SOURCE_DIR}/src/train/mpi/mpi_ranks.cpp)
+  target_link_libraries(dancenet_train PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(dancenet_train PRIVATE DANCENET_MPI)
+endif()
+
 # Where an installed tree keeps share/dancenet relative to its bin/ and lib/ folders (the
 # default GNU layout: ../share/dancenet), so core::resource_path finds it wherever the tree
 # is installed (cmake --install --prefix P) or moved.
@@ -228,6 +242,9 @@ if(DANCENET_TESTS)
     target_compile_definitions(test_${mod} PRIVATE
       DANCENET_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/fixtures"
       DANCENET_BINARY="$<TARGET_FILE:dancenet>")
+    if(mod STREQUAL "train" AND DANCENET_MPI AND MPI_CXX_FOUND)  # the multi-rank tests start mpirun
+      target_compile_definitions(test_train PRIVATE DANCENET_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+    endif()
     add_dependencies(test_${mod} dancenet)
     if(mod STREQUAL "capi")  # the C API's tests call the shared library, as its users do
       # Programs built against a sanitized libdancenet must load the sanitizer runtimes first.
@@ -246,7 +263,12 @@ if(DANCENET_TESTS)
           DANCENET_PYTHON_DIR="${DANCENET_PYTHON_DIR}")
       endif()
     endif()
-    gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${mod})
+    if(mod STREQUAL "train")  # the multi-process tests (MpiTraining.*, 2 ranks each) have a label of their own
+      gtest_discover_tests(test_train DISCOVERY_TIMEOUT 60 TEST_FILTER "-MpiTraining.*" PROPERTIES LABELS train)
+      gtest_discover_tests(test_train DISCOVERY_TIMEOUT 60 TEST_FILTER "MpiTraining.*" PROPERTIES LABELS mpi PROCESSORS 2)
+    else()
+      gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${mod})
+    endif()
   endforeach()
 endif()
 

@@ -4,6 +4,7 @@
 #include "cli/bench.hpp"
 
 #include "cli/command.hpp"
+#include "dancenet/train/ranks.hpp"
 
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -103,6 +104,7 @@ const Command command{
           out["ratio"] = r.cpp_ms / *r.reference_ms;
         }
         for (auto& [k, v] : r.details.items()) out[k] = v;
+        if (train::world_ranks().rank() != 0) return 0;  // under mpirun, rank 0 alone reports
         if (*json) {
           std::printf("%s\n", out.dump().c_str());
         } else {

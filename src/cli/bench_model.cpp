@@ -2,7 +2,9 @@
 // PyTorch reference (DIR/torch_dancenet.py bench) in the same invocation.
 //
 // train-step: one stage-1 training iteration (G forward, D step, G step through D, Adam),
-//   batch 8 × 64 beats, median of --repeats after one warm-up.
+//   batch 8 × 64 beats, median of --repeats after one warm-up. Under `mpirun -np N` each
+//   rank steps on its slice of the same 8 rows and the gradients are summed over the ranks
+//   (train/ranks.hpp), so windows_per_s compares rank counts at the same global batch.
 // generate:   360-step cached generation, batch 1, stage 1 then stage 2 (encoder + cross
 //   k/v + 360 decoder steps each); the time is the sum of both stages.
 // Both sides run on one thread. The reference runs at its strongest here (its README):
@@ -15,7 +17,9 @@
 #include "dancenet/core/rng.hpp"
 #include "dancenet/core/threads.hpp"
 #include "dancenet/model/generate.hpp"
+#include "dancenet/core/ops.hpp"
 #include "dancenet/model/stage_model.hpp"
+#include "dancenet/train/ranks.hpp"
 #include "dancenet/train/step.hpp"
 
 #include <unistd.h>
@@ -183,18 +187,42 @@ train::Batch random_batch(const model::ModelConfig& cfg, int stage, int B, int L
   return b;
 }
 
+// Rows [rows.first, rows.first + rows.count) of a batch with full lengths and no noise codes.
+train::Batch rows_of(const train::Batch& b, const train::RowSlice& rows) {
+  std::vector<int64_t> mine(rows.count);
+  for (int i = 0; i < rows.count; ++i) mine[i] = rows.first + i;
+  train::Batch s;
+  s.music = core::index_select(b.music, 0, mine);
+  s.target = core::index_select(b.target, 0, mine);
+  s.dec_in = core::index_select(b.dec_in, 0, mine);
+  return s;
+}
+
 BenchResult bench_train_step(const BenchOptions& o) {
   BenchResult r;
-  const bool with_reference = model_reference_wanted(o, r);
+  train::Ranks& ranks = train::world_ranks();
+  const bool with_reference = ranks.size() == 1 && model_reference_wanted(o, r);
   core::set_num_threads(1);
   const std::string path = config_path(o);
   const auto cfg = model::ModelConfig::load(path);
   model::StageModel m(cfg, 1, 0);
   core::Adam opt_g(m.generator_params, train::adam_options(cfg)), opt_d(m.discriminator_params, train::adam_options(cfg));
   core::Rng rng(1);
-  const train::Batch batch = random_batch(cfg, 1, kBatch, kLen, rng);
-  const Timing t = time_runs(o.repeats, [&] { train::train_step(m, opt_g, opt_d, batch); });
+  const train::Batch whole = random_batch(cfg, 1, kBatch, kLen, rng);
+  const train::RowSlice rows = train::row_slice(kBatch, ranks.rank(), ranks.size());
+  train::StepOptions so;
+  if (ranks.size() > 1) {
+    so.rows = rows;
+    so.ranks = &ranks;
+    so.row_share = so.step_share = double(rows.count) / kBatch;
+  }
+  const train::Batch batch = ranks.size() > 1 ? rows_of(whole, rows) : whole;
+  const Timing t = time_runs(o.repeats, [&] { train::train_step(m, opt_g, opt_d, batch, so); });
   r.cpp_ms = t.median_ms;
+  r.details["ranks"] = ranks.size();
+  r.details["windows_per_s"] = kBatch * 1000.0 / t.median_ms;
+  // What each step's sums carry: every gradient of both networks and the four losses, in float.
+  r.details["reduced_bytes_per_step"] = 4 * (m.generator_params.numel() + m.discriminator_params.numel() + 4);
   r.details["cpp_min_ms"] = t.min_ms;
   r.details["cpp_cpu_ms"] = t.cpu_median_ms;
   r.details["stage"] = 1;
@@ -202,6 +230,7 @@ BenchResult bench_train_step(const BenchOptions& o) {
   r.details["len"] = kLen;
   r.details["threads"] = 1;
   r.details["generator_params"] = m.generator_params.numel();
+  r.details["discriminator_params"] = m.discriminator_params.numel();
   if (!with_reference) return r;
   if (auto ref = find_reference(o.torch_reference)) {
     r.details["reference_variant"] = ref->variant;

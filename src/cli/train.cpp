@@ -4,6 +4,12 @@
 // the model). Each validation also scores the test songs' free-running dances
 // (generate/validation.hpp), which the CLI hands to the loop as its extra validation so that
 // the train module stays below generate.
+//
+// Under mpirun or srun, every rank runs this command on its slice of each global batch
+// (train/ranks.hpp); rank 0 alone writes the run folder and prints. An error that one rank
+// meets ends every rank at once (MPI_Abort), reported in one line by that rank, so no rank
+// waits for a partner that is gone; one that every rank meets alike (train::AllRanksError)
+// is reported by rank 0 and every rank exits with status 1.
 #include "cli/command.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/eval/style.hpp"
@@ -13,6 +19,7 @@
 #include "dancenet/train/batch.hpp"
 #include "dancenet/train/loop.hpp"
 #include "dancenet/train/model_trainee.hpp"
+#include "dancenet/train/ranks.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +39,7 @@ struct TrainArgs {
   uint64_t seed = 0;
 };
 
-int run_training(const TrainArgs& a) {
+int run_training(const TrainArgs& a, train::Ranks& ranks) {
   const model::ModelConfig cfg = model::ModelConfig::load(a.config);
   const data::Cache cache = data::Cache::open(a.data);
   if (cache.subwindows() != cfg.interval_subwindows)
@@ -51,6 +58,7 @@ int run_training(const TrainArgs& a) {
   o.adv_weight = cfg.training.adv_weight;
   o.adv_warmup_steps = cfg.training.adv_warmup_steps;
   o.grad_clip = cfg.training.grad_clip;
+  o.ranks = &ranks;
   const nlohmann::json meta = {
       {"config", cfg.json},
       {"feature_stats",
@@ -70,7 +78,7 @@ int run_training(const TrainArgs& a) {
   train::TrainingRun run(a.out, cache, o, meta);
   std::optional<generate::FreeValidation> free;
   train::ExtraValidation extra;
-  if (a.free_validation == "on") {
+  if (a.free_validation == "on" && ranks.rank() == 0) {  // the loop asks rank 0 alone
     std::optional<eval::StyleVocabulary> vocabulary;
     if (!a.vocabulary.empty()) vocabulary = eval::read_style_vocabulary(a.vocabulary);
     free.emplace(cache, std::move(vocabulary), a.vocabulary);
@@ -83,6 +91,7 @@ int run_training(const TrainArgs& a) {
     };
   }
   run.run(stages, trainees, a.resume, extra);
+  if (ranks.rank() != 0) return 0;
   // The model for `dancenet generate`/`eval`: the trained stages' weights and the feature
   // statistics, without the optimiser state (a fraction of the checkpoint's size).
   const std::string model_path = (std::filesystem::path(a.out) / "model.safetensors").string();
@@ -141,7 +150,20 @@ const Command command{
         if (*vocabulary && a->free_validation == "off")
           throw CLI::ValidationError("train", "--vocabulary needs --free-validation on");
       });
-      return [a] { return run_training(*a); };
+      return [a] {
+        train::Ranks& ranks = train::world_ranks();
+        if (ranks.size() == 1) return run_training(*a, ranks);
+        try {
+          return run_training(*a, ranks);
+        } catch (const train::AllRanksError& e) {  // every rank is here: they end together, cleanly
+          if (ranks.rank() == 0) std::fprintf(stderr, "dancenet: %s\n", e.what());
+          return 1;
+        } catch (const std::exception& e) {  // this rank alone: the others may wait on it
+          std::fprintf(stderr, "dancenet: rank %d of %d: %s\n", ranks.rank(), ranks.size(), e.what());
+          std::fflush(stderr);
+          ranks.abort(1);
+        }
+      };
     }};
 
 }  // namespace

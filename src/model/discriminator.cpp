@@ -97,7 +97,13 @@ Tensor Discriminator::motion_logits(const Tensor& pose, const Tensor& enc, const
   Tensor f = motion_features(pose, ctx);
   if (ctx.instance_noise > 0) {
     core::Rng rng(ctx.noise_seed);
-    f = core::add(f, rng.normal(f.shape(), 0.0f, ctx.instance_noise));
+    if (ctx.noise_rows.empty()) {
+      f = core::add(f, rng.normal(f.shape(), 0.0f, ctx.instance_noise));
+    } else {
+      core::Shape whole = f.shape();
+      whole[0] = ctx.noise_total;
+      f = core::add(f, core::index_select(rng.normal(whole, 0.0f, ctx.instance_noise), 0, ctx.noise_rows));
+    }
   }
   const Tensor mask = step_mask(B, L, ctx.lengths);
   Tensor h = core::mul(m_in_(core::concat({f, m_music_(enc.detach(), slope_)}, 2), slope_), mask);

@@ -35,6 +35,9 @@ JudgeContext twice(const JudgeContext& ctx) {  // the context of a batch [real; 
   JudgeContext both = ctx;
   both.lengths.insert(both.lengths.end(), ctx.lengths.begin(), ctx.lengths.end());
   if (ctx.keys.defined()) both.keys = ops::concat_rows(ctx.keys, ctx.keys);
+  // [real; fake] of the whole batch: the fakes' rows come after all the reals'.
+  for (int64_t r : ctx.noise_rows) both.noise_rows.push_back(r + ctx.noise_total);
+  both.noise_total = 2 * ctx.noise_total;
   return both;
 }
 

@@ -55,6 +55,8 @@ model::StageNorm stage_norm(const Cache& cache, int stage, bool residual_knots) 
   return {from(curves), from(keys)};
 }
 
+int valid_steps(const Window& w, int stage) { return stage == 1 ? w.beats : w.beats - 1; }
+
 WindowBatch make_batch(const Cache& cache, const FeatureNorm& norm, int stage, const std::vector<Window>& windows,
                  std::span<const int> indices) {
   if (stage != 1 && stage != 2) throw std::runtime_error("stage must be 1 or 2");
@@ -83,7 +85,7 @@ WindowBatch make_batch(const Cache& cache, const FeatureNorm& norm, int stage, c
     const Window& w = windows[indices[i]];
     const SongView s = cache.song(w.song);
     if (w.beats > L) throw std::runtime_error(cache.path() + ": window longer than the cache's window length");
-    const int steps = stage == 1 ? w.beats : w.beats - 1;
+    const int steps = valid_steps(w, stage);
     const float* feat = stage == 1 ? s.beat_features + size_t(w.start) * kFeatureDim
                                    : s.interval_features + size_t(w.start) * b.in_dim;
     const float* tgt = stage == 1 ? s.key_poses + size_t(w.start) * kPoseDim : s.curves + size_t(w.start) * kCurveDim;

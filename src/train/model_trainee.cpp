@@ -2,6 +2,7 @@
 #include "dancenet/train/model_trainee.hpp"
 
 #include "dancenet/core/autograd.hpp"
+#include "dancenet/core/ops.hpp"
 #include "dancenet/core/rng.hpp"
 #include "dancenet/model/key_line.hpp"
 #include "dancenet/train/step.hpp"
@@ -63,24 +64,42 @@ WindowBatch standardised(WindowBatch b, const model::StageNorm& norm) {
   return b;
 }
 
+// The rows of the global batch (step.hpp's StepOptions::rows) and where this batch's begin.
+struct GlobalRows {
+  int first = 0, total = 0;
+  GlobalRows(const WindowBatch& b, const StepOptions& o)
+      : first(o.rows.total ? o.rows.first : 0), total(o.rows.total ? o.rows.total : b.batch) {}
+  int local(int row, const WindowBatch& b) const { return row >= first && row < first + b.batch ? row - first : -1; }
+};
+
 // Stage 2 learns to join key poses that are off by a little, as generated ones are: every
 // key pose of the window moves by N(0, σ²) in standardised units (constant channels stay).
-void jitter_key_poses(WindowBatch& b, const model::ChannelNorm& key, float sigma, core::Rng& rng) {
+// The draws are made for every row of the global batch, in order; this batch keeps its own.
+void jitter_key_poses(WindowBatch& b, const model::ChannelNorm& key, float sigma, core::Rng& rng,
+                      const GlobalRows& rows) {
   const int C = key.channels();
-  for (size_t i = 0; i < b.keyposes.size(); ++i)
-    if (key.std[i % C] > 0) b.keyposes[i] += sigma * rng.normal();
+  const size_t per = b.keyposes.size() / b.batch;
+  for (int g = 0; g < rows.total; ++g) {
+    const int i = rows.local(g, b);
+    for (size_t k = 0; k < per; ++k) {
+      if (!(key.std[k % C] > 0)) continue;
+      const float d = sigma * rng.normal();
+      if (i >= 0) b.keyposes[i * per + k] += d;
+    }
+  }
 }
 
 // Exposure bias: each decoder input that is the previous step's ground truth is replaced,
 // with probability `share`, by the model's own (teacher-forced, detached) prediction of
 // that step, so the decoder learns to continue from its own outputs, as it must when it
 // generates. pred [B, T, J, out]; dec_in [B, T, J, dec_in] with the fed-back output first.
+// The draws are made for every row of the global batch, in order.
 void feed_back_predictions(std::vector<float>& dec_in, const float* pred, const WindowBatch& b, int din,
-                           double share, core::Rng& rng) {
+                           double share, core::Rng& rng, const GlobalRows& rows) {
   const int J = kJoints, out = b.out_dim;
-  for (int i = 0; i < b.batch; ++i)
-    for (int t = 1; t < b.length; ++t) {
-      if (!(rng.uniform() < share)) continue;
+  for (int g = 0; g < rows.total; ++g)
+    for (int t = 1, i = rows.local(g, b); t < b.length; ++t) {
+      if (!(rng.uniform() < share) || i < 0) continue;
       for (int j = 0; j < J; ++j)
         std::copy_n(pred + ((size_t(i) * b.length + t - 1) * J + j) * out, out,
                     dec_in.data() + ((size_t(i) * b.length + t) * J + j) * din);
@@ -108,7 +127,8 @@ Batch to_model_batch(const WindowBatch& raw, const model::StageModel& model, con
   const bool paired = training && tc.diversity > 0 && cfg.noise.dim > 0 && b.batch >= 2;
   if (paired) pair_rows(b);
   core::Rng rng(training ? training->noise_seed ^ 0x5c4ed5a3b1e5ull : 0);
-  if (training && b.stage == 2 && tc.key_noise > 0) jitter_key_poses(b, model.norm.key, float(tc.key_noise), rng);
+  const GlobalRows rows(b, training ? *training : StepOptions{});
+  if (training && b.stage == 2 && tc.key_noise > 0) jitter_key_poses(b, model.norm.key, float(tc.key_noise), rng, rows);
   Batch m;
   const int64_t B = b.batch, T = b.length;
   m.music = Tensor::from_vector(b.music, {B, T, b.in_dim});
@@ -123,16 +143,21 @@ Batch to_model_batch(const WindowBatch& raw, const model::StageModel& model, con
   }
   if (!padded) m.lengths.clear();
   m.paired = paired;
-  if (cfg.noise.dim > 0)  // validation (no training options) uses the zero code, the central dance
-    m.noise = training ? model::phrase_noise(b.batch, b.length, cfg.noise.dim, cfg.noise.phrase_steps,
-                                             training->noise_seed ^ 0x6e6f697365ull)
-                       : Tensor();
+  if (cfg.noise.dim > 0 && training) {  // validation (no training options) uses the zero code, the central dance
+    m.noise = model::phrase_noise(rows.total, b.length, cfg.noise.dim, cfg.noise.phrase_steps,
+                                  training->noise_seed ^ 0x6e6f697365ull);
+    if (rows.total != b.batch) {  // this batch's rows of the global batch's codes
+      std::vector<int64_t> mine(b.batch);
+      for (int i = 0; i < b.batch; ++i) mine[i] = rows.first + i;
+      m.noise = core::index_select(m.noise, 0, mine);
+    }
+  }
   const double share = tc.scheduled_sampling[b.stage - 1];
   if (training && share > 0) {
     core::NoGradGuard no_grad;
     const Tensor teacher = Tensor::from_vector(dec_in, {B, T, kJoints, dims.dec_in});
     const Tensor pred = model.forward(m.music, teacher, m.lengths, m.noise).fake;
-    feed_back_predictions(dec_in, pred.data(), b, dims.dec_in, share, rng);
+    feed_back_predictions(dec_in, pred.data(), b, dims.dec_in, share, rng, rows);
   }
   m.dec_in = Tensor::from_vector(std::move(dec_in), {B, T, kJoints, dims.dec_in});
   return m;

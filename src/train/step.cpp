@@ -4,7 +4,9 @@
 #include "dancenet/core/ops.hpp"
 #include "dancenet/model/discriminator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace dancenet::train {
 namespace {
@@ -48,6 +50,14 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
   StepLosses r;
   const auto out = model.forward(batch.music, batch.dec_in, batch.lengths, batch.noise);
   // A non-finite loss or gradient norm skips the update, so the weights stay the last good ones.
+  // Each rank's losses are weighted by its share of the global batch, so the gradients summed
+  // over the ranks are the global batch's mean gradient; the losses go along in the sum.
+  auto reduce = [&](const core::ParameterStore& ps, std::span<double> losses) {
+    if (!options.ranks) return;
+    std::vector<float> sums(losses.begin(), losses.end());
+    sum_gradients(*options.ranks, ps, sums);
+    std::copy(sums.begin(), sums.end(), losses.begin());
+  };
   auto update = [&](core::Adam& opt, double loss) {
     const double norm = opt.clip_grad_norm(options.grad_clip > 0 ? options.grad_clip : HUGE_VAL);
     if (!std::isfinite(loss) || !std::isfinite(norm)) return false;
@@ -68,11 +78,22 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
     ctx.keys = core::narrow(batch.dec_in, 3, batch.dec_in.dim(3) - keys, keys);
   }
 
+  if (options.rows.total > 0) {  // this batch's rows within the global batch's instance noise
+    ctx.noise_total = options.rows.total;
+    for (int64_t i = 0; i < batch.music.dim(0); ++i) ctx.noise_rows.push_back(options.rows.first + i);
+  }
+  if (batch.paired && options.ranks && options.ranks->size() > 1)
+    throw AllRanksError("the diversity term is a function of the whole batch and is not split over ranks; "
+                        "train a config with \"diversity\" on one rank");
+  const float row_share = float(options.row_share), step_share = float(options.step_share);
+
   set_requires_grad(model.discriminator_params, true);
   opt_d.zero_grad();
   auto dl = model::discriminator_loss(model.disc, out.enc, batch.target, out.fake, ctx);
-  r.loss_d = dl.loss.item();
-  dl.loss.backward();
+  core::Tensor weighted_d = core::mul_scalar(dl.loss, row_share);
+  r.loss_d = weighted_d.item();
+  weighted_d.backward();
+  reduce(model.discriminator_params, std::span<double>(&r.loss_d, 1));
   if (!update(opt_d, r.loss_d)) return not_finite();
 
   // Frozen D: the adversarial gradient reaches G through the fake poses only, and no D
@@ -83,12 +104,17 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
     ~Frozen() { set_requires_grad(ps, true); }
   } frozen(model.discriminator_params);
   opt_g.zero_grad();
-  auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, cfg.lambda_rec, ctx, options.adv_weight);
+  // The shares scale the two terms' weights, so gl.loss is this rank's part of the global loss.
+  auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, cfg.lambda_rec * step_share, ctx,
+                                  options.adv_weight * row_share);
   if (batch.paired && cfg.training.diversity > 0) gl.loss = core::add(gl.loss, diversity_term(out.fake, batch, cfg.training.diversity));
   r.loss_g = gl.loss.item();
-  r.loss_g_adv = gl.adv.item();
-  r.loss_g_rec = gl.rec.item();
+  r.loss_g_adv = gl.adv.item() * row_share;
+  r.loss_g_rec = gl.rec.item() * step_share;
   gl.loss.backward();
+  double g_losses[3] = {r.loss_g, r.loss_g_adv, r.loss_g_rec};
+  reduce(model.generator_params, g_losses);
+  r.loss_g = g_losses[0], r.loss_g_adv = g_losses[1], r.loss_g_rec = g_losses[2];
   if (!update(opt_g, r.loss_g)) return not_finite();
   return r;
 }

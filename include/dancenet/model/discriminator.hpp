@@ -37,6 +37,11 @@ struct JudgeContext {
   const StageNorm* norm = nullptr;   // the model's normalisation (null: identity)
   float instance_noise = 0.0f;       // σ of the noise added to every judged input (motion kind)
   uint64_t noise_seed = 0;           // draws that noise
+  // When the judged batch is part of a larger one (data parallelism, train/ranks.hpp): the
+  // noise is drawn for noise_total rows and row i gets its row noise_rows[i], as it would in
+  // the whole batch. Empty: the batch is the whole.
+  std::vector<int64_t> noise_rows;
+  int64_t noise_total = 0;
   AdvLoss loss = AdvLoss::kBce;
 };
 

@@ -40,6 +40,9 @@ struct FeatureNorm {
 // poses (model/key_line.hpp), as the model then predicts them.
 model::StageNorm stage_norm(const data::Cache& cache, int stage, bool residual_knots = false);
 
+// The unmasked steps of a window's row: its beats (stage 1) or the intervals between them (stage 2).
+int valid_steps(const data::Window& window, int stage);
+
 // Builds the batch of `windows[indices[i]]`, i = 0..B−1. Stage 1's start pose is the key
 // pose one beat before the window (the dance's first frame for a window at beat 0), i.e.
 // the right shift of the key-pose sequence continues across window boundaries.

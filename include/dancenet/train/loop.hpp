@@ -6,11 +6,19 @@
 // `--steps 100` then `--resume --steps 200` trains 100 more. Because a step's batch is a
 // function of (seed, stage, step) and the checkpoint holds all optimiser state, N steps in
 // one go and N/2 + resume + N/2 give bit-identical weights.
+//
+// With several ranks (ranks.hpp), every rank runs this loop on its slice of each step's
+// global batch (so the windows seen at a step do not depend on the number of ranks); the
+// gradients and losses are summed over the ranks inside the step. Validation batches are
+// dealt out round-robin over the ranks and their sums gathered; the extra validation runs on
+// rank 0 alone. Rank 0 alone writes the checkpoint, metrics, plot and progress; every rank
+// reads the checkpoint on resume, and a run may resume with another number of ranks.
 #pragma once
 
 #include "dancenet/core/optim.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/progress.hpp"
+#include "dancenet/train/ranks.hpp"
 #include "dancenet/train/trainee.hpp"
 
 #include <nlohmann/json.hpp>
@@ -40,10 +48,11 @@ struct LoopOptions {
   double grad_clip = 0.0;     // global gradient-norm limit per network, 0: none
   data::Progress::Mode progress = data::Progress::Mode::kAuto;
   double line_interval_s = 10.0;  // plain progress lines: at most one per this many seconds
+  Ranks* ranks = nullptr;         // the processes training together (ranks.hpp); null: this one alone
 };
 
 // Extra validation figures for a stage (e.g. beat consistency of generated key poses),
-// merged into each validation line; may be empty.
+// merged into each validation line; may be empty. Called on rank 0 only.
 using ExtraValidation = std::function<nlohmann::json(int stage, Trainee& trainee)>;
 
 struct RunFiles {
@@ -70,11 +79,15 @@ class TrainingRun {
   void train_stage(int stage, Trainee& trainee, const ExtraValidation& extra);
   nlohmann::json validate(int stage, Trainee& trainee, const ExtraValidation& extra);
   void save(const std::map<int, Trainee*>& trainees);
+  void require_same_run_on_every_rank() const;
+  bool lead() const { return ranks_->rank() == 0; }
   double elapsed() const;
 
   RunFiles files_;
   const data::Cache& cache_;
   LoopOptions opt_;
+  SingleRank single_;
+  Ranks* ranks_;
   nlohmann::json meta_;
   std::map<int, long> done_;
   State carried_;             // state of stages not trained in this invocation

@@ -8,6 +8,7 @@
 #include "dancenet/core/optim.hpp"
 #include "dancenet/core/tensor.hpp"
 #include "dancenet/model/stage_model.hpp"
+#include "dancenet/train/ranks.hpp"
 
 #include <vector>
 
@@ -40,6 +41,13 @@ struct StepOptions {
                             // generator learns from reconstruction alone (D still trains)
   double grad_clip = 0.0;   // max global gradient norm per network (0: no clipping)
   uint64_t noise_seed = 0;  // this step's random draws (instance noise, scheduled sampling, key noise)
+  // Data parallelism (ranks.hpp). The batch is rows [rows.first, rows.first + B) of a global
+  // batch of rows.total (total 0: it is the whole batch); the random draws are made for the
+  // global batch, so each row gets the same ones whatever the number of ranks.
+  RowSlice rows;
+  Ranks* ranks = nullptr;   // sums gradients and losses over the ranks; null: this process alone
+  double row_share = 1.0;   // B / global B: this rank's weight for means over rows (the adversarial terms)
+  double step_share = 1.0;  // this batch's valid steps / the global batch's: its weight for the reconstruction mean
 };
 
 // Adam options from the model config (lr, betas, eps).
@@ -47,6 +55,8 @@ core::AdamOptions adam_options(const model::ModelConfig& cfg);
 
 // opt_g must hold model.generator_params, opt_d model.discriminator_params.
 // Returns non-finite losses, without updating anything, when a loss or gradient is not finite.
+// With options.ranks, each network's gradients and the losses are summed over the ranks
+// before its clip, NaN guard and update, and the losses returned are the global batch's.
 StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch,
                       const StepOptions& options = {});
 
