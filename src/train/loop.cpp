@@ -9,6 +9,7 @@
 #include "dancenet/train/plot.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>

@@ -15,6 +15,18 @@ std::unique_ptr<Ranks> mpi_world();
 bool built_with_mpi() { return true; }
 #else
 bool built_with_mpi() { return false; }
+
+namespace {
+// Without MPI, N processes started by a launcher would be N independent runs writing one
+// run folder: refused. (The launchers' variables for the number of processes.)
+void refuse_launcher_without_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* n = std::getenv(v); n && std::atoi(n) > 1)
+      throw std::runtime_error(std::string("started as one of ") + n +
+                               " processes (" + v + "), but this dancenet was built without MPI; "
+                               "rebuild with libopenmpi-dev installed or run one process");
+}
+}  // namespace
 #endif
 
 Ranks& world_ranks() {
@@ -22,6 +34,8 @@ Ranks& world_ranks() {
     std::unique_ptr<Ranks> w;
 #ifdef DANCENET_MPI
     w = mpi_world();
+#else
+    refuse_launcher_without_mpi();
 #endif
     if (!w) w = std::make_unique<SingleRank>();
     return w;
@@ -29,7 +43,10 @@ Ranks& world_ranks() {
   return *world;
 }
 
-void SingleRank::abort(int code) { std::exit(code); }
+void Ranks::abort(int code) {
+  end_others(code);
+  std::exit(code);
+}
 
 RowSlice row_slice(int total, int rank, int ranks) {
   if (total < ranks)

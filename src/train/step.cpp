@@ -49,7 +49,6 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
                       const StepOptions& options) {
   StepLosses r;
   const auto out = model.forward(batch.music, batch.dec_in, batch.lengths, batch.noise);
-  // A non-finite loss or gradient norm skips the update, so the weights stay the last good ones.
   // Each rank's losses are weighted by its share of the global batch, so the gradients summed
   // over the ranks are the global batch's mean gradient; the losses go along in the sum.
   auto reduce = [&](const core::ParameterStore& ps, std::span<double> losses) {
@@ -58,6 +57,7 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
     sum_gradients(*options.ranks, ps, sums);
     std::copy(sums.begin(), sums.end(), losses.begin());
   };
+  // A non-finite loss or gradient norm skips the update, so the weights stay the last good ones.
   auto update = [&](core::Adam& opt, double loss) {
     const double norm = opt.clip_grad_norm(options.grad_clip > 0 ? options.grad_clip : HUGE_VAL);
     if (!std::isfinite(loss) || !std::isfinite(norm)) return false;

@@ -3,7 +3,8 @@
 // step: the same weights and Adam moments; 50 steps: the same loss curve), and a rank killed
 // mid-run must stop the whole run promptly with the last checkpoint intact, from which 1 or
 // 2 ranks resume to the uninterrupted run's weights. Skipped (saying so) in a build without
-// MPI; tools/setup installs Open MPI, so CI runs them. ctest label "mpi".
+// MPI, where instead the refusal to run as several processes is tested; tools/setup
+// installs Open MPI, so CI runs the MPI ones. ctest label "mpi".
 #include "dancenet/data/assemble.hpp"
 #include "dancenet/train/batch.hpp"
 #include "dancenet/train/checkpoint.hpp"
@@ -243,6 +244,22 @@ TEST(MpiTraining, RanksThatDisagreeAreRefusedWithOneLine) {
       train_command(2, run_args(cache, tmp.path() + "/small", "--stage 1 --steps 1 --batch-size 1")));
   EXPECT_NE(small.status, 0) << small;
   EXPECT_NE(small.err.find("cannot be split over 2 ranks"), std::string::npos) << small;
+}
+
+// The other side: a build without MPI started by a launcher as several processes would run
+// independent copies of the run into one folder, so it refuses (the launcher's variable is
+// set by hand here, as mpirun would set it).
+TEST(MpiTraining, ABuildWithoutMpiRefusesToBeSeveralProcesses) {
+#ifdef DANCENET_MPIEXEC
+  GTEST_SKIP() << "this build has MPI (its refusal is tested by the builds without)";
+#endif
+  const test::TempDir tmp;
+  const std::string cache = padded_cache(tmp.path());
+  const test::CommandResult r = test::run_command(
+      "env OMPI_COMM_WORLD_SIZE=2 " + train_command(0, run_args(cache, tmp.path() + "/run", "--stage 1 --steps 1")));
+  EXPECT_NE(r.status, 0) << r;
+  EXPECT_NE(r.err.find("built without MPI"), std::string::npos) << r;
+  EXPECT_FALSE(fs::exists(tmp.path() + "/run/checkpoint.safetensors"));
 }
 
 }  // namespace

@@ -55,7 +55,9 @@ class MirrorRanks final : public Ranks {
     for (double& x : v) x += 2 * x;
   }
   void broadcast(std::string&) override {}
-  [[noreturn]] void abort(int) override { std::abort(); }
+
+ private:
+  void end_others(int) override {}
 };
 
 TEST(Ranks, GradientsAreSummedInBucketsWithTheExtrasAppended) {

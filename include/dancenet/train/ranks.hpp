@@ -29,13 +29,19 @@ class Ranks {
   virtual void sum(std::span<double> values) = 0;
   // Rank 0's `bytes` on every rank.
   virtual void broadcast(std::string& bytes) = 0;
-  // Ends every rank of the run at once with `code` (MPI_Abort); one rank alone just exits.
-  [[noreturn]] virtual void abort(int code) = 0;
+  // Ends every rank of the run at once with exit status `code` (MPI_Abort); one rank alone
+  // just exits.
+  [[noreturn]] void abort(int code);
+
+ protected:
+  // Ends the other ranks (abort() then ends this process, should this return).
+  virtual void end_others(int code) = 0;
 };
 
 // The run's ranks: MPI's world when this process was started by an MPI launcher (mpirun,
 // mpiexec or srun set the variables it looks for) and the build has MPI, else one rank.
-// Made on first use; MPI is finalised at exit.
+// Made on first use; MPI is finalised at exit. A build without MPI started as several
+// processes by a launcher throws (they would be independent runs writing one folder).
 Ranks& world_ranks();
 // Whether this build can run several ranks (it found MPI).
 bool built_with_mpi();
@@ -48,7 +54,9 @@ class SingleRank final : public Ranks {
   void sum(std::span<float>) override {}
   void sum(std::span<double>) override {}
   void broadcast(std::string&) override {}
-  [[noreturn]] void abort(int code) override;
+
+ protected:
+  void end_others(int) override {}
 };
 
 // An error every rank meets alike (bad arguments, ranks that disagree): rank 0 alone reports it.

@@ -61,12 +61,10 @@ class MpiRanks final : public Ranks {
     bytes.resize(n);
     check(MPI_Bcast(bytes.data(), count_of(n), MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
   }
-  [[noreturn]] void abort(int code) override {
-    MPI_Abort(MPI_COMM_WORLD, code);
-    std::exit(code);  // MPI_Abort does not return; this only satisfies [[noreturn]]
-  }
 
  private:
+  void end_others(int code) override { MPI_Abort(MPI_COMM_WORLD, code); }
+
   int rank_ = 0, size_ = 1;
 };
 
