@@ -74,9 +74,16 @@ typedef struct dancenet_options {
   float variation; /* spread of the key-pose sampling, 0..3 (0: the model's mean dance) */
   int knot_slopes; /* nonzero: curve slopes through the predicted knots; 0: as predicted */
   int plant_feet;  /* nonzero: feet held by leg IK where they bear weight; 0: as generated */
+  /* The beats, for songs the tracker gets wrong (`dancenet generate --tempo` / `--beats`): */
+  double tempo_bpm;     /* 30..400: the beats are tracked at this tempo; 0: the tracker estimates it */
+  const double* beats;  /* not NULL: the dance's beats are these `beat_count` times in seconds
+                           (increasing, at least 2, none past the song's end; tempo_bpm then 0);
+                           read during the call only */
+  size_t beat_count;
 } dancenet_options;
 
-/* The defaults of `dancenet generate`: seed 0, 30 fps, variation 0.25, knot slopes, planted feet. */
+/* The defaults of `dancenet generate`: seed 0, 30 fps, variation 0.25, knot slopes, planted
+ * feet, tracked beats (tempo_bpm 0, beats NULL). */
 DANCENET_API dancenet_status dancenet_options_init(dancenet_options* options);
 
 typedef struct dancenet_dance dancenet_dance;
@@ -141,10 +148,19 @@ typedef enum dancenet_sampling {
  * (an out-of-range one is an argument error) is well defined on both sides of the ABI. */
 
 /* Writes the dance to `path` in the format its extension names (.glb, .gltf, .fbx, .bvh, .json, .png,
- * .html: the web player, for a dance generated from a music file),
- * atomically (nothing half-written on failure); byte for byte what `dancenet generate` writes. */
+ * .html: the web player, and .mp4: a 1280x720 video with the song's sound, both for a dance
+ * generated from a music file; .gif: a 4 s silent loop), atomically (nothing half-written on
+ * failure); byte for byte what `dancenet generate` writes. Video needs a build with FFmpeg. */
 DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path,
                                                   int sampling);
+
+/* A video of the dance, as `dancenet generate --out X.mp4|.gif --size WxH --seconds S` writes
+ * it: `music_path` the song whose sound the .mp4 carries (NULL: the file the dance was
+ * generated from; a dance from PCM has none, so its .mp4 needs one), `width` x `height`
+ * pixels (even, 64..3840 x 64..2160, a .gif at most 1280x720; 0 x 0: 1280x720), `seconds`
+ * > 0: only the first seconds (0: an .mp4 the whole song, a .gif 4 s). */
+DANCENET_API dancenet_status dancenet_export_video(const dancenet_dance* dance, const char* path, const char* music_path,
+                                                   int width, int height, double seconds);
 
 /* The same file's bytes in memory: `format` is an extension ("glb", ".json", ...; .gltf, two
  * files, is not offered). *data is a block to release with dancenet_free. */

@@ -24,10 +24,12 @@ exporter::Sampling sampling_of(int s) {
   throw Failure(DANCENET_ERROR_ARGUMENT, "sampling " + std::to_string(s) + " is neither linear (0) nor curves (1)");
 }
 
-void export_to(const dancenet_dance& d, const std::string& path, int sampling) {
+// A video's sound is the dance's song file unless `video` names another (a PCM dance has none).
+void export_to(const dancenet_dance& d, const std::string& path, int sampling, exporter::VideoOptions video = {}) {
   const exporter::Sampling s = sampling_of(sampling);
-  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s); });
-  with_status(DANCENET_ERROR_IO, [&] { generate::export_dance(path, d.dance, d.song_file, s); });
+  if (video.music.empty()) video.music = d.song_file;
+  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s, video); });
+  with_status(DANCENET_ERROR_IO, [&] { generate::export_dance(path, d.dance, d.song_file, s, video); });
 }
 
 // A folder of its own under the system's temporary folder, removed with everything in it.
@@ -58,6 +60,22 @@ dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* pa
     require(dance, "dance");
     require(path, "path");
     dancenet::capi::export_to(*dance, path, sampling);
+  });
+}
+
+dancenet_status dancenet_export_video(const dancenet_dance* dance, const char* path, const char* music_path, int width,
+                                      int height, double seconds) {
+  return boundary([&] {
+    require(dance, "dance");
+    require(path, "path");
+    dancenet::exporter::VideoOptions video;
+    if (width != 0 || height != 0) {  // checked with the rest by exporter::check_video
+      video.width = width;
+      video.height = height;
+    }
+    video.seconds = seconds;
+    if (music_path) video.music = music_path;
+    dancenet::capi::export_to(*dance, path, DANCENET_SAMPLING_LINEAR, video);
   });
 }
 

@@ -3,6 +3,7 @@
 #include "boundary.hpp"
 #include "handles.hpp"
 
+#include "dancenet/audio/beats_file.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/generate/song_file.hpp"
 
@@ -12,11 +13,26 @@
 namespace dancenet::capi {
 namespace {
 
-// The C options as the CLI's (its checks: fps 30 or 60, variation 0..3), then as DanceOptions.
+// The options' beats: the caller's times (their checks: increasing, at least 2, within the
+// song: an argument failure) or tracked ones (at the caller's tempo, which dance_options
+// checked; no pulse is DANCENET_ERROR_FAILED), in messages as the CLI's.
+audio::BeatTrack beats_of(const audio::Analysis& song, const std::string& name, const dancenet_options* o) {
+  if (!o || !o->beats) return generate::dance_beats(song, name, o ? o->tempo_bpm : 0, nullptr, "");
+  const std::vector<double> given(o->beats, o->beats + o->beat_count);
+  return with_status(DANCENET_ERROR_ARGUMENT, [&] { return generate::dance_beats(song, name, 0, &given, "options.beats"); });
+}
+
+// The C options as the CLI's (its checks: fps 30 or 60, variation 0..3, a tempo or beats but
+// not both), then as DanceOptions.
 generate::DanceOptions dance_options(const dancenet_options* o) {
   dancenet_options d;
   dancenet_options_init(&d);
   if (!o) o = &d;
+  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_tempo(o->tempo_bpm); });
+  if (o->beats && o->tempo_bpm != 0) throw Failure(DANCENET_ERROR_ARGUMENT, "options.beats excludes options.tempo_bpm");
+  if (o->beats && o->beat_count > audio::kMaxBeatsInFile)
+    throw Failure(DANCENET_ERROR_ARGUMENT, "options.beats: " + std::to_string(o->beat_count) +
+                                               " beats, more than the limit of " + std::to_string(audio::kMaxBeatsInFile));
   if (o->fps != 30 && o->fps != 60)
     throw Failure(DANCENET_ERROR_ARGUMENT, "options.fps must be 30 or 60, not " + std::to_string(o->fps));
   if (!(o->variation >= 0 && o->variation <= 3))
@@ -32,8 +48,8 @@ generate::DanceOptions dance_options(const dancenet_options* o) {
 
 // The dance for an analysed song, as a handle with its flat views.
 dancenet_dance* make_dance(const dancenet_model* m, const audio::Analysis& song, const std::string& name,
-                           const std::string& song_file, const generate::DanceOptions& opt) {
-  const audio::BeatTrack beats = generate::song_beats(song, name);
+                           const std::string& song_file, const dancenet_options* o, const generate::DanceOptions& opt) {
+  const audio::BeatTrack beats = beats_of(song, name, o);
   auto d = std::make_unique<dancenet_dance>();
   d->dance = generate::generate_dance(m->checkpoint, song, beats, opt);
   d->song_file = song_file;
@@ -74,6 +90,9 @@ dancenet_status dancenet_options_init(dancenet_options* options) {
     options->variation = cli.variation;
     options->knot_slopes = cli.knot_slopes;
     options->plant_feet = cli.plant_feet;
+    options->tempo_bpm = cli.tempo_bpm;
+    options->beats = nullptr;
+    options->beat_count = 0;
   });
 }
 
@@ -99,7 +118,7 @@ dancenet_status dancenet_generate_file(const dancenet_model* model, const char* 
     const dancenet::generate::DanceOptions opt = dancenet::capi::dance_options(options);
     const dancenet::audio::Analysis song =
         with_status(DANCENET_ERROR_IO, [&] { return dancenet::audio::analyze_file(music_path); });
-    *dance = dancenet::capi::make_dance(model, song, music_path, music_path, opt);
+    *dance = dancenet::capi::make_dance(model, song, music_path, music_path, options, opt);
   });
 }
 
@@ -112,7 +131,7 @@ dancenet_status dancenet_generate_pcm(const dancenet_model* model, const float* 
     require(samples, "samples");
     const dancenet::generate::DanceOptions opt = dancenet::capi::dance_options(options);
     const dancenet::audio::Analysis song = dancenet::capi::analyze_pcm(samples, frames, channels, sample_rate);
-    *dance = dancenet::capi::make_dance(model, song, dancenet::capi::kPcmName, "", opt);
+    *dance = dancenet::capi::make_dance(model, song, dancenet::capi::kPcmName, "", options, opt);
   });
 }
 

@@ -5,14 +5,11 @@
 #include "cli/command.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
-#include "dancenet/motion/fit_error.hpp"
+#include "dancenet/motion/fit_report.hpp"
 #include "dancenet/motion/formats.hpp"
-#include "dancenet/motion/hermite.hpp"
-#include "dancenet/motion/pose.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -88,53 +85,26 @@ const Command command{
       return [o] {
         if (o->music.empty() && o->beats.empty() && !(o->interval > 0))
           throw std::runtime_error("fit: give --music MUSIC, --beats FILE or --interval S");
-        Motion m = read_motion(o->motion);
-        if (o->start_frame >= m.frames())
-          throw std::runtime_error(o->motion + ": --start-frame " + std::to_string(o->start_frame) + " is past its " +
-                                   std::to_string(m.frames()) + " frames");
-        m = slice_frames(m, o->start_frame, m.frames() - o->start_frame);
-        std::vector<double> times;
+        const Motion m = read_motion(o->motion);
+        FitKeys keys;
         if (!o->music.empty()) {
-          const audio::Analysis a = audio::analyze_file(o->music);
-          times = audio::track_beats(a).beats;
-          if (times.size() < 2) throw std::runtime_error(o->music + ": fewer than 2 beats found in the music");
+          keys.music = o->music;
+          keys.times = audio::track_beats(audio::analyze_file(o->music)).beats;
         } else if (!o->beats.empty()) {
-          times = read_beats(o->beats);
+          keys.times = read_beats(o->beats);
         } else {
-          for (double t = 0; t <= m.duration() + 1e-9; t += o->interval) times.push_back(t);
+          keys.interval = o->interval;
         }
-        const std::vector<int> keys = key_frames(times, m.fps, m.frames());
-        if (keys.size() < 2)
-          throw std::runtime_error(o->motion + ": fewer than 2 key times fall inside the motion (" +
-                                   std::to_string(m.frames()) + " frames at " + std::to_string(m.fps) + " fps)");
-        const Eigen::MatrixXf poses = to_pose_vectors(m);
-        const std::vector<bool> counted = moving_joints(m);
-        nlohmann::json methods = nlohmann::json::object();
-        for (FitMethod method : kAllFitMethods) {
-          const auto t0 = std::chrono::steady_clock::now();
-          const CurveFit fit = fit_curves(poses, m.fps, keys, method);
-          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          const FitError e = fit_error(m, keys.front(), curves_to_motion(fit, m.skeleton, m.fps), counted);
-          methods[fit_method_name(method)] = {{"rot_rms_deg", e.rot_rms_deg}, {"rot_max_deg", e.rot_max_deg},
-                                              {"pos_rms_cm", e.pos_rms_cm},   {"pos_max_cm", e.pos_max_cm},
-                                              {"seconds", seconds}};
-        }
-        int moving = 0;
-        for (bool c : counted) moving += c;
+        const nlohmann::json out = fit_report(m, o->motion, o->start_frame, keys);
         if (o->json) {
-          const nlohmann::json out = {{"frames", m.frames()},
-                                      {"fps", m.fps},
-                                      {"intervals", keys.size() - 1},
-                                      {"joints", m.skeleton.joints()},
-                                      {"moving_joints", moving},
-                                      {"methods", methods}};
           std::printf("%s\n", out.dump().c_str());
         } else {
-          std::printf("%s: %d frames at %g fps, %zu intervals, %d of %d joints move\n", o->motion.c_str(), m.frames(),
-                      m.fps, keys.size() - 1, moving, m.skeleton.joints());
+          std::printf("%s: %d frames at %g fps, %d intervals, %d of %d joints move\n", o->motion.c_str(),
+                      out["frames"].get<int>(), out["fps"].get<double>(), out["intervals"].get<int>(),
+                      out["moving_joints"].get<int>(), out["joints"].get<int>());
           std::printf("%-8s %12s %12s %11s %11s %9s\n", "method", "rot_rms_deg", "rot_max_deg", "pos_rms_cm",
                       "pos_max_cm", "seconds");
-          for (auto& [name, v] : methods.items())
+          for (auto& [name, v] : out["methods"].items())
             std::printf("%-8s %12.3f %12.3f %11.3f %11.3f %9.3f\n", name.c_str(), v["rot_rms_deg"].get<double>(),
                         v["rot_max_deg"].get<double>(), v["pos_rms_cm"].get<double>(), v["pos_max_cm"].get<double>(),
                         v["seconds"].get<double>());

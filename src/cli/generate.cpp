@@ -80,8 +80,8 @@ const Command command{
       sub.add_option("--feet", a->feet, "Feet: planted (held by leg IK where they bear weight) or free (as generated)")
           ->capture_default_str()
           ->check(CLI::IsMember({"planted", "free"}));
-      auto* tempo = sub.add_option("--tempo", f.tempo_bpm, "Track the beats at this tempo (BPM) instead of estimating it")
-                        ->check(CLI::Range(30.0, 400.0));
+      // Its range is checked by generate::check_tempo, the C API's check too (one message for both).
+      auto* tempo = sub.add_option("--tempo", f.tempo_bpm, "Track the beats at this tempo (BPM, 30..400) instead of estimating it");
       sub.add_option("--beats", f.beats_file, "Dance on these beat times (a file `dancenet beats` writes, or JSON)")
           ->excludes(tempo);
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");

@@ -11,6 +11,7 @@
 #include "dancenet/motion/pose.hpp"
 
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace dancenet::generate {
@@ -55,6 +56,22 @@ DanceOptions dance_options(const SongFileOptions& a) {
   return opt;
 }
 
+void check_tempo(double bpm) {
+  if (bpm == 0 || (bpm >= kMinTempoBpm && bpm <= kMaxTempoBpm)) return;
+  std::ostringstream m;
+  m << "tempo " << bpm << " BPM is not in " << kMinTempoBpm << ".." << kMaxTempoBpm;
+  throw std::runtime_error(m.str());
+}
+
+audio::BeatTrack dance_beats(const audio::Analysis& song, const std::string& song_name, double tempo_bpm,
+                             const std::vector<double>* given, const std::string& given_name) {
+  if (given) return audio::beat_track_from_times(*given, song.duration(), given_name);
+  check_tempo(tempo_bpm);
+  audio::BeatOptions tracking;
+  tracking.bpm = tempo_bpm;
+  return song_beats(song, song_name, tracking);
+}
+
 audio::BeatTrack song_beats(const audio::Analysis& song, const std::string& name, const audio::BeatOptions& opt) {
   audio::BeatTrack beats = audio::track_beats(song, opt);
   if (beats.beats.size() < 2)
@@ -78,15 +95,13 @@ void export_dance(const std::string& out, const Dance& dance, const std::string&
 SongFileSummary generate_song_file(const SongFileOptions& a) {
   exporter::VideoOptions video = a.video;
   if (video.music.empty()) video.music = a.music;
+  check_tempo(a.tempo_bpm);
   if (!a.write) check_dance_output(a.out, a.sampling, video);
   const std::vector<double> given = a.beats_file.empty() ? std::vector<double>{} : audio::read_beats_file(a.beats_file);
   const audio::Analysis song = audio::analyze_file(a.music);
-  audio::BeatOptions tracking;
-  tracking.bpm = a.tempo_bpm;
   // The user's beats, or tracked ones (at the user's tempo if given); before the model: no
   // pulse, no load.
-  const audio::BeatTrack beats = given.empty() ? song_beats(song, a.music, tracking)
-                                               : audio::beat_track_from_times(given, song.duration(), a.beats_file);
+  const audio::BeatTrack beats = dance_beats(song, a.music, a.tempo_bpm, a.beats_file.empty() ? nullptr : &given, a.beats_file);
   const model::Checkpoint ckpt = load_dance_checkpoint(a.model);
   const Dance dance = generate_dance(ckpt, song, beats, dance_options(a));
   if (a.write)

@@ -1,15 +1,24 @@
-// `import dancenet`: the Python module, a pybind11 layer over libdancenet's C API
-// (include/dancenet/dancenet.h), so Python gets the library's dances and messages exactly.
-// Numpy arrays in and out; the GIL is released while the library computes; a failed call
-// raises ValueError (bad argument, no dance possible), OSError (files) or MemoryError with the
-// library's one-line message, the command line's own.
+// `import dancenet`: the Python module, a pybind11 layer over libdancenet: its C API
+// (include/dancenet/dancenet.h) for audio, generation and export, its C++ API for what the C
+// API does not offer (`fit`, the `eval` metrics), so Python gets the library's results and
+// messages exactly. Numpy arrays in and out; the GIL is released while the library computes; a
+// failed call raises ValueError (bad argument, no dance possible), OSError (files) or
+// MemoryError with the library's one-line message, the command line's own.
 #include <dancenet/dancenet.h>
+#include <dancenet/audio/beats.hpp>
+#include <dancenet/audio/features.hpp>
+#include <dancenet/eval/evaluate.hpp>
+#include <dancenet/eval/from_motion.hpp>
+#include <dancenet/motion/fit_report.hpp>
+#include <dancenet/motion/formats.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,6 +50,25 @@ void call(Call&& c) {
     s = c();
   }
   check(s);
+}
+
+// Runs `step` (C++ API work, no Python objects) with the GIL released; a std::exception it
+// throws becomes Python's `kind` (PyExc_OSError, PyExc_ValueError) with its message.
+template <class Step>
+auto without_gil(PyObject* kind, Step&& step) -> decltype(step()) {
+  std::string message;
+  {
+    py::gil_scoped_release release;
+    try {
+      return step();
+    } catch (const std::bad_alloc&) {
+      throw;  // MemoryError
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+  }
+  PyErr_SetString(kind, message.c_str());
+  throw py::error_already_set();
 }
 
 struct FreeBlock {
@@ -135,6 +163,30 @@ class Dance {
 
   const dancenet_dance* get() const { return d_; }
   const dancenet_dance_info& info() const { return info_; }
+
+  // The dance as the C++ API's motion::Motion (skeleton, frames, beats), from the C API's views.
+  dancenet::motion::Motion motion() const {
+    dancenet::motion::Motion m;
+    m.fps = float(info_.fps);
+    m.skeleton.names = names_;
+    m.skeleton.parents = parents_;
+    for (int j = 0; j < info_.joints; ++j) {
+      Eigen::Vector3f offset;
+      const char* name = nullptr;
+      check(dancenet_dance_joint(d_, j, &name, nullptr, offset.data()));
+      m.skeleton.offsets.push_back(offset);
+    }
+    const float* p = nullptr;
+    size_t n = 0;
+    check(dancenet_dance_root_positions(d_, &p, &n));
+    for (size_t i = 0; i < n; i += 3) m.root_positions.emplace_back(p[i], p[i + 1], p[i + 2]);
+    check(dancenet_dance_rotations(d_, &p, &n));
+    for (size_t i = 0; i < n; i += 4) m.local_rotations.emplace_back(p[i + 3], p[i], p[i + 1], p[i + 2]);  // w x y z
+    const double* b = nullptr;
+    check(dancenet_dance_beat_times(d_, &b, &n));
+    m.beats.assign(b, b + n);
+    return m;
+  }
   const std::vector<std::string>& joint_names() const { return names_; }
   const std::vector<int>& parents() const { return parents_; }
 
@@ -154,8 +206,22 @@ dancenet_sampling sampling_of(const std::string& s) {
 using Music = std::variant<std::string, py::array>;
 using ModelArg = std::variant<std::monostate, std::string, std::shared_ptr<Model>>;
 
+// A row-major copy of `m` as a numpy array of `shape` (as many values).
+py::array_t<double> matrix_array(const Eigen::MatrixXd& m, std::vector<py::ssize_t> shape) {
+  py::array_t<double> out(shape);
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.mutable_data(), m.rows(), m.cols()) = m;
+  return out;
+}
+
+// Seconds (beat times) from a 1-D array or a list of numbers; `name` for the message.
+std::vector<double> times_of(const py::handle& a, const char* name) {
+  const auto t = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  if (!t || t.ndim() != 1) throw py::value_error(std::string(name) + " must be a 1-D array of times in seconds");
+  return std::vector<double>(t.data(), t.data() + t.shape(0));
+}
+
 std::unique_ptr<Dance> generate(const Music& music, std::optional<double> rate, uint64_t seed, const ModelArg& model,
-                                int fps, float variation) {
+                                int fps, float variation, std::optional<double> tempo, const std::optional<py::object>& beats) {
   std::shared_ptr<Model> m;
   if (const auto* path = std::get_if<std::string>(&model)) m = std::make_shared<Model>(*path);
   else if (const auto* given = std::get_if<std::shared_ptr<Model>>(&model)) m = *given;
@@ -165,6 +231,13 @@ std::unique_ptr<Dance> generate(const Music& music, std::optional<double> rate, 
   o.seed = seed;
   o.fps = fps;
   o.variation = variation;
+  o.tempo_bpm = tempo.value_or(0);
+  std::vector<double> given;
+  if (beats) {
+    given = times_of(*beats, "beats");
+    o.beats = given.data();
+    o.beat_count = given.size();
+  }
   dancenet_dance* d = nullptr;
   if (const auto* path = std::get_if<std::string>(&music)) {
     if (rate) throw py::value_error("rate is for samples; a file has its own");
@@ -175,6 +248,93 @@ std::unique_ptr<Dance> generate(const Music& music, std::optional<double> rate, 
     call([&] { return dancenet_generate_pcm(m->get(), p.data.data(), p.frames, p.channels, r, &o, &d); });
   }
   return std::make_unique<Dance>(d);
+}
+
+// `dancenet fit MOTION (--music | --beats | --interval) [--start-frame] --json` (motion/fit_report.hpp).
+py::object fit(const std::string& motion_path, const std::optional<std::string>& music, const std::optional<py::object>& beats,
+               std::optional<double> interval, int start_frame) {
+  if (int(music.has_value()) + int(beats.has_value()) + int(interval.has_value()) != 1)
+    throw py::value_error("fit: give one of music, beats or interval");
+  if (interval && !(*interval > 0)) throw py::value_error("interval must be a positive number of seconds, not " + std::to_string(*interval));
+  if (start_frame < 0) throw py::value_error("start_frame must be >= 0, not " + std::to_string(start_frame));
+  dancenet::motion::FitKeys keys;
+  if (beats) {
+    keys.times = times_of(*beats, "beats");
+    for (size_t i = 0; i < keys.times.size(); ++i)
+      if (!std::isfinite(keys.times[i]) || (i > 0 && keys.times[i] <= keys.times[i - 1]))
+        throw py::value_error("beats: beat times must be finite and increasing");
+  }
+  if (interval) keys.interval = *interval;
+  const dancenet::motion::Motion m = without_gil(PyExc_OSError, [&] { return dancenet::motion::read_motion(motion_path); });
+  if (music) {
+    keys.music = *music;
+    keys.times = without_gil(PyExc_OSError, [&] {
+      return dancenet::audio::track_beats(dancenet::audio::analyze_file(*music)).beats;
+    });
+  }
+  const nlohmann::json report =
+      without_gil(PyExc_ValueError, [&] { return dancenet::motion::fit_report(m, motion_path, start_frame, keys); });
+  return py::module_::import("json").attr("loads")(report.dump());
+}
+
+// One dance of `evaluate`: a Dance, or a dict of numpy arrays (positions T x J x 3, optional
+// parameters T x J x 7, beats, fps, name).
+dancenet::eval::Sequence sequence_of(const py::handle& item, const std::string& where) {
+  if (py::isinstance<Dance>(item)) {
+    const Dance& d = item.cast<const Dance&>();
+    return dancenet::eval::sequence_from_motion(d.motion(), where);
+  }
+  if (!py::isinstance<py::dict>(item)) throw py::value_error(where + ": a dancenet.Dance or a dict of arrays, not " + std::string(py::str(item.get_type())));
+  const py::dict d = item.cast<py::dict>();
+  dancenet::eval::Sequence s;
+  s.name = d.contains("name") ? d["name"].cast<std::string>() : where;
+  if (!d.contains("positions")) throw py::value_error(where + ": no 'positions' (frames x joints x 3)");
+  using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  const Array pos = Array::ensure(d["positions"]);
+  if (!pos || pos.ndim() != 3 || pos.shape(2) != 3)
+    throw py::value_error(where + ": 'positions' must be frames x joints x 3");
+  s.joints = int(pos.shape(1));
+  s.positions = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      pos.data(), pos.shape(0), 3 * pos.shape(1));
+  if (d.contains("parameters") && !d["parameters"].is_none()) {
+    const Array par = Array::ensure(d["parameters"]);
+    if (!par || par.ndim() != 3 || par.shape(0) != pos.shape(0) || par.shape(1) != pos.shape(1) || par.shape(2) != 7)
+      throw py::value_error(where + ": 'parameters' must be frames x joints x 7, as 'positions'");
+    s.parameters = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        par.data(), par.shape(0), 7 * par.shape(1));
+  }
+  if (d.contains("beats") && !d["beats"].is_none()) s.beats = times_of(d["beats"], "beats");
+  if (d.contains("fps")) s.fps = d["fps"].cast<double>();
+  return s;
+}
+
+// `dancenet eval --motions G --reference R --json`'s table for dances in memory: generated[i]
+// against ground_truth[i], each pair on the ground truth's music beats (else the generated's).
+py::object evaluate(const py::sequence& generated, const py::sequence& ground_truth, const std::string& beat_align,
+                    const std::string& npss) {
+  if (generated.size() != ground_truth.size())
+    throw py::value_error("generated has " + std::to_string(generated.size()) + " dances, ground_truth " +
+                          std::to_string(ground_truth.size()) + "; they pair by index");
+  if (npss != "power" && npss != "reference") throw py::value_error("npss must be 'power' or 'reference', not '" + npss + "'");
+  dancenet::eval::EvalOptions options;
+  options.beat_align = without_gil(PyExc_ValueError, [&] { return dancenet::eval::beat_align_variant(beat_align); });
+  options.npss_spectrum = npss == "reference" ? dancenet::eval::NpssSpectrum::kReferenceRealPart : dancenet::eval::NpssSpectrum::kPower;
+  std::vector<dancenet::eval::Sequence> g, r;
+  for (size_t i = 0; i < generated.size(); ++i) {
+    g.push_back(sequence_of(generated[i], "generated[" + std::to_string(i) + "]"));
+    r.push_back(sequence_of(ground_truth[i], "ground_truth[" + std::to_string(i) + "]"));
+    if (g.back().fps != r.back().fps)
+      throw py::value_error("generated[" + std::to_string(i) + "] is at " + std::to_string(g.back().fps) + " fps, ground_truth[" +
+                            std::to_string(i) + "] at " + std::to_string(r.back().fps) + "; give both at one rate");
+    if (r.back().beats.empty()) r.back().beats = g.back().beats;
+    if (r.back().beats.empty())
+      throw py::value_error("ground_truth[" + std::to_string(i) + "]: no music beats (neither it nor generated[" +
+                            std::to_string(i) + "] has beats)");
+    g.back().beats = r.back().beats;
+  }
+  const nlohmann::json table =
+      without_gil(PyExc_ValueError, [&] { return dancenet::eval::to_json(dancenet::eval::evaluate(g, r, options)); });
+  return py::module_::import("json").attr("loads")(table.dump());
 }
 
 }  // namespace
@@ -217,6 +377,21 @@ PYBIND11_MODULE(dancenet, mod) {
       .def_property_readonly(
           "beats", [](const Dance& d) { return d.view(dancenet_dance_beat_times, {d.info().beats}); },
           "The song's beat times in seconds.")
+      .def_property_readonly(
+          "joint_positions",
+          [](const Dance& d) {
+            const dancenet::eval::Sequence s = dancenet::eval::sequence_from_motion(d.motion(), "dance");
+            return matrix_array(s.positions, {s.frames(), s.joints, 3});
+          },
+          "frames x joints x 3: each joint's world position (forward kinematics of the rotations), as `evaluate` reads it.")
+      .def_property_readonly(
+          "pose_vectors",
+          [](const Dance& d) {
+            const dancenet::eval::Sequence s = dancenet::eval::sequence_from_motion(d.motion(), "dance");
+            return matrix_array(s.parameters, {s.frames(), s.joints, 7});
+          },
+          "frames x joints x 7: docs/design.md's pose vector per frame (position x, y, z; rotation x, y, z, w), "
+          "as `evaluate` reads it.")
       .def_property_readonly(
           "key_poses", [](const Dance& d) { return d.view(dancenet_dance_key_poses, {d.info().beats, d.info().joints, 7}); },
           "beats x joints x 7: the pose at each beat (position x, y, z; parent-relative rotation x, y, z, w).");
@@ -264,11 +439,36 @@ PYBIND11_MODULE(dancenet, mod) {
 
   mod.def("generate", &generate, py::arg("music"), py::arg("rate") = py::none(), py::arg("seed") = 0,
           py::arg("model") = py::none(), py::arg("fps") = 30, py::arg("variation") = 0.25f,
-          "generate(music, rate=None, seed=0, model=None, fps=30, variation=0.25) -> Dance\n\n"
+          py::arg("tempo") = py::none(), py::arg("beats") = py::none(),
+          "generate(music, rate=None, seed=0, model=None, fps=30, variation=0.25, tempo=None, beats=None) -> Dance\n\n"
           "`music`: a file path, or samples (1-D mono or 2-D frames x channels) with their `rate` in Hz. "
-          "`model`: None (the default model), a checkpoint path or a dancenet.Model. The same song, "
-          "seed and model give the dance `dancenet generate --seed` writes. Raises ValueError (no beat, "
-          "bad samples or options) or OSError (an unreadable song or model).");
+          "`model`: None (the default model), a checkpoint path or a dancenet.Model. "
+          "`tempo`: track the beats at this tempo (30..400 BPM) instead of estimating it; `beats`: dance on "
+          "these beat times in seconds (increasing, at least 2, within the song), not with `tempo` "
+          "(`dancenet generate --tempo / --beats`). The same song, seed and model give the dance "
+          "`dancenet generate --seed` writes. Raises ValueError (no beat, bad samples, tempo, beats or "
+          "options) or OSError (an unreadable song or model).");
+
+  mod.def("fit", &fit, py::arg("motion"), py::kw_only(), py::arg("music") = py::none(), py::arg("beats") = py::none(),
+          py::arg("interval") = py::none(), py::arg("start_frame") = 0,
+          "fit(motion, *, music=None, beats=None, interval=None, start_frame=0) -> dict\n\n"
+          "`dancenet fit MOTION --json`: fits the Hermite curves of every method between key poses of a motion "
+          "file (.bvh, .json, .pkl) and measures how well each reconstructs it. The keys are at the beats "
+          "tracked in `music` (a file), at `beats` (times in seconds) or every `interval` seconds; frames "
+          "before `start_frame` are dropped. Returns {'frames', 'fps', 'intervals', 'joints', 'moving_joints', "
+          "'methods': {name: {'rot_rms_deg', 'rot_max_deg', 'pos_rms_cm', 'pos_max_cm', 'seconds'}}}. "
+          "Raises OSError (an unreadable motion or music file) or ValueError (fewer than 2 keys, bad beats).");
+
+  mod.def("evaluate", &evaluate, py::arg("generated"), py::arg("ground_truth"), py::kw_only(),
+          py::arg("beat_align") = "fact", py::arg("npss") = "power",
+          "evaluate(generated, ground_truth, *, beat_align='fact', npss='power') -> dict\n\n"
+          "The metrics of `dancenet eval --json` (docs/eval.md) for dances in memory: generated[i] is scored "
+          "against ground_truth[i] (at least 2 pairs, the 24 SMPL joints). Each dance is a dancenet.Dance or a "
+          "dict of numpy arrays: 'positions' (frames x joints x 3, world, metres), optionally 'parameters' "
+          "(frames x joints x 7 pose vectors, for NPSS), 'beats' (seconds), 'fps' (30), 'name'. A pair is "
+          "scored on the ground truth's beats, else the generated dance's. Returns {'metrics': {NPSS, PFD, "
+          "VFD, PVar, BC, BA, FID_k, FID_g, Div_k, Div_g, PFC}, 'ground_truth': {...}, 'songs', 'options'}. "
+          "Raises ValueError naming the dance and the problem.");
 
   mod.def(
       "export",
@@ -278,6 +478,22 @@ PYBIND11_MODULE(dancenet, mod) {
       },
       py::arg("dance"), py::arg("path"), py::arg("sampling") = "linear",
       "export(dance, path, sampling='linear')\n\n"
-      "Writes the dance in the format the extension names (.glb, .gltf, .fbx, .bvh, .json, .png, .html), atomically; "
-      "byte for byte what `dancenet generate` writes. sampling='curves': glTF CUBICSPLINE keys.");
+      "Writes the dance in the format the extension names (.glb, .gltf, .fbx, .bvh, .json, .png, .html, .mp4 with "
+      "the song's sound, .gif), atomically; byte for byte what `dancenet generate` writes. sampling='curves': "
+      "glTF CUBICSPLINE keys.");
+
+  mod.def(
+      "export_video",
+      [](const Dance& d, const std::string& path, const std::optional<std::string>& music, int width, int height,
+         double seconds) {
+        call([&] {
+          return dancenet_export_video(d.get(), path.c_str(), music ? music->c_str() : nullptr, width, height, seconds);
+        });
+      },
+      py::arg("dance"), py::arg("path"), py::arg("music") = py::none(), py::arg("width") = 1280,
+      py::arg("height") = 720, py::arg("seconds") = 0.0,
+      "export_video(dance, path, music=None, width=1280, height=720, seconds=0)\n\n"
+      "A video of the dance (.mp4 with the song's sound, .gif), as `dancenet generate --size WxH --seconds S` "
+      "writes it. `music`: the song file for the sound (None: the file the dance was made from; a dance from "
+      "samples needs it for an .mp4); `seconds` > 0: only the first seconds.");
 }

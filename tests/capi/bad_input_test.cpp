@@ -1,6 +1,7 @@
 // The C API given bad input: every call returns a status and leaves a one-line message naming
 // the input and the problem, outputs cleared; nothing crashes, aborts or throws across.
 #include "capi_song.hpp"
+#include "common/command.hpp"
 #include "common/one_line.hpp"
 #include "common/temp_dir.hpp"
 
@@ -109,6 +110,72 @@ TEST(CApiBadInput, BadOptionsAreArgumentErrors) {
   o.variation = std::nanf("");
   EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_ERROR_ARGUMENT,
                     "options.variation"));
+  EXPECT_EQ(d, nullptr);
+}
+
+// The command line's message for `generate SONG OPTION` (its stderr line without "dancenet: ").
+std::string cli_message(const std::string& option) {
+  const test::TempDir tmp;
+  const test::CommandResult r = test::run_dancenet("generate '" + capi_song() + "' " + option + " --out '" + tmp.file("x.json") + "'");
+  EXPECT_EQ(r.status, 1) << r;
+  const std::string prefix = "dancenet: ";
+  return r.err.rfind(prefix, 0) == 0 ? r.err.substr(prefix.size(), r.err.find('\n') - prefix.size()) : r.err;
+}
+
+// A bad tempo or bad beats of the caller: an argument error, no dance, and the command line's
+// message for `generate --tempo` / `--beats` with the same values (the beats named options.beats
+// where the command line names its file).
+TEST(CApiBadInput, BadTempiAndBeatsAreArgumentErrorsInTheCommandLinesWords) {
+  dancenet_dance* d = reinterpret_cast<dancenet_dance*>(1);
+  dancenet_options o;
+  for (const double tempo : {std::nan(""), 500.0, 5.0, -120.0, double(INFINITY)}) {
+    dancenet_options_init(&o);
+    o.tempo_bpm = tempo;
+    EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_ERROR_ARGUMENT,
+                      "tempo", "BPM is not in 30..400"))
+        << tempo;
+    EXPECT_EQ(d, nullptr);
+  }
+  for (const char* tempo : {"nan", "500"}) {
+    o.tempo_bpm = std::stod(tempo);
+    dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d);
+    const std::string api = dancenet_last_error();
+    EXPECT_EQ(api, cli_message(std::string("--tempo ") + tempo));
+  }
+
+  const test::TempDir tmp;
+  const std::vector<std::vector<double>> bad = {{1.0, 2.0, 1.5}, {1.0}, {}, {0.5, NAN, 2.0}, {-1.0, 1.0}, {1.0, 2.0, 30.0}};
+  const char* problems[] = {"is not after the beat before it", "1 beat(s); a dance needs at least 2",
+                            "0 beat(s); a dance needs at least 2", "is not a time", "is not a time",
+                            "is after the end of the song"};
+  for (size_t i = 0; i < bad.size(); ++i) {
+    dancenet_options_init(&o);
+    const double none = 0;
+    o.beats = bad[i].empty() ? &none : bad[i].data();  // not NULL: the caller's (empty) list
+    o.beat_count = bad[i].size();
+    EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_ERROR_ARGUMENT,
+                      "options.beats", problems[i]))
+        << i;
+    EXPECT_EQ(d, nullptr);
+    const std::string api = dancenet_last_error();
+    std::string lines;
+    for (double t : bad[i]) lines += std::to_string(t) + "\n";
+    if (bad[i].empty() || std::isnan(bad[i][1])) continue;  // a file cannot be empty or say "nan" as a number (other messages)
+    const std::string file = tmp.write("beats" + std::to_string(i) + ".txt", lines);
+    std::string cli = cli_message("--beats '" + file + "'");
+    cli.replace(0, file.size(), "options.beats");
+    EXPECT_EQ(api, cli) << i;
+  }
+  dancenet_options_init(&o);
+  o.beats = bad[0].data();
+  o.beat_count = bad[0].size();
+  o.tempo_bpm = 120;
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_ERROR_ARGUMENT,
+                    "options.beats", "excludes options.tempo_bpm"));
+  o.tempo_bpm = 0;
+  o.beat_count = 200000;
+  EXPECT_TRUE(fails(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &d), DANCENET_ERROR_ARGUMENT,
+                    "options.beats", "more than the limit"));
   EXPECT_EQ(d, nullptr);
 }
 

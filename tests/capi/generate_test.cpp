@@ -14,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -64,6 +66,77 @@ TEST(CApiGenerate, AFileDanceIsWhatTheCommandLineWritesByteForByte) {
   ASSERT_EQ(dancenet_export_file(d.get(), api.c_str(), DANCENET_SAMPLING_CURVES), DANCENET_OK) << dancenet_last_error();
   EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api));
 }
+
+// options.tempo_bpm and options.beats are `generate --tempo` and `--beats`: the same dances.
+TEST(CApiGenerate, ATempoOrTheCallersBeatsGiveTheCommandLinesDance) {
+  const test::TempDir tmp;
+  std::vector<double> given;
+  std::string file;
+  for (double t = 0.5; t < 5.5; t += 0.55) {
+    char line[32];
+    std::snprintf(line, sizeof line, "%.17g\n", t);  // the file holds the very same doubles
+    given.push_back(t), file += line;
+  }
+  const std::string beats_file = tmp.write("mine.txt", file);
+  for (const bool use_beats : {false, true}) {
+    dancenet_options o;
+    dancenet_options_init(&o);
+    o.seed = 3;
+    if (use_beats) o.beats = given.data(), o.beat_count = given.size();
+    else o.tempo_bpm = 240;  // the song is at 120 BPM
+    dancenet_dance* raw = nullptr;
+    ASSERT_EQ(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &raw), DANCENET_OK) << dancenet_last_error();
+    const DancePtr d(raw);
+    const std::string cli = tmp.file("cli.json"), api = tmp.file("api.json");
+    const std::string option = use_beats ? " --beats '" + beats_file + "'" : std::string(" --tempo 240");
+    const test::CommandResult r = test::run_dancenet("generate '" + capi_song() + "' --seed 3" + option + " --out '" + cli + "'");
+    ASSERT_EQ(r.status, 0) << r;
+    ASSERT_EQ(dancenet_export_file(d.get(), api.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_OK) << dancenet_last_error();
+    EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api)) << option;
+    const std::vector<double> beats = copy(dancenet_dance_beat_times, d.get());
+    if (use_beats) {
+      EXPECT_EQ(beats, given);
+    } else {
+      ASSERT_GT(beats.size(), 10u);
+      EXPECT_NEAR((beats.back() - beats.front()) / double(beats.size() - 1), 0.25, 0.01);
+    }
+    double confidence = 0;
+    dancenet_dance_beat_confidence(d.get(), &confidence);
+    EXPECT_EQ(confidence, 1.0) << "beats or a tempo the caller gave are certain";
+  }
+}
+
+#ifdef DANCENET_FFMPEG
+// A video carries the song: a file dance's own, or the one the caller names (a PCM dance has
+// none); the bytes are the command line's for the same size and length.
+TEST(CApiGenerate, AVideoIsTheCommandLinesWithTheSong) {
+  const test::TempDir tmp;
+  const DancePtr d = dance_of_file(4);
+  ASSERT_TRUE(d);
+  const std::string cli = tmp.file("cli.mp4"), api = tmp.file("api.mp4");
+  const test::CommandResult r =
+      test::run_dancenet("generate '" + capi_song() + "' --seed 4 --size 320x240 --seconds 1.5 --out '" + cli + "'");
+  ASSERT_EQ(r.status, 0) << r;
+  ASSERT_EQ(dancenet_export_video(d.get(), api.c_str(), nullptr, 320, 240, 1.5), DANCENET_OK) << dancenet_last_error();
+  EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api));
+  // A PCM dance: the song named by the caller makes the same video; none is an argument error.
+  const audio::Audio song = audio::load_audio(capi_song());
+  dancenet_options o;
+  dancenet_options_init(&o);
+  o.seed = 4;
+  dancenet_dance* raw = nullptr;
+  ASSERT_EQ(dancenet_generate_pcm(capi_default_model(), song.samples.data(), song.samples.size(), 1, song.sample_rate, &o, &raw),
+            DANCENET_OK) << dancenet_last_error();
+  const DancePtr pcm(raw);
+  const std::string named = tmp.file("named.mp4"), none = tmp.file("none.mp4");
+  ASSERT_EQ(dancenet_export_video(pcm.get(), named.c_str(), capi_song().c_str(), 320, 240, 1.5), DANCENET_OK) << dancenet_last_error();
+  EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(named));
+  EXPECT_EQ(dancenet_export_video(pcm.get(), none.c_str(), nullptr, 320, 240, 1.5), DANCENET_ERROR_ARGUMENT);
+  EXPECT_NE(std::string(dancenet_last_error()).find("needs the song"), std::string::npos) << dancenet_last_error();
+  EXPECT_EQ(dancenet_export_video(d.get(), none.c_str(), nullptr, 320, 241, 0), DANCENET_ERROR_ARGUMENT);
+  EXPECT_FALSE(std::filesystem::exists(none));
+}
+#endif
 
 TEST(CApiGenerate, MemoryExportIsTheFileExport) {
   const test::TempDir tmp;

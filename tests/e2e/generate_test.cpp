@@ -204,7 +204,11 @@ TEST(GenerateCommand, BeatsAndTempoOptionsSetTheDancesBeats) {
                                               late.string(), "after the end of the song"));
   EXPECT_TRUE(test::fails_with_one_clear_line(test::run_dancenet(base + " --beats " + bad.string() + " --out " + never.string()),
                                               bad.string(), "line 2 is not a time"));
-  EXPECT_NE(run(base + " --tempo 5 --out " + never.string()), 0);
+  // NaN too: the range is generate::check_tempo's, the C API's own check (tests/capi).
+  for (const char* t : {"5", "500", "nan", "inf", "-120"})
+    EXPECT_TRUE(test::fails_with_one_clear_line(test::run_dancenet(base + " --tempo " + t + " --out " + never.string()),
+                                                std::string("tempo ") + t + " BPM", "is not in 30..400"))
+        << t;
   EXPECT_NE(run(base + " --tempo 120 --beats " + mine.string() + " --out " + never.string()), 0);
   EXPECT_FALSE(fs::exists(never));
 }

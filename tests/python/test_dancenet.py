@@ -113,3 +113,116 @@ def test_two_threads_generate_at_once(song):
         t.join()
     for seed in (11, 12):
         np.testing.assert_array_equal(got[seed], want[seed])
+
+
+def test_tempo_and_beats_give_the_command_lines_dance(song, tmp_path):
+    given = np.arange(0.5, 5.5, 0.55)
+    beats_file = tmp_path / "mine.txt"
+    beats_file.write_text("".join(f"{t!r}\n" for t in given))
+    for kwargs, option in (({"tempo": 240}, ["--tempo", "240"]), ({"beats": given}, ["--beats", str(beats_file)])):
+        ours, theirs = tmp_path / "py.json", tmp_path / "cli.json"
+        dance = dancenet.generate(song, seed=3, **kwargs)
+        dancenet.export(dance, str(ours))
+        cli("generate", song, "--seed", "3", *option, "--out", str(theirs))
+        assert ours.read_bytes() == theirs.read_bytes(), option
+        assert dance.beat_confidence == 1.0
+    np.testing.assert_array_equal(dancenet.generate(song, beats=list(given)).beats, given)
+
+
+def test_bad_tempi_and_beats_raise_the_command_lines_message(song, tmp_path):
+    for tempo in (float("nan"), 500, 5, float("inf")):
+        message = subprocess.run([BINARY, "generate", song, "--tempo", str(tempo), "--out", str(tmp_path / "x.json")],
+                                 capture_output=True, text=True).stderr.strip().removeprefix("dancenet: ")
+        assert message.startswith("tempo ") and "is not in 30..400" in message
+        with pytest.raises(ValueError) as raised:
+            dancenet.generate(song, tempo=tempo)
+        assert str(raised.value) == message
+    for beats, problem in (([1.0, 2.0, 1.5], "beat 3 (1.500000 s) is not after the beat before it"),
+                           ([1.0], "1 beat(s); a dance needs at least 2"),
+                           ([0.5, float("nan")], "is not a time"),
+                           ([1.0, 2.0, 30.0], "is after the end of the song")):
+        with pytest.raises(ValueError, match=r"^options\.beats: .*" + problem.replace("(", r"\(").replace(")", r"\)")):
+            dancenet.generate(song, beats=np.array(beats))
+    with pytest.raises(ValueError, match="excludes"):
+        dancenet.generate(song, tempo=120, beats=[1.0, 2.0])
+    with pytest.raises(ValueError, match="1-D"):
+        dancenet.generate(song, beats=np.ones((2, 2)))
+    assert not (tmp_path / "x.json").exists()
+
+
+def test_fit_reports_what_dancenet_fit_reports(song, tmp_path):
+    motion = tmp_path / "dance.bvh"
+    dancenet.export(dancenet.generate(song, seed=2), str(motion))
+    beats_file = tmp_path / "keys.txt"
+    keys = np.arange(0.0, 5.0, 0.45)
+    beats_file.write_text("".join(f"{t!r}\n" for t in keys))
+
+    def same(ours, *option):
+        theirs = json.loads(cli("fit", str(motion), *option, "--json").stdout)
+        for name in theirs["methods"]:  # the fitting times differ, nothing else
+            del theirs["methods"][name]["seconds"], ours["methods"][name]["seconds"]
+        assert ours == theirs, option
+
+    same(dancenet.fit(str(motion), interval=0.5), "--interval", "0.5")
+    same(dancenet.fit(str(motion), beats=keys, start_frame=3), "--beats", str(beats_file), "--start-frame", "3")
+    same(dancenet.fit(str(motion), music=song), "--music", song)
+    report = dancenet.fit(str(motion), interval=0.5)
+    assert report["joints"] == 24 and set(report["methods"]) >= {"paper", "lsq"}
+    assert "interval" in dancenet.fit.__doc__ and "ValueError" in dancenet.evaluate.__doc__
+
+
+def test_fit_bad_input_raises_with_the_command_lines_message(song, tmp_path):
+    with pytest.raises(OSError, match="missing.bvh"):
+        dancenet.fit(str(tmp_path / "missing.bvh"), interval=0.5)
+    motion = tmp_path / "dance.json"
+    dancenet.export(dancenet.generate(song), str(motion))
+    with pytest.raises(ValueError, match="dance.json: --start-frame 100000 is past its"):
+        dancenet.fit(str(motion), interval=0.5, start_frame=100000)
+    with pytest.raises(ValueError, match="fewer than 2 key times fall inside the motion"):
+        dancenet.fit(str(motion), beats=[100.0, 200.0])
+    with pytest.raises(ValueError, match="finite and increasing"):
+        dancenet.fit(str(motion), beats=[1.0, 0.5])
+    with pytest.raises(ValueError, match="one of music, beats or interval"):
+        dancenet.fit(str(motion))
+    with pytest.raises(ValueError, match="positive"):
+        dancenet.fit(str(motion), interval=-1)
+    with pytest.raises(OSError, match="nothing.wav"):
+        dancenet.fit(str(motion), music=str(tmp_path / "nothing.wav"))
+
+
+def test_evaluate_scores_as_dancenet_eval_does(song, tmp_path):
+    generated = [dancenet.generate(song, seed=s) for s in (1, 2)]
+    truth = [dancenet.generate(song, seed=s, variation=0.5) for s in (3, 4)]
+    (tmp_path / "gen").mkdir()
+    (tmp_path / "ref").mkdir()
+    for i, (g, r) in enumerate(zip(generated, truth)):
+        dancenet.export(g, str(tmp_path / "gen" / f"song{i}.json"))
+        dancenet.export(r, str(tmp_path / "ref" / f"song{i}.json"))
+    theirs = json.loads(cli("eval", "--motions", str(tmp_path / "gen"), "--reference", str(tmp_path / "ref"), "--json").stdout)
+    ours = dancenet.evaluate(generated, truth)
+    assert ours["songs"] == 2
+    for row in ("metrics", "ground_truth"):
+        assert set(ours[row]) == set(theirs[row])
+        for name, value in theirs[row].items():
+            assert ours[row][name] == pytest.approx(value, rel=1e-5, abs=1e-9), (row, name)
+    # The same dances as numpy arrays score the same.
+    arrays = [[{"positions": d.joint_positions, "parameters": d.pose_vectors, "beats": d.beats} for d in set_]
+              for set_ in (generated, truth)]
+    assert arrays[0][0]["positions"].shape == (generated[0].frames, 24, 3)
+    assert dancenet.evaluate(*arrays) == ours
+
+
+def test_evaluate_bad_input_raises_naming_the_dance(song):
+    d = dancenet.generate(song)
+    ok = {"positions": d.joint_positions, "beats": d.beats}
+    with pytest.raises(ValueError, match="they pair by index"):
+        dancenet.evaluate([d, d], [d])
+    with pytest.raises(ValueError, match=r"generated\[1\]: 'positions' must be frames x joints x 3"):
+        dancenet.evaluate([ok, {"positions": np.zeros((10, 24))}], [ok, ok])
+    nan = {"positions": np.where(np.arange(24 * 3).reshape(1, 24, 3) == 5, np.nan, d.joint_positions), "beats": d.beats}
+    with pytest.raises(ValueError, match=r"generated\[0\]"):
+        dancenet.evaluate([nan, ok], [ok, ok])
+    with pytest.raises(ValueError, match="no music beats"):
+        dancenet.evaluate([{"positions": d.joint_positions}] * 2, [{"positions": d.joint_positions}] * 2)
+    with pytest.raises(ValueError, match="fact"):
+        dancenet.evaluate([d, d], [d, d], beat_align="nope")

@@ -25,13 +25,16 @@ struct SongFileOptions {
   float variation = DanceOptions{}.variation;
   bool knot_slopes = DanceOptions{}.knot_slopes;  // curve slopes from the knots (DanceOptions)
   bool plant_feet = DanceOptions{}.plant_feet;    // feet planted by IK where they bear weight
-  double tempo_bpm = 0;    // > 0: the beats are tracked at this tempo (audio::BeatOptions::bpm)
+  double tempo_bpm = 0;    // kMinTempoBpm..kMaxTempoBpm: the beats are tracked at this tempo; 0: estimated
   std::string beats_file;  // not empty: the dance's beats are these (audio::read_beats_file)
   exporter::VideoOptions video;  // .mp4 / .gif: size, seconds, progress; music: `music` when empty
   // When set, the dance goes here instead of to `out`'s format (`dancenet generate
   // --character` puts it on a character); the caller has checked `out`.
   std::function<void(const motion::Motion&)> write;
 };
+
+// The tempi a user may give (`generate --tempo`, the C API's options.tempo_bpm).
+inline constexpr double kMinTempoBpm = 30, kMaxTempoBpm = 400;
 
 struct SongFileSummary {
   size_t beats = 0;
@@ -64,6 +67,17 @@ model::Checkpoint load_dance_checkpoint(const std::string& path);
 // options' generation settings (fps, seed, variation, slopes, feet) as DanceOptions, with the
 // start pose read from options.start_pose when it is set (first frame, SMPL skeleton).
 DanceOptions dance_options(const SongFileOptions& options);
+
+// Throws std::runtime_error "tempo X BPM is not in 30..400" unless `bpm` is 0 (none given:
+// the tracker estimates it) or in kMinTempoBpm..kMaxTempoBpm; NaN and infinities are not.
+void check_tempo(double bpm);
+
+// The beats a dance of `song` is made on: `*given` (a user's beat times, named `given_name` in
+// messages: the beats file) when `given` is not null, checked as audio::beat_track_from_times
+// checks them (increasing, at least 2, none past the song's end); else tracked (song_beats) at
+// `tempo_bpm` when it is not 0 (check_tempo first). Both at once is a mistake the caller reports.
+audio::BeatTrack dance_beats(const audio::Analysis& song, const std::string& song_name, double tempo_bpm,
+                             const std::vector<double>* given, const std::string& given_name);
 
 // The beats of a song's analysis (audio::track_beats with `options`). Throws naming `song` (the
 // file, or what the samples are called) when fewer than 2 are found: no dance can be made.
