@@ -192,7 +192,8 @@ def test_fit_bad_input_raises_with_the_command_lines_message(song, tmp_path):
 
 def test_evaluate_scores_as_dancenet_eval_does(song, tmp_path):
     generated = [dancenet.generate(song, seed=s) for s in (1, 2)]
-    truth = [dancenet.generate(song, seed=s, variation=0.5) for s in (3, 4)]
+    # Other beats (twice the tempo): each pair is scored on its ground truth's, as eval pairs files.
+    truth = [dancenet.generate(song, seed=s, variation=0.5, tempo=240) for s in (3, 4)]
     (tmp_path / "gen").mkdir()
     (tmp_path / "ref").mkdir()
     for i, (g, r) in enumerate(zip(generated, truth)):
