@@ -265,12 +265,6 @@ void encode(std::ostream& out, const std::string& path, const motion::Motion& mo
   const int batch = 2 * threads;
   std::vector<Frame> slots;
   for (int i = 0; i < batch; ++i) slots.push_back(picture(pix, o.width, o.height));
-  std::vector<std::unique_ptr<SwsContext, SwsFree>> scalers;
-  for (int i = 0; i < threads; ++i) {
-    scalers.emplace_back(sws_getContext(o.width, o.height, AV_PIX_FMT_RGB24, o.width, o.height, pix, SWS_BILINEAR, nullptr,
-                                        nullptr, nullptr));
-    if (!scalers.back()) throw std::runtime_error("no pixel format conversion to " + std::string(av_get_pix_fmt_name(pix)));
-  }
   for (int first = 0; first < frames; first += batch) {
     const int count = std::min(batch, frames - first);
     std::string failure;
@@ -282,7 +276,16 @@ void encode(std::ostream& out, const std::string& path, const motion::Motion& mo
         if (av_frame_make_writable(f) < 0) throw std::runtime_error("frame buffer");
         const std::uint8_t* src[1] = {img.rgb.data()};
         const int stride[1] = {3 * img.width};
-        sws_scale(scalers[omp_get_thread_num()].get(), src, stride, 0, img.height, f->data, f->linesize);
+        // A converter of its own per picture: a converter carries its dithering from one
+        // picture to the next, so sharing one per thread made the bytes depend on which
+        // thread was free first (two exports of one dance differed). Made one at a time:
+        // swscale's set-up is not documented as thread-safe.
+        std::unique_ptr<SwsContext, SwsFree> scaler;
+#pragma omp critical(dancenet_sws_context)
+        scaler.reset(sws_getContext(o.width, o.height, AV_PIX_FMT_RGB24, o.width, o.height, pix, SWS_BILINEAR, nullptr,
+                                    nullptr, nullptr));
+        if (!scaler) throw std::runtime_error("no pixel format conversion to " + std::string(av_get_pix_fmt_name(pix)));
+        sws_scale(scaler.get(), src, stride, 0, img.height, f->data, f->linesize);
         f->pts = first + i;
       } catch (const std::exception& e) {
 #pragma omp critical
