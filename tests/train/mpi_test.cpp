@@ -2,9 +2,9 @@
 // dancenet train` must train the same run as one process with the same global batch (one
 // step: the same weights and Adam moments; 50 steps: the same loss curve), and a rank killed
 // mid-run must stop the whole run promptly with the last checkpoint intact, from which 1 or
-// 2 ranks resume to the uninterrupted run's weights. Skipped (saying so) in a build without
-// MPI, where instead the refusal to run as several processes is tested; tools/setup
-// installs Open MPI, so CI runs the MPI ones. ctest label "mpi".
+// 2 ranks resume to the uninterrupted run's weights. A build without MPI compiles only the
+// test of its refusal to run as several processes instead; tools/setup installs Open MPI,
+// so CI runs the MPI ones. ctest label "mpi".
 #include "dancenet/data/assemble.hpp"
 #include "dancenet/train/batch.hpp"
 #include "dancenet/train/checkpoint.hpp"
@@ -30,10 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 
 #ifdef DANCENET_MPIEXEC
-#define SKIP_WITHOUT_MPI()
 const std::string kMpiexec = DANCENET_MPIEXEC;
 #else
-#define SKIP_WITHOUT_MPI() GTEST_SKIP() << "this build has no MPI (CMake did not find it)"
 const std::string kMpiexec;
 #endif
 
@@ -96,8 +94,9 @@ std::pair<double, std::string> max_relative_difference(const State& a, const Sta
 
 State state_of(const std::string& rundir) { return load_checkpoint(rundir + "/checkpoint.safetensors").state; }
 
+#ifdef DANCENET_MPIEXEC  // a build with MPI: the multi-process tests
+
 TEST(MpiTraining, OneStepOnTwoRanksEqualsOneProcess) {
-  SKIP_WITHOUT_MPI();
   const test::TempDir tmp;
   const std::string cache = padded_cache(tmp.path());
   // The power of the test: a seed whose step 0 gives the two slices (3 and 2 of 5 rows) a
@@ -130,7 +129,6 @@ TEST(MpiTraining, OneStepOnTwoRanksEqualsOneProcess) {
 }
 
 TEST(MpiTraining, FiftyStepsOnTwoRanksGiveTheSameLossCurve) {
-  SKIP_WITHOUT_MPI();
   const test::TempDir tmp;
   const std::string cache = padded_cache(tmp.path());
   const std::string args = "--stage both --steps 25 --batch-size 5 --log-every 1 --validate-every 5";
@@ -155,7 +153,6 @@ TEST(MpiTraining, FiftyStepsOnTwoRanksGiveTheSameLossCurve) {
 }
 
 TEST(MpiTraining, AKilledRankStopsTheRunWhichResumesOnOneOrTwoRanks) {
-  SKIP_WITHOUT_MPI();
   const test::TempDir tmp;
   const std::string dir = tmp.path();
   const std::string cache = padded_cache(dir);
@@ -223,7 +220,6 @@ TEST(MpiTraining, AKilledRankStopsTheRunWhichResumesOnOneOrTwoRanks) {
 }
 
 TEST(MpiTraining, RanksThatDisagreeAreRefusedWithOneLine) {
-  SKIP_WITHOUT_MPI();
   const test::TempDir tmp;
   const std::string cache = padded_cache(tmp.path());
   // Rank 1 gets another seed (mpirun's MPMD form: one command per rank).
@@ -246,13 +242,12 @@ TEST(MpiTraining, RanksThatDisagreeAreRefusedWithOneLine) {
   EXPECT_NE(small.err.find("cannot be split over 2 ranks"), std::string::npos) << small;
 }
 
+#else  // a build without MPI: its refusal to be several processes
+
 // The other side: a build without MPI started by a launcher as several processes would run
 // independent copies of the run into one folder, so it refuses (the launcher's variable is
 // set by hand here, as mpirun would set it).
 TEST(MpiTraining, ABuildWithoutMpiRefusesToBeSeveralProcesses) {
-#ifdef DANCENET_MPIEXEC
-  GTEST_SKIP() << "this build has MPI (its refusal is tested by the builds without)";
-#endif
   const test::TempDir tmp;
   const std::string cache = padded_cache(tmp.path());
   const test::CommandResult r = test::run_command(
@@ -261,6 +256,8 @@ TEST(MpiTraining, ABuildWithoutMpiRefusesToBeSeveralProcesses) {
   EXPECT_NE(r.err.find("built without MPI"), std::string::npos) << r;
   EXPECT_FALSE(fs::exists(tmp.path() + "/run/checkpoint.safetensors"));
 }
+
+#endif
 
 }  // namespace
 }  // namespace dancenet::train
