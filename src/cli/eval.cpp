@@ -21,6 +21,7 @@
 #include "cli/command.hpp"
 #include "dancenet/core/json_file.hpp"
 #include "dancenet/core/text.hpp"
+#include "dancenet/core/threads.hpp"
 
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/mocap_clips.hpp"
@@ -76,11 +77,29 @@ struct Options {
 
 using NamedStats = std::vector<std::pair<std::string, eval::MotionStats>>;
 
+// One song to score: the generated dance against the ground truth, and both dances' motion
+// statistics. Songs are loaded (or generated) on every core, one per thread, into their own
+// slot, and kept in file or cache order, so the figures do not depend on the thread count.
+struct Song {
+  eval::Sequence generated, truth;
+  std::string style;  // --data only: the song's style label
+  eval::MotionStats generated_stats, truth_stats;
+};
+
 // The songs to score: generated[i] against truth[i], and both dances' motion statistics.
 struct Songs {
   std::vector<eval::Sequence> generated, truth;
   std::vector<std::string> styles;  // --data only: each song's style label
   NamedStats generated_stats, truth_stats;
+  void add(std::vector<Song>&& songs) {
+    for (Song& s : songs) {
+      generated_stats.emplace_back(s.generated.name, std::move(s.generated_stats));
+      truth_stats.emplace_back(s.truth.name, std::move(s.truth_stats));
+      generated.push_back(std::move(s.generated));
+      truth.push_back(std::move(s.truth));
+      styles.push_back(std::move(s.style));
+    }
+  }
 };
 
 // The motion statistics of `m` (on the SMPL skeleton) with the song's music beats.
@@ -95,27 +114,30 @@ void folder_pairs(const Options& o, Songs& songs) {
   const auto reference_files = motion_files(o.reference, "--reference");
   const auto generated_clips = data::read_clip_catalogue(o.motions);
   const auto reference_clips = data::read_clip_catalogue(o.reference);
-  for (const auto& [stem, path] : generated_files) {
-    const auto ref = reference_files.find(stem);
-    if (ref == reference_files.end())
+  for (const auto& [stem, path] : generated_files)
+    if (!reference_files.count(stem))
       throw std::runtime_error(path.string() + ": no ground-truth file '" + stem + ".*' in " + o.reference);
+  const std::vector<std::pair<std::string, fs::path>> files(generated_files.begin(), generated_files.end());
+  std::vector<Song> scored(files.size());
+  core::parallel_for_each(int(files.size()), [&](int i) {
+    const auto& [stem, path] = files[i];
+    const fs::path& ref = reference_files.at(stem);
     motion::Motion made = motion::read_motion(path.string());
-    const motion::Motion real = motion::read_motion(ref->second.string());
+    const motion::Motion real = motion::read_motion(ref.string());
     if (made.fps != real.fps) made = motion::resample(made, real.fps);  // e.g. 30 fps output, 60 fps AIST++
-    eval::Sequence g = eval::sequence_from_motion(made, stem);
-    eval::Sequence r = eval::sequence_from_motion(real, stem);
+    Song& song = scored[i];
+    song.generated = eval::sequence_from_motion(made, stem);
+    song.truth = eval::sequence_from_motion(real, stem);
+    eval::Sequence &g = song.generated, &r = song.truth;
     if (r.beats.empty()) r.beats = g.beats;
     if (r.beats.empty())
-      throw std::runtime_error(ref->second.string() + ": no music beats (neither it nor " + path.string() +
+      throw std::runtime_error(ref.string() + ": no music beats (neither it nor " + path.string() +
                                " has a JSON 'beats' field)");
     g.beats = r.beats;
-    songs.generated_stats.emplace_back(
-        stem, stats_with_beats(eval::load_stats_motion(path.string(), generated_clips), r.beats, path.string()));
-    songs.truth_stats.emplace_back(stem, stats_with_beats(eval::load_stats_motion(ref->second.string(), reference_clips),
-                                                          r.beats, ref->second.string()));
-    songs.generated.push_back(std::move(g));
-    songs.truth.push_back(std::move(r));
-  }
+    song.generated_stats = stats_with_beats(eval::load_stats_motion(path.string(), generated_clips), r.beats, path.string());
+    song.truth_stats = stats_with_beats(eval::load_stats_motion(ref.string(), reference_clips), r.beats, ref.string());
+  });
+  songs.add(std::move(scored));
 }
 
 // --data CACHE: the ground truth of every song of the split, and either a dance generated
@@ -131,34 +153,35 @@ void cache_pairs(const Options& o, Songs& songs) {
   }
   const auto files = o.model.empty() ? motion_files(o.motions, "--motions") : std::map<std::string, fs::path>{};
   const auto clips = o.model.empty() ? data::read_clip_catalogue(o.motions) : std::vector<data::ClipInfo>{};
-  for (int i = 0; i < cache.num_songs(); ++i) {
-    const data::SongView s = cache.song(i);
-    if (s.split != split) continue;
+  std::vector<int> picked;  // the split's songs, in cache order
+  for (int i = 0; i < cache.num_songs(); ++i)
+    if (cache.song(i).split == split) picked.push_back(i);
+  std::vector<Song> scored(picked.size());
+  core::parallel_for_each(int(picked.size()), [&](int k) {
+    const data::SongView s = cache.song(picked[k]);
     const motion::Motion real = generate::ground_truth_dance(s);
     const std::vector<double>& beats = real.beats;
     motion::Motion made;
-    eval::MotionStats made_stats;
+    Song& song = scored[k];
     if (ckpt) {
       generate::DanceOptions opt;
       opt.variation = o.variation;
       made = generate::generate_song_dance(dance_model, cache, s, opt).motion;
-      made_stats = stats_with_beats(made, beats, s.name);
+      song.generated_stats = stats_with_beats(made, beats, s.name);
     } else {
       const auto f = files.find(s.name);
       if (f == files.end()) throw std::runtime_error(o.motions + ": no dance for song '" + s.name + "' of " + o.data);
       made = motion::read_motion(f->second.string());
       if (made.fps != real.fps) made = motion::resample(made, real.fps);
-      made_stats = stats_with_beats(eval::load_stats_motion(f->second.string(), clips), beats, f->second.string());
+      song.generated_stats = stats_with_beats(eval::load_stats_motion(f->second.string(), clips), beats, f->second.string());
     }
-    eval::Sequence g = eval::sequence_from_motion(made, s.name);
-    eval::Sequence r = eval::sequence_from_motion(real, s.name);
-    g.beats = r.beats;
-    songs.generated_stats.emplace_back(s.name, made_stats);
-    songs.truth_stats.emplace_back(s.name, eval::motion_stats(real, s.name));
-    songs.generated.push_back(std::move(g));
-    songs.truth.push_back(std::move(r));
-    songs.styles.push_back(s.style);
-  }
+    song.generated = eval::sequence_from_motion(made, s.name);
+    song.truth = eval::sequence_from_motion(real, s.name);
+    song.generated.beats = song.truth.beats;
+    song.truth_stats = eval::motion_stats(real, s.name);
+    song.style = s.style;
+  });
+  songs.add(std::move(scored));
   if (songs.truth.size() < 2)
     throw std::runtime_error(o.data + ": the " + o.split + " split has " + std::to_string(songs.truth.size()) +
                              " song(s); scoring needs at least 2");
@@ -186,13 +209,16 @@ bool synth_folder_stats(const std::string& dir, NamedStats& dances) {
   if (!fs::is_regular_file(index)) return false;
   const nlohmann::json j = core::read_json_file(index.string(), "synth index");
   if (!j.is_object() || j.value("format", "") != "dancenet-synth") return false;
-  for (const auto& item : j.at("items")) {
+  const nlohmann::json& items = j.at("items");
+  dances.resize(items.size());
+  core::parallel_for_each(int(items.size()), [&](int i) {
+    const nlohmann::json& item = items[size_t(i)];
     const std::string motion_path = (fs::path(dir) / item.at("motion").get<std::string>()).string();
     const std::string beats_path = (fs::path(dir) / item.at("beats").get<std::string>()).string();
     motion::Motion m = motion::read_motion(motion_path);
     m.beats = core::read_json_file(beats_path, "beats file").at("beats").get<std::vector<double>>();
-    dances.emplace_back(item.at("id").get<std::string>(), eval::motion_stats(m, motion_path));
-  }
+    dances[i] = {item.at("id").get<std::string>(), eval::motion_stats(m, motion_path)};
+  });
   return true;
 }
 
@@ -201,11 +227,14 @@ bool synth_folder_stats(const std::string& dir, NamedStats& dances) {
 int motion_stats_only(const Options& o) {
   NamedStats dances;
   if (!synth_folder_stats(o.motions, dances)) {
-    const auto files = motion_files(o.motions, "--motions");
+    const auto found = motion_files(o.motions, "--motions");
+    const std::vector<std::pair<std::string, fs::path>> files(found.begin(), found.end());
     const auto clips = data::read_clip_catalogue(o.motions);
-    for (const auto& [stem, path] : files)
-      dances.emplace_back(path.filename().string(),
-                          eval::motion_stats(eval::load_stats_motion(path.string(), clips), path.string()));
+    dances.resize(files.size());
+    core::parallel_for_each(int(files.size()), [&](int i) {
+      const std::string path = files[i].second.string();
+      dances[i] = {files[i].second.filename().string(), eval::motion_stats(eval::load_stats_motion(path, clips), path)};
+    });
   }
   const size_t count = dances.size();
   const eval::SetStats set = eval::set_stats(std::move(dances));

@@ -1,6 +1,7 @@
 // The whole `prepare` run: discovery, resumable per-pair work, assembly (see prepare.hpp).
 #include "dancenet/data/assemble.hpp"
 #include "dancenet/core/atomic_file.hpp"
+#include "dancenet/core/threads.hpp"
 #include "dancenet/data/prepare.hpp"
 
 #include <cstdio>
@@ -90,37 +91,50 @@ PrepareSummary prepare_dataset(const PrepareOptions& o) {
   const fs::path parts = o.out + ".parts";
   fs::create_directories(parts);
 
-  std::vector<SongData> songs;
+  // Pairs are independent: prepared on every core (OMP_NUM_THREADS), each writing its own
+  // part file. The songs and skips are kept in discovery order, so the cache does not depend
+  // on the number of threads; warnings appear as pairs finish.
+  const int n = static_cast<int>(found.pairs.size());
+  std::vector<SongData> prepared(n);
+  std::vector<std::string> reasons(n);
+  std::vector<char> reused(n, 0);
   Progress progress("prepare", sum.pairs, stderr, o.progress, 5.0);
-  for (size_t i = 0; i < found.pairs.size(); ++i) {
+  long done = 0;
+  core::parallel_for_each(n, [&](int i) {
     const PairSource& pair = found.pairs[i];
     const std::string stem = part_stem(parts, pair.name), print = fingerprint(pair, o);
-    SongData song;
-    std::string reason;
-    const bool reused = reuse_part(stem, print, song, reason);
-    if (!reused) {
+    reused[i] = reuse_part(stem, print, prepared[i], reasons[i]);
+    if (!reused[i]) {
       try {
-        song = prepare_pair(pair, o);
+        prepared[i] = prepare_pair(pair, o);
         CacheContents part;
         part.subwindows = o.subwindows;
-        part.songs.push_back(song);
+        part.songs.push_back(prepared[i]);
         part.splits.push_back(Split::kTrain);
         part.summary = {{"fingerprint", print}};
         write_cache(stem + ".part", part);
-      } catch (const std::runtime_error& e) {
-        reason = e.what();
-        core::write_file_atomically(stem + ".skip", json{{"fingerprint", print}, {"reason", reason}}.dump());
+      } catch (const std::runtime_error& e) {  // the pair is skipped; other errors end the run
+        reasons[i] = e.what();
+        core::write_file_atomically(stem + ".skip", json{{"fingerprint", print}, {"reason", reasons[i]}}.dump());
       }
     }
-    if (reason.empty()) {
-      sum.reused += reused;
-      songs.push_back(std::move(song));
-    } else {
-      if (progress.mode() == Progress::Mode::kBar) std::fprintf(stderr, "\r\033[K");  // clear the bar first
-      std::fprintf(stderr, "warning: skipping %s: %s\n", pair.motion.c_str(), reason.c_str());
-      sum.skipped.push_back({pair.motion, reason});
+#pragma omp critical(prepare_progress)
+    {
+      if (!reasons[i].empty()) {
+        if (progress.mode() == Progress::Mode::kBar) std::fprintf(stderr, "\r\033[K");  // clear the bar first
+        std::fprintf(stderr, "warning: skipping %s: %s\n", pair.motion.c_str(), reasons[i].c_str());
+      }
+      progress.update(++done, pair.name);
     }
-    progress.update(static_cast<long>(i + 1), pair.name);
+  });
+  std::vector<SongData> songs;
+  for (int i = 0; i < n; ++i) {
+    if (reasons[i].empty()) {
+      sum.reused += reused[i];
+      songs.push_back(std::move(prepared[i]));
+    } else {
+      sum.skipped.push_back({found.pairs[i].motion, reasons[i]});
+    }
   }
   progress.finish(std::to_string(songs.size()) + " prepared, " + std::to_string(sum.skipped.size()) + " skipped");
   if (songs.empty())

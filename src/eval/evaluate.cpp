@@ -2,6 +2,8 @@
 #include "dancenet/eval/evaluate.hpp"
 
 #include "dancenet/eval/baselines.hpp"
+
+#include "dancenet/core/threads.hpp"
 #include "dancenet/eval/distribution.hpp"
 #include "dancenet/eval/fid.hpp"
 #include "dancenet/eval/pfc.hpp"
@@ -23,10 +25,10 @@ double mean_over(const std::vector<Sequence>& dances, const std::function<double
 
 Eigen::MatrixXd stack_features(const std::vector<Sequence>& dances, const FeatureOptions& o, bool kinetic) {
   Eigen::MatrixXd out(dances.size(), kinetic ? 72 : 32);
-  for (size_t i = 0; i < dances.size(); ++i) {
+  core::parallel_for_each(int(dances.size()), [&](int i) {  // one dance per thread, each its own row
     const Sequence p = prepare_for_features(dances[i], o);
     out.row(i) = kinetic ? kinetic_features(p, o.kinetic).transpose() : geometric_features(p).transpose();
-  }
+  });
   return out;
 }
 

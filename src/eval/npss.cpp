@@ -1,6 +1,8 @@
 // NPSS (see npss.hpp). The DFT is Eigen's FFT module (header-only, double precision, any length).
 #include "dancenet/eval/npss.hpp"
 
+#include "dancenet/core/threads.hpp"
+
 #include <unsupported/Eigen/FFT>
 
 #include <cmath>
@@ -40,11 +42,10 @@ double npss(const std::vector<Eigen::MatrixXd>& generated, const std::vector<Eig
     throw std::runtime_error("NPSS: " + std::to_string(generated.size()) + " generated dances but " +
                              std::to_string(ground_truth.size()) + " ground-truth dances");
   const Eigen::Index dims = ground_truth[0].cols();
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> freq;
-  std::vector<double> cdf_p, cdf_g;
-  double weighted = 0, weights = 0;
-  for (size_t s = 0; s < generated.size(); ++s) {
+  // Pairs on every core, each into its own slot, summed in order after: the same figure at
+  // any thread count.
+  std::vector<double> weighted_of(generated.size(), 0.0), weights_of(generated.size(), 0.0);
+  core::parallel_for_each(int(generated.size()), [&](int s) {
     const auto& p = generated[s];
     const auto& g = ground_truth[s];
     const std::string pair = "NPSS: pair " + std::to_string(s);
@@ -54,15 +55,20 @@ double npss(const std::vector<Eigen::MatrixXd>& generated, const std::vector<Eig
     if (g.cols() != dims || dims == 0) throw std::runtime_error(pair + ": parameter dimension differs or is zero");
     if (g.rows() < 2) throw std::runtime_error(pair + ": fewer than 2 frames");
     if (!p.allFinite() || !g.allFinite()) throw std::runtime_error(pair + ": parameters contain NaN or infinity");
+    Eigen::FFT<double> fft;
+    std::vector<std::complex<double>> freq;
+    std::vector<double> cdf_p, cdf_g;
     for (Eigen::Index d = 0; d < dims; ++d) {
       const double w = cumulative_power(fft, g.col(d), spectrum, freq, cdf_g);
       cumulative_power(fft, p.col(d), spectrum, freq, cdf_p);
       double emd = 0;
       for (size_t k = 0; k < cdf_p.size(); ++k) emd += std::abs(cdf_p[k] - cdf_g[k]);
-      weighted += w * emd;
-      weights += w;
+      weighted_of[s] += w * emd;
+      weights_of[s] += w;
     }
-  }
+  });
+  double weighted = 0, weights = 0;
+  for (size_t s = 0; s < generated.size(); ++s) weighted += weighted_of[s], weights += weights_of[s];
   if (!(weights > 0)) throw std::runtime_error("NPSS: the ground truth has zero power in every dimension");
   return weighted / weights;
 }

@@ -7,12 +7,12 @@
 #include "dancenet/synth/style_stance.hpp"
 
 #include "dancenet/audio/io.hpp"
+#include "dancenet/core/threads.hpp"
 #include "dancenet/motion/formats.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -134,39 +134,26 @@ void write_synth_dataset(const std::string& dir, const SynthOptions& o, const st
   }
 
   std::vector<json> items(size_t(o.songs) * o.dances_per_song);
-  std::string error;
-  std::atomic<bool> failed{false};
   int done = 0;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int i = 0; i < o.songs; ++i) {
-    if (failed) continue;  // after an error the remaining songs are skipped
-    try {
-      const SynthSong s = make_synth_song(o, i);
-      audio::write_audio((root / "music" / (s.id + ".wav")).string(), s.audio, o.sample_rate);
-      for (int k = 0; k < o.dances_per_song; ++k) {
-        const std::string id = dance_id(s, k);
-        motion::write_phantomdance((root / "motion" / (id + ".json")).string(), s.dances[k].motion);
-        write_json(root / "beats" / (id + ".json"), beats_json(s, k, o));
-        items[size_t(i) * o.dances_per_song + k] = {
-            {"id", id}, {"song", s.id}, {"dance", k}, {"style", style_name(s.plan.style)},
-            {"tempo_bpm", s.plan.tempo_bpm}, {"meter", s.plan.meter}, {"duration_s", s.plan.duration_s},
-            {"beats_count", s.plan.beats.size()}, {"music", "music/" + s.id + ".wav"},
-            {"motion", "motion/" + id + ".json"}, {"beats", "beats/" + id + ".json"}};
-      }
-#pragma omp critical(synth_progress)
-      {
-        ++done;
-        if (progress && !failed) progress(done, o.songs);
-      }
-    } catch (const std::exception& e) {
-#pragma omp critical(synth_progress)
-      {
-        if (error.empty()) error = e.what();
-        failed = true;
-      }
+  core::parallel_for_each(o.songs, [&](int i) {  // the first failure ends the run
+    const SynthSong s = make_synth_song(o, i);
+    audio::write_audio((root / "music" / (s.id + ".wav")).string(), s.audio, o.sample_rate);
+    for (int k = 0; k < o.dances_per_song; ++k) {
+      const std::string id = dance_id(s, k);
+      motion::write_phantomdance((root / "motion" / (id + ".json")).string(), s.dances[k].motion);
+      write_json(root / "beats" / (id + ".json"), beats_json(s, k, o));
+      items[size_t(i) * o.dances_per_song + k] = {
+          {"id", id}, {"song", s.id}, {"dance", k}, {"style", style_name(s.plan.style)},
+          {"tempo_bpm", s.plan.tempo_bpm}, {"meter", s.plan.meter}, {"duration_s", s.plan.duration_s},
+          {"beats_count", s.plan.beats.size()}, {"music", "music/" + s.id + ".wav"},
+          {"motion", "motion/" + id + ".json"}, {"beats", "beats/" + id + ".json"}};
     }
-  }
-  if (!error.empty()) throw std::runtime_error(error);
+#pragma omp critical(synth_progress)
+    {
+      ++done;
+      if (progress) progress(done, o.songs);
+    }
+  });
 
   write_json(root / "vocabulary.json", vocabulary_json(o.moves));
   json styles = json::array();

@@ -7,6 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <string>
+#include <thread>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -83,6 +90,44 @@ TEST(Threads, RngIsCounterBased) {
   Rng c(43);
   EXPECT_NE(c.normal(), Rng(42).normal());
   EXPECT_THROW(set_num_threads(0), std::invalid_argument);
+}
+
+// parallel_for_each runs every index once on several threads; the lowest index's error is
+// rethrown on the caller and the later indices not yet started are skipped.
+TEST(Threads, ParallelForEachRunsEveryIndexAndRethrowsTheFirstError) {
+  const int before = num_threads();
+  set_num_threads(3);
+  std::vector<int> seen(200, 0), thread_of(200, -1);
+  parallel_for_each(200, [&](int i) {
+    ++seen[i];
+    thread_of[i] = omp_get_thread_num();
+    std::this_thread::sleep_for(std::chrono::microseconds(200));  // so that every thread gets items
+  });
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 200);
+  EXPECT_GT(*std::max_element(thread_of.begin(), thread_of.end()), 0);  // more than one thread ran
+  // Item 0 fails at once; the others take 5 ms each, so most are never started.
+  std::atomic<int> ran{0};
+  EXPECT_THROW(parallel_for_each(100,
+                                 [&](int i) {
+                                   ++ran;
+                                   if (i == 0) throw std::invalid_argument("item 0 is bad");
+                                   std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                                 }),
+               std::invalid_argument);
+  EXPECT_LT(ran.load(), 50);
+  // Of several failures, the lowest index's, whichever thread fails first: item 7 fails at
+  // once, item 2 only after 20 ms.
+  try {
+    parallel_for_each(12, [](int i) {
+      if (i == 2) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (i == 2 || i == 7) throw std::runtime_error("item " + std::to_string(i));
+    });
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "item 2");
+  }
+  parallel_for_each(0, [](int) { FAIL() << "no items, no calls"; });
+  set_num_threads(before);
 }
 
 }  // namespace

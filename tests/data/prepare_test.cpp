@@ -5,6 +5,7 @@
 // its parts.
 #include "dancenet/audio/io.hpp"
 #include "dancenet/core/json_file.hpp"
+#include "dancenet/core/threads.hpp"
 #include "dancenet/data/cache.hpp"
 #include "dancenet/data/prepare.hpp"
 #include "dancenet/motion/formats.hpp"
@@ -294,6 +295,26 @@ TEST(Prepare, ResumesFromPartsAndRedoesChangedPairs) {
     break;
   }
   EXPECT_EQ(prepare_dataset(o).reused, 2);
+}
+
+// Pairs are prepared on every core; the cache is the same byte for byte at 1 and 3 threads.
+TEST(Prepare, TheCacheDoesNotDependOnTheThreadCount) {
+  const std::string dir = folder_beside("threads");
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const int threads = core::num_threads();
+  std::string caches[2];
+  for (int k = 0; k < 2; ++k) {
+    core::set_num_threads(k == 0 ? 1 : 3);
+    PrepareOptions o = options(dir + "/t" + std::to_string(k) + ".cache");
+    prepare_dataset(o);
+    caches[k] = bytes(o.out);
+  }
+  core::set_num_threads(threads);
+  ASSERT_FALSE(caches[0].empty());
+  EXPECT_TRUE(caches[0] == caches[1]);
 }
 
 TEST(Prepare, BadRootsAndOptionsAreClearErrors) {

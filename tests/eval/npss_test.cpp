@@ -1,6 +1,8 @@
 // NPSS: identity, a closed-form frequency shift, and the reference code's real-part behaviour.
 #include "dancenet/eval/npss.hpp"
 
+#include "dancenet/core/threads.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,6 +54,25 @@ TEST(Npss, WeightsByGroundTruthPower) {
   gt.col(1) = 2 * wave(64, 4, false);
   gen.col(1) = gt.col(1);
   EXPECT_NEAR(npss({gen}, {gt}), 0.2, 1e-9);
+}
+
+// Pairs are scored on every core; the figure is the same to the bit at 1 and 3 threads.
+TEST(Npss, TheFigureDoesNotDependOnTheThreadCount) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n;
+  std::vector<Eigen::MatrixXd> a, b;
+  for (int k = 0; k < 7; ++k) {
+    a.push_back(Eigen::MatrixXd::NullaryExpr(97 + k, 6, [&] { return n(rng); }));
+    b.push_back(Eigen::MatrixXd::NullaryExpr(97 + k, 6, [&] { return n(rng); }));
+  }
+  const int before = core::num_threads();
+  core::set_num_threads(1);
+  const double one = npss(a, b);
+  core::set_num_threads(3);
+  const double three = npss(a, b);
+  core::set_num_threads(before);
+  EXPECT_EQ(one, three);
+  EXPECT_GT(one, 0.0);
 }
 
 TEST(Npss, BadInputThrows) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 namespace dancenet::core {
 
@@ -15,5 +16,13 @@ inline constexpr int64_t kParallelMinElements = 1 << 16;
 // Sets the number of threads for OpenMP loops and Eigen's GEMM (>= 1).
 void set_num_threads(int n);
 int num_threads();
+
+// Runs body(i) for every i in [0, n) on the OpenMP threads, one index at a time to whichever
+// thread is free (songs, files: independent items of uneven cost). When calls throw, the
+// exception of the lowest index is rethrown on the calling thread once the running calls end,
+// the one a serial loop would meet first: the items before it all run, those after it that
+// have not started are skipped. Code inside that touches shared state guards it itself (an OpenMP
+// critical section). Ops inside run on their own thread (nested regions are serial).
+void parallel_for_each(int n, const std::function<void(int)>& body);
 
 }  // namespace dancenet::core
