@@ -10,6 +10,7 @@
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
+#include "dancenet/generate/song_file.hpp"
 
 namespace dancenet::cli {
 namespace {
@@ -21,6 +22,7 @@ struct Args {
 };
 
 int run(const Args& a) {
+  generate::check_tempo(a.tempo);  // NaN passes the option's range check
   audio::Analysis an = audio::analyze_file(a.music);
   audio::BeatOptions opt;
   opt.bpm = a.tempo;

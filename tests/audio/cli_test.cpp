@@ -62,6 +62,8 @@ TEST(Cli, BeatsPrintsOneTimePerLineAndJson) {
   ASSERT_EQ(given.status, 0) << given;
   EXPECT_EQ(nlohmann::json::parse(given.out)["tempo_bpm"], 55.0);
   EXPECT_NE(run_dancenet("beats " + wav + " --tempo 0").status, 0);
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("beats " + wav + " --tempo nan"), "tempo nan BPM",
+                                              "is not in 30..400"));
 
   std::string out = dir.file("beats.txt");
   ASSERT_EQ(run_dancenet("beats " + wav + " --out " + out).status, 0);
