@@ -68,8 +68,10 @@ std::string encode_ogg_vorbis(const std::string& what, const std::vector<float>&
   info.channels = 1;
   info.format = SF_FORMAT_OGG | SF_FORMAT_VORBIS;
   {
-    std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> sf(sf_open_virtual(&io, SFM_WRITE, &info, &file), sf_close);
-    if (!sf) fail(what, std::string("cannot start the Vorbis encoder: ") + sf_strerror(nullptr));
+    std::string error;
+    std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> sf(
+        open_sndfile([&] { return sf_open_virtual(&io, SFM_WRITE, &info, &file); }, error), sf_close);
+    if (!sf) fail(what, "cannot start the Vorbis encoder: " + error);
     sf_command(sf.get(), SFC_SET_VBR_ENCODING_QUALITY, &quality, sizeof quality);
     sf_command(sf.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
     if (!write_in_blocks(sf.get(), mono.data(), mono.size()))

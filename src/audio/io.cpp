@@ -138,8 +138,9 @@ size_t stream_audio(const std::string& path, const SampleSink& sink, int target_
   check_rate("target rate", target_rate);
   check_file(path);
   SF_INFO info{};
-  SndfileHandle file(sf_open(path.c_str(), SFM_READ, &info));
-  if (!file) fail(path, std::string("not a readable audio file (") + sf_strerror(nullptr) + ")");
+  std::string error;
+  SndfileHandle file(open_sndfile([&] { return sf_open(path.c_str(), SFM_READ, &info); }, error));
+  if (!file) fail(path, "not a readable audio file (" + error + ")");
   check_layout(path, info.channels, info.samplerate);
   // info.frames is the header's claim (unknown for some streams: then it is huge or 0);
   // the decoded count is what is checked, as the samples arrive.
@@ -225,8 +226,9 @@ void write_audio(const std::string& path, const std::vector<float>& mono, int sa
   info.channels = 1;
   info.format = format;
   {
-    SndfileHandle file(sf_open(tmp.c_str(), SFM_WRITE, &info));
-    if (!file) fail(path, std::string("cannot write: ") + sf_strerror(nullptr));
+    std::string error;
+    SndfileHandle file(open_sndfile([&] { return sf_open(tmp.c_str(), SFM_WRITE, &info); }, error));
+    if (!file) fail(path, "cannot write: " + error);
     sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
     if (!write_in_blocks(file.get(), mono.data(), mono.size())) {
       std::string why = sf_strerror(file.get());

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 
 namespace dancenet::data {
@@ -100,6 +101,7 @@ PrepareSummary prepare_dataset(const PrepareOptions& o) {
   std::vector<char> reused(n, 0);
   Progress progress("prepare", sum.pairs, stderr, o.progress, 5.0);
   long done = 0;
+  std::mutex report;
   core::parallel_for_each(n, [&](int i) {
     const PairSource& pair = found.pairs[i];
     const std::string stem = part_stem(parts, pair.name), print = fingerprint(pair, o);
@@ -118,14 +120,12 @@ PrepareSummary prepare_dataset(const PrepareOptions& o) {
         core::write_file_atomically(stem + ".skip", json{{"fingerprint", print}, {"reason", reasons[i]}}.dump());
       }
     }
-#pragma omp critical(prepare_progress)
-    {
-      if (!reasons[i].empty()) {
-        if (progress.mode() == Progress::Mode::kBar) std::fprintf(stderr, "\r\033[K");  // clear the bar first
-        std::fprintf(stderr, "warning: skipping %s: %s\n", pair.motion.c_str(), reasons[i].c_str());
-      }
-      progress.update(++done, pair.name);
+    const std::lock_guard<std::mutex> lock(report);  // a lock an exception releases, unlike omp critical
+    if (!reasons[i].empty()) {
+      if (progress.mode() == Progress::Mode::kBar) std::fprintf(stderr, "\r\033[K");  // clear the bar first
+      std::fprintf(stderr, "warning: skipping %s: %s\n", pair.motion.c_str(), reasons[i].c_str());
     }
+    progress.update(++done, pair.name);
   });
   std::vector<SongData> songs;
   for (int i = 0; i < n; ++i) {

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 
 namespace dancenet::synth {
@@ -135,6 +136,7 @@ void write_synth_dataset(const std::string& dir, const SynthOptions& o, const st
 
   std::vector<json> items(size_t(o.songs) * o.dances_per_song);
   int done = 0;
+  std::mutex report;
   core::parallel_for_each(o.songs, [&](int i) {  // the first failure ends the run
     const SynthSong s = make_synth_song(o, i);
     audio::write_audio((root / "music" / (s.id + ".wav")).string(), s.audio, o.sample_rate);
@@ -148,11 +150,9 @@ void write_synth_dataset(const std::string& dir, const SynthOptions& o, const st
           {"beats_count", s.plan.beats.size()}, {"music", "music/" + s.id + ".wav"},
           {"motion", "motion/" + id + ".json"}, {"beats", "beats/" + id + ".json"}};
     }
-#pragma omp critical(synth_progress)
-    {
-      ++done;
-      if (progress) progress(done, o.songs);
-    }
+    const std::lock_guard<std::mutex> lock(report);  // a lock an exception releases, unlike omp critical
+    ++done;
+    if (progress) progress(done, o.songs);
   });
 
   write_json(root / "vocabulary.json", vocabulary_json(o.moves));

@@ -126,6 +126,16 @@ TEST(Threads, ParallelForEachRunsEveryIndexAndRethrowsTheFirstError) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "item 2");
   }
+  // Every item before the failing one runs, though it fails first: a serial loop's work.
+  std::vector<int> done(40, 0);
+  EXPECT_THROW(parallel_for_each(40,
+                                 [&](int i) {
+                                   if (i == 5) throw std::runtime_error("item 5");
+                                   std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                                   done[i] = 1;
+                                 }),
+               std::runtime_error);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(done[i], 1) << i;
   parallel_for_each(0, [](int) { FAIL() << "no items, no calls"; });
   set_num_threads(before);
 }

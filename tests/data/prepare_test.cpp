@@ -297,22 +297,56 @@ TEST(Prepare, ResumesFromPartsAndRedoesChangedPairs) {
   EXPECT_EQ(prepare_dataset(o).reused, 2);
 }
 
-// Pairs are prepared on every core; the cache is the same byte for byte at 1 and 3 threads.
+// Pairs are prepared on every core; the cache (skips included) is the same byte for byte at
+// 1 and 3 threads, and the skips are listed in discovery (name) order. The folder's first
+// pair is a 45-second song, so with 3 threads it finishes last, and two pairs whose beats are
+// bad (found at once) lie among the short songs.
 TEST(Prepare, TheCacheDoesNotDependOnTheThreadCount) {
   const std::string dir = folder_beside("threads");
+  const std::string long_root = test::synth_corpus({1, 45, 12}).root;
+  nlohmann::json items = nlohmann::json::array();
+  nlohmann::json first = core::read_json_file(long_root + "/index.json", "index")["items"][0];
+  for (const char* key : {"music", "motion", "beats"}) first[key] = long_root + "/" + first[key].get<std::string>();
+  first["id"] = "long";  // pairs are taken in name order: "long" first, "single" and "unsorted" among the rest
+  items.push_back(first);
+  const nlohmann::json shorts = synth_index()["items"];
+  auto bad = [&](const char* name) {  // the first short song's pair with beats of its own
+    nlohmann::json b = item_from_beside(shorts[0]);
+    b["id"] = name;
+    b["beats"] = std::string(name) + ".json";
+    return b;
+  };
+  items.push_back(item_from_beside(shorts[0]));
+  items.push_back(bad("unsorted"));
+  for (size_t i = 1; i < shorts.size(); ++i) items.push_back(item_from_beside(shorts[i]));
+  items.push_back(bad("single"));
+  write_index(dir, items);
+  std::ofstream(fs::path(dir) / "unsorted.json") << R"({"beats": [1.0, 3.0, 2.0, 4.0]})";
+  std::ofstream(fs::path(dir) / "single.json") << R"({"beats": [1.0]})";
   auto bytes = [](const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
-  const int threads = core::num_threads();
+  struct Threads {  // restored however the test ends
+    int before = core::num_threads();
+    ~Threads() { core::set_num_threads(before); }
+  } restore;
   std::string caches[2];
+  std::vector<std::string> skipped[2];
   for (int k = 0; k < 2; ++k) {
     core::set_num_threads(k == 0 ? 1 : 3);
     PrepareOptions o = options(dir + "/t" + std::to_string(k) + ".cache");
-    prepare_dataset(o);
+    o.root = dir;
+    testing::internal::CaptureStderr();
+    const PrepareSummary sum = prepare_dataset(o);
+    testing::internal::GetCapturedStderr();
+    for (const auto& skip : sum.skipped) skipped[k].push_back(skip.reason);
     caches[k] = bytes(o.out);
   }
-  core::set_num_threads(threads);
+  ASSERT_EQ(skipped[0].size(), 2u) << ::testing::PrintToString(skipped[0]);
+  EXPECT_NE(skipped[0][0].find("single.json"), std::string::npos) << skipped[0][0];  // in name order
+  EXPECT_NE(skipped[0][1].find("unsorted.json"), std::string::npos) << skipped[0][1];
+  EXPECT_EQ(skipped[0], skipped[1]);
   ASSERT_FALSE(caches[0].empty());
   EXPECT_TRUE(caches[0] == caches[1]);
 }
