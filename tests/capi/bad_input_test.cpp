@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -160,7 +161,8 @@ TEST(CApiBadInput, BadTempiAndBeatsAreArgumentErrorsInTheCommandLinesWords) {
     const std::string api = dancenet_last_error();
     std::string lines;
     for (double t : bad[i]) lines += std::to_string(t) + "\n";
-    if (bad[i].empty() || std::isnan(bad[i][1])) continue;  // a file cannot be empty or say "nan" as a number (other messages)
+    const bool has_nan = std::any_of(bad[i].begin(), bad[i].end(), [](double t) { return std::isnan(t); });
+    if (bad[i].empty() || has_nan) continue;  // a file cannot be empty or say "nan" as a number (other messages)
     const std::string file = tmp.write("beats" + std::to_string(i) + ".txt", lines);
     std::string cli = cli_message("--beats '" + file + "'");
     cli.replace(0, file.size(), "options.beats");
