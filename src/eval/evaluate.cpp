@@ -1,9 +1,8 @@
 // The Table-1-style evaluation of a set of dances (see evaluate.hpp).
 #include "dancenet/eval/evaluate.hpp"
 
-#include "dancenet/eval/baselines.hpp"
-
 #include "dancenet/core/threads.hpp"
+#include "dancenet/eval/baselines.hpp"
 #include "dancenet/eval/distribution.hpp"
 #include "dancenet/eval/fid.hpp"
 #include "dancenet/eval/pfc.hpp"

@@ -7,6 +7,7 @@
 #include "dancenet/audio/io.hpp"
 #include "dancenet/core/atomic_file.hpp"
 #include "dancenet/core/text.hpp"
+#include "dancenet/core/threads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,6 @@ extern "C" {
 #include <libavutil/pixdesc.h>
 #include <libswscale/swscale.h>
 }
-#include <omp.h>
 
 #include <memory>
 #include <ostream>
@@ -261,38 +261,29 @@ void encode(std::ostream& out, const std::string& path, const motion::Motion& mo
   check_av(avformat_write_header(fmt.get(), nullptr), "writing the header");
 
   // Batches of frames: rendered and converted on every thread, then encoded in order.
-  const int threads = std::max(1, omp_get_max_threads());
-  const int batch = 2 * threads;
+  const int batch = 2 * core::num_threads();
   std::vector<Frame> slots;
   for (int i = 0; i < batch; ++i) slots.push_back(picture(pix, o.width, o.height));
   for (int first = 0; first < frames; first += batch) {
     const int count = std::min(batch, frames - first);
-    std::string failure;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int i = 0; i < count; ++i) {
-      try {
-        const Image img = pictures.frame(first + i);
-        AVFrame* f = slots[i].get();
-        if (av_frame_make_writable(f) < 0) throw std::runtime_error("frame buffer");
-        const std::uint8_t* src[1] = {img.rgb.data()};
-        const int stride[1] = {3 * img.width};
-        // A converter of its own per picture: a converter carries its dithering from one
-        // picture to the next, so sharing one per thread made the bytes depend on which
-        // thread was free first (two exports of one dance differed). Made one at a time:
-        // swscale's set-up is not documented as thread-safe.
-        std::unique_ptr<SwsContext, SwsFree> scaler;
+    core::parallel_for_each(count, [&](int i) {
+      const Image img = pictures.frame(first + i);
+      AVFrame* f = slots[i].get();
+      if (av_frame_make_writable(f) < 0) throw std::runtime_error("frame buffer");
+      const std::uint8_t* src[1] = {img.rgb.data()};
+      const int stride[1] = {3 * img.width};
+      // A converter of its own per picture: a converter carries its dithering from one
+      // picture to the next, so sharing one per thread made the bytes depend on which
+      // thread was free first (two exports of one dance differed). Made one at a time:
+      // swscale's set-up is not documented as thread-safe.
+      std::unique_ptr<SwsContext, SwsFree> scaler;
 #pragma omp critical(dancenet_sws_context)
-        scaler.reset(sws_getContext(o.width, o.height, AV_PIX_FMT_RGB24, o.width, o.height, pix, SWS_BILINEAR, nullptr,
-                                    nullptr, nullptr));
-        if (!scaler) throw std::runtime_error("no pixel format conversion to " + std::string(av_get_pix_fmt_name(pix)));
-        sws_scale(scaler.get(), src, stride, 0, img.height, f->data, f->linesize);
-        f->pts = first + i;
-      } catch (const std::exception& e) {
-#pragma omp critical
-        failure = e.what();
-      }
-    }
-    if (!failure.empty()) throw std::runtime_error(failure);
+      scaler.reset(sws_getContext(o.width, o.height, AV_PIX_FMT_RGB24, o.width, o.height, pix, SWS_BILINEAR, nullptr,
+                                  nullptr, nullptr));
+      if (!scaler) throw std::runtime_error("no pixel format conversion to " + std::string(av_get_pix_fmt_name(pix)));
+      sws_scale(scaler.get(), src, stride, 0, img.height, f->data, f->linesize);
+      f->pts = first + i;
+    });
     for (int i = 0; i < count; ++i) {
       video.send(slots[i].get());
       if (sound) sound->encode_until(double(first + i + 1) / fps);

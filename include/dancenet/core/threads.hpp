@@ -21,8 +21,9 @@ int num_threads();
 // thread is free (songs, files: independent items of uneven cost). When calls throw, the
 // exception of the lowest index is rethrown on the calling thread once the running calls end,
 // the one a serial loop would meet first: the items before it all run, those after it that
-// have not started are skipped. Code inside that touches shared state guards it itself (an OpenMP
-// critical section). Ops inside run on their own thread (nested regions are serial).
+// have not started are skipped. Code inside that touches shared state guards it itself with a
+// std::mutex (an exception thrown inside an OpenMP critical section would leave it locked and
+// hang the other threads). Ops inside run on their own thread (nested regions are serial).
 void parallel_for_each(int n, const std::function<void(int)>& body);
 
 }  // namespace dancenet::core
