@@ -99,10 +99,18 @@ Tensor Discriminator::motion_logits(const Tensor& pose, const Tensor& enc, const
     core::Rng rng(ctx.noise_seed);
     if (ctx.noise_rows.empty()) {
       f = core::add(f, rng.normal(f.shape(), 0.0f, ctx.instance_noise));
-    } else {
-      core::Shape whole = f.shape();
-      whole[0] = ctx.noise_total;
-      f = core::add(f, core::index_select(rng.normal(whole, 0.0f, ctx.instance_noise), 0, ctx.noise_rows));
+    } else {  // row i is row noise_rows[i] of a draw over noise_total rows; only those rows are drawn
+      if (int64_t(ctx.noise_rows.size()) != B)
+        throw core::ShapeError("motion discriminator: " + std::to_string(ctx.noise_rows.size()) +
+                               " noise rows for a batch of " + std::to_string(B));
+      const int64_t per = f.numel() / B;
+      Tensor noise = Tensor::empty(f.shape());
+      for (int64_t i = 0; i < B; ++i) {
+        core::Rng row = rng;
+        row.skip(uint64_t(ctx.noise_rows[size_t(i)] * per));
+        row.fill_normal(noise.data() + i * per, per, 0.0f, ctx.instance_noise);
+      }
+      f = core::add(f, noise);
     }
   }
   const Tensor mask = step_mask(B, L, ctx.lengths);

@@ -80,13 +80,16 @@ void jitter_key_poses(WindowBatch& b, const model::ChannelNorm& key, float sigma
                       const GlobalRows& rows) {
   const int C = key.channels();
   const size_t per = b.keyposes.size() / b.batch;
+  uint64_t draws = 0;  // per row
+  for (size_t k = 0; k < per; ++k) draws += key.std[k % C] > 0;
   for (int g = 0; g < rows.total; ++g) {
     const int i = rows.local(g, b);
-    for (size_t k = 0; k < per; ++k) {
-      if (!(key.std[k % C] > 0)) continue;
-      const float d = sigma * rng.normal();
-      if (i >= 0) b.keyposes[i * per + k] += d;
+    if (i < 0) {  // another rank's row: its draws are skipped, not made (the numbers are counter-based)
+      rng.skip(draws);
+      continue;
     }
+    for (size_t k = 0; k < per; ++k)
+      if (key.std[k % C] > 0) b.keyposes[i * per + k] += sigma * rng.normal();
   }
 }
 

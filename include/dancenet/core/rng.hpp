@@ -27,6 +27,10 @@ class Rng {
   Tensor uniform(const Shape& shape, float lo = 0.0f, float hi = 1.0f);
   Tensor normal(const Shape& shape, float mean = 0.0f, float stddev = 1.0f);
 
+  // Moves past the next n numbers without drawing them (free: the numbers are counter-based),
+  // e.g. to draw only some rows of a tensor that would be filled in one go.
+  void skip(uint64_t n) { counter_ += n; }
+
   uint64_t seed() const { return seed_; }
   uint64_t counter() const { return counter_; }  // how many numbers were drawn so far
 
