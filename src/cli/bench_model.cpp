@@ -221,10 +221,15 @@ BenchResult bench_train_step(const BenchOptions& o) {
   r.cpp_ms = t.median_ms;
   r.details["ranks"] = ranks.size();
   r.details["windows_per_s"] = kBatch * 1000.0 / t.median_ms;
-  // What each step's sums carry: every gradient of both networks and the four losses, in float.
-  r.details["reduced_bytes_per_step"] = 4 * (m.generator_params.numel() + m.discriminator_params.numel() + 4);
+  // What each step's collectives carry (train/sharded_update.hpp): every gradient of both
+  // networks, reduce-scattered, and every value, all-gathered, in float (together what an
+  // allreduce of the gradients would move), plus the four losses and two norms in double.
+  auto step_bytes = [](const model::StageModel& s) {
+    return 4 * (s.generator_params.numel() + s.discriminator_params.numel()) + 8 * 6;
+  };
+  r.details["reduced_bytes_per_step"] = step_bytes(m);
   const model::StageModel m2(cfg, 2, 0);  // stage 2's networks differ in size (docs/train.md's cost model)
-  r.details["stage2_reduced_bytes_per_step"] = 4 * (m2.generator_params.numel() + m2.discriminator_params.numel() + 4);
+  r.details["stage2_reduced_bytes_per_step"] = step_bytes(m2);
   r.details["cpp_min_ms"] = t.min_ms;
   r.details["cpp_cpu_ms"] = t.cpu_median_ms;
   r.details["stage"] = 1;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -17,38 +18,78 @@ namespace dancenet::core {
 Adam::Adam(const ParameterStore& params, AdamOptions options) : Adam(params.items(), options) {}
 
 Adam::Adam(std::vector<std::pair<std::string, Tensor>> params, AdamOptions options) : options_(options) {
-  for (auto& [name, p] : params) slots_.push_back({name, p, Tensor::zeros(p.shape()), Tensor::zeros(p.shape())});
-}
-
-void Adam::step() {
-  ++step_;
-  const AdamOptions& o = options_;
-  const double t = static_cast<double>(step_);
-  const float b1 = static_cast<float>(o.beta1), w1 = static_cast<float>(1.0 - o.beta1);
-  const float b2 = static_cast<float>(o.beta2);
-  const float w2 = static_cast<float>(1.0 - o.beta2), eps = static_cast<float>(o.eps);
-  const float neg_step = static_cast<float>(-(o.lr / (1.0 - std::pow(o.beta1, t))));
-  const float bc2_sqrt = static_cast<float>(std::sqrt(1.0 - std::pow(o.beta2, t)));
-  for (Slot& s : slots_) {
-    Tensor g = s.param.grad();
-    if (!g.defined()) continue;
-    float* p = s.param.data();
-    float* m = s.exp_avg.data();
-    float* v = s.exp_avg_sq.data();
-    const float* pg = g.data();
-    // Through Eigen arrays: a plain loop calling std::sqrt is not vectorised (sqrt may set
-    // errno), which made this update ~4% of a small-config training step.
-    using Arr = Eigen::Map<Eigen::ArrayXf>;
-    parallel_chunks(s.param.numel(), [&](int64_t begin, int64_t end) {
-      const int64_t n = end - begin;
-      Arr M(m + begin, n), V(v + begin, n), P(p + begin, n);
-      const Eigen::Map<const Eigen::ArrayXf> G(pg + begin, n);
-      M = M * b1 + w1 * G;
-      V = V * b2 + w2 * G * G;
-      P += neg_step * M / (V.sqrt() / bc2_sqrt + eps);
-    });
+  std::vector<int64_t> numels;
+  for (const auto& [name, p] : params) numels.push_back(p.numel());
+  const PackedLayout layout = packed_layout(numels);
+  exp_avg_ = Tensor::zeros({layout.size});
+  exp_avg_sq_ = Tensor::zeros({layout.size});
+  for (size_t i = 0; i < params.size(); ++i) {
+    const auto& [name, p] = params[i];
+    const int64_t first = layout.starts[i], n = p.numel();
+    slots_.push_back({name, p, exp_avg_.slice(first, first + n).reshape(p.shape()),
+                      exp_avg_sq_.slice(first, first + n).reshape(p.shape()), first});
   }
 }
+
+namespace {
+
+// The update's float coefficients at step t (1-based), formed in double and rounded once.
+struct Coefficients {
+  float b1, w1, b2, w2, eps, neg_step, bc2_sqrt;
+};
+Coefficients coefficients(const AdamOptions& o, int64_t step) {
+  const double t = static_cast<double>(step);
+  return {static_cast<float>(o.beta1),
+          static_cast<float>(1.0 - o.beta1),
+          static_cast<float>(o.beta2),
+          static_cast<float>(1.0 - o.beta2),
+          static_cast<float>(o.eps),
+          static_cast<float>(-(o.lr / (1.0 - std::pow(o.beta1, t)))),
+          static_cast<float>(std::sqrt(1.0 - std::pow(o.beta2, t)))};
+}
+
+// The update of n values: parameters p, moments m and v, gradients g.
+void adam_update(float* p, float* m, float* v, const float* g, int64_t n, const Coefficients& c) {
+  // Through Eigen arrays: a plain loop calling std::sqrt is not vectorised (sqrt may set
+  // errno), which made this update ~4% of a small-config training step.
+  using Arr = Eigen::Map<Eigen::ArrayXf>;
+  parallel_chunks(n, [&](int64_t begin, int64_t end) {
+    const int64_t k = end - begin;
+    Arr M(m + begin, k), V(v + begin, k), P(p + begin, k);
+    const Eigen::Map<const Eigen::ArrayXf> G(g + begin, k);
+    M = M * c.b1 + c.w1 * G;
+    V = V * c.b2 + c.w2 * G * G;
+    P += c.neg_step * M / (V.sqrt() / c.bc2_sqrt + c.eps);
+  });
+}
+
+}  // namespace
+
+void Adam::step() {
+  const Coefficients c = coefficients(options_, ++step_);
+  for (Slot& s : slots_) {
+    const Tensor g = s.param.grad();
+    if (!g.defined()) continue;
+    adam_update(s.param.data(), s.exp_avg.data(), s.exp_avg_sq.data(), g.data(), s.param.numel(), c);
+  }
+}
+
+void Adam::step(int64_t first, std::span<const float> grads) {
+  const int64_t end = first + int64_t(grads.size());
+  if (first < 0 || end > numel())
+    throw std::out_of_range("Adam::step: values [" + std::to_string(first) + ", " + std::to_string(end) +
+                            ") are outside the " + std::to_string(numel()) + " parameter values");
+  const Coefficients c = coefficients(options_, ++step_);
+  for (Slot& s : slots_) {
+    const int64_t lo = std::max(first, s.first), hi = std::min(end, s.first + s.param.numel());
+    if (lo >= hi || !s.param.grad().defined()) continue;
+    const int64_t at = lo - s.first;
+    adam_update(s.param.data() + at, s.exp_avg.data() + at, s.exp_avg_sq.data() + at, grads.data() + (lo - first),
+                hi - lo, c);
+  }
+}
+
+double Adam::clip_scale(double norm, double max_norm) { return norm > max_norm ? max_norm / (norm + 1e-6) : 1.0; }
 
 double Adam::clip_grad_norm(double max_norm) {
   double sq = 0;
@@ -60,7 +101,7 @@ double Adam::clip_grad_norm(double max_norm) {
   }
   const double norm = std::sqrt(sq);
   if (!(norm > max_norm) || !std::isfinite(norm)) return norm;
-  const float scale = static_cast<float>(max_norm / (norm + 1e-6));
+  const float scale = static_cast<float>(clip_scale(norm, max_norm));
   for (Slot& s : slots_) {
     Tensor g = s.param.grad();
     if (!g.defined()) continue;

@@ -1,10 +1,23 @@
 // ParameterStore: parameters by dotted name, in registration order.
 #include "dancenet/core/parameter_store.hpp"
 
+#include "tensor_impl.hpp"
+
 #include <cstring>
 #include <stdexcept>
 
 namespace dancenet::core {
+
+PackedLayout packed_layout(const std::vector<int64_t>& numels) {
+  constexpr int64_t kAlign = 16;  // floats: 64 bytes, the alignment of every storage
+  PackedLayout l;
+  for (int64_t n : numels) {
+    l.size = (l.size + kAlign - 1) / kAlign * kAlign;
+    l.starts.push_back(l.size);
+    l.size += n;
+  }
+  return l;
+}
 
 Tensor ParameterStore::add(const std::string& name, Tensor value) {
   if (name.empty()) throw std::invalid_argument("ParameterStore::add: empty parameter name");
@@ -39,7 +52,87 @@ int64_t ParameterStore::numel() const {
 }
 
 void ParameterStore::zero_grad() {
-  for (auto& [name, t] : items_) t.zero_grad();
+  if (!packed()) {
+    for (auto& [name, t] : items_) t.zero_grad();
+    return;
+  }
+  for (size_t i = 0; i < items_.size(); ++i) {
+    TensorImpl& p = *items_[i].second.impl();
+    float* slice = grads_.data() + starts_[i];
+    if (!p.grad.defined() || p.grad.data() != slice)  // else the slice's view is still there: re-arm it
+      p.grad = Tensor(make_view_impl(*grad_block_.impl(), slice, p.shape));
+    p.grad.impl()->fresh = true;
+  }
+}
+
+int64_t ParameterStore::packed_size() const {
+  std::vector<int64_t> numels;
+  for (const auto& [name, t] : items_) numels.push_back(t.numel());
+  return packed_layout(numels).size;
+}
+
+void ParameterStore::pack() {
+  if (packed()) return;
+  const int64_t n = packed_size();
+  pack_into(Tensor::empty({n}), Tensor::empty({n}), true);
+}
+
+void ParameterStore::pack(std::span<float> values, std::span<float> grads, bool copy_values) {
+  if (packed()) return;
+  const int64_t n = packed_size();
+  if (int64_t(values.size()) != n || int64_t(grads.size()) != n)
+    throw std::logic_error("ParameterStore::pack: blocks of " + std::to_string(values.size()) + " and " +
+                           std::to_string(grads.size()) + " floats for a packed size of " + std::to_string(n));
+  auto over = [](std::span<float> block) {  // a 1-D tensor over memory it does not own
+    auto impl = std::make_shared<TensorImpl>();
+    impl->shape = {int64_t(block.size())};
+    impl->numel = int64_t(block.size());
+    impl->storage = std::make_shared<Storage>(block.data(), impl->numel);
+    impl->data = block.data();
+    return Tensor(std::move(impl));
+  };
+  pack_into(over(values), over(grads), copy_values);
+}
+
+void ParameterStore::pack_into(Tensor values, Tensor grads, bool copy_values) {
+  for (const auto& [name, t] : items_)
+    if (t.impl()->storage.use_count() > 1)
+      throw std::logic_error("ParameterStore::pack: parameter '" + name +
+                             "' shares its storage with a view; pack before taking views of parameters");
+  value_block_ = std::move(values);
+  grad_block_ = std::move(grads);
+  values_ = {value_block_.data(), size_t(value_block_.numel())};
+  grads_ = {grad_block_.data(), size_t(grad_block_.numel())};
+  std::vector<int64_t> numels;
+  for (const auto& [name, t] : items_) numels.push_back(t.numel());
+  starts_ = packed_layout(numels).starts;
+  std::memset(grads_.data(), 0, sizeof(float) * grads_.size());  // the gaps stay zero
+  for (size_t i = 0; i < items_.size(); ++i) {  // the parameters share the block's storage: handles keep it alive
+    TensorImpl& p = *items_[i].second.impl();
+    float* at = values_.data() + starts_[i];
+    if (copy_values) std::memcpy(at, p.data, sizeof(float) * p.numel);
+    p.storage = value_block_.impl()->storage;
+    p.data = at;
+  }
+  settle_grads();  // gradients already there move into their slices; the others' slices are zeroed
+}
+
+void ParameterStore::settle_grads() {
+  if (!packed()) return;
+  for (size_t i = 0; i < items_.size(); ++i) {
+    TensorImpl& p = *items_[i].second.impl();
+    float* slice = grads_.data() + starts_[i];
+    const size_t bytes = sizeof(float) * p.numel;
+    if (!p.grad.defined()) {
+      std::memset(slice, 0, bytes);
+    } else if (p.grad.data() != slice) {
+      std::memcpy(slice, p.grad.data(), bytes);
+      p.grad = Tensor(make_view_impl(*grad_block_.impl(), slice, p.shape));
+    } else if (p.grad.impl()->fresh) {  // armed, but no backward reached it
+      std::memset(slice, 0, bytes);
+      p.grad = Tensor();
+    }
+  }
 }
 
 std::map<std::string, Tensor> ParameterStore::to_map() const {

@@ -44,7 +44,9 @@ Storage::Storage(int64_t n) : size(n) {
   ptr = static_cast<float*>(storage_alloc(static_cast<size_t>(n) * sizeof(float)));
 }
 
-Storage::~Storage() { storage_free(ptr, static_cast<size_t>(size) * sizeof(float)); }
+Storage::~Storage() {
+  if (owned) storage_free(ptr, static_cast<size_t>(size) * sizeof(float));
+}
 
 std::shared_ptr<TensorImpl> make_impl(const Shape& shape) {
   auto impl = std::make_shared<TensorImpl>();

@@ -11,14 +11,17 @@
 
 namespace dancenet::core {
 
-// One heap block of floats, 64-byte aligned (AVX-512 loads, Eigen's aligned maps).
+// One heap block of floats, 64-byte aligned (AVX-512 loads, Eigen's aligned maps), or
+// memory someone else owns and frees (a parameter store packed into shared memory).
 struct Storage {
   explicit Storage(int64_t n);  // uninitialised
+  Storage(float* external, int64_t n) : ptr(external), size(n), owned(false) {}
   ~Storage();
   Storage(const Storage&) = delete;
   Storage& operator=(const Storage&) = delete;
   float* ptr = nullptr;
   int64_t size = 0;
+  bool owned = true;
 };
 
 struct Node {

@@ -48,6 +48,7 @@ double TrainingRun::elapsed() const {
 }
 
 void TrainingRun::save(const std::map<int, Trainee*>& trainees) {
+  for (auto& [stage, t] : trainees) t->gather_state(*ranks_);  // on every rank: a collective
   if (!lead()) return;
   Checkpoint c;
   c.state = carried_;

@@ -5,6 +5,7 @@
 #include "dancenet/core/ops.hpp"
 #include "dancenet/core/rng.hpp"
 #include "dancenet/model/key_line.hpp"
+#include "dancenet/train/sharded_update.hpp"
 #include "dancenet/train/step.hpp"
 
 #include <algorithm>
@@ -224,6 +225,11 @@ State ModelTrainee::state() const {
   s[p + "adam_g.steps"] = {{1}, {static_cast<float>(opt_g_->steps())}};
   s[p + "adam_d.steps"] = {{1}, {static_cast<float>(opt_d_->steps())}};
   return s;
+}
+
+void ModelTrainee::gather_state(Ranks& ranks) {
+  gather_moments(ranks, *opt_g_);
+  gather_moments(ranks, *opt_d_);
 }
 
 void ModelTrainee::load_state(const State& s) {

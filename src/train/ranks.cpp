@@ -1,10 +1,10 @@
-// The one-process ranks, row slices and bucketed gradient sums (see ranks.hpp). The MPI
+// The one-process ranks, row slices and shards (see ranks.hpp). The MPI
 // ranks live in src/train/mpi/, compiled only when CMake finds MPI.
 #include "dancenet/train/ranks.hpp"
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
+#include <limits>
 #include <vector>
 
 namespace dancenet::train {
@@ -48,49 +48,35 @@ void Ranks::abort(int code) {
   std::exit(code);
 }
 
+namespace {
+// [first, end) of part `part` when `total` items are split evenly into `parts`.
+std::pair<int64_t, int64_t> even_part(int64_t total, int part, int parts) {
+  return {total * part / parts, total * (part + 1) / parts};
+}
+}  // namespace
+
 RowSlice row_slice(int total, int rank, int ranks) {
   if (total < ranks)
     throw AllRanksError("a global batch of " + std::to_string(total) + " cannot be split over " +
                         std::to_string(ranks) + " ranks (--batch-size must be at least the number of ranks)");
-  const int first = int(int64_t(total) * rank / ranks), end = int(int64_t(total) * (rank + 1) / ranks);
-  return {first, end - first, total};
+  const auto [first, end] = even_part(total, rank, ranks);
+  return {int(first), int(end - first), total};
 }
 
-void sum_gradients(Ranks& ranks, const core::ParameterStore& params, std::span<float> extra) {
-  if (ranks.size() == 1) return;
-  std::vector<core::Tensor> grads;
-  size_t total = extra.size();
-  for (const auto& [name, p] : params.items()) {
-    core::Tensor g = p.grad();
-    if (!g.defined()) continue;
-    total += size_t(g.numel());
-    grads.push_back(std::move(g));
+Shards shards_of(int64_t total, int ranks) {
+  if (total > std::numeric_limits<int>::max())
+    throw std::runtime_error("cannot shard " + std::to_string(total) + " values (MPI counts are at most 2^31 - 1)");
+  Shards s;
+  for (int r = 0; r < ranks; ++r) {
+    const auto [first, end] = even_part(total, r, ranks);
+    s.first.push_back(int(first));
+    s.count.push_back(int(end - first));
   }
-  // Gradients are packed in order into buckets of kBucketFloats and reduced one bucket at a
-  // time, so the staging buffer stays bounded whatever the network's size.
-  std::vector<float> bucket(std::min(total, kBucketFloats));
-  size_t tensor = 0, offset = 0;  // the next float to pack: grads[tensor] at offset, then extra
-  size_t extra_at = 0;
-  while (tensor < grads.size() || extra_at < extra.size()) {
-    struct Piece { float* data; size_t n; };
-    std::vector<Piece> pieces;
-    size_t filled = 0;
-    while (filled < bucket.size() && tensor < grads.size()) {
-      const size_t n = std::min(bucket.size() - filled, size_t(grads[tensor].numel()) - offset);
-      float* src = grads[tensor].data() + offset;
-      std::memcpy(bucket.data() + filled, src, n * sizeof(float));
-      pieces.push_back({src, n});
-      filled += n, offset += n;
-      if (offset == size_t(grads[tensor].numel())) ++tensor, offset = 0;
-    }
-    while (filled < bucket.size() && extra_at < extra.size()) {
-      pieces.push_back({&extra[extra_at], 1});
-      bucket[filled++] = extra[extra_at++];
-    }
-    ranks.sum(std::span<float>(bucket.data(), filled));
-    size_t at = 0;
-    for (const Piece& p : pieces) std::memcpy(p.data, bucket.data() + at, p.n * sizeof(float)), at += p.n;
-  }
+  return s;
+}
+
+void SingleRank::sum_scatter(std::span<const float> values, std::span<float> shard, const Shards&) {
+  std::copy_n(values.begin(), shard.size(), shard.begin());
 }
 
 }  // namespace dancenet::train

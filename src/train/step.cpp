@@ -3,6 +3,7 @@
 
 #include "dancenet/core/ops.hpp"
 #include "dancenet/model/discriminator.hpp"
+#include "dancenet/train/sharded_update.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,19 +49,22 @@ core::AdamOptions adam_options(const model::ModelConfig& cfg) {
 StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch,
                       const StepOptions& options) {
   StepLosses r;
+  // Several ranks shard the optimiser over the packed parameters (sharded_update.hpp),
+  // packed before the forward pass, while no graph holds views of the weights.
+  const bool sharded = options.ranks && options.ranks->size() > 1;
+  if (sharded)
+    for (core::ParameterStore* ps : {&model.generator_params, &model.discriminator_params})
+      pack_for_ranks(*options.ranks, *ps);
   const auto out = model.forward(batch.music, batch.dec_in, batch.lengths, batch.noise);
-  // Each rank's losses are weighted by its share of the global batch, so the gradients summed
-  // over the ranks are the global batch's mean gradient; the losses go along in the sum.
-  auto reduce = [&](const core::ParameterStore& ps, std::span<double> losses) {
-    if (!options.ranks) return;
-    std::vector<float> sums(losses.begin(), losses.end());
-    sum_gradients(*options.ranks, ps, sums);
-    std::copy(sums.begin(), sums.end(), losses.begin());
-  };
-  // A non-finite loss or gradient norm skips the update, so the weights stay the last good ones.
-  auto update = [&](core::Adam& opt, double loss) {
-    const double norm = opt.clip_grad_norm(options.grad_clip > 0 ? options.grad_clip : HUGE_VAL);
-    if (!std::isfinite(loss) || !std::isfinite(norm)) return false;
+  // On several ranks each rank's losses are weighted by its share of the global batch, so
+  // the gradients summed over the ranks are the global batch's mean gradient; the losses go
+  // along in the sum. A non-finite loss or gradient norm skips the update, so the weights
+  // stay the last good ones.
+  const double clip = options.grad_clip > 0 ? options.grad_clip : HUGE_VAL;
+  auto update = [&](core::ParameterStore& ps, core::Adam& opt, std::span<double> losses) {
+    if (sharded) return sharded_update(*options.ranks, ps, opt, clip, losses);
+    const double norm = opt.clip_grad_norm(clip);
+    if (!std::isfinite(losses[0]) || !std::isfinite(norm)) return false;
     opt.step();
     return true;
   };
@@ -82,19 +86,18 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
     ctx.noise_total = options.rows.total;
     for (int64_t i = 0; i < batch.music.dim(0); ++i) ctx.noise_rows.push_back(options.rows.first + i);
   }
-  if (batch.paired && options.ranks && options.ranks->size() > 1)
+  if (batch.paired && sharded)
     throw AllRanksError("the diversity term is a function of the whole batch and is not split over ranks; "
                         "train a config with \"diversity\" on one rank");
   const float row_share = float(options.row_share), step_share = float(options.step_share);
 
   set_requires_grad(model.discriminator_params, true);
-  opt_d.zero_grad();
+  model.discriminator_params.zero_grad();
   auto dl = model::discriminator_loss(model.disc, out.enc, batch.target, out.fake, ctx);
   core::Tensor weighted_d = core::mul_scalar(dl.loss, row_share);
   r.loss_d = weighted_d.item();
   weighted_d.backward();
-  reduce(model.discriminator_params, std::span<double>(&r.loss_d, 1));
-  if (!update(opt_d, r.loss_d)) return not_finite();
+  if (!update(model.discriminator_params, opt_d, std::span<double>(&r.loss_d, 1))) return not_finite();
 
   // Frozen D: the adversarial gradient reaches G through the fake poses only, and no D
   // weight gradients are computed.
@@ -103,7 +106,7 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
     explicit Frozen(core::ParameterStore& p) : ps(p) { set_requires_grad(ps, false); }
     ~Frozen() { set_requires_grad(ps, true); }
   } frozen(model.discriminator_params);
-  opt_g.zero_grad();
+  model.generator_params.zero_grad();
   // The shares scale the two terms' weights, so gl.loss is this rank's part of the global loss.
   auto gl = model::generator_loss(model.disc, out.enc, out.fake, batch.target, cfg.lambda_rec * step_share, ctx,
                                   options.adv_weight * row_share);
@@ -113,9 +116,9 @@ StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& o
   r.loss_g_rec = gl.rec.item() * step_share;
   gl.loss.backward();
   double g_losses[3] = {r.loss_g, r.loss_g_adv, r.loss_g_rec};
-  reduce(model.generator_params, g_losses);
+  const bool updated = update(model.generator_params, opt_g, g_losses);
   r.loss_g = g_losses[0], r.loss_g_adv = g_losses[1], r.loss_g_rec = g_losses[2];
-  if (!update(opt_g, r.loss_g)) return not_finite();
+  if (!updated) return not_finite();
   return r;
 }
 

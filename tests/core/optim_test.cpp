@@ -1,5 +1,5 @@
-// Adam against its closed form and against torch.optim.Adam (committed fixture), StepLR,
-// and the parameter registry.
+// Adam against its closed form and against torch.optim.Adam (committed fixture), its update
+// of one part of the parameters, StepLR, and the parameter registry and its packing.
 #include "dancenet/core/parameter_store.hpp"
 #include "dancenet/core/ops.hpp"
 #include "dancenet/core/optim.hpp"
@@ -153,6 +153,150 @@ TEST(ParameterStore, RegistersByDottedNameInOrder) {
   EXPECT_EQ(store.at("s1.decoder.norm.bias").grad().to_vector(), std::vector<float>(24 * 5, 2.0f));
   store.zero_grad();
   EXPECT_FALSE(store.at("s1.decoder.norm.bias").grad().defined());
+}
+
+// Three parameters whose gradients are known: a [2, 3] ← 1..6, b [4] ← −1..−4, c [2] (none).
+// Packed, they start at 0, 16 and 32 (multiples of 16 floats) in 34 values.
+struct ThreeParameters {
+  ParameterStore store;
+  Tensor a = store.add("a", Tensor::from_vector({0.5f, -1, 2, 0, 1, 3}, {2, 3}));
+  Tensor b = store.add("b", Tensor::from_vector({1, 2, 3, 4}, {4}));
+  Tensor c = store.add("c", Tensor::from_vector({7, 8}, {2}));
+  void backward() {
+    add(sum_all(mul(a, Tensor::from_vector({1, 2, 3, 4, 5, 6}, {2, 3}))),
+        sum_all(mul(b, Tensor::from_vector({-1, -2, -3, -4}, {4}))))
+        .backward();
+  }
+  // The gradients in the packed layout (zero in the gaps and for c).
+  static std::vector<float> packed_grads() {
+    std::vector<float> g(34, 0.0f);
+    for (int i = 0; i < 6; ++i) g[size_t(i)] = float(i + 1);
+    for (int i = 0; i < 4; ++i) g[size_t(16 + i)] = -float(i + 1);
+    return g;
+  }
+};
+
+TEST(ParameterStore, PackedLayoutAlignsEveryStartTo16Floats) {
+  const PackedLayout l = packed_layout({6, 4, 2, 16, 1});
+  EXPECT_EQ(l.starts, (std::vector<int64_t>{0, 16, 32, 48, 64}));
+  EXPECT_EQ(l.size, 65);
+  EXPECT_EQ(packed_layout({}).size, 0);
+  ThreeParameters t;
+  EXPECT_EQ(t.store.packed_size(), 34);
+  EXPECT_EQ(Adam(t.store, {}).numel(), 34);
+}
+
+TEST(Adam, StepOverPartsOfTheValuesIsTheWholeStepThere) {
+  const AdamOptions o{0.1, 0.9, 0.999, 1e-8};
+  const std::vector<float> grads = ThreeParameters::packed_grads();
+  ThreeParameters whole, parts;
+  Adam full(whole.store, o), part(parts.store, o);
+  for (int t = 0; t < 3; ++t) {
+    whole.store.zero_grad(), parts.store.zero_grad();
+    whole.backward(), parts.backward();
+    full.step();
+    part.step(4, std::span<const float>(grads).subspan(4, 14));  // [4, 18): the end of a, a gap, the start of b
+  }
+  const std::vector<float> a0 = {0.5f, -1, 2, 0, 1, 3}, b0 = {1, 2, 3, 4};
+  for (int i = 0; i < 6; ++i) EXPECT_FLOAT_EQ(parts.a.data()[i], i < 4 ? a0[i] : whole.a.data()[i]) << i;
+  for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(parts.b.data()[i], i < 2 ? whole.b.data()[i] : b0[i]) << i;
+  const auto mp = part.exp_avg_values(), mf = full.exp_avg_values();
+  const auto vp = part.exp_avg_sq_values(), vf = full.exp_avg_sq_values();
+  for (int i = 0; i < 34; ++i) {
+    const bool in = (i >= 4 && i < 6) || (i >= 16 && i < 18);
+    EXPECT_FLOAT_EQ(mp[i], in ? mf[i] : 0.0f) << i;
+    EXPECT_FLOAT_EQ(vp[i], in ? vf[i] : 0.0f) << i;
+  }
+  // The moments are the named state's storage, at the packed places.
+  EXPECT_EQ(full.state()[0].second.data(), mf.data());
+  EXPECT_EQ(full.state()[2].second.data(), mf.data() + 16);
+  // The whole range is step(); c, without a gradient, is skipped.
+  ThreeParameters again;
+  Adam split(again.store, o);
+  for (int t = 0; t < 3; ++t) {
+    again.store.zero_grad();
+    again.backward();
+    split.step(0, grads);
+  }
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(again.a.data()[i], whole.a.data()[i]) << i;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(again.b.data()[i], whole.b.data()[i]) << i;
+  EXPECT_EQ(again.c.to_vector(), (std::vector<float>{7, 8}));
+  EXPECT_EQ(split.steps(), 3);
+  EXPECT_THROW(split.step(30, std::span<const float>(grads).subspan(0, 8)), std::out_of_range);
+}
+
+TEST(Adam, ClipScaleIsTorchs) {
+  EXPECT_EQ(Adam::clip_scale(3.0, 5.0), 1.0);
+  EXPECT_EQ(Adam::clip_scale(5.0, 5.0), 1.0);
+  EXPECT_DOUBLE_EQ(Adam::clip_scale(10.0, 5.0), 5.0 / (10.0 + 1e-6));
+}
+
+TEST(ParameterStore, PackingKeepsTheValuesAndHandlesAndLaysThemOutInOrder) {
+  ThreeParameters t;
+  Tensor handle = t.a;  // as a layer holds it
+  t.backward();         // gradients before packing move into their slices
+  t.store.pack();
+  ASSERT_TRUE(t.store.packed());
+  ASSERT_EQ(t.store.packed_values().size(), 34u);
+  EXPECT_EQ(handle.data(), t.store.packed_values().data());
+  EXPECT_EQ(t.b.data(), t.store.packed_values().data() + 16);
+  EXPECT_EQ(t.c.data(), t.store.packed_values().data() + 32);
+  EXPECT_EQ(t.a.to_vector(), (std::vector<float>{0.5f, -1, 2, 0, 1, 3}));
+  EXPECT_EQ(t.b.to_vector(), (std::vector<float>{1, 2, 3, 4}));
+  EXPECT_EQ(t.c.to_vector(), (std::vector<float>{7, 8}));
+  const auto grads = [&] { return std::vector<float>(t.store.packed_grads().begin(), t.store.packed_grads().end()); };
+  EXPECT_EQ(grads(), ThreeParameters::packed_grads());
+  EXPECT_EQ(t.b.grad().data(), t.store.packed_grads().data() + 16);
+  EXPECT_FALSE(t.c.grad().defined());
+  // Writes through the handle are writes to the block (an optimiser's step, a load).
+  handle.data()[1] = 9;
+  EXPECT_EQ(t.store.packed_values()[1], 9);
+  // zero_grad arms the slices: a backward overwrites them (not accumulates) ...
+  for (int k = 0; k < 2; ++k) {
+    t.store.zero_grad();
+    t.backward();
+    t.store.settle_grads();
+    EXPECT_EQ(grads(), ThreeParameters::packed_grads());
+    EXPECT_EQ(t.a.grad().data(), t.store.packed_grads().data());
+  }
+  // ... and the slices no backward reached are zeroed, their grad() undefined.
+  t.store.zero_grad();
+  sum_all(mul_scalar(t.c, 2.0f)).backward();
+  t.store.settle_grads();
+  std::vector<float> only_c(34, 0.0f);
+  only_c[32] = only_c[33] = 2;
+  EXPECT_EQ(grads(), only_c);
+  EXPECT_FALSE(t.a.grad().defined());
+  // A gradient held elsewhere (Tensor::zero_grad dropped the slice) is copied in.
+  t.b.zero_grad();
+  sum_all(mul_scalar(t.b, 3.0f)).backward();
+  t.store.settle_grads();
+  EXPECT_EQ(t.store.packed_grads()[16], 3.0f);
+  EXPECT_EQ(t.b.grad().data(), t.store.packed_grads().data() + 16);
+  t.store.pack();  // a no-op
+  EXPECT_EQ(handle.data(), t.store.packed_values().data());
+  // Memory the caller owns must have the packed size.
+  ThreeParameters u;
+  std::vector<float> small(33), values(34), g(34, 1.0f);
+  EXPECT_THROW(u.store.pack(small, g, true), std::logic_error);
+  EXPECT_FALSE(u.store.packed());
+  u.store.pack(values, g, true);
+  EXPECT_EQ(u.b.data(), values.data() + 16);
+  EXPECT_EQ(values[17], 2.0f);
+  EXPECT_EQ(g[10], 0.0f);  // the gaps' gradients are zero
+}
+
+TEST(ParameterStore, PackingRefusesParametersWithViews) {
+  ParameterStore store;
+  Tensor w = store.add("w", Tensor::ones({2, 3}));
+  const Tensor view = w.reshape({3, 2});
+  try {
+    store.pack();
+    FAIL();
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'w'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(store.packed());
 }
 
 }  // namespace

@@ -118,14 +118,22 @@ TEST(MpiTraining, OneStepOnTwoRanksEqualsOneProcess) {
   const std::string args = "--stage both --steps 1 --batch-size 5 --seed " + std::to_string(seed);
   const test::CommandResult one = test::run_command(train_command(0, run_args(cache, tmp.path() + "/one", args)));
   ASSERT_EQ(one.status, 0) << one;
-  const test::CommandResult two = test::run_command(train_command(2, run_args(cache, tmp.path() + "/two", args)));
-  ASSERT_EQ(two.status, 0) << two;
-  // Weights and Adam moments of both networks of both stages (the moments are the
-  // gradients, which the first Adam step's update, ±lr, does not show).
-  const auto [rel, name] = max_relative_difference(state_of(tmp.path() + "/one"), state_of(tmp.path() + "/two"));
-  EXPECT_LE(rel, 1e-5) << "worst: " << name;
-  // Rank 0 alone prints: as many lines as one process.
-  EXPECT_EQ(std::count(two.out.begin(), two.out.end(), '\n'), std::count(one.out.begin(), one.out.end(), '\n')) << two;
+  // Two ranks on this machine share memory (one copy of the weights, gradients read from
+  // each other's blocks); with that switched off they reduce-scatter and all-gather through
+  // MPI, as ranks on several machines do. Both must take one process's step.
+  for (const char* shared : {"1", "0"}) {
+    const std::string dir = tmp.path() + "/two" + shared;
+    const test::CommandResult two = test::run_command(std::string("DANCENET_SHARED_MEMORY=") + shared + " " +
+                                                      train_command(2, run_args(cache, dir, args)));
+    ASSERT_EQ(two.status, 0) << two;
+    // Weights and Adam moments of both networks of both stages (the moments are the
+    // gradients, which the first Adam step's update, ±lr, does not show).
+    const auto [rel, name] = max_relative_difference(state_of(tmp.path() + "/one"), state_of(dir));
+    EXPECT_LE(rel, 1e-5) << "shared memory " << shared << ", worst: " << name;
+    // Rank 0 alone prints: as many lines as one process.
+    EXPECT_EQ(std::count(two.out.begin(), two.out.end(), '\n'), std::count(one.out.begin(), one.out.end(), '\n'))
+        << two;
+  }
 }
 
 TEST(MpiTraining, FiftyStepsOnTwoRanksGiveTheSameLossCurve) {

@@ -5,6 +5,7 @@
 #include "dancenet/core/tensor.hpp"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,15 +34,32 @@ class Adam {
   Adam(std::vector<std::pair<std::string, Tensor>> params, AdamOptions options);
 
   void step();
+  // The same update on one contiguous part of the parameters, for a data-parallel step
+  // that shards the optimiser (train/sharded_update.hpp). The parameters are taken as one
+  // index space, their values in order as core::packed_layout places them (as
+  // ParameterStore::pack lays them out, alignment gaps included);
+  // `grads` is the gradient of the values [first, first + grads.size()), and only those
+  // values and their moments change. Parameters without a grad() are skipped, as in step().
+  // The step count advances.
+  void step(int64_t first, std::span<const float> grads);
   void zero_grad();
   // torch.nn.utils.clip_grad_norm_ over this optimiser's parameters: when the L2 norm of
-  // all gradients together exceeds max_norm, scales them by max_norm / (norm + 1e-6).
+  // all gradients together exceeds max_norm, scales them by clip_scale(norm, max_norm).
   // Returns the norm before clipping (non-finite when a gradient is), for NaN guards.
   double clip_grad_norm(double max_norm);
+  // What clip_grad_norm scales the gradients by: max_norm / (norm + 1e-6) above max_norm
+  // (torch's), else 1.
+  static double clip_scale(double norm, double max_norm);
   double lr() const { return options_.lr; }
   void set_lr(double lr) { options_.lr = lr; }
   const AdamOptions& options() const { return options_; }
   int64_t steps() const { return step_; }
+
+  // The length of the index space of step(first, grads), and the two moments in it (zero in
+  // the gaps), so that the ranks can gather the parts each one updated.
+  int64_t numel() const { return exp_avg_.numel(); }
+  std::span<float> exp_avg_values() { return {exp_avg_.data(), size_t(exp_avg_.numel())}; }
+  std::span<float> exp_avg_sq_values() { return {exp_avg_sq_.data(), size_t(exp_avg_sq_.numel())}; }
 
   // The moments as named tensors ("<name>.exp_avg", "<name>.exp_avg_sq") plus the step
   // count, for checkpoints; load_state() restores them (shapes and names must match).
@@ -51,9 +69,11 @@ class Adam {
  private:
   struct Slot {
     std::string name;
-    Tensor param, exp_avg, exp_avg_sq;
+    Tensor param, exp_avg, exp_avg_sq;  // the moments are views of the blocks below
+    int64_t first = 0;                  // where the parameter starts in the index space
   };
   std::vector<Slot> slots_;
+  Tensor exp_avg_, exp_avg_sq_;  // every parameter's moments end to end
   AdamOptions options_;
   int64_t step_ = 0;
 };

@@ -9,11 +9,22 @@
 #include "dancenet/core/tensor.hpp"
 
 #include <map>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace dancenet::core {
+
+// Where parameters of these sizes lie when packed (ParameterStore::pack, Adam's moments):
+// end to end in order, each starting at a multiple of 16 floats, so every parameter keeps
+// the 64-byte alignment its own storage would have; `size` is the packed length (the gaps
+// hold nothing and their gradients are zero).
+struct PackedLayout {
+  std::vector<int64_t> starts;
+  int64_t size = 0;
+};
+PackedLayout packed_layout(const std::vector<int64_t>& numels);
 
 // Parameters by dotted name ("s1.encoder.layers.0.fc1.weight"), iterated in the order they
 // were added (construction order, which is deterministic).
@@ -29,7 +40,33 @@ class ParameterStore {
   std::vector<Tensor> tensors() const;
   size_t size() const { return items_.size(); }
   int64_t numel() const;  // total number of parameter values
+  // Drops every gradient (grad() becomes undefined); once packed, arms every parameter's
+  // gradient slice instead, as a new uninitialised buffer that the next backward pass
+  // writes or accumulates into exactly as into one it allocated.
   void zero_grad();
+
+  // Packing, for data-parallel training (train/sharded_update.hpp): moves the values into
+  // one contiguous block, in items() order as packed_layout() places them, and gives each
+  // parameter a slice of a second block for its gradient, so the ranks can sum, split and gather each as one
+  // array, with no copying in or out. Layers' handles stay valid (they share the
+  // parameters' records); the values are unchanged. Throws std::logic_error when a
+  // parameter has a view (it would go on reading the old storage). Packing twice is a no-op.
+  void pack();
+  // The length of the packed blocks (numel() and the alignment gaps).
+  int64_t packed_size() const;
+  // The same into memory the caller owns and keeps alive as long as the store (packed_size()
+  // floats each; e.g. memory shared with other processes). With copy_values false the values
+  // are taken to be in `values` already (another process copied the same ones there).
+  void pack(std::span<float> values, std::span<float> grads, bool copy_values);
+  bool packed() const { return value_block_.defined(); }
+  // The blocks (empty before pack()).
+  std::span<float> packed_values() { return values_; }
+  std::span<float> packed_grads() { return grads_; }
+  // After a backward pass into a packed store: every parameter's gradient is its slice of
+  // packed_grads() (one held elsewhere, e.g. after Tensor::zero_grad, is copied in), and
+  // the slices no gradient reached are zeroed, their parameters' grad() left undefined, as
+  // in a store that is not packed.
+  void settle_grads();
 
   // Name → tensor, sorted by name (what safetensors writes).
   std::map<std::string, Tensor> to_map() const;
@@ -41,6 +78,10 @@ class ParameterStore {
  private:
   std::vector<std::pair<std::string, Tensor>> items_;
   std::map<std::string, size_t> index_;
+  void pack_into(Tensor values, Tensor grads, bool copy_values);
+  Tensor value_block_, grad_block_;  // packed: one 1-D tensor each
+  std::vector<int64_t> starts_;      // packed: where each parameter starts in them
+  std::span<float> values_, grads_;
 };
 
 }  // namespace dancenet::core

@@ -27,6 +27,7 @@ class ModelTrainee : public Trainee {
   // Parameters under their model names, Adam moments as "<param>.exp_avg"/"<param>.exp_avg_sq",
   // and the optimisers' step counts as "sK.adam_g.steps" / "sK.adam_d.steps".
   State state() const override;
+  void gather_state(Ranks& ranks) override;
   void load_state(const State& state) override;
   model::StageModel& model() { return *model_; }
 

@@ -6,7 +6,8 @@
 // Every rank runs the same command on its contiguous slice of the same global batch; the
 // gradients are summed over the ranks (each rank weights its own loss by its share of the
 // global batch, so the sum is the global batch's mean gradient) before the clip and the
-// optimiser step, so every rank takes the same step and holds the same weights.
+// optimiser step, so every rank takes the same step and holds the same weights
+// (sharded_update.hpp).
 #pragma once
 
 #include "dancenet/core/parameter_store.hpp"
@@ -16,8 +17,16 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace dancenet::train {
+
+// An array of `total` values split into one contiguous part ("shard") per rank: rank r
+// holds [first[r], first[r] + count[r]); the counts differ by at most one.
+struct Shards {
+  std::vector<int> first, count;
+};
+Shards shards_of(int64_t total, int ranks);
 
 class Ranks {
  public:
@@ -27,8 +36,27 @@ class Ranks {
   // Element-wise sums over all ranks, in place (MPI_Allreduce with MPI_IN_PLACE).
   virtual void sum(std::span<float> values) = 0;
   virtual void sum(std::span<double> values) = 0;
+  // This rank's shard of the element-wise sum over all ranks of `values` (whole on every
+  // rank), into `shard` (MPI_Reduce_scatter).
+  virtual void sum_scatter(std::span<const float> values, std::span<float> shard, const Shards& shards) = 0;
+  // Every rank's shard of `values` to every rank, in place (MPI_Allgatherv, MPI_IN_PLACE).
+  virtual void gather(std::span<float> values, const Shards& shards) = 0;
   // Rank 0's `bytes` on every rank.
   virtual void broadcast(std::string& bytes) = 0;
+
+  // Memory the ranks share, when they all run on one machine (an MPI-3 shared window), so
+  // that a rank can read the others' gradients and all can use one copy of the weights.
+  // Collective: every rank asks for its own `count` floats (0 is allowed) and gets the
+  // allocation's blocks of every rank, blocks[k] rank k's (null where k asked for 0); empty
+  // when the ranks cannot share memory (several machines, one rank, or switched off with
+  // DANCENET_SHARED_MEMORY=0). The memory lives as long as this Ranks.
+  virtual std::vector<float*> share(size_t) { return {}; }
+  // The blocks of the shared allocation whose own block starts at `mine`; empty when `mine`
+  // is not the start of one.
+  virtual std::vector<float*> shared_blocks(const float*) const { return {}; }
+  // Returns once every rank has reached it; the writes each rank made to shared memory
+  // before it are seen by every rank after it.
+  virtual void barrier() {}
   // Ends every rank of the run at once with exit status `code` (MPI_Abort); one rank alone
   // just exits.
   [[noreturn]] void abort(int code);
@@ -46,13 +74,15 @@ Ranks& world_ranks();
 // Whether this build can run several ranks (it found MPI).
 bool built_with_mpi();
 
-// One rank of one: sums and broadcasts leave their input as it is.
+// One rank of one: sums, gathers and broadcasts leave their input as it is.
 class SingleRank final : public Ranks {
  public:
   int rank() const override { return 0; }
   int size() const override { return 1; }
   void sum(std::span<float>) override {}
   void sum(std::span<double>) override {}
+  void sum_scatter(std::span<const float> values, std::span<float> shard, const Shards&) override;
+  void gather(std::span<float>, const Shards&) override {}
   void broadcast(std::string&) override {}
 
  protected:
@@ -71,12 +101,5 @@ struct RowSlice {
   int first = 0, count = 0, total = 0;
 };
 RowSlice row_slice(int total, int rank, int ranks);
-
-// Sums the gradients of `params` over the ranks, with `extra` (e.g. this rank's weighted
-// loss) appended to the last bucket, so one network's reduction costs ceil(floats / bucket)
-// calls. Parameters without a gradient are skipped (the graph, hence which parameters have
-// one, is the same on every rank). Nothing happens for one rank.
-inline constexpr size_t kBucketFloats = size_t(1) << 20;  // 4 MiB per MPI_Allreduce
-void sum_gradients(Ranks& ranks, const core::ParameterStore& params, std::span<float> extra);
 
 }  // namespace dancenet::train

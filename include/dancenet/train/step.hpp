@@ -43,7 +43,8 @@ struct StepOptions {
   uint64_t noise_seed = 0;  // this step's random draws (instance noise, scheduled sampling, key noise)
   // Data parallelism (ranks.hpp). The batch is rows [rows.first, rows.first + B) of a global
   // batch of rows.total (total 0: it is the whole batch); the random draws are made for the
-  // global batch, so each row gets the same ones whatever the number of ranks.
+  // global batch, so each row gets the same ones whatever the number of ranks (each rank
+  // computes only its own rows' draws).
   RowSlice rows;
   Ranks* ranks = nullptr;   // sums gradients and losses over the ranks; null: this process alone
   double row_share = 1.0;   // B / global B: this rank's weight for means over rows (the adversarial terms)
@@ -55,8 +56,10 @@ core::AdamOptions adam_options(const model::ModelConfig& cfg);
 
 // opt_g must hold model.generator_params, opt_d model.discriminator_params.
 // Returns non-finite losses, without updating anything, when a loss or gradient is not finite.
-// With options.ranks, each network's gradients and the losses are summed over the ranks
-// before its clip, NaN guard and update, and the losses returned are the global batch's.
+// With options.ranks (of more than one), each network takes the sharded step of
+// sharded_update.hpp: its gradients and the losses are summed over the ranks before its
+// clip, NaN guard and update (each rank updating its shard, then gathering the weights),
+// and the losses returned are the global batch's. The parameter stores are packed then.
 StepLosses train_step(model::StageModel& model, core::Adam& opt_g, core::Adam& opt_d, const Batch& batch,
                       const StepOptions& options = {});
 

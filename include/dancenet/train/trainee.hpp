@@ -39,6 +39,10 @@ class Trainee {
   // without updating anything.
   virtual double reconstruction_error(const WindowBatch& batch) = 0;
   virtual State state() const = 0;
+  // Called on every rank of a data-parallel run before rank 0 takes state() for a
+  // checkpoint: brings the optimiser state that each rank updates only a shard of
+  // (sharded_update.hpp) onto every rank. Nothing to do for a trainee without shards.
+  virtual void gather_state(Ranks&) {}
   // Restores a state() taken earlier (from a checkpoint); throws on a missing or
   // mis-shaped entry, naming it.
   virtual void load_state(const State& state) = 0;

@@ -10,6 +10,8 @@
 
 #include <cstdlib>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace dancenet::train {
 namespace {
@@ -45,8 +47,20 @@ class MpiRanks final : public Ranks {
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    // Memory is shared when every rank is on this rank's machine (the same answer on every
+    // rank, so share() is collective on all or none).
+    MPI_Comm node;
+    check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node), "MPI_Comm_split_type");
+    int on_node = 0;
+    MPI_Comm_size(node, &on_node);
+    MPI_Comm_free(&node);
+    const char* off = std::getenv("DANCENET_SHARED_MEMORY");
+    can_share_ = on_node == size_ && size_ > 1 && !(off && std::string(off) == "0");
   }
-  ~MpiRanks() override { MPI_Finalize(); }
+  ~MpiRanks() override {
+    for (Window& w : windows_) MPI_Win_unlock_all(w.win), MPI_Win_free(&w.win);
+    MPI_Finalize();
+  }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
   void sum(std::span<float> v) override {
@@ -54,6 +68,43 @@ class MpiRanks final : public Ranks {
   }
   void sum(std::span<double> v) override {
     check(MPI_Allreduce(MPI_IN_PLACE, v.data(), count_of(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  }
+  void sum_scatter(std::span<const float> values, std::span<float> shard, const Shards& shards) override {
+    check(MPI_Reduce_scatter(values.data(), shard.data(), shards.count.data(), MPI_FLOAT, MPI_SUM, MPI_COMM_WORLD),
+          "MPI_Reduce_scatter");
+  }
+  void gather(std::span<float> values, const Shards& shards) override {
+    check(MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, values.data(), shards.count.data(), shards.first.data(),
+                         MPI_FLOAT, MPI_COMM_WORLD),
+          "MPI_Allgatherv");
+  }
+  std::vector<float*> share(size_t count) override {
+    if (!can_share_) return {};
+    Window w;
+    float* mine = nullptr;
+    check(MPI_Win_allocate_shared(MPI_Aint(count * sizeof(float)), int(sizeof(float)), MPI_INFO_NULL,
+                                  MPI_COMM_WORLD, &mine, &w.win),
+          "MPI_Win_allocate_shared");
+    check(MPI_Win_lock_all(MPI_MODE_NOCHECK, w.win), "MPI_Win_lock_all");  // for MPI_Win_sync in barrier()
+    for (int k = 0; k < size_; ++k) {
+      MPI_Aint bytes = 0;
+      int unit = 0;
+      float* p = nullptr;
+      check(MPI_Win_shared_query(w.win, k, &bytes, &unit, &p), "MPI_Win_shared_query");
+      w.blocks.push_back(bytes > 0 ? p : nullptr);
+    }
+    windows_.push_back(w);
+    return w.blocks;
+  }
+  std::vector<float*> shared_blocks(const float* mine) const override {
+    for (const Window& w : windows_)
+      if (mine && w.blocks[size_t(rank_)] == mine) return w.blocks;
+    return {};
+  }
+  void barrier() override {
+    for (Window& w : windows_) MPI_Win_sync(w.win);
+    check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+    for (Window& w : windows_) MPI_Win_sync(w.win);
   }
   void broadcast(std::string& bytes) override {
     unsigned long long n = bytes.size();
@@ -65,7 +116,13 @@ class MpiRanks final : public Ranks {
  private:
   void end_others(int code) override { MPI_Abort(MPI_COMM_WORLD, code); }
 
+  struct Window {
+    MPI_Win win;
+    std::vector<float*> blocks;
+  };
   int rank_ = 0, size_ = 1;
+  bool can_share_ = false;
+  std::vector<Window> windows_;
 };
 
 }  // namespace
