@@ -220,12 +220,16 @@ BenchResult bench_train_step(const BenchOptions& o) {
   const Timing t = time_runs(o.repeats, [&] { train::train_step(m, opt_g, opt_d, batch, so); });
   r.cpp_ms = t.median_ms;
   r.details["ranks"] = ranks.size();
+  // Whether the ranks shared memory (all on one machine) or exchanged messages.
+  r.details["shared_memory"] = !ranks.shared_blocks(m.generator_params.packed_grads().data()).empty();
   r.details["windows_per_s"] = kBatch * 1000.0 / t.median_ms;
-  // What each step's collectives carry (train/sharded_update.hpp): every gradient of both
-  // networks, reduce-scattered, and every value, all-gathered, in float (together what an
-  // allreduce of the gradients would move), plus the four losses and two norms in double.
+  // What each step's collectives carry across machines (train/sharded_update.hpp): every
+  // packed gradient of both networks, reduce-scattered, and every packed value,
+  // all-gathered, in float (together what an allreduce of the gradients would move), plus
+  // the four losses, two norms and a flag per parameter in double.
   auto step_bytes = [](const model::StageModel& s) {
-    return 4 * (s.generator_params.numel() + s.discriminator_params.numel()) + 8 * 6;
+    const core::ParameterStore &g = s.generator_params, &d = s.discriminator_params;
+    return 4 * (g.packed_size() + d.packed_size()) + 8 * int64_t(6 + g.size() + d.size());
   };
   r.details["reduced_bytes_per_step"] = step_bytes(m);
   const model::StageModel m2(cfg, 2, 0);  // stage 2's networks differ in size (docs/train.md's cost model)

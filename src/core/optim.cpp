@@ -4,6 +4,7 @@
 #include "dancenet/core/parameter_store.hpp"
 
 #include "kernels.hpp"
+#include "tensor_impl.hpp"
 
 #include <Eigen/Core>
 
@@ -18,9 +19,7 @@ namespace dancenet::core {
 Adam::Adam(const ParameterStore& params, AdamOptions options) : Adam(params.items(), options) {}
 
 Adam::Adam(std::vector<std::pair<std::string, Tensor>> params, AdamOptions options) : options_(options) {
-  std::vector<int64_t> numels;
-  for (const auto& [name, p] : params) numels.push_back(p.numel());
-  const PackedLayout layout = packed_layout(numels);
+  const PackedLayout layout = packed_layout(params);
   exp_avg_ = Tensor::zeros({layout.size});
   exp_avg_sq_ = Tensor::zeros({layout.size});
   for (size_t i = 0; i < params.size(); ++i) {
@@ -32,6 +31,15 @@ Adam::Adam(std::vector<std::pair<std::string, Tensor>> params, AdamOptions optio
 }
 
 namespace {
+
+// A packed store's armed gradient slice that no backward wrote holds stale numbers
+// (ParameterStore::settle_grads turns it into "no gradient").
+const Tensor& written(const Tensor& g, const std::string& name) {
+  if (g.defined() && g.impl()->fresh)
+    throw std::logic_error("Adam: the gradient of '" + name +
+                           "' was armed but never written; call ParameterStore::settle_grads() after backward");
+  return g;
+}
 
 // The update's float coefficients at step t (1-based), formed in double and rounded once.
 struct Coefficients {
@@ -68,7 +76,7 @@ void adam_update(float* p, float* m, float* v, const float* g, int64_t n, const 
 void Adam::step() {
   const Coefficients c = coefficients(options_, ++step_);
   for (Slot& s : slots_) {
-    const Tensor g = s.param.grad();
+    const Tensor g = written(s.param.grad(), s.name);
     if (!g.defined()) continue;
     adam_update(s.param.data(), s.exp_avg.data(), s.exp_avg_sq.data(), g.data(), s.param.numel(), c);
   }
@@ -76,13 +84,13 @@ void Adam::step() {
 
 void Adam::step(int64_t first, std::span<const float> grads) {
   const int64_t end = first + int64_t(grads.size());
-  if (first < 0 || end > numel())
+  if (first < 0 || end > packed_size())
     throw std::out_of_range("Adam::step: values [" + std::to_string(first) + ", " + std::to_string(end) +
-                            ") are outside the " + std::to_string(numel()) + " parameter values");
+                            ") are outside the packed parameters' " + std::to_string(packed_size()));
   const Coefficients c = coefficients(options_, ++step_);
   for (Slot& s : slots_) {
     const int64_t lo = std::max(first, s.first), hi = std::min(end, s.first + s.param.numel());
-    if (lo >= hi || !s.param.grad().defined()) continue;
+    if (lo >= hi || !written(s.param.grad(), s.name).defined()) continue;
     const int64_t at = lo - s.first;
     adam_update(s.param.data() + at, s.exp_avg.data() + at, s.exp_avg_sq.data() + at, grads.data() + (lo - first),
                 hi - lo, c);
@@ -94,7 +102,7 @@ double Adam::clip_scale(double norm, double max_norm) { return norm > max_norm ?
 double Adam::clip_grad_norm(double max_norm) {
   double sq = 0;
   for (const Slot& s : slots_) {
-    const Tensor g = s.param.grad();
+    const Tensor g = written(s.param.grad(), s.name);
     if (!g.defined()) continue;
     // Vectorised per tensor in float (a few thousand terms each), summed across in double.
     sq += double(Eigen::Map<const Eigen::VectorXf>(g.data(), g.numel()).squaredNorm());

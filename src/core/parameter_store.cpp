@@ -10,13 +10,19 @@ namespace dancenet::core {
 
 PackedLayout packed_layout(const std::vector<int64_t>& numels) {
   constexpr int64_t kAlign = 16;  // floats: 64 bytes, the alignment of every storage
+  auto aligned = [](int64_t n) { return (n + kAlign - 1) / kAlign * kAlign; };
   PackedLayout l;
   for (int64_t n : numels) {
-    l.size = (l.size + kAlign - 1) / kAlign * kAlign;
     l.starts.push_back(l.size);
-    l.size += n;
+    l.size = aligned(l.size + n);
   }
   return l;
+}
+
+PackedLayout packed_layout(const std::vector<std::pair<std::string, Tensor>>& params) {
+  std::vector<int64_t> numels;
+  for (const auto& [name, t] : params) numels.push_back(t.numel());
+  return packed_layout(numels);
 }
 
 Tensor ParameterStore::add(const std::string& name, Tensor value) {
@@ -65,11 +71,7 @@ void ParameterStore::zero_grad() {
   }
 }
 
-int64_t ParameterStore::packed_size() const {
-  std::vector<int64_t> numels;
-  for (const auto& [name, t] : items_) numels.push_back(t.numel());
-  return packed_layout(numels).size;
-}
+int64_t ParameterStore::packed_size() const { return packed_layout(items_).size; }
 
 void ParameterStore::pack() {
   if (packed()) return;
@@ -94,18 +96,34 @@ void ParameterStore::pack(std::span<float> values, std::span<float> grads, bool 
   pack_into(over(values), over(grads), copy_values);
 }
 
-void ParameterStore::pack_into(Tensor values, Tensor grads, bool copy_values) {
+void ParameterStore::require_packable() const {
   for (const auto& [name, t] : items_)
     if (t.impl()->storage.use_count() > 1)
       throw std::logic_error("ParameterStore::pack: parameter '" + name +
                              "' shares its storage with a view; pack before taking views of parameters");
+}
+
+std::vector<bool> ParameterStore::with_grads() const {
+  std::vector<bool> w;
+  for (const auto& [name, t] : items_) w.push_back(t.grad().defined());
+  return w;
+}
+
+void ParameterStore::add_grads(const std::vector<bool>& which) {
+  if (!packed()) throw std::logic_error("ParameterStore::add_grads: the store is not packed");
+  for (size_t i = 0; i < items_.size() && i < which.size(); ++i) {
+    TensorImpl& p = *items_[i].second.impl();
+    if (which[i] && !p.grad.defined()) p.grad = Tensor(make_view_impl(*grad_block_.impl(), grads_.data() + starts_[i], p.shape));
+  }
+}
+
+void ParameterStore::pack_into(Tensor values, Tensor grads, bool copy_values) {
+  require_packable();
   value_block_ = std::move(values);
   grad_block_ = std::move(grads);
   values_ = {value_block_.data(), size_t(value_block_.numel())};
   grads_ = {grad_block_.data(), size_t(grad_block_.numel())};
-  std::vector<int64_t> numels;
-  for (const auto& [name, t] : items_) numels.push_back(t.numel());
-  starts_ = packed_layout(numels).starts;
+  starts_ = packed_layout(items_).starts;
   std::memset(grads_.data(), 0, sizeof(float) * grads_.size());  // the gaps stay zero
   for (size_t i = 0; i < items_.size(); ++i) {  // the parameters share the block's storage: handles keep it alive
     TensorImpl& p = *items_[i].second.impl();

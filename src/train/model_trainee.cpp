@@ -76,7 +76,8 @@ struct GlobalRows {
 
 // Stage 2 learns to join key poses that are off by a little, as generated ones are: every
 // key pose of the window moves by N(0, σ²) in standardised units (constant channels stay).
-// The draws are made for every row of the global batch, in order; this batch keeps its own.
+// The draws are those of every row of the global batch, in order; this batch makes its own
+// rows' and skips the others'.
 void jitter_key_poses(WindowBatch& b, const model::ChannelNorm& key, float sigma, core::Rng& rng,
                       const GlobalRows& rows) {
   const int C = key.channels();

@@ -65,7 +65,8 @@ RowSlice row_slice(int total, int rank, int ranks) {
 
 Shards shards_of(int64_t total, int ranks) {
   if (total > std::numeric_limits<int>::max())
-    throw std::runtime_error("cannot shard " + std::to_string(total) + " values (MPI counts are at most 2^31 - 1)");
+    throw AllRanksError("a network of " + std::to_string(total) +
+                        " values cannot be split over ranks (MPI counts are at most 2^31 - 1)");
   Shards s;
   for (int r = 0; r < ranks; ++r) {
     const auto [first, end] = even_part(total, r, ranks);

@@ -41,6 +41,11 @@ void sum_peers(const std::vector<float*>& peers, size_t first, std::span<float> 
 
 void pack_for_ranks(Ranks& ranks, core::ParameterStore& params) {
   if (params.packed()) return;
+  try {  // before any shared memory is allocated; every rank meets it alike
+    params.require_packable();
+  } catch (const std::logic_error& e) {
+    throw AllRanksError(std::string(e.what()) + ": this model cannot train on several ranks; train it on one");
+  }
   const size_t n = size_t(params.packed_size());
   const int r = ranks.rank();
   const std::vector<float*> grads = ranks.share(n);
@@ -55,8 +60,8 @@ void pack_for_ranks(Ranks& ranks, core::ParameterStore& params) {
 
 bool sharded_update(Ranks& ranks, core::ParameterStore& params, core::Adam& opt, double max_norm,
                     std::span<double> losses) {
-  if (opt.numel() != params.packed_size())
-    throw std::logic_error("sharded_update: the optimiser's values (" + std::to_string(opt.numel()) +
+  if (opt.packed_size() != params.packed_size())
+    throw std::logic_error("sharded_update: the optimiser's values (" + std::to_string(opt.packed_size()) +
                            ") are not laid out as the parameters' (" + std::to_string(params.packed_size()) + ")");
   if (losses.empty()) throw std::logic_error("sharded_update: no loss to check");
   pack_for_ranks(ranks, params);
@@ -74,14 +79,23 @@ bool sharded_update(Ranks& ranks, core::ParameterStore& params, core::Adam& opt,
     sum_peers(peers, size_t(shards.first[r]), shard);
   }
 
-  // Every rank has read the others' gradients before it joins this sum, so once it returns
-  // any rank may overwrite its own.
+  // One sum carries the losses, the squared norm and, per parameter, whether this rank's
+  // backward reached it: a parameter any rank's backward reached takes Adam's step (with
+  // the summed gradient), as in one process. Every rank has read the others' gradients
+  // before it joins this sum (the fence orders those reads first), so once it returns any
+  // rank may overwrite its own.
+  const std::vector<bool> mine = params.with_grads();
   std::vector<double> sums(losses.begin(), losses.end());
   sums.push_back(squared_norm(shard));
+  for (bool m : mine) sums.push_back(m ? 1.0 : 0.0);
+  if (!peers.empty()) ranks.fence();
   ranks.sum(sums);
   std::copy_n(sums.begin(), losses.size(), losses.begin());
-  const double norm = std::sqrt(sums.back());
+  const double norm = std::sqrt(sums[losses.size()]);
   if (!std::isfinite(losses[0]) || !std::isfinite(norm)) return false;
+  std::vector<bool> any(mine.size());
+  for (size_t i = 0; i < any.size(); ++i) any[i] = sums[losses.size() + 1 + i] > 0;
+  params.add_grads(any);
 
   const double scale = core::Adam::clip_scale(norm, max_norm > 0 ? max_norm : HUGE_VAL);
   if (scale != 1.0) Vec(shard.data(), Eigen::Index(shard.size())) *= float(scale);
@@ -95,7 +109,7 @@ bool sharded_update(Ranks& ranks, core::ParameterStore& params, core::Adam& opt,
 
 void gather_moments(Ranks& ranks, core::Adam& opt) {
   if (ranks.size() == 1) return;
-  const Shards shards = shards_of(opt.numel(), ranks.size());
+  const Shards shards = shards_of(opt.packed_size(), ranks.size());
   ranks.gather(opt.exp_avg_values(), shards);
   ranks.gather(opt.exp_avg_sq_values(), shards);
 }

@@ -156,7 +156,7 @@ TEST(ParameterStore, RegistersByDottedNameInOrder) {
 }
 
 // Three parameters whose gradients are known: a [2, 3] ← 1..6, b [4] ← −1..−4, c [2] (none).
-// Packed, they start at 0, 16 and 32 (multiples of 16 floats) in 34 values.
+// Packed, they start at 0, 16 and 32 (multiples of 16 floats) in 48 values.
 struct ThreeParameters {
   ParameterStore store;
   Tensor a = store.add("a", Tensor::from_vector({0.5f, -1, 2, 0, 1, 3}, {2, 3}));
@@ -169,7 +169,7 @@ struct ThreeParameters {
   }
   // The gradients in the packed layout (zero in the gaps and for c).
   static std::vector<float> packed_grads() {
-    std::vector<float> g(34, 0.0f);
+    std::vector<float> g(48, 0.0f);
     for (int i = 0; i < 6; ++i) g[size_t(i)] = float(i + 1);
     for (int i = 0; i < 4; ++i) g[size_t(16 + i)] = -float(i + 1);
     return g;
@@ -179,11 +179,11 @@ struct ThreeParameters {
 TEST(ParameterStore, PackedLayoutAlignsEveryStartTo16Floats) {
   const PackedLayout l = packed_layout({6, 4, 2, 16, 1});
   EXPECT_EQ(l.starts, (std::vector<int64_t>{0, 16, 32, 48, 64}));
-  EXPECT_EQ(l.size, 65);
-  EXPECT_EQ(packed_layout({}).size, 0);
+  EXPECT_EQ(l.size, 80);  // a multiple of 16 too
+  EXPECT_EQ(packed_layout(std::vector<int64_t>{}).size, 0);
   ThreeParameters t;
-  EXPECT_EQ(t.store.packed_size(), 34);
-  EXPECT_EQ(Adam(t.store, {}).numel(), 34);
+  EXPECT_EQ(t.store.packed_size(), 48);
+  EXPECT_EQ(Adam(t.store, {}).packed_size(), 48);
 }
 
 TEST(Adam, StepOverPartsOfTheValuesIsTheWholeStepThere) {
@@ -202,7 +202,7 @@ TEST(Adam, StepOverPartsOfTheValuesIsTheWholeStepThere) {
   for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(parts.b.data()[i], i < 2 ? whole.b.data()[i] : b0[i]) << i;
   const auto mp = part.exp_avg_values(), mf = full.exp_avg_values();
   const auto vp = part.exp_avg_sq_values(), vf = full.exp_avg_sq_values();
-  for (int i = 0; i < 34; ++i) {
+  for (int i = 0; i < 48; ++i) {
     const bool in = (i >= 4 && i < 6) || (i >= 16 && i < 18);
     EXPECT_FLOAT_EQ(mp[i], in ? mf[i] : 0.0f) << i;
     EXPECT_FLOAT_EQ(vp[i], in ? vf[i] : 0.0f) << i;
@@ -222,7 +222,7 @@ TEST(Adam, StepOverPartsOfTheValuesIsTheWholeStepThere) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(again.b.data()[i], whole.b.data()[i]) << i;
   EXPECT_EQ(again.c.to_vector(), (std::vector<float>{7, 8}));
   EXPECT_EQ(split.steps(), 3);
-  EXPECT_THROW(split.step(30, std::span<const float>(grads).subspan(0, 8)), std::out_of_range);
+  EXPECT_THROW(split.step(44, std::span<const float>(grads).subspan(0, 8)), std::out_of_range);
 }
 
 TEST(Adam, ClipScaleIsTorchs) {
@@ -237,7 +237,7 @@ TEST(ParameterStore, PackingKeepsTheValuesAndHandlesAndLaysThemOutInOrder) {
   t.backward();         // gradients before packing move into their slices
   t.store.pack();
   ASSERT_TRUE(t.store.packed());
-  ASSERT_EQ(t.store.packed_values().size(), 34u);
+  ASSERT_EQ(t.store.packed_values().size(), 48u);
   EXPECT_EQ(handle.data(), t.store.packed_values().data());
   EXPECT_EQ(t.b.data(), t.store.packed_values().data() + 16);
   EXPECT_EQ(t.c.data(), t.store.packed_values().data() + 32);
@@ -263,7 +263,7 @@ TEST(ParameterStore, PackingKeepsTheValuesAndHandlesAndLaysThemOutInOrder) {
   t.store.zero_grad();
   sum_all(mul_scalar(t.c, 2.0f)).backward();
   t.store.settle_grads();
-  std::vector<float> only_c(34, 0.0f);
+  std::vector<float> only_c(48, 0.0f);
   only_c[32] = only_c[33] = 2;
   EXPECT_EQ(grads(), only_c);
   EXPECT_FALSE(t.a.grad().defined());
@@ -277,13 +277,27 @@ TEST(ParameterStore, PackingKeepsTheValuesAndHandlesAndLaysThemOutInOrder) {
   EXPECT_EQ(handle.data(), t.store.packed_values().data());
   // Memory the caller owns must have the packed size.
   ThreeParameters u;
-  std::vector<float> small(33), values(34), g(34, 1.0f);
+  std::vector<float> small(47), values(48), g(48, 1.0f);
   EXPECT_THROW(u.store.pack(small, g, true), std::logic_error);
   EXPECT_FALSE(u.store.packed());
   u.store.pack(values, g, true);
   EXPECT_EQ(u.b.data(), values.data() + 16);
   EXPECT_EQ(values[17], 2.0f);
   EXPECT_EQ(g[10], 0.0f);  // the gaps' gradients are zero
+}
+
+TEST(Adam, RefusesAnArmedGradientNoBackwardWrote) {
+  ThreeParameters t;
+  t.store.pack();
+  Adam adam(t.store, {});
+  t.store.zero_grad();
+  sum_all(t.b).backward();  // a's slice stays armed: stale numbers until settle_grads
+  EXPECT_THROW(adam.step(), std::logic_error);
+  EXPECT_THROW(adam.clip_grad_norm(1.0), std::logic_error);
+  t.store.settle_grads();
+  adam.step();
+  EXPECT_EQ(t.a.data()[0], 0.5f);  // no gradient: skipped
+  EXPECT_NE(t.b.data()[0], 1.0f);
 }
 
 TEST(ParameterStore, PackingRefusesParametersWithViews) {

@@ -16,6 +16,7 @@
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -133,6 +134,22 @@ TEST(MpiTraining, OneStepOnTwoRanksEqualsOneProcess) {
     // Rank 0 alone prints: as many lines as one process.
     EXPECT_EQ(std::count(two.out.begin(), two.out.end(), '\n'), std::count(one.out.begin(), one.out.end(), '\n'))
         << two;
+  }
+}
+
+// The ranks of one machine share memory unless told not to (what the one-step test's two
+// runs rely on), as `bench train-step` reports.
+TEST(MpiTraining, RanksOnOneMachineShareMemoryUnlessToldNot) {
+  for (const char* shared : {"1", "0"}) {
+    const std::string cmd = std::string("DANCENET_SHARED_MEMORY=") + shared +
+                            " env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + kMpiexec +
+                            " --oversubscribe -np 2 " + DANCENET_BINARY + " bench train-step --config " + tiny_config() +
+                            " --no-reference --json --repeats 1";
+    const test::CommandResult r = test::run_command(cmd);
+    ASSERT_EQ(r.status, 0) << r;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("ranks"), 2);
+    EXPECT_EQ(j.at("shared_memory"), std::string(shared) == "1") << r.out;
   }
 }
 

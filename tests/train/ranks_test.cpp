@@ -31,11 +31,11 @@ TEST(Ranks, RowSlicesCoverTheBatchContiguouslyAndEvenly) {
 
 TEST(Ranks, OneRankLeavesValuesAsTheyAre) {
   SingleRank one;
-  std::vector<float> f{1.5f, -2.0f};
+  std::vector<double> f{1.5, -2.0};
   std::string s = "abc";
   one.sum(f);
   one.broadcast(s);
-  EXPECT_EQ(f, (std::vector<float>{1.5f, -2.0f}));
+  EXPECT_EQ(f, (std::vector<double>{1.5, -2.0}));
   EXPECT_EQ(s, "abc");
   EXPECT_EQ(world_ranks().size(), 1);  // no launcher started this test
 }
@@ -54,7 +54,7 @@ TEST(Ranks, ShardsCoverTheValuesContiguouslyAndEvenly) {
       }
       EXPECT_EQ(next, total) << total << " values over " << ranks;
     }
-  EXPECT_THROW(shards_of(int64_t(1) << 31, 2), std::runtime_error);
+  EXPECT_THROW(shards_of(int64_t(1) << 31, 2), AllRanksError);
 }
 
 TEST(Ranks, OneRanksScatteredSumIsItsOwnValues) {

@@ -40,7 +40,6 @@ class ThreadRank final : public Ranks {
   ThreadRank(Hub& hub, int rank) : hub_(hub), rank_(rank) {}
   int rank() const override { return rank_; }
   int size() const override { return hub_.size; }
-  void sum(std::span<float> v) override { sum_of(v); }
   void sum(std::span<double> v) override { sum_of(v); }
   void sum_scatter(std::span<const float> values, std::span<float> shard, const Shards& shards) override {
     post(values.data());
@@ -102,9 +101,10 @@ class ThreadRank final : public Ranks {
   int rank_;
 };
 
-// A network of four parameters (37 values: three shards of 12–13 split a and b); "unused"
-// gets no gradient. Rank r's loss weights its own data; the ranks' losses sum to the
-// whole batch's.
+// A network of five parameters (packed: 96 values in three shards of 32 that split a and b).
+// "unused" gets no gradient; "late" gets one from rank 0's data alone, though rank 2 owns
+// its shard (as a layer that only some batches use would). Rank r's loss weights its own
+// data; the ranks' losses sum to the whole batch's.
 struct Net {
   core::ParameterStore store;
   Tensor a = store.add("a", Tensor::from_vector({0.5f, -1, 2, 0, 1, 3, -2, 0.25f, 1, 1, -1, 0.5f, 2, 2, -3, 1, 0, 0.75f,
@@ -113,9 +113,10 @@ struct Net {
   Tensor b = store.add("b", Tensor::from_vector({1, 2, 3, 4, -1, -2, 0.5f}, {7}));
   Tensor unused = store.add("unused", Tensor::from_vector({7, 8, 9, 10}, {4}));
   Tensor c = store.add("c", Tensor::from_vector({0.1f, 0.2f, 0.3f, -0.4f, 0.5f, 0.6f}, {2, 3}));
+  Tensor late = store.add("late", Tensor::from_vector({1, -1, 2}, {3}));
   core::Adam adam{store, {0.05, 0.9, 0.999, 1e-8}};
 
-  // Σ a·x_r + (r + 1)/10 · Σ b² + (r − 1) Σ c, over the given ranks.
+  // Σ a·x_r + (r + 1)/10 · Σ b² + (r − 1) Σ c (+ Σ late² for rank 0), over the given ranks.
   Tensor loss(std::initializer_list<int> ranks) const {
     Tensor total;
     for (int r : ranks) {
@@ -124,6 +125,7 @@ struct Net {
       Tensor l = core::add(core::add(core::sum_all(core::mul(a, Tensor::from_vector(x, {4, 5}))),
                                      core::mul_scalar(core::sum_all(core::mul(b, b)), float(r + 1) / 10)),
                            core::mul_scalar(core::sum_all(c), float(r - 1)));
+      if (r == 0) l = core::add(l, core::sum_all(core::mul(late, late)));
       total = total.defined() ? core::add(total, l) : l;
     }
     return total;
@@ -189,6 +191,7 @@ TEST_P(ShardedUpdate, ThreeRanksTakeTheStepOneProcessTakesOnTheWholeBatch) {
     near(n.a.to_vector(), whole.a.to_vector(), "a", r);
     near(n.b.to_vector(), whole.b.to_vector(), "b", r);
     near(n.c.to_vector(), whole.c.to_vector(), "c", r);
+    near(n.late.to_vector(), whole.late.to_vector(), "late", r);
     EXPECT_EQ(n.unused.to_vector(), (std::vector<float>{7, 8, 9, 10}));
     near(n.adam.exp_avg_values(), whole.adam.exp_avg_values(), "exp_avg", r);
     near(n.adam.exp_avg_sq_values(), whole.adam.exp_avg_sq_values(), "exp_avg_sq", r);

@@ -57,7 +57,7 @@ class Adam {
 
   // The length of the index space of step(first, grads), and the two moments in it (zero in
   // the gaps), so that the ranks can gather the parts each one updated.
-  int64_t numel() const { return exp_avg_.numel(); }
+  int64_t packed_size() const { return exp_avg_.numel(); }
   std::span<float> exp_avg_values() { return {exp_avg_.data(), size_t(exp_avg_.numel())}; }
   std::span<float> exp_avg_sq_values() { return {exp_avg_sq_.data(), size_t(exp_avg_sq_.numel())}; }
 

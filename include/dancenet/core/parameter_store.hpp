@@ -18,13 +18,15 @@ namespace dancenet::core {
 
 // Where parameters of these sizes lie when packed (ParameterStore::pack, Adam's moments):
 // end to end in order, each starting at a multiple of 16 floats, so every parameter keeps
-// the 64-byte alignment its own storage would have; `size` is the packed length (the gaps
-// hold nothing and their gradients are zero).
+// the 64-byte alignment its own storage would have; `size`, the packed length, is a
+// multiple of 16 too, so blocks placed end to end (one per rank) stay aligned. The gaps
+// hold nothing and their gradients are zero.
 struct PackedLayout {
   std::vector<int64_t> starts;
   int64_t size = 0;
 };
 PackedLayout packed_layout(const std::vector<int64_t>& numels);
+PackedLayout packed_layout(const std::vector<std::pair<std::string, Tensor>>& params);
 
 // Parameters by dotted name ("s1.encoder.layers.0.fc1.weight"), iterated in the order they
 // were added (construction order, which is deterministic).
@@ -62,11 +64,21 @@ class ParameterStore {
   // The blocks (empty before pack()).
   std::span<float> packed_values() { return values_; }
   std::span<float> packed_grads() { return grads_; }
+  // Throws std::logic_error, naming it, when a parameter shares its storage with a view
+  // (what pack() refuses), so that callers can check before they allocate.
+  void require_packable() const;
   // After a backward pass into a packed store: every parameter's gradient is its slice of
   // packed_grads() (one held elsewhere, e.g. after Tensor::zero_grad, is copied in), and
   // the slices no gradient reached are zeroed, their parameters' grad() left undefined, as
-  // in a store that is not packed.
+  // in a store that is not packed. Until then an armed slice no backward reached holds
+  // whatever it held: optimisers refuse such a gradient.
   void settle_grads();
+  // Packed, after settle_grads: which parameters have a gradient (items() order).
+  std::vector<bool> with_grads() const;
+  // Packed: gives each parameter `which` marks and that has no gradient its (zero) slice as
+  // gradient, e.g. one that only another rank's backward reached, so that an optimiser
+  // steps it with the gradient summed over the ranks, as one process would.
+  void add_grads(const std::vector<bool>& which);
 
   // Name → tensor, sorted by name (what safetensors writes).
   std::map<std::string, Tensor> to_map() const;

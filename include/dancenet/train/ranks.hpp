@@ -10,8 +10,6 @@
 // (sharded_update.hpp).
 #pragma once
 
-#include "dancenet/core/parameter_store.hpp"
-
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -21,11 +19,17 @@
 
 namespace dancenet::train {
 
+// An error every rank meets alike (bad arguments, ranks that disagree): rank 0 alone reports it.
+struct AllRanksError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // An array of `total` values split into one contiguous part ("shard") per rank: rank r
 // holds [first[r], first[r] + count[r]); the counts differ by at most one.
 struct Shards {
   std::vector<int> first, count;
 };
+// Throws AllRanksError past 2^31 − 1 values (MPI's counts are ints).
 Shards shards_of(int64_t total, int ranks);
 
 class Ranks {
@@ -34,7 +38,6 @@ class Ranks {
   virtual int rank() const = 0;
   virtual int size() const = 0;
   // Element-wise sums over all ranks, in place (MPI_Allreduce with MPI_IN_PLACE).
-  virtual void sum(std::span<float> values) = 0;
   virtual void sum(std::span<double> values) = 0;
   // This rank's shard of the element-wise sum over all ranks of `values` (whole on every
   // rank), into `shard` (MPI_Reduce_scatter).
@@ -57,6 +60,10 @@ class Ranks {
   // Returns once every rank has reached it; the writes each rank made to shared memory
   // before it are seen by every rank after it.
   virtual void barrier() {}
+  // Orders this rank's reads and writes of shared memory before it against those after it
+  // (MPI_Win_sync: a memory fence), e.g. before a message tells the others they may
+  // overwrite what this rank has read.
+  virtual void fence() {}
   // Ends every rank of the run at once with exit status `code` (MPI_Abort); one rank alone
   // just exits.
   [[noreturn]] void abort(int code);
@@ -79,7 +86,6 @@ class SingleRank final : public Ranks {
  public:
   int rank() const override { return 0; }
   int size() const override { return 1; }
-  void sum(std::span<float>) override {}
   void sum(std::span<double>) override {}
   void sum_scatter(std::span<const float> values, std::span<float> shard, const Shards&) override;
   void gather(std::span<float>, const Shards&) override {}
@@ -87,11 +93,6 @@ class SingleRank final : public Ranks {
 
  protected:
   void end_others(int) override {}
-};
-
-// An error every rank meets alike (bad arguments, ranks that disagree): rank 0 alone reports it.
-struct AllRanksError : std::runtime_error {
-  using std::runtime_error::runtime_error;
 };
 
 // The rows [first, first + count) of a global batch of `total` that rank `rank` of `ranks`

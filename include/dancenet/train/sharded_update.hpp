@@ -5,9 +5,10 @@
 //   1. each rank gets the global sum of its own shard of the gradients (shards_of:
 //      contiguous, by value, not by tensor): on one machine it reads every rank's gradient
 //      block in shared memory; across machines they are reduce-scattered (MPI);
-//   2. the shards' squared norms and the ranks' weighted losses are summed in one small
-//      allreduce, so every rank sees the global gradient norm (for the clip and the NaN
-//      guard) and the global losses;
+//   2. the shards' squared norms, the ranks' weighted losses and, per parameter, whether
+//      the rank's backward reached it are summed in one small allreduce, so every rank sees
+//      the global gradient norm (for the clip and the NaN guard) and losses, and steps
+//      every parameter that any rank's backward reached;
 //   3. each rank clips its shard and runs Adam on it alone;
 //   4. on one machine the ranks share one copy of the weights, each rank updating its shard
 //      in place; across machines the updated shards are all-gathered.

@@ -43,8 +43,8 @@ struct StepOptions {
   uint64_t noise_seed = 0;  // this step's random draws (instance noise, scheduled sampling, key noise)
   // Data parallelism (ranks.hpp). The batch is rows [rows.first, rows.first + B) of a global
   // batch of rows.total (total 0: it is the whole batch); the random draws are made for the
-  // global batch, so each row gets the same ones whatever the number of ranks (each rank
-  // computes only its own rows' draws).
+  // global batch, so each row gets the same ones whatever the number of ranks (the instance
+  // and key-pose noise, the large ones, each rank computes for its own rows alone).
   RowSlice rows;
   Ranks* ranks = nullptr;   // sums gradients and losses over the ranks; null: this process alone
   double row_share = 1.0;   // B / global B: this rank's weight for means over rows (the adversarial terms)

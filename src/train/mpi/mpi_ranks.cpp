@@ -47,15 +47,18 @@ class MpiRanks final : public Ranks {
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
-    // Memory is shared when every rank is on this rank's machine (the same answer on every
-    // rank, so share() is collective on all or none).
+    // Memory is shared when every rank is on this rank's machine.
     MPI_Comm node;
     check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node), "MPI_Comm_split_type");
     int on_node = 0;
     MPI_Comm_size(node, &on_node);
     MPI_Comm_free(&node);
     const char* off = std::getenv("DANCENET_SHARED_MEMORY");
-    can_share_ = on_node == size_ && size_ > 1 && !(off && std::string(off) == "0");
+    int can = on_node == size_ && size_ > 1 && !(off && std::string(off) == "0");
+    // Every rank must give the same answer, or share() would be collective on some only
+    // (a launcher that exported the variable to some ranks): all share only if all can.
+    check(MPI_Allreduce(MPI_IN_PLACE, &can, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
+    can_share_ = can != 0;
   }
   ~MpiRanks() override {
     for (Window& w : windows_) MPI_Win_unlock_all(w.win), MPI_Win_free(&w.win);
@@ -63,9 +66,6 @@ class MpiRanks final : public Ranks {
   }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
-  void sum(std::span<float> v) override {
-    check(MPI_Allreduce(MPI_IN_PLACE, v.data(), count_of(v.size()), MPI_FLOAT, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
-  }
   void sum(std::span<double> v) override {
     check(MPI_Allreduce(MPI_IN_PLACE, v.data(), count_of(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
   }
@@ -102,8 +102,11 @@ class MpiRanks final : public Ranks {
     return {};
   }
   void barrier() override {
-    for (Window& w : windows_) MPI_Win_sync(w.win);
+    fence();
     check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+    fence();
+  }
+  void fence() override {
     for (Window& w : windows_) MPI_Win_sync(w.win);
   }
   void broadcast(std::string& bytes) override {
