@@ -8,6 +8,9 @@
 
 #include <mpi.h>
 
+#include <sys/statvfs.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -30,6 +33,14 @@ void check(int code, const char* what) {
   int n = 0;
   MPI_Error_string(code, text, &n);
   throw std::runtime_error(std::string(what) + " failed: " + std::string(text, n));
+}
+
+// Free bytes where Open MPI backs shared windows (its osc_sm_backing_directory, /dev/shm on
+// Linux); unlimited when there is no /dev/shm (it then uses its session directory).
+unsigned long long shared_memory_free() {
+  struct statvfs s;
+  if (statvfs("/dev/shm", &s) != 0) return ~0ull;
+  return static_cast<unsigned long long>(s.f_bavail) * s.f_frsize;
 }
 
 int count_of(size_t n) {
@@ -80,6 +91,23 @@ class MpiRanks final : public Ranks {
   }
   std::vector<float*> share(size_t count) override {
     if (!can_share_) return {};
+    // /dev/shm is a tmpfs that containers often cap (Docker: 64 MB), and a window that does
+    // not fit fails (MPI_ERR_INTERN), which would end the run: every rank checks the room
+    // for the whole window first, and all share only if all have it; else messages.
+    unsigned long long total = count * sizeof(float);
+    check(MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+    const unsigned long long free = shared_memory_free();
+    int fits = free >= total + (16ull << 20);
+    check(MPI_Allreduce(MPI_IN_PLACE, &fits, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
+    if (!fits) {
+      if (rank_ == 0)
+        std::fprintf(stderr,
+                     "dancenet: /dev/shm has %llu MB free where the ranks' shared memory needs %llu MB more: "
+                     "they exchange messages instead (slower on one machine; docker run --shm-size raises the cap)\n",
+                     free >> 20, total >> 20);
+      can_share_ = false;
+      return {};
+    }
     Window w;
     float* mine = nullptr;
     check(MPI_Win_allocate_shared(MPI_Aint(count * sizeof(float)), int(sizeof(float)), MPI_INFO_NULL,
