@@ -64,9 +64,8 @@ void ParameterStore::zero_grad() {
   }
   for (size_t i = 0; i < items_.size(); ++i) {
     TensorImpl& p = *items_[i].second.impl();
-    float* slice = grads_.data() + starts_[i];
-    if (!p.grad.defined() || p.grad.data() != slice)  // else the slice's view is still there: re-arm it
-      p.grad = Tensor(make_view_impl(*grad_block_.impl(), slice, p.shape));
+    if (!p.grad.defined() || p.grad.data() != grad_block_.data() + starts_[i])  // else re-arm the slice's view
+      p.grad = grad_slice(i);
     p.grad.impl()->fresh = true;
   }
 }
@@ -113,21 +112,23 @@ void ParameterStore::add_grads(const std::vector<bool>& which) {
   if (!packed()) throw std::logic_error("ParameterStore::add_grads: the store is not packed");
   for (size_t i = 0; i < items_.size() && i < which.size(); ++i) {
     TensorImpl& p = *items_[i].second.impl();
-    if (which[i] && !p.grad.defined()) p.grad = Tensor(make_view_impl(*grad_block_.impl(), grads_.data() + starts_[i], p.shape));
+    if (which[i] && !p.grad.defined()) p.grad = grad_slice(i);
   }
+}
+
+Tensor ParameterStore::grad_slice(size_t i) const {
+  return Tensor(make_view_impl(*grad_block_.impl(), grad_block_.impl()->data + starts_[i], items_[i].second.shape()));
 }
 
 void ParameterStore::pack_into(Tensor values, Tensor grads, bool copy_values) {
   require_packable();
   value_block_ = std::move(values);
   grad_block_ = std::move(grads);
-  values_ = {value_block_.data(), size_t(value_block_.numel())};
-  grads_ = {grad_block_.data(), size_t(grad_block_.numel())};
   starts_ = packed_layout(items_).starts;
-  std::memset(grads_.data(), 0, sizeof(float) * grads_.size());  // the gaps stay zero
+  std::memset(grad_block_.data(), 0, sizeof(float) * size_t(grad_block_.numel()));  // the gaps stay zero
   for (size_t i = 0; i < items_.size(); ++i) {  // the parameters share the block's storage: handles keep it alive
     TensorImpl& p = *items_[i].second.impl();
-    float* at = values_.data() + starts_[i];
+    float* at = value_block_.data() + starts_[i];
     if (copy_values) std::memcpy(at, p.data, sizeof(float) * p.numel);
     p.storage = value_block_.impl()->storage;
     p.data = at;
@@ -139,13 +140,13 @@ void ParameterStore::settle_grads() {
   if (!packed()) return;
   for (size_t i = 0; i < items_.size(); ++i) {
     TensorImpl& p = *items_[i].second.impl();
-    float* slice = grads_.data() + starts_[i];
+    float* slice = grad_block_.data() + starts_[i];
     const size_t bytes = sizeof(float) * p.numel;
     if (!p.grad.defined()) {
       std::memset(slice, 0, bytes);
     } else if (p.grad.data() != slice) {
       std::memcpy(slice, p.grad.data(), bytes);
-      p.grad = Tensor(make_view_impl(*grad_block_.impl(), slice, p.shape));
+      p.grad = grad_slice(i);
     } else if (p.grad.impl()->fresh) {  // armed, but no backward reached it
       std::memset(slice, 0, bytes);
       p.grad = Tensor();

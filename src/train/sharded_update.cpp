@@ -64,7 +64,7 @@ bool sharded_update(Ranks& ranks, core::ParameterStore& params, core::Adam& opt,
     throw std::logic_error("sharded_update: the optimiser's values (" + std::to_string(opt.packed_size()) +
                            ") are not laid out as the parameters' (" + std::to_string(params.packed_size()) + ")");
   if (losses.empty()) throw std::logic_error("sharded_update: no loss to check");
-  pack_for_ranks(ranks, params);
+  if (!params.packed()) throw std::logic_error("sharded_update: the parameters are not packed (pack_for_ranks)");
   params.settle_grads();
   const Shards shards = shards_of(params.packed_size(), ranks.size());
   const int r = ranks.rank();

@@ -62,8 +62,8 @@ class ParameterStore {
   void pack(std::span<float> values, std::span<float> grads, bool copy_values);
   bool packed() const { return value_block_.defined(); }
   // The blocks (empty before pack()).
-  std::span<float> packed_values() { return values_; }
-  std::span<float> packed_grads() { return grads_; }
+  std::span<float> packed_values() { return block_span(value_block_); }
+  std::span<float> packed_grads() { return block_span(grad_block_); }
   // Throws std::logic_error, naming it, when a parameter shares its storage with a view
   // (what pack() refuses), so that callers can check before they allocate.
   void require_packable() const;
@@ -91,9 +91,12 @@ class ParameterStore {
   std::vector<std::pair<std::string, Tensor>> items_;
   std::map<std::string, size_t> index_;
   void pack_into(Tensor values, Tensor grads, bool copy_values);
+  Tensor grad_slice(size_t i) const;  // packed: parameter i's slice of the gradient block, as a tensor
+  static std::span<float> block_span(Tensor& block) {
+    return block.defined() ? std::span<float>(block.data(), size_t(block.numel())) : std::span<float>();
+  }
   Tensor value_block_, grad_block_;  // packed: one 1-D tensor each
-  std::vector<int64_t> starts_;      // packed: where each parameter starts in them
-  std::span<float> values_, grads_;
+  std::vector<int64_t> starts_;      // packed: packed_layout(items_).starts, cached for every step's zero_grad
 };
 
 }  // namespace dancenet::core

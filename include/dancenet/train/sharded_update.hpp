@@ -31,8 +31,8 @@ namespace dancenet::train {
 // weights (train_step does, before its forward pass).
 void pack_for_ranks(Ranks& ranks, core::ParameterStore& params);
 
-// After the backward pass of the network with parameters `params` (packed on first use)
-// and optimiser `opt` (built over `params`): the step above. `losses` are this rank's
+// After the backward pass of the network with parameters `params` (packed by
+// pack_for_ranks) and optimiser `opt` (built over `params`): the step above. `losses` are this rank's
 // weighted losses, the first the one the step minimises; they become the global sums on
 // every rank. The gradients are clipped to the L2 norm `max_norm` (none when ≤ 0, as
 // torch's clip_grad_norm_). Returns false, and changes no weight, when the first loss or
