@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "dancenet/audio/attacks.hpp"
+#include "dancenet/audio/constants.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/tempogram.hpp"
 
@@ -202,20 +203,24 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
   while (!beats.empty() && beats.back() >= T) beats.pop_back();
 }
 
-// Tempo octave checks on the accent envelope (low bands: kick, snare, bass) at the tracked
-// beats, at the points halfway between them, and at every other beat: may track again at twice
-// the tempo or keep every other beat (BeatOptions::halfway_ratio, subdivision_ratio).
-void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double>& periods,
-                        const std::vector<double>& normalised, const std::vector<float>& accent,
-                        const BeatOptions& opt) {
-  const int n = int(beats.size());
-  if (n < 8) return;
+// The tempo octave checks' verdict on beats[first, last) (BeatOptions::halfway_ratio,
+// subdivision_ratio), read from the accent envelope (low bands: kick, snare, bass) at the
+// tracked beats, halfway between them and at every other beat: 2 when fast music was tracked at
+// half tempo, 0.5 when a subdivision was tracked (`strong`: which of the even and odd beats,
+// counted from `first`, are the beats), 1 otherwise. `bpm` is the run's tempo.
+struct Octave {
+  double factor = 1.0;
+  int strong = 0;
+};
+Octave octave_verdict(const std::vector<int>& beats, int first, int last, double bpm, const std::vector<float>& accent,
+                      const BeatOptions& opt) {
+  const int n = last - first;
+  if (n < 8) return {};
   double alternate[2] = {0, 0};
   std::vector<float> halfway;
-  for (int i = 0; i < n; ++i) {
-    const float peak = peak_near(accent, beats[i]);
-    alternate[i % 2] += peak;
-    if (i + 1 < n) halfway.push_back(peak_near(accent, (beats[i] + beats[i + 1]) / 2));
+  for (int i = first; i < last; ++i) {
+    alternate[(i - first) % 2] += peak_near(accent, beats[i]);
+    if (i + 1 < last) halfway.push_back(peak_near(accent, (beats[i] + beats[i + 1]) / 2));
   }
   const double on_beat = (alternate[0] + alternate[1]) / n;
   const double even = alternate[0] / ((n + 1) / 2), odd = alternate[1] / (n / 2);
@@ -223,20 +228,69 @@ void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double
   // dembow's off-beat hits) are rhythm at the tracked tempo, not skipped beats.
   std::nth_element(halfway.begin(), halfway.begin() + halfway.size() / 4, halfway.end());
   const double halfway_low = halfway[halfway.size() / 4];
-  if (2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) {
-    // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes)
-    // are as strong as the tracked ones. Track again at twice the tempo.
+  // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes) are as
+  // strong as the tracked ones.
+  if (2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) return {2.0, 0};
+  // Every other beat much weaker than its neighbours: the tracker is following a subdivision
+  // (eighth-note hi-hats at a slow tempo).
+  if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd))
+    return {0.5, even >= odd ? 0 : 1};
+  return {};
+}
+
+// The runs of beats [start, next start) over which the local period stays within
+// LocalTempoOptions::min_change of the period at the run's first beat; one run for a steady song.
+std::vector<int> tempo_runs(const std::vector<int>& beats, const std::vector<double>& periods) {
+  const double min_change = LocalTempoOptions{}.min_change;
+  std::vector<int> starts;
+  for (int i = 0; i < int(beats.size()); ++i)
+    if (starts.empty() || std::abs(periods[beats[i]] / periods[beats[starts.back()]] - 1.0) >= min_change)
+      starts.push_back(i);
+  return starts;
+}
+
+// Tempo octave checks: may track again at twice the tempo or keep every other beat. With a
+// tempo change each run of beats at one local tempo (tempo_runs; a run too short to judge, under
+// 8 beats, follows the one before it, or the first judged one) gets its own verdict, and where
+// they differ the DP tracks again with each run's period scaled by its own.
+void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double>& periods,
+                        const std::vector<double>& normalised, const std::vector<float>& accent,
+                        const BeatOptions& opt) {
+  const int n = int(beats.size());
+  std::vector<int> starts = tempo_runs(beats, periods);
+  starts.push_back(n);
+  const int runs = int(starts.size()) - 1;
+  std::vector<Octave> verdict(runs);
+  std::vector<bool> judged(runs, false);
+  for (int r = 0; r < runs; ++r) {
+    judged[r] = starts[r + 1] - starts[r] >= 8 || runs == 1;
+    const double run_bpm = runs == 1 ? bpm : 60.0 * kFrameRate / periods[beats[starts[r]]];
+    if (judged[r]) verdict[r] = octave_verdict(beats, starts[r], starts[r + 1], run_bpm, accent, opt);
+  }
+  const auto first_judged = std::find(judged.begin(), judged.end(), true);
+  if (first_judged == judged.end()) return;
+  for (int r = 0; r < runs; ++r)
+    if (!judged[r]) verdict[r] = r > 0 ? verdict[r - 1] : verdict[first_judged - judged.begin()];
+  const bool uniform = std::all_of(verdict.begin(), verdict.end(), [&](const Octave& v) { return v.factor == verdict[0].factor; });
+  if (uniform && verdict[0].factor == 2.0) {
     bpm *= 2;
     for (double& q : periods) q /= 2;
     beats = track_at_period(normalised, periods, opt);
-  } else if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd)) {
-    // Every other beat much weaker than its neighbours: the tracker is following a
-    // subdivision (eighth-note hi-hats at a slow tempo); keep the strong beats.
+  } else if (uniform && verdict[0].factor == 0.5 && runs == 1) {
     std::vector<int> strong;
-    for (int i = even >= odd ? 0 : 1; i < n; i += 2) strong.push_back(beats[i]);
+    for (int i = verdict[0].strong; i < n; i += 2) strong.push_back(beats[i]);
     beats = std::move(strong);
     bpm /= 2;
     for (double& q : periods) q *= 2;
+  } else if (!uniform || verdict[0].factor != 1.0) {
+    // Runs disagree (or several runs all halve): each run's frames, from its first beat to the
+    // next run's, take its period scaled by its verdict; the DP tracks the whole song again.
+    for (int r = 0; r < runs; ++r) {
+      const int from = r == 0 ? 0 : beats[starts[r]];
+      const int to = r + 1 == runs ? int(periods.size()) : beats[starts[r + 1]];
+      for (int t = from; t < to; ++t) periods[t] /= verdict[r].factor;
+    }
+    beats = track_at_period(normalised, periods, opt);
   }
 }
 

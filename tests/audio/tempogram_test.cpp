@@ -47,6 +47,20 @@ TEST(LocalTempo, TempoStepsBetweenSectionsAreFollowed) {
   }
 }
 
+TEST(LocalTempo, EachTempoGetsItsOwnOctave) {
+  // Steps where one section alone would be tracked at another octave (a slow backbeat's hi-hat
+  // eighths, a fast one's snares between the beats): with one verdict for the whole song these
+  // scored F 0.76-0.86, one section at double or half tempo.
+  const std::vector<std::pair<double, double>> steps = {{75, 100}, {140, 105}, {105, 140}, {85, 115},
+                                                        {180, 135}, {135, 180}, {65, 90}, {100, 75}};
+  for (const auto& [from, to] : steps) {
+    const Stepped s = tempo_step(from, to, uint64_t(from + to));
+    const double f = beat_f_measure(s.beats, track_beats(analyze(s.samples)).beats);
+    std::printf("  %3.0f -> %3.0f BPM: F %.3f\n", from, to, f);
+    EXPECT_GE(f, 0.95) << from << " -> " << to;
+  }
+}
+
 TEST(LocalTempo, ASteadySongKeepsItsOnePeriod) {
   const synth::GrooveSong g = synth::make_song({.bpm = 118, .seconds = 30, .seed = 9});
   const Analysis a = analyze(g.samples);

@@ -83,7 +83,8 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
 // below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
 // checks may track again at twice the tempo (BeatOptions::halfway_ratio) or keep every
-// other beat at half the tempo (BeatOptions::subdivision_ratio), and the swing check may move
+// other beat at half the tempo (BeatOptions::subdivision_ratio) — with a tempo change, each
+// section at one local tempo on its own verdict — and the swing check may move
 // the beats off the swung off-beat (BeatOptions::swing_ratio). A silent or beatless
 // envelope gives no beats and tempo 0.
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
