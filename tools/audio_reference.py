@@ -2,8 +2,9 @@
 """Independent numpy/scipy reference of dancenet's audio analysis (docs/audio.md).
 
 Written from the published definitions (librosa's conventions for the STFT, Slaney mel,
-power_to_db, MFCC, delta and chroma; Ellis 2007 for tempo and beats), vectorised in numpy,
-sharing no code with the C++ module. Two uses:
+power_to_db, MFCC, delta and chroma; Ellis 2007 for the tempo; docs/audio.md's second-order
+DP for the beats, at one tempo per song), vectorised in numpy, sharing no code with the C++
+module. Two uses:
 
   audio_reference.py fixtures OUTDIR   writes the test signals (16-bit WAV) and the features
                                        this script computes for them (JSON) into OUTDIR
@@ -103,7 +104,7 @@ def analyse(y):
     return log_mel, feats, onset_strength(log_mel), onset_strength(log_mel[:, :25])
 
 
-# ---- tempo and beats (Ellis 2007) --------------------------------------------------------
+# ---- tempo (Ellis 2007) and beats (a second-order DP) ------------------------------------
 def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=205.0):
     win = int(8.0 * FPS)
     T = len(onset)
@@ -141,29 +142,41 @@ def tempo(onset, prior_bpm=120.0, octaves=1.0, lo_bpm=30.0, hi_bpm=205.0):
     return 60 * FPS / period, clarity
 
 
-def track_at(onset, period, tightness):
-    """Ellis's DP at a fixed period (frames) over the sd-normalised envelope, trimmed."""
+def track_at(onset, period, tightness, continuity):
+    """The second-order beat DP at a fixed period (frames) over the sd-normalised envelope,
+    trimmed: a beat with interval d back to the previous one, whose own interval was e, pays
+    tightness*log(d/period)^2 + continuity*log(d/e)^2 (Ellis's DP is continuity 0)."""
     T = len(onset)
     p = max(1, int(round(period)))
     g = np.exp(-0.5 * (np.arange(-p, p + 1) * 32.0 / period) ** 2)
     local = np.convolve(onset, g, mode="same")
     far, near = int(round(2 * period)), max(1, int(round(period / 2)))
     d = np.arange(near, far + 1)
-    penalty = -tightness * np.log(d / period) ** 2
+    anchor = -tightness * np.log(d / period) ** 2
+    change = -continuity * (np.log(d)[:, None] - np.log(d)[None, :]) ** 2  # [d, e]
+    score = np.full((T, len(d)), -np.inf)  # score of a beat at t with interval d
+    link = np.zeros((T, len(d)), dtype=int)  # index of the previous interval e, -1: none
     cum = np.zeros(T)
-    back = -np.ones(T, dtype=int)
-    first = True
+    start = np.zeros(T, dtype=bool)  # before the music starts nothing links back
+    music = False
     lmax = local.max()
     for t in range(T):
         prev = t - d
-        cand = penalty + np.where(prev >= 0, cum[np.maximum(prev, 0)], 0.0)
-        j = int(np.argmax(cand))
-        cum[t] = local[t] + cand[j]
-        if first and local[t] < 0.01 * lmax:
-            back[t] = -1
-        else:
-            back[t] = prev[j] if prev[j] >= 0 else -1
-            first = False
+        best = np.zeros(len(d))
+        arg = -np.ones(len(d), dtype=int)
+        ok = prev >= 0
+        chain = ok & start[np.maximum(prev, 0)]
+        best[chain] = cum[prev[chain]]
+        linked = ok & ~chain
+        if linked.any():
+            c = score[prev[linked]] + change[linked]
+            arg[linked] = c.argmax(axis=1)
+            best[linked] = c.max(axis=1)
+        score[t] = local[t] + best + anchor
+        link[t] = arg
+        cum[t] = score[t].max()
+        music = music or local[t] >= 0.01 * lmax
+        start[t] = not music
     left = np.concatenate([[True], cum[1:] > cum[:-1]])
     right = np.concatenate([cum[:-1] >= cum[1:], [True]])
     maxima = np.flatnonzero(left & right)
@@ -172,8 +185,13 @@ def track_at(onset, period, tightness):
     if len(good) == 0:
         return np.zeros(0, dtype=int)
     b = [int(good.max())]
-    while back[b[-1]] >= 0:
-        b.append(int(back[b[-1]]))
+    j = int(score[b[0]].argmax())
+    while not start[b[-1]] and b[-1] - d[j] >= 0:
+        e = link[b[-1], j]
+        b.append(b[-1] - int(d[j]))
+        if e < 0:
+            break
+        j = e
     b = np.array(b[::-1])
     smooth = np.convolve(local[b], [0.0, 0.5, 1.0, 0.5, 0.0], mode="same")
     thr = 0.5 * np.sqrt((smooth ** 2).mean())
@@ -181,7 +199,7 @@ def track_at(onset, period, tightness):
     return b[valid.min(): valid.max() + 1] if len(valid) else b[:0]
 
 
-def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
+def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
           halfway=0.35, swing=2.5, max_bpm=205.0):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
@@ -191,7 +209,7 @@ def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivi
     bpm, clarity = tempo(onset, hi_bpm=max_bpm)
     if bpm <= 0 or clarity < min_clarity:
         return 0.0, []
-    b = track_at(onset / sd, 60 * FPS / bpm, tightness)
+    b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
     # The accent's peak within ±2 frames of frame x (0 past the end), as peak_near in C++.
     peak = lambda x: accent[max(0, x - 2): x + 3].max() if x < len(accent) else 0.0
     if len(b) >= 8:
@@ -200,7 +218,7 @@ def beats(onset, accent, tightness=100.0, min_clarity=0.08, min_p90=0.4, subdivi
         even, odd = peaks[0::2].mean(), peaks[1::2].mean()
         if 2 * bpm <= max_bpm and mid[len(mid) // 4] >= halfway * peaks.mean():
             bpm *= 2
-            b = track_at(onset / sd, 60 * FPS / bpm, tightness)
+            b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
         elif bpm / 2 >= 30 and min(even, odd) < subdivision * max(even, odd):
             b = b[0::2] if even >= odd else b[1::2]
             bpm /= 2

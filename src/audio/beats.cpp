@@ -1,10 +1,11 @@
 // Tempo estimation (windowed autocorrelation, log-normal prior, Ellis's duple/triple rule),
-// Ellis's dynamic-programming beat tracker with tempo octave and swing checks, and the beat
-// F-measure.
+// the dynamic-programming beat tracker (Ellis's, made second order) with tempo octave and
+// swing checks, and the beat F-measure.
 #include "dancenet/audio/beats.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "dancenet/audio/attacks.hpp"
@@ -87,7 +88,7 @@ TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions
 
 namespace {
 
-// Ellis's dynamic programme over the sd-normalised onset envelope, with the beat period
+// The beat DP over the sd-normalised onset envelope, with the beat period
 // (frames) given at every frame (tempogram.hpp's local_period; constant for a steady song):
 // returns the beat frames, trimmed of weak beats at either end when `trim`.
 std::vector<int> track_at_period(const std::vector<double>& onset, const std::vector<double>& periods,
@@ -106,36 +107,56 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
       if (t + k >= 0 && t + k < T) local[t] += g[k + p] * onset[t + k];
   const double local_max = *std::max_element(local.begin(), local.end());
 
-  // The penalty of a beat interval d at period P, −tightness·log(d/P)², tabulated for a steady
-  // song (every frame's period the same) and computed per frame otherwise.
-  const bool steady = std::all_of(periods.begin(), periods.end(), [&](double q) { return q == periods[0]; });
+  // A second-order programme over (beat frame t, interval d back to the previous beat): a beat
+  // scores its local score, −tightness·log(d/P(t))² for its interval against the local period
+  // (the anchor to the tracked metrical level) and −continuity·log(d/e)² against the previous
+  // interval e (tempo changes gradually: a ritardando's intervals grow beat by beat, at little
+  // cost). d and e range over 0.5–2 periods. Scores are kept for the last 2 periods' frames
+  // only; every frame keeps, per interval, the best previous interval (0: the chain starts).
   const int far_max = int(std::lround(2 * *std::max_element(periods.begin(), periods.end())));
-  std::vector<double> penalty(far_max + 1, 0.0);
-  auto fill_penalty = [&](double q, int near, int far) {
-    for (int d = near; d <= far; ++d) penalty[d] = -opt.tightness * std::pow(std::log(d / q), 2);
-  };
-  if (steady) fill_penalty(periods[0], std::max(1, int(std::lround(periods[0] / 2))), far_max);
-  std::vector<double> cum(T);
-  std::vector<int> backlink(T, -1);
-  bool first_beat = true;
+  const int width = far_max + 1, ring = far_max + 1;
+  std::vector<double> log_of(width + 1, 0.0);
+  for (int d = 1; d <= width; ++d) log_of[d] = std::log(double(d));
+  auto near_of = [&](int t) { return std::max(1, int(std::lround(periods[t] / 2))); };
+  auto far_of = [&](int t) { return std::min(far_max, int(std::lround(2 * periods[t]))); };
+  std::vector<float> score(size_t(ring) * width, -INFINITY);  // score of (t, d) at row t % ring
+  std::vector<size_t> first_link(T + 1, 0);
+  for (int t = 0; t < T; ++t) first_link[t + 1] = first_link[t] + size_t(far_of(t) - near_of(t) + 1);
+  std::vector<uint16_t> link(first_link[T], 0);  // best previous interval of (t, d)
+  std::vector<double> cum(T);                      // best score of a beat at t
+  std::vector<int> best_interval(T, 0);
+  std::vector<char> chain_start(T, 0);  // before the music starts nothing links back
+  bool music = false;
   for (int t = 0; t < T; ++t) {
-    const int back_far = int(std::lround(2 * periods[t])), back_near = std::max(1, int(std::lround(periods[t] / 2)));
-    if (!steady) fill_penalty(periods[t], back_near, back_far);
+    const int near = near_of(t), far = far_of(t);
+    const double log_period = std::log(periods[t]);
+    float* row = &score[size_t(t % ring) * width];
+    std::fill(row, row + width, -INFINITY);
     double best = -INFINITY;
-    int arg = -1;
-    for (int d = back_near; d <= back_far; ++d) {
-      // A predecessor before the start contributes only its penalty (as librosa).
-      double c = penalty[d] + (t - d >= 0 ? cum[t - d] : 0.0);
-      if (c > best) best = c, arg = t - d;
+    for (int d = near; d <= far; ++d) {
+      const int s = t - d;
+      double previous = 0.0;  // a predecessor before the start contributes only its penalty
+      int arg = 0;
+      if (s >= 0 && chain_start[s]) {
+        previous = cum[s];
+      } else if (s >= 0) {
+        previous = -INFINITY;
+        const float* prow = &score[size_t(s % ring) * width];
+        for (int e = near_of(s), e_end = far_of(s); e <= e_end; ++e) {
+          const double x = log_of[d] - log_of[e];
+          const double c = prow[e] - opt.continuity * x * x;
+          if (c > previous) previous = c, arg = e;
+        }
+      }
+      const double x = log_of[d] - log_period;
+      const double v = local[t] + previous - opt.tightness * x * x;
+      row[d] = float(v);
+      link[first_link[t] + size_t(d - near)] = uint16_t(arg);
+      if (v > best) best = v, best_interval[t] = d;
     }
-    cum[t] = local[t] + best;
-    // Until the music starts (local score ≥ 1% of its maximum) nothing links back.
-    if (first_beat && local[t] < 0.01 * local_max) {
-      backlink[t] = -1;
-    } else {
-      backlink[t] = arg >= 0 ? arg : -1;
-      first_beat = false;
-    }
+    cum[t] = best;
+    if (!music && local[t] >= 0.01 * local_max) music = true;
+    chain_start[t] = !music;
   }
 
   // The last beat: the latest local maximum of the cumulative score above half the median
@@ -160,7 +181,17 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
   if (last < 0) return {};
 
   std::vector<int> beats;
-  for (int b = last; b >= 0; b = backlink[b]) beats.push_back(b);
+  for (int b = last, d = best_interval[last];;) {
+    beats.push_back(b);
+    if (chain_start[b] || b - d < 0) break;
+    const int e = link[first_link[b] + size_t(d - near_of(b))];
+    b -= d;
+    if (e == 0) {  // b starts the chain
+      beats.push_back(b);
+      break;
+    }
+    d = e;
+  }
   std::reverse(beats.begin(), beats.end());
   if (!opt.trim || beats.empty()) return beats;
   // Onset strength at the beats, smoothed over neighbouring beats with a 5-point Hann

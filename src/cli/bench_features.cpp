@@ -1,5 +1,5 @@
 // `dancenet bench features`: decode + features + beats of a generated 3-minute stereo
-// 44.1 kHz song (a 16-bit WAV), beside tools/audio_reference.py doing the same work in
+// 44.1 kHz song (a 16-bit WAV), the beat work alone (`beats_ms`), beside tools/audio_reference.py doing the same work in
 // the same invocation; and the peak memory of `dancenet beats` on an hour, in a child process.
 #include <sndfile.h>
 
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cli/bench.hpp"
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/synth/groove_song.hpp"
@@ -82,8 +83,16 @@ const BenchKind kind{
       decode_analyse_track(wav);
       clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
       const double cpu_ms = (c1.tv_sec - c0.tv_sec) * 1e3 + (c1.tv_nsec - c0.tv_nsec) / 1e6;
+      // The beat work alone (tempo, DP, octave and swing checks, attack alignment, bars), on
+      // the analysed song.
+      const audio::Analysis analysed = audio::analyze_file(wav);
+      const double beats_ms = time_median_ms(opt.repeats, [&] {
+        const audio::BeatTrack b = audio::track_beats(analysed);
+        audio::track_bars(analysed, b.beats);
+      });
       r.details = {{"audio_s", 180.0},
                    {"cpp_cpu_ms", cpu_ms},
+                   {"beats_ms", beats_ms},
                    {"input", "3 min, 2 channels, 44100 Hz, 16-bit WAV"},
                    {"frames", frames},
                    {"beats", bt.beats.size()},

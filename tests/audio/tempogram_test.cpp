@@ -38,12 +38,14 @@ TEST(LocalTempo, TempoStepsBetweenSectionsAreFollowed) {
     const Stepped s = tempo_step(from, to, uint64_t(from + to));
     const Analysis a = analyze(s.samples);
     const double f = beat_f_measure(s.beats, track_beats(a).beats);
-    BeatOptions global;
-    global.local_tempo = false;
-    const double f_global = beat_f_measure(s.beats, track_beats(a, global).beats);
-    std::printf("  %3.0f -> %3.0f BPM: F %.3f (one tempo: %.3f)\n", from, to, f, f_global);
+    // Ellis's DP alone: one tempo, intervals held to it, no interval-to-interval continuity
+    // (which follows some steps by itself).
+    BeatOptions ellis;
+    ellis.local_tempo = false, ellis.tightness = 100, ellis.continuity = 0;
+    const double f_ellis = beat_f_measure(s.beats, track_beats(a, ellis).beats);
+    std::printf("  %3.0f -> %3.0f BPM: F %.3f (one tempo, no continuity: %.3f)\n", from, to, f, f_ellis);
     EXPECT_GE(f, 0.95) << from << " -> " << to;
-    EXPECT_LT(f_global, 0.9) << from << " -> " << to << ": the case no longer needs the local tempo";
+    EXPECT_LT(f_ellis, 0.9) << from << " -> " << to << ": the case is no test of following a tempo change";
   }
 }
 
@@ -58,6 +60,33 @@ TEST(LocalTempo, EachTempoGetsItsOwnOctave) {
     const double f = beat_f_measure(s.beats, track_beats(analyze(s.samples)).beats);
     std::printf("  %3.0f -> %3.0f BPM: F %.3f\n", from, to, f);
     EXPECT_GE(f, 0.95) << from << " -> " << to;
+  }
+}
+
+TEST(LocalTempo, ARitardandoIsFollowed) {
+  // 20 s steady, then the tempo falls linearly for a few seconds (a song's closing
+  // ritardando), too short for the 8 s tempogram windows to see: the DP's interval-to-interval
+  // continuity follows it. Held to the period alone (tightness 100, no continuity) the beats
+  // over the ritardando scored F 0.63-0.73.
+  struct Rit {
+    double from, to, seconds;
+  };
+  for (const Rit& r : {Rit{120, 80, 6}, Rit{140, 90, 8}, Rit{90, 60, 5}, Rit{160, 100, 8}}) {
+    const synth::GrooveSong a = synth::make_song({.bpm = r.from, .seconds = 20, .seed = 5});
+    const synth::GrooveSong b = synth::make_song({.bpm = r.from, .end_bpm = r.to, .seconds = r.seconds, .seed = 6});
+    const size_t cut = std::min(a.samples.size(), size_t((a.beats.back() + 60.0 / r.from) * a.sample_rate));
+    std::vector<float> samples(a.samples.begin(), a.samples.begin() + cut);
+    samples.insert(samples.end(), b.samples.begin(), b.samples.end());
+    const double offset = double(cut) / a.sample_rate;
+    std::vector<double> truth = a.beats, slowing, tracked_slowing;
+    for (double t : b.beats) truth.push_back(t + offset), slowing.push_back(t + offset);
+    const BeatTrack track = track_beats(analyze(samples));
+    for (double t : track.beats)
+      if (t >= offset - 0.1) tracked_slowing.push_back(t);
+    const double f = beat_f_measure(truth, track.beats), f_slowing = beat_f_measure(slowing, tracked_slowing, 0.07, 0.0);
+    std::printf("  %3.0f -> %3.0f BPM over the last %.0f s: F %.3f, over the ritardando %.3f\n", r.from, r.to, r.seconds, f, f_slowing);
+    EXPECT_GE(f, 0.95) << r.from << " -> " << r.to;
+    EXPECT_GE(f_slowing, 0.85) << r.from << " -> " << r.to;
   }
 }
 

@@ -1,5 +1,6 @@
-// Tempo estimation and beat tracking on an onset envelope (Ellis 2007, "Beat Tracking by
-// Dynamic Programming"), and the beat F-measure used to score trackers.
+// Tempo estimation and beat tracking on an onset envelope (after Ellis 2007, "Beat Tracking by
+// Dynamic Programming", with a second-order programme that lets the tempo change gradually),
+// and the beat F-measure used to score trackers.
 //
 // Frames are the analysis frames of features.hpp (≈ 43.07 per second); times are seconds.
 #pragma once
@@ -45,7 +46,12 @@ struct BeatOptions {
   // start rather than where the onset envelope peaks. Needs Analysis::block_energy (the
   // track_beats(Analysis) form).
   bool align_attacks = true;
-  double tightness = 100.0;  // Ellis's α: how strongly beat spacing is held to the period
+  // The DP's two penalties on a beat interval d (beats.cpp): −tightness·log(d/P)² against the
+  // local period P (Ellis's α, 100 in librosa, where it is the only one), and
+  // −continuity·log(d/e)² against the previous interval e, so the tempo may change gradually
+  // (a ritardando) but a beat does not jump.
+  double tightness = 10.0;
+  double continuity = 200.0;
   bool trim = true;          // drop weak beats at the start and end
   double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
   double min_onset_p90 = 0.4; // dB: an onset envelope whose 90th percentile is lower is beatless
@@ -77,9 +83,10 @@ struct BeatTrack {
 };
 inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn on stderr
 
-// Ellis's dynamic programme: local score = the normalised onset envelope smoothed with a
-// Gaussian of the period's width; each frame's cumulative score adds the best predecessor
-// between 2 and 1/2 periods back, penalised by −tightness·log(Δ/period)²; the path is
+// The beat DP: local score = the normalised onset envelope smoothed with a Gaussian of the
+// period's width; a beat's cumulative score adds the best predecessor between 1/2 and 2
+// periods back, penalised by −tightness·log(Δ/period)² and −continuity·log(Δ/Δ′)² (Δ′ the
+// predecessor's own interval; BeatOptions); the path is
 // backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
 // below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
 // checks may track again at twice the tempo (BeatOptions::halfway_ratio) or keep every
