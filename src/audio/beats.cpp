@@ -235,16 +235,19 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 }
 
 // The tempo octave checks' verdict on beats[first, last) (BeatOptions::halfway_ratio,
-// subdivision_ratio), read from the accent envelope (low bands: kick, snare, bass) at the
-// tracked beats, halfway between them and at every other beat: 2 when fast music was tracked at
-// half tempo, 0.5 when a subdivision was tracked (`strong`: which of the even and odd beats,
-// counted from `first`, are the beats), 1 otherwise. `bpm` is the run's tempo.
+// subdivision_ratio, between_ratio), read from the accent envelope (low bands: kick, snare,
+// bass) at the tracked beats, halfway between them and at every other beat, and from the onset
+// envelope (every band) at the beats and at the half and thirds of their intervals: 2 when fast
+// music was tracked at half tempo, 0.5 when a subdivision was tracked (`strong`: which of the
+// even and odd beats, counted from `first`, are the beats; `retrack`: the DP is to find them),
+// 1 otherwise. `bpm` is the run's tempo.
 struct Octave {
   double factor = 1.0;
   int strong = 0;
+  bool retrack = false;
 };
 Octave octave_verdict(const std::vector<int>& beats, int first, int last, double bpm, const std::vector<float>& accent,
-                      const BeatOptions& opt) {
+                      const std::vector<float>& onset, const BeatOptions& opt) {
   const int n = last - first;
   if (n < 8) return {};
   double alternate[2] = {0, 0};
@@ -266,6 +269,26 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
   // (eighth-note hi-hats at a slow tempo).
   if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd))
     return {0.5, even >= odd ? 0 : 1};
+  // Nothing between the beats, neither at the half nor at either third of their intervals (a
+  // swung off-beat): the tracked pulse is the music's fastest, a subdivision of the beat (the
+  // eighth notes of a slow groove whose bass or hi-hats fill every off-beat equally).
+  // A waltz played in plain quarter notes has nothing between its beats either; its beats
+  // group in threes (the contrast among beats 1, 2, 3 of the bar exceeds that between even and
+  // odd beats), and are not halved.
+  double third_of[3] = {0, 0, 0};
+  for (int i = first; i < last; ++i) third_of[(i - first) % 3] += peak_near(accent, beats[i]);
+  const double triple = 1.0 - *std::min_element(third_of, third_of + 3) / std::max(1e-12, *std::max_element(third_of, third_of + 3));
+  const double duple = 1.0 - std::min(even, odd) / std::max(1e-12, std::max(even, odd));
+  if (bpm / 2 >= opt.between_min_bpm && triple <= duple) {
+    double on = 0, between = 0;
+    for (int i = first; i < last; ++i) on += peak_near(onset, beats[i]);
+    for (double at : {1.0 / 3, 0.5, 2.0 / 3}) {
+      double sum = 0;
+      for (int i = first; i + 1 < last; ++i) sum += peak_near(onset, beats[i] + int(std::lround(at * (beats[i + 1] - beats[i]))));
+      between = std::max(between, sum / (n - 1));
+    }
+    if (between < opt.between_ratio * on / n) return {0.5, 0, true};
+  }
   return {};
 }
 
@@ -288,6 +311,7 @@ void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double
                         const std::vector<double>& normalised, const std::vector<float>& accent,
                         const BeatOptions& opt) {
   const int n = int(beats.size());
+  const std::vector<float> onset(normalised.begin(), normalised.end());
   std::vector<int> starts = tempo_runs(beats, periods);
   starts.push_back(n);
   const int runs = int(starts.size()) - 1;
@@ -296,7 +320,7 @@ void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double
   for (int r = 0; r < runs; ++r) {
     judged[r] = starts[r + 1] - starts[r] >= 8 || runs == 1;
     const double run_bpm = runs == 1 ? bpm : 60.0 * kFrameRate / periods[beats[starts[r]]];
-    if (judged[r]) verdict[r] = octave_verdict(beats, starts[r], starts[r + 1], run_bpm, accent, opt);
+    if (judged[r]) verdict[r] = octave_verdict(beats, starts[r], starts[r + 1], run_bpm, accent, onset, opt);
   }
   const auto first_judged = std::find(judged.begin(), judged.end(), true);
   if (first_judged == judged.end()) return;
@@ -307,15 +331,17 @@ void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double
     bpm *= 2;
     for (double& q : periods) q /= 2;
     beats = track_at_period(normalised, periods, opt);
-  } else if (uniform && verdict[0].factor == 0.5 && runs == 1) {
+  } else if (uniform && verdict[0].factor == 0.5 && runs == 1 && !verdict[0].retrack) {
     std::vector<int> strong;
     for (int i = verdict[0].strong; i < n; i += 2) strong.push_back(beats[i]);
     beats = std::move(strong);
     bpm /= 2;
     for (double& q : periods) q *= 2;
   } else if (!uniform || verdict[0].factor != 1.0) {
-    // Runs disagree (or several runs all halve): each run's frames, from its first beat to the
-    // next run's, take its period scaled by its verdict; the DP tracks the whole song again.
+    // Runs disagree, several runs all halve, or the DP is to find the beats at half the tempo:
+    // each run's frames, from its first beat to the next run's, take its period scaled by its
+    // verdict, and the DP tracks the whole song again.
+    if (uniform) bpm *= verdict[0].factor;
     for (int r = 0; r < runs; ++r) {
       const int from = r == 0 ? 0 : beats[starts[r]];
       const int to = r + 1 == runs ? int(periods.size()) : beats[starts[r + 1]];

@@ -125,6 +125,20 @@ TEST(BeatTracker, FourOnTheFloorAndDrivingEighthsAtDanceTempi) {
     }
 }
 
+TEST(BeatTracker, SlowDrivingEighthsAreNotDoubled) {
+  // At 60-100 BPM the bass on every eighth makes the eighth notes the envelope's clearest
+  // pulse, with nothing between them: tracked there (F 0.65-0.67, double tempo) until the
+  // empty-between check (BeatOptions::between_ratio) halved it. (Four on the floor's off-beat
+  // bass is halved too where its beats do not look triple; docs/audio.md.)
+  for (double bpm : {70.0, 80.0, 90.0, 100.0})
+    for (uint64_t seed : {100, 101}) {
+      const synth::GrooveSong song = synth::make_song({.bpm = bpm, .groove = Groove::kDrivingEighths, .seconds = 20, .seed = seed});
+      const BeatTrack b = track_beats(analyze(song.samples));
+      EXPECT_NEAR(b.tempo_bpm, bpm, 0.03 * bpm) << bpm << " BPM, seed " << seed;
+      EXPECT_GE(beat_f_measure(song.beats, b.beats), 0.95) << bpm << " BPM, seed " << seed;
+    }
+}
+
 TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
   synth::GrooveSong song = synth::make_song({.bpm = 128, .seconds = 20, .leading_silence = 7.3});
   BeatTrack b = track_beats(analyze(song.samples));

@@ -59,6 +59,15 @@ struct BeatOptions {
   // accent envelope) means a subdivision was tracked: the strong beats are kept at half
   // the tempo.
   double subdivision_ratio = 0.35;
+  // The onset envelope between the tracked beats (its mean peak at the half or at either third
+  // of their intervals, whichever is highest) below this fraction of its mean peak on them means
+  // nothing subdivides the tracked pulse: it is the music's fastest level, the eighth notes of
+  // a slow groove (off-beat bass, driving eighths). The DP tracks again at half the tempo, when
+  // that is at least between_min_bpm and the beats do not group in threes (a waltz in plain
+  // quarter notes). Measured (docs/audio.md): ≤ 0.08 on such grooves tracked at double tempo,
+  // ≥ 0.15 on the MIDI pieces and the synthetic songs tracked at their beat, waltzes aside.
+  double between_ratio = 0.12;
+  double between_min_bpm = 60.0;
   // Accent halfway between the tracked beats (its lower quartile over the song) at least
   // this fraction of the mean accent on them means fast music was tracked at half tempo (the
   // snare backbeats and bass notes fall between the tracked beats): the beats are tracked
