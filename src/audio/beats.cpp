@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "dancenet/audio/attacks.hpp"
 #include "dancenet/audio/constants.hpp"
@@ -119,7 +121,7 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
   for (int d = 1; d <= width; ++d) log_of[d] = std::log(double(d));
   auto near_of = [&](int t) { return std::max(1, int(std::lround(periods[t] / 2))); };
   auto far_of = [&](int t) { return std::min(far_max, int(std::lround(2 * periods[t]))); };
-  std::vector<float> score(size_t(ring) * width, -INFINITY);  // score of (t, d) at row t % ring
+  std::vector<double> score(size_t(ring) * width, -INFINITY);  // score of (t, d) at row t % ring
   std::vector<size_t> first_link(T + 1, 0);
   for (int t = 0; t < T; ++t) first_link[t + 1] = first_link[t] + size_t(far_of(t) - near_of(t) + 1);
   std::vector<uint16_t> link(first_link[T], 0);  // best previous interval of (t, d)
@@ -130,7 +132,7 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
   for (int t = 0; t < T; ++t) {
     const int near = near_of(t), far = far_of(t);
     const double log_period = std::log(periods[t]);
-    float* row = &score[size_t(t % ring) * width];
+    double* row = &score[size_t(t % ring) * width];
     std::fill(row, row + width, -INFINITY);
     double best = -INFINITY;
     for (int d = near; d <= far; ++d) {
@@ -141,7 +143,7 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
         previous = cum[s];
       } else if (s >= 0) {
         previous = -INFINITY;
-        const float* prow = &score[size_t(s % ring) * width];
+        const double* prow = &score[size_t(s % ring) * width];
         for (int e = near_of(s), e_end = far_of(s); e <= e_end; ++e) {
           const double x = log_of[d] - log_of[e];
           const double c = prow[e] - opt.continuity * x * x;
@@ -150,7 +152,7 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
       }
       const double x = log_of[d] - log_period;
       const double v = local[t] + previous - opt.tightness * x * x;
-      row[d] = float(v);
+      row[d] = v;
       link[first_link[t] + size_t(d - near)] = uint16_t(arg);
       if (v > best) best = v, best_interval[t] = d;
     }
@@ -264,7 +266,7 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
   const double halfway_low = halfway[halfway.size() / 4];
   // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes) are as
   // strong as the tracked ones.
-  if (2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) return {2.0, 0};
+  if (on_beat > 0 && 2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) return {2.0, 0};
   // Every other beat much weaker than its neighbours: the tracker is following a subdivision
   // (eighth-note hi-hats at a slow tempo).
   if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd))
@@ -277,6 +279,7 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
   // odd beats), and are not halved.
   double third_of[3] = {0, 0, 0};
   for (int i = first; i < last; ++i) third_of[(i - first) % 3] += peak_near(accent, beats[i]);
+  for (int k = 0; k < 3; ++k) third_of[k] /= (n - k + 2) / 3;  // means, as even and odd are
   const double triple = 1.0 - *std::min_element(third_of, third_of + 3) / std::max(1e-12, *std::max_element(third_of, third_of + 3));
   const double duple = 1.0 - std::min(even, odd) / std::max(1e-12, std::max(even, odd));
   if (bpm / 2 >= opt.between_min_bpm && triple <= duple) {
@@ -308,10 +311,9 @@ std::vector<int> tempo_runs(const std::vector<int>& beats, const std::vector<dou
 // 8 beats, follows the one before it, or the first judged one) gets its own verdict, and where
 // they differ the DP tracks again with each run's period scaled by its own.
 void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double>& periods,
-                        const std::vector<double>& normalised, const std::vector<float>& accent,
-                        const BeatOptions& opt) {
+                        const std::vector<double>& normalised, const std::vector<float>& onset,
+                        const std::vector<float>& accent, const BeatOptions& opt) {
   const int n = int(beats.size());
-  const std::vector<float> onset(normalised.begin(), normalised.end());
   std::vector<int> starts = tempo_runs(beats, periods);
   starts.push_back(n);
   const int runs = int(starts.size()) - 1;
@@ -379,6 +381,9 @@ float peak_near(const std::vector<float>& env, int t) {
 }
 
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
+  if (opt.bpm != 0 && !(opt.bpm >= kMinGivenBpm && opt.bpm <= kMaxGivenBpm))
+    throw std::invalid_argument("track_beats: a given tempo of " + std::to_string(opt.bpm) + " BPM is outside " +
+                                std::to_string(int(kMinGivenBpm)) + ".." + std::to_string(int(kMaxGivenBpm)));
   const std::vector<float>& accent = accent_in.size() == onset.size() ? accent_in : onset;
   BeatTrack out;
   const int T = int(onset.size());
@@ -409,7 +414,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   std::vector<double> periods = opt.local_tempo ? local_period(tg, T, period, opt.tempo) : std::vector<double>(T, period);
   std::vector<int> beats = track_at_period(normalised, periods, opt);
   if (opt.bpm <= 0) {
-    check_tempo_octave(beats, bpm, periods, normalised, accent, opt);
+    check_tempo_octave(beats, bpm, periods, normalised, onset, accent, opt);
     move_off_swung_offbeat(beats, accent, opt.swing_ratio);
   }
   out.frames = beats;

@@ -65,7 +65,7 @@ const Command command{"beats", "Beat times (seconds) of a music file", kBeats, [
                                      "Print {tempo_bpm, beats, confidence, beats_per_bar, downbeats, beat_in_bar, "
                                      "phrase_starts, sample_rate, duration_s}");
                         sub.add_option("--tempo", a->tempo, "Track at this tempo (BPM) instead of estimating it")
-                            ->check(CLI::Range(30.0, 400.0));
+                            ->check(CLI::Range(audio::kMinGivenBpm, audio::kMaxGivenBpm));
                         return [a] { return run(*a); };
                       }};
 

@@ -1,6 +1,7 @@
 // `dancenet bench features`: decode + features + beats of a generated 3-minute stereo
-// 44.1 kHz song (a 16-bit WAV), the beat work alone (`beats_ms`), beside tools/audio_reference.py doing the same work in
-// the same invocation; and the peak memory of `dancenet beats` on an hour, in a child process.
+// 44.1 kHz song (a 16-bit WAV), and the beat work alone (`beats_ms`); beside them
+// tools/audio_reference.py doing that work (at one tempo) in the same invocation; and the peak
+// memory of `dancenet beats` on an hour, in a child process.
 #include <sndfile.h>
 
 #include <chrono>

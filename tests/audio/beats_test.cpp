@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <random>
 #include <utility>
 
@@ -233,6 +234,11 @@ TEST(BeatTracker, AGivenTempoIsFollowed) {
   EXPECT_EQ(twice.tempo_bpm, 200);
   EXPECT_NEAR(double(twice.beats.size()), 2.0 * double(at.beats.size()), 4.0);
   EXPECT_TRUE(track_beats(analyze(std::vector<float>(10 * kSampleRate, 0.0f)), opt).beats.empty());
+  // Outside 30..400 BPM the DP's work would grow without bound (or its range be empty).
+  for (double bad : {5.0, 29.9, 400.1, 1e5, -1.0, std::nan("")}) {
+    opt.bpm = bad;
+    EXPECT_THROW(track_beats(a, opt), std::invalid_argument) << bad;
+  }
 }
 
 // Confidence: high on a clean groove, low when noise as loud as the music blurs the pulse

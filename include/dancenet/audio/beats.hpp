@@ -34,10 +34,14 @@ struct TempoEstimate {
 // fraction of a frame.
 TempoEstimate estimate_tempo(const std::vector<float>& onset, const TempoOptions& opt = {});
 
+inline constexpr double kMinGivenBpm = 30, kMaxGivenBpm = 400;  // BeatOptions::bpm's range
+
 struct BeatOptions {
   TempoOptions tempo;
-  // A known tempo (BPM; > 0, e.g. a user's `--tempo`): the DP runs at it, and neither the tempo
-  // estimate nor the octave and swing checks second-guess it; only silence gives no beats.
+  // A known tempo (BPM, kMinGivenBpm..kMaxGivenBpm, e.g. a user's `--tempo`; 0: estimate it):
+  // the DP runs at it, and neither the tempo estimate nor the octave and swing checks
+  // second-guess it; only silence gives no beats. Outside the range track_beats throws
+  // std::invalid_argument (the DP's work grows with the square of the period).
   double bpm = 0;
   // Follow tempo changes inside the song (tempogram.hpp's local_period): the DP's period
   // changes where the tempogram shows a lasting change; a steady song is tracked as without.
@@ -98,9 +102,10 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // predecessor's own interval; BeatOptions); the path is
 // backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
 // below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
-// checks may track again at twice the tempo (BeatOptions::halfway_ratio) or keep every
-// other beat at half the tempo (BeatOptions::subdivision_ratio) — with a tempo change, each
-// section at one local tempo on its own verdict — and the swing check may move
+// checks may track again at twice the tempo (BeatOptions::halfway_ratio), keep every other
+// beat at half the tempo (BeatOptions::subdivision_ratio) or track again at half the tempo
+// (BeatOptions::between_ratio) — with a tempo change each section at one local tempo gets its
+// own verdict, and where they differ the DP tracks again — and the swing check may move
 // the beats off the swung off-beat (BeatOptions::swing_ratio). A silent or beatless
 // envelope gives no beats and tempo 0.
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,

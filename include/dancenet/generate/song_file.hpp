@@ -3,6 +3,7 @@
 // → the output format the file name asks for (export).
 #pragma once
 
+#include "dancenet/audio/beats.hpp"
 #include "dancenet/export/gltf.hpp"
 #include "dancenet/export/video.hpp"
 #include "dancenet/generate/dance.hpp"
@@ -34,7 +35,7 @@ struct SongFileOptions {
 };
 
 // The tempi a user may give (`generate --tempo`, the C API's options.tempo_bpm).
-inline constexpr double kMinTempoBpm = 30, kMaxTempoBpm = 400;
+inline constexpr double kMinTempoBpm = audio::kMinGivenBpm, kMaxTempoBpm = audio::kMaxGivenBpm;
 
 struct SongFileSummary {
   size_t beats = 0;
