@@ -210,8 +210,9 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
     if bpm <= 0 or clarity < min_clarity:
         return 0.0, []
     b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
-    # The accent's peak within ±2 frames of frame x (0 past the end), as peak_near in C++.
-    peak = lambda x: accent[max(0, x - 2): x + 3].max() if x < len(accent) else 0.0
+    # An envelope's peak within ±2 frames of frame x (0 past the end), as peak_near in C++.
+    peak_of = lambda env, x: env[max(0, x - 2): x + 3].max() if x < len(env) else 0.0
+    peak = lambda x: peak_of(accent, x)
     if len(b) >= 8:
         peaks = np.array([peak(x) for x in b])
         mid = np.sort([peak((x + y) // 2) for x, y in zip(b[:-1], b[1:])])
@@ -225,8 +226,7 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
         elif bpm / 2 >= between_min_bpm:
             # Nothing between the beats (at the half or either third, on the onset envelope),
             # unless the beats group in threes: track again at half the tempo.
-            norm = onset / sd
-            at = lambda x: norm[max(0, x - 2): x + 3].max() if x < len(norm) else 0.0
+            at = lambda x: peak_of(onset, x)
             gap = np.diff(b)
             between = max(np.mean([at(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[:-1], gap)])
                           for f in (1 / 3, 0.5, 2 / 3))

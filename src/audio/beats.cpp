@@ -214,19 +214,22 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
 }
 
 
+// The mean over the intervals between beats[first, last) of the envelope's peak `at` (0..1) of
+// the way through each: where the swing and octave checks look for off-beat events.
+double mean_peak_at(const std::vector<float>& env, const std::vector<int>& beats, int first, int last, double at) {
+  double sum = 0;
+  for (int i = first; i + 1 < last; ++i) sum += peak_near(env, beats[i] + int(std::lround(at * (beats[i + 1] - beats[i]))));
+  return sum / std::max(1, last - first - 1);
+}
+
 // The swing check (BeatOptions::swing_ratio): a shuffle's beat is long–short (accents at the
 // beat and two thirds of the way to the next); a tracker on the swung note sees short–long
 // (accents at its beat and a third of the way on), and the true beat is that third.
 void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio) {
   const int n = int(beats.size());
   if (n < 8) return;
-  double on = 0, third = 0, two_thirds = 0;
-  for (int i = 0; i + 1 < n; ++i) {
-    const double gap = beats[i + 1] - beats[i];
-    on += peak_near(accent, beats[i]);
-    third += peak_near(accent, beats[i] + int(std::lround(gap / 3)));
-    two_thirds += peak_near(accent, beats[i] + int(std::lround(2 * gap / 3)));
-  }
+  const double on = mean_peak_at(accent, beats, 0, n, 0.0), third = mean_peak_at(accent, beats, 0, n, 1.0 / 3),
+               two_thirds = mean_peak_at(accent, beats, 0, n, 2.0 / 3);
   if (third < ratio * two_thirds || third < 0.1 * on) return;
   const int T = int(accent.size());
   for (int i = 0; i < n; ++i) {
@@ -252,10 +255,11 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
                       const std::vector<float>& onset, const BeatOptions& opt) {
   const int n = last - first;
   if (n < 8) return {};
-  double alternate[2] = {0, 0};
+  double alternate[2] = {0, 0}, third_of[3] = {0, 0, 0};  // sums over even/odd, every third beat
   std::vector<float> halfway;
   for (int i = first; i < last; ++i) {
-    alternate[(i - first) % 2] += peak_near(accent, beats[i]);
+    const float peak = peak_near(accent, beats[i]);
+    alternate[(i - first) % 2] += peak, third_of[(i - first) % 3] += peak;
     if (i + 1 < last) halfway.push_back(peak_near(accent, (beats[i] + beats[i + 1]) / 2));
   }
   const double on_beat = (alternate[0] + alternate[1]) / n;
@@ -277,19 +281,14 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
   // A waltz played in plain quarter notes has nothing between its beats either; its beats
   // group in threes (the contrast among beats 1, 2, 3 of the bar exceeds that between even and
   // odd beats), and are not halved.
-  double third_of[3] = {0, 0, 0};
-  for (int i = first; i < last; ++i) third_of[(i - first) % 3] += peak_near(accent, beats[i]);
   for (int k = 0; k < 3; ++k) third_of[k] /= (n - k + 2) / 3;  // means, as even and odd are
   const double triple = 1.0 - *std::min_element(third_of, third_of + 3) / std::max(1e-12, *std::max_element(third_of, third_of + 3));
   const double duple = 1.0 - std::min(even, odd) / std::max(1e-12, std::max(even, odd));
   if (bpm / 2 >= opt.between_min_bpm && triple <= duple) {
-    double on = 0, between = 0;
+    double on = 0;
     for (int i = first; i < last; ++i) on += peak_near(onset, beats[i]);
-    for (double at : {1.0 / 3, 0.5, 2.0 / 3}) {
-      double sum = 0;
-      for (int i = first; i + 1 < last; ++i) sum += peak_near(onset, beats[i] + int(std::lround(at * (beats[i + 1] - beats[i]))));
-      between = std::max(between, sum / (n - 1));
-    }
+    const double between = std::max({mean_peak_at(onset, beats, first, last, 1.0 / 3), mean_peak_at(onset, beats, first, last, 0.5),
+                                     mean_peak_at(onset, beats, first, last, 2.0 / 3)});
     if (between < opt.between_ratio * on / n) return {0.5, 0, true};
   }
   return {};
@@ -306,7 +305,7 @@ std::vector<int> tempo_runs(const std::vector<int>& beats, const std::vector<dou
   return starts;
 }
 
-// Tempo octave checks: may track again at twice the tempo or keep every other beat. With a
+// Tempo octave checks: may track again at twice or half the tempo or keep every other beat. With a
 // tempo change each run of beats at one local tempo (tempo_runs; a run too short to judge, under
 // 8 beats, follows the one before it, or the first judged one) gets its own verdict, and where
 // they differ the DP tracks again with each run's period scaled by its own.
@@ -329,20 +328,16 @@ void check_tempo_octave(std::vector<int>& beats, double& bpm, std::vector<double
   for (int r = 0; r < runs; ++r)
     if (!judged[r]) verdict[r] = r > 0 ? verdict[r - 1] : verdict[first_judged - judged.begin()];
   const bool uniform = std::all_of(verdict.begin(), verdict.end(), [&](const Octave& v) { return v.factor == verdict[0].factor; });
-  if (uniform && verdict[0].factor == 2.0) {
-    bpm *= 2;
-    for (double& q : periods) q /= 2;
-    beats = track_at_period(normalised, periods, opt);
-  } else if (uniform && verdict[0].factor == 0.5 && runs == 1 && !verdict[0].retrack) {
+  if (uniform && verdict[0].factor == 0.5 && runs == 1 && !verdict[0].retrack) {
     std::vector<int> strong;
     for (int i = verdict[0].strong; i < n; i += 2) strong.push_back(beats[i]);
     beats = std::move(strong);
     bpm /= 2;
     for (double& q : periods) q *= 2;
   } else if (!uniform || verdict[0].factor != 1.0) {
-    // Runs disagree, several runs all halve, or the DP is to find the beats at half the tempo:
-    // each run's frames, from its first beat to the next run's, take its period scaled by its
-    // verdict, and the DP tracks the whole song again.
+    // Fast music tracked at half tempo, runs that disagree, several runs that all halve, or
+    // beats the DP is to find at half the tempo: each run's frames, from its first beat to the
+    // next run's, take its period scaled by its verdict, and the DP tracks the song again.
     if (uniform) bpm *= verdict[0].factor;
     for (int r = 0; r < runs; ++r) {
       const int from = r == 0 ? 0 : beats[starts[r]];
