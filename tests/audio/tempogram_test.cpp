@@ -16,19 +16,22 @@ namespace {
 struct Stepped {
   std::vector<float> samples;
   std::vector<double> beats;
+  double second_starts = 0;  // seconds: where the second song begins
 };
 
-// 15 s at `from` BPM, then 15 s at `to`, the second part starting on the beat after the first
-// part's last.
-Stepped tempo_step(double from, double to, uint64_t seed) {
-  const synth::GrooveSong a = synth::make_song({.bpm = from, .seconds = 15, .seed = seed});
-  const synth::GrooveSong b = synth::make_song({.bpm = to, .seconds = 15, .seed = seed + 1});
-  const size_t cut = std::min(a.samples.size(), size_t((a.beats.back() + 60.0 / from) * a.sample_rate));
-  Stepped s{{a.samples.begin(), a.samples.begin() + cut}, a.beats};
-  const double offset = double(cut) / a.sample_rate;
+// Song `first`, then song `second` starting on the beat after the first one's last.
+Stepped joined(const synth::SongSpec& first, const synth::SongSpec& second) {
+  const synth::GrooveSong a = synth::make_song(first), b = synth::make_song(second);
+  const size_t cut = std::min(a.samples.size(), size_t((a.beats.back() + 60.0 / first.bpm) * a.sample_rate));
+  Stepped s{{a.samples.begin(), a.samples.begin() + cut}, a.beats, double(cut) / a.sample_rate};
   s.samples.insert(s.samples.end(), b.samples.begin(), b.samples.end());
-  for (double t : b.beats) s.beats.push_back(t + offset);
+  for (double t : b.beats) s.beats.push_back(t + s.second_starts);
   return s;
+}
+
+// 15 s at `from` BPM, then 15 s at `to`.
+Stepped tempo_step(double from, double to, uint64_t seed) {
+  return joined({.bpm = from, .seconds = 15, .seed = seed}, {.bpm = to, .seconds = 15, .seed = seed + 1});
 }
 
 TEST(LocalTempo, TempoStepsBetweenSectionsAreFollowed) {
@@ -72,18 +75,15 @@ TEST(LocalTempo, ARitardandoIsFollowed) {
     double from, to, seconds;
   };
   for (const Rit& r : {Rit{120, 80, 6}, Rit{140, 90, 8}, Rit{90, 60, 5}, Rit{160, 100, 8}}) {
-    const synth::GrooveSong a = synth::make_song({.bpm = r.from, .seconds = 20, .seed = 5});
-    const synth::GrooveSong b = synth::make_song({.bpm = r.from, .end_bpm = r.to, .seconds = r.seconds, .seed = 6});
-    const size_t cut = std::min(a.samples.size(), size_t((a.beats.back() + 60.0 / r.from) * a.sample_rate));
-    std::vector<float> samples(a.samples.begin(), a.samples.begin() + cut);
-    samples.insert(samples.end(), b.samples.begin(), b.samples.end());
-    const double offset = double(cut) / a.sample_rate;
-    std::vector<double> truth = a.beats, slowing, tracked_slowing;
-    for (double t : b.beats) truth.push_back(t + offset), slowing.push_back(t + offset);
-    const BeatTrack track = track_beats(analyze(samples));
+    const Stepped s = joined({.bpm = r.from, .seconds = 20, .seed = 5},
+                             {.bpm = r.from, .end_bpm = r.to, .seconds = r.seconds, .seed = 6});
+    const BeatTrack track = track_beats(analyze(s.samples));
+    std::vector<double> slowing, tracked_slowing;
+    for (double t : s.beats)
+      if (t >= s.second_starts) slowing.push_back(t);
     for (double t : track.beats)
-      if (t >= offset - 0.1) tracked_slowing.push_back(t);
-    const double f = beat_f_measure(truth, track.beats), f_slowing = beat_f_measure(slowing, tracked_slowing, 0.07, 0.0);
+      if (t >= s.second_starts - 0.1) tracked_slowing.push_back(t);
+    const double f = beat_f_measure(s.beats, track.beats), f_slowing = beat_f_measure(slowing, tracked_slowing, 0.07, 0.0);
     std::printf("  %3.0f -> %3.0f BPM over the last %.0f s: F %.3f, over the ritardando %.3f\n", r.from, r.to, r.seconds, f, f_slowing);
     EXPECT_GE(f, 0.95) << r.from << " -> " << r.to;
     EXPECT_GE(f_slowing, 0.85) << r.from << " -> " << r.to;
