@@ -92,6 +92,13 @@ def onset_strength(log_mel):
     return np.concatenate([np.zeros(2), flux])[: len(log_mel)]
 
 
+def with_loudness(db, magnitude, weight=0.75):
+    """The beat envelope: the dB onset envelope plus `weight` times its magnitude twin scaled
+    to the same RMS (BeatOptions::loudness_weight)."""
+    rms = np.sqrt((magnitude ** 2).mean())
+    return db + weight * np.sqrt((db ** 2).mean()) / rms * magnitude if rms > 0 else db
+
+
 def analyse(y):
     power, frames = power_spectrogram(y)
     log_mel = power_to_db(power @ mel_filters().T)
@@ -177,14 +184,8 @@ def track_at(onset, period, tightness, continuity):
         cum[t] = score[t].max()
         music = music or local[t] >= 0.01 * lmax
         start[t] = not music
-    left = np.concatenate([[True], cum[1:] > cum[:-1]])
-    right = np.concatenate([cum[:-1] >= cum[1:], [True]])
-    maxima = np.flatnonzero(left & right)
-    med = np.median(cum[maxima])
-    good = maxima[2 * cum[maxima] > med]
-    if len(good) == 0:
-        return np.zeros(0, dtype=int)
-    b = [int(good.max())]
+    start_last = max(0, T - 1 - int(np.floor(2 * period + 0.5)))  # the best score in the last two periods
+    b = [start_last + int(cum[start_last:].argmax())]
     j = int(score[b[0]].argmax())
     while not start[b[-1]] and b[-1] - d[j] >= 0:
         e = link[b[-1], j]
@@ -293,8 +294,9 @@ def bench(path):
     if rate != SR:
         g = np.gcd(rate, SR)
         x = scipy.signal.resample_poly(x, SR // g, rate // g)
-    _, feats, onset, accent = analyse(x)
-    bpm, b = beats(onset, accent)
+    log_mel, feats, onset, accent = analyse(x)
+    magnitude = 10.0 ** (log_mel / 20.0)
+    bpm, b = beats(with_loudness(onset, onset_strength(magnitude)), with_loudness(accent, onset_strength(magnitude[:, :25])))
     ms = (time.perf_counter() - t0) * 1000
     print(json.dumps({"ms": ms, "frames": int(feats.shape[0]), "tempo_bpm": bpm, "beats": b}))
 

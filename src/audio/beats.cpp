@@ -161,26 +161,15 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
     chain_start[t] = !music;
   }
 
-  // The last beat: the latest local maximum of the cumulative score above half the median
-  // of all its local maxima.
-  std::vector<int> maxima;
-  for (int t = 0; t < T; ++t) {
-    bool left = t == 0 || cum[t] > cum[t - 1], right = t == T - 1 || cum[t] >= cum[t + 1];
-    if (left && right) maxima.push_back(t);
-  }
-  if (maxima.empty()) return {};
-  std::vector<double> mvals;
-  for (int t : maxima) mvals.push_back(cum[t]);
-  std::nth_element(mvals.begin(), mvals.begin() + mvals.size() / 2, mvals.end());
-  double median = mvals[mvals.size() / 2];
-  if (mvals.size() % 2 == 0) {  // numpy's median averages the two middle values
-    double lower = *std::max_element(mvals.begin(), mvals.begin() + mvals.size() / 2);
-    median = 0.5 * (median + lower);
-  }
-  int last = -1;
-  for (int t : maxima)
-    if (2 * cum[t] > median) last = t;
-  if (last < 0) return {};
+  // The last beat: the best cumulative score within the last two periods. (librosa takes the
+  // latest local maximum above half the median of them all. That may be a frame in the song's
+  // fading tail, after its last beat; the path then bends its last beats out to reach it, and
+  // the trim below drops them with the beats they displaced: songs lost their last one to three
+  // beats, a closing ritardando its last two.)
+  const int from = std::max(0, T - 1 - int(std::lround(2 * periods[T - 1])));
+  int last = from;
+  for (int t = from + 1; t < T; ++t)
+    if (cum[t] > cum[last]) last = t;
 
   std::vector<int> beats;
   for (int b = last, d = best_interval[last];;) {
@@ -365,6 +354,19 @@ double confidence(double clarity, const std::vector<int>& beats, const std::vect
   return clear * steady;
 }
 
+// `db` plus weight × `magnitude` scaled to db's RMS (BeatOptions::loudness_weight): the sum
+// stays in dB-envelope units, so min_onset_p90 still reads it, and is never below `db`.
+std::vector<float> with_loudness(const std::vector<float>& db, const std::vector<float>& magnitude, double weight) {
+  if (magnitude.size() != db.size()) return db;
+  double db_ms = 0, magnitude_ms = 0;
+  for (size_t t = 0; t < db.size(); ++t) db_ms += double(db[t]) * db[t], magnitude_ms += double(magnitude[t]) * magnitude[t];
+  if (!(magnitude_ms > 0)) return db;
+  const double scale = weight * std::sqrt(db_ms / magnitude_ms);
+  std::vector<float> mixed(db.size());
+  for (size_t t = 0; t < db.size(); ++t) mixed[t] = float(db[t] + scale * magnitude[t]);
+  return mixed;
+}
+
 }  // namespace
 
 // Beats and onsets are a frame or two apart after smoothing and jitter (beats.hpp).
@@ -426,7 +428,14 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
 }
 
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
-  BeatTrack track = track_beats(analysis.onset, opt, analysis.accent);
+  BeatTrack track;
+  if (opt.loudness_weight > 0) {
+    const Matrix magnitude = mel_magnitude(analysis.log_mel);
+    track = track_beats(with_loudness(analysis.onset, onset_strength(magnitude), opt.loudness_weight), opt,
+                        with_loudness(analysis.accent, onset_strength(magnitude, kAccentBands), opt.loudness_weight));
+  } else {
+    track = track_beats(analysis.onset, opt, analysis.accent);
+  }
   if (!opt.align_attacks || track.beats.empty()) return track;
   const double shift = attack_latency(analysis.block_energy, track.beats);
   std::vector<double> beats;

@@ -218,6 +218,10 @@ Matrix delta(const Matrix& x, int order, int width) {
   return out;
 }
 
+Matrix mel_magnitude(const Matrix& log_mel) {
+  return (log_mel * float(std::log(10.0) / 20.0)).array().exp().matrix();
+}
+
 std::vector<float> onset_strength(const Matrix& log_mel, int bands) {
   const int B = bands > 0 ? std::min<int>(bands, int(log_mel.cols())) : int(log_mel.cols());
   const int T = int(log_mel.rows());

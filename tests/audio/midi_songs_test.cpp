@@ -70,12 +70,12 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   const double n = double(songs.size());
   std::printf("mean F %.3f, any level %.3f, downbeat F %.3f over %zu pieces\n", sum_notated / n, sum_any / n,
               sum_down / n, songs.size());
-  // Before the tempo ceiling and the swing check: 0.654 and 0.782.
-  EXPECT_GE(sum_notated / n, 0.72);
-  EXPECT_GE(sum_any / n, 0.82);
-  // Downbeats (bars.hpp) measured 0.400 (0.616 on the notated beats); docs/audio.md says why.
-  // (0.420 before the beats moved onto the attacks: the 6/4 the_hobo flips between 3 and 4.)
-  EXPECT_GE(sum_down / n, 0.38);
+  // Measured 0.776 and 0.882; before the beat envelope weighed loudness 0.754 and 0.857, before
+  // the tempo ceiling and the swing check 0.654 and 0.782.
+  EXPECT_GE(sum_notated / n, 0.75);
+  EXPECT_GE(sum_any / n, 0.86);
+  // Downbeats (bars.hpp) measured 0.425 (0.640 on the notated beats); docs/audio.md says why.
+  EXPECT_GE(sum_down / n, 0.40);
 }
 
 }  // namespace

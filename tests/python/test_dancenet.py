@@ -205,7 +205,10 @@ def test_evaluate_scores_as_dancenet_eval_does(song, tmp_path):
     for row in ("metrics", "ground_truth"):
         assert set(ours[row]) == set(theirs[row])
         for name, value in theirs[row].items():
-            assert ours[row][name] == pytest.approx(value, rel=1e-5, abs=1e-9), (row, name)
+            # The command reads the dances back from their JSON files and recomputes their
+            # poses in float; FID's matrix square root of two songs' rank-deficient covariances
+            # amplifies that rounding (1.1e-5 relative on FID_k, measured on these dances).
+            assert ours[row][name] == pytest.approx(value, rel=1e-4, abs=1e-9), (row, name)
     # The same dances as numpy arrays score the same.
     arrays = [[{"positions": d.joint_positions, "parameters": d.pose_vectors, "beats": d.beats} for d in set_]
               for set_ in (generated, truth)]

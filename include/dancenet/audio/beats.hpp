@@ -56,6 +56,14 @@ struct BeatOptions {
   // (a ritardando) but a beat does not jump.
   double tightness = 10.0;
   double continuity = 200.0;
+  // The track_beats(Analysis) form tracks, and judges the octave on, each dB envelope
+  // (Analysis::onset, Analysis::accent) plus this weight times its magnitude twin (the onset
+  // envelope of features.hpp's mel_magnitude) scaled to the same RMS. A dB rise counts a
+  // hi-hat or a snare's noise out of silence as much as a kick; the magnitude rise follows
+  // what is loud, so the DP stays on the kick and bass where hats and snares alone pull it onto
+  // the off-beats (slow four on the floor, dembow at 100 BPM, MIDI pieces' phase slides).
+  // 0: dB only. Measured against 0 in docs/audio.md ("Loudness in the beat envelope").
+  double loudness_weight = 0.75;
   bool trim = true;          // drop weak beats at the start and end
   double min_clarity = 0.08; // below this periodicity the signal is reported as beatless
   double min_onset_p90 = 0.4; // dB: an onset envelope whose 90th percentile is lower is beatless
@@ -100,7 +108,7 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // period's width; a beat's cumulative score adds the best predecessor between 1/2 and 2
 // periods back, penalised by −tightness·log(Δ/period)² and −continuity·log(Δ/Δ′)² (Δ′ the
 // predecessor's own interval; BeatOptions); the path is
-// backtracked from the last strong local maximum, and (trim) beats whose smoothed onset is
+// backtracked from the best cumulative score in the last two periods, and (trim) beats whose smoothed onset is
 // below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
 // checks may track again at twice the tempo (BeatOptions::halfway_ratio), keep every other
 // beat at half the tempo (BeatOptions::subdivision_ratio) or track again at half the tempo
@@ -114,7 +122,8 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {},
                       const std::vector<float>& accent = {});
 // The beats of an analysed song: its onset envelope, with its accent envelope for the
-// tempo octave checks. Every caller that has an Analysis should use this form.
+// tempo octave checks, each with its loudness twin mixed in (BeatOptions::loudness_weight).
+// Every caller that has an Analysis should use this form.
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt = {});
 
 // The envelope's peak within ±2 frames (≈ ±23 ms) of frame t (0 outside it): where the

@@ -18,7 +18,9 @@
 //   onset      o[t] = mean over bands of max(0, L[t−1] − L[t−2]) of the log-mel L, zero for
 //              t < 2: the first difference delayed by one frame, so a peak sits at the
 //              onset's time (librosa's onset_strength delays by n_fft/(2·hop) = 2 frames,
-//              which measured 27 ms late on drum hits; one frame measured within 5 ms)
+//              which measured 27 ms late on drum hits; one frame measured within 5 ms).
+//              Taken over mel_magnitude(L) instead, the same difference is the magnitude
+//              flux the beat tracker adds (beats.hpp, BeatOptions::loudness_weight)
 #pragma once
 
 #include <string>
@@ -86,6 +88,11 @@ Matrix delta(const Matrix& x, int order, int width = kDeltaWidth);
 // The onset envelope of a log-mel matrix (see the header comment), over bands
 // [0, bands) (all when bands ≤ 0).
 std::vector<float> onset_strength(const Matrix& log_mel, int bands = 0);
+// The mel magnitudes 10^(dB/20) of a log-mel matrix. In dB every band's rise counts alike
+// however quiet the band (a hi-hat out of silence rises by tens of dB in each top band); the
+// onset envelope of the magnitudes counts loud events in proportion to their size, so the
+// kick, the bass and a full chord outweigh the hi-hats and the snare's noise.
+Matrix mel_magnitude(const Matrix& log_mel);
 inline constexpr int kAccentBands = 25;  // mel bands 0..24: up to ≈ 2.9 kHz
 
 }  // namespace dancenet::audio
