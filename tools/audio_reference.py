@@ -194,7 +194,8 @@ def track_at(onset, period, tightness, continuity):
             break
         j = e
     b = np.array(b[::-1])
-    smooth = np.convolve(local[b], [0.0, 0.5, 1.0, 0.5, 0.0], mode="same")
+    h = [0.0, 0.5, 1.0, 0.5, 0.0]  # the end beats' sums scaled by the weight they lack
+    smooth = 2.0 * np.convolve(local[b], h, mode="same") / np.convolve(np.ones(len(b)), h, mode="same")
     thr = 0.5 * np.sqrt((smooth ** 2).mean())
     valid = np.flatnonzero(smooth > thr)
     return b[valid.min(): valid.max() + 1] if len(valid) else b[:0]

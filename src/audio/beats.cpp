@@ -186,13 +186,18 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
   std::reverse(beats.begin(), beats.end());
   if (!opt.trim || beats.empty()) return beats;
   // Onset strength at the beats, smoothed over neighbouring beats with a 5-point Hann
-  // window; weak beats at either end (below half the RMS) are dropped.
+  // window; weak beats at either end (below half the RMS) are dropped. The first and last
+  // beats have one neighbour, not two: their sums are scaled by the weight they lack (librosa
+  // pads with zeros, which put a song's last beat, of average strength, below the bar).
   const double h[5] = {0.0, 0.5, 1.0, 0.5, 0.0};
   const int n = int(beats.size());
   std::vector<double> smooth(n, 0.0);
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
+    double weight = 0;
     for (int k = -2; k <= 2; ++k)
-      if (i + k >= 0 && i + k < n) smooth[i] += h[k + 2] * local[beats[i + k]];
+      if (i + k >= 0 && i + k < n) smooth[i] += h[k + 2] * local[beats[i + k]], weight += h[k + 2];
+    smooth[i] *= 2.0 / weight;
+  }
   double ms = 0;
   for (double v : smooth) ms += v * v;
   const double threshold = 0.5 * std::sqrt(ms / n);

@@ -4,14 +4,17 @@
 #include "dancenet/audio/beats.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 #include <random>
 #include <utility>
 
+#include "common/synth_corpus.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/synth/groove_song.hpp"
 
@@ -169,6 +172,30 @@ TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
   EXPECT_NEAR(b.beats.back(), song.beats.back(), 0.6);
   EXPECT_NEAR(b.tempo_bpm, 128, 2);
   for (size_t i = 0; i < b.beats.size(); ++i) EXPECT_LE(std::abs(b.beats[i] - frame_time(b.frames[i])), 0.5 / kFrameRate);
+}
+
+// The last beats of a song are kept: the DP backtracks from its best score near the end and
+// the trim weighs the end beats as fully as the others (librosa's rules lost the last one to
+// three beats of 12 of 24 corpus songs; docs/audio.md, "The last beat"). The corpus songs
+// end mid-bar, on written beats up to the last instant; beats in the last 0.1 s, where the
+// onset envelope is cut short, are not asked for.
+TEST(BeatTracker, TheSongsLastBeatIsKept) {
+  const test::SynthCorpus& corpus = test::synth_corpus({8, 30, 11});
+  const nlohmann::json index = nlohmann::json::parse(std::ifstream(corpus.root + "/index.json"));
+  int kept = 0;
+  for (const auto& item : index["items"]) {
+    const auto truth = nlohmann::json::parse(std::ifstream(corpus.root + "/" + item["beats"].get<std::string>()))["beats"]
+                           .get<std::vector<double>>();
+    const Analysis a = analyze_file(corpus.root + "/" + item["music"].get<std::string>());
+    double last = 0;
+    for (double t : truth)
+      if (t <= a.duration() - 0.1) last = t;
+    const BeatTrack b = track_beats(a);
+    ASSERT_FALSE(b.beats.empty()) << item["id"];
+    std::printf("  %s: last written beat %.2f s, tracked %.2f s\n", item["id"].get<std::string>().c_str(), last, b.beats.back());
+    kept += std::abs(b.beats.back() - last) <= 0.07;
+  }
+  EXPECT_GE(kept, 7);
 }
 
 TEST(BeatTracker, SilenceNoiseAndSustainedTonesHaveNoBeats) {
