@@ -195,7 +195,8 @@ def track_at(onset, period, tightness, continuity):
         j = e
     b = np.array(b[::-1])
     h = [0.0, 0.5, 1.0, 0.5, 0.0]  # the end beats' sums scaled by the weight they lack
-    smooth = 2.0 * np.convolve(local[b], h, mode="same") / np.convolve(np.ones(len(b)), h, mode="same")
+    centred = lambda x: np.convolve(x, h)[2: 2 + len(x)]  # "same", also for fewer than 5 beats
+    smooth = 2.0 * centred(local[b]) / centred(np.ones(len(b)))
     thr = 0.5 * np.sqrt((smooth ** 2).mean())
     valid = np.flatnonzero(smooth > thr)
     return b[valid.min(): valid.max() + 1] if len(valid) else b[:0]

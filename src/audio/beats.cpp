@@ -170,6 +170,7 @@ std::vector<int> track_at_period(const std::vector<double>& onset, const std::ve
   int last = from;
   for (int t = from + 1; t < T; ++t)
     if (cum[t] > cum[last]) last = t;
+  if (best_interval[last] == 0) return {};  // no finite score (cannot happen: sd > 0 was checked)
 
   std::vector<int> beats;
   for (int b = last, d = best_interval[last];;) {
@@ -359,8 +360,10 @@ double confidence(double clarity, const std::vector<int>& beats, const std::vect
   return clear * steady;
 }
 
-// `db` plus weight × `magnitude` scaled to db's RMS (BeatOptions::loudness_weight): the sum
-// stays in dB-envelope units, so min_onset_p90 still reads it, and is never below `db`.
+// `db` plus weight × `magnitude` scaled to db's RMS (BeatOptions::loudness_weight). The sum
+// stays in dB-envelope units, so min_onset_p90 still reads it; it is never below `db`, so that
+// beatless gate is a little looser (a held chord's 90th percentile 0.21 → 0.23 of the 0.4 bar;
+// noise, already past it, is left to the clarity gate as before).
 std::vector<float> with_loudness(const std::vector<float>& db, const std::vector<float>& magnitude, double weight) {
   if (magnitude.size() != db.size()) return db;
   double db_ms = 0, magnitude_ms = 0;
@@ -435,9 +438,9 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
   BeatTrack track;
   if (opt.loudness_weight > 0) {
-    const Matrix magnitude = mel_magnitude(analysis.log_mel);
-    track = track_beats(with_loudness(analysis.onset, onset_strength(magnitude), opt.loudness_weight), opt,
-                        with_loudness(analysis.accent, onset_strength(magnitude, kAccentBands), opt.loudness_weight));
+    const auto loud = [&](int bands) { return onset_strength(analysis.log_mel, bands, OnsetScale::kMagnitude); };
+    track = track_beats(with_loudness(analysis.onset, loud(0), opt.loudness_weight), opt,
+                        with_loudness(analysis.accent, loud(kAccentBands), opt.loudness_weight));
   } else {
     track = track_beats(analysis.onset, opt, analysis.accent);
   }

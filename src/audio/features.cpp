@@ -218,23 +218,28 @@ Matrix delta(const Matrix& x, int order, int width) {
   return out;
 }
 
-Matrix mel_magnitude(const Matrix& log_mel) {
-  return (log_mel * float(std::log(10.0) / 20.0)).array().exp().matrix();
-}
-
-std::vector<float> onset_strength(const Matrix& log_mel, int bands) {
+std::vector<float> onset_strength(const Matrix& log_mel, int bands, OnsetScale scale) {
   const int B = bands > 0 ? std::min<int>(bands, int(log_mel.cols())) : int(log_mel.cols());
   const int T = int(log_mel.rows());
   // Lag 1 plus one frame of centring delay. librosa delays n_fft/(2·hop) = 2 frames; on
   // drum onsets that puts the envelope's peaks (and so the beats) 27 ms late, one frame
   // puts them within 5 ms (measured on synth::make_song drums, see docs/audio.md).
   constexpr int kDelay = 2;
-  std::vector<float> o(T, 0.0f);
+  // A frame's levels, one row at a time (an hour needs no second matrix): dB, or the
+  // magnitude 10^(dB/20).
+  const float to_log_magnitude = float(std::log(10.0) / 20.0);
+  const auto levels = [&](int t, std::vector<float>& row) {
+    for (int m = 0; m < B; ++m)
+      row[m] = scale == OnsetScale::kMagnitude ? std::exp(log_mel(t, m) * to_log_magnitude) : log_mel(t, m);
+  };
+  std::vector<float> o(T, 0.0f), prev(B), cur(B);
+  if (T > 0) levels(0, prev);
   for (int t = kDelay; t < T; ++t) {
-    const int cur = t - kDelay + 1, prev = t - kDelay;
+    levels(t - kDelay + 1, cur);
     float s = 0;
-    for (int m = 0; m < B; ++m) s += std::max(0.0f, log_mel(cur, m) - log_mel(prev, m));
+    for (int m = 0; m < B; ++m) s += std::max(0.0f, cur[m] - prev[m]);
     o[t] = s / float(B);
+    std::swap(prev, cur);
   }
   return o;
 }

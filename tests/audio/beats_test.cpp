@@ -134,7 +134,7 @@ TEST(BeatTracker, SlowDrivingEighthsAreNotDoubled) {
   // At 60-100 BPM the bass on every eighth makes the eighth notes the envelope's clearest
   // pulse, with nothing between them: tracked there (F 0.65-0.67, double tempo) until the
   // empty-between check (BeatOptions::between_ratio) halved it.
-  // One rendering of eight, 100 BPM seed 100, is tracked at double tempo (F 0.65) since the
+  // One rendering of eight, 100 BPM seed 100, is tracked at double tempo (F 0.67) since the
   // beat envelope weighs loudness (BeatOptions::loudness_weight): its loud eighth-note bass
   // makes the eighths the estimated tempo and a smeared onset reads as something between
   // them. The trade is stated in docs/audio.md; the test holds the other seven.

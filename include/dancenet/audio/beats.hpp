@@ -57,8 +57,8 @@ struct BeatOptions {
   double tightness = 10.0;
   double continuity = 200.0;
   // The track_beats(Analysis) form tracks, and judges the octave on, each dB envelope
-  // (Analysis::onset, Analysis::accent) plus this weight times its magnitude twin (the onset
-  // envelope of features.hpp's mel_magnitude) scaled to the same RMS. A dB rise counts a
+  // (Analysis::onset, Analysis::accent) plus this weight times its magnitude twin
+  // (features.hpp's onset_strength with OnsetScale::kMagnitude) scaled to the same RMS. A dB rise counts a
   // hi-hat or a snare's noise out of silence as much as a kick; the magnitude rise follows
   // what is loud, so the DP stays on the kick and bass where hats and snares alone pull it onto
   // the off-beats (slow four on the floor, dembow at 100 BPM, MIDI pieces' phase slides).
@@ -76,8 +76,10 @@ struct BeatOptions {
   // nothing subdivides the tracked pulse: it is the music's fastest level, the eighth notes of
   // a slow groove (off-beat bass, driving eighths). The DP tracks again at half the tempo, when
   // that is at least between_min_bpm and the beats do not group in threes (a waltz in plain
-  // quarter notes). Measured (docs/audio.md): ≤ 0.08 on such grooves tracked at double tempo,
-  // ≥ 0.15 on the MIDI pieces and the synthetic songs tracked at their beat, waltzes aside.
+  // quarter notes). Measured on the dB envelope, before loudness_weight (docs/audio.md): ≤ 0.08
+  // on such grooves tracked at double tempo, ≥ 0.15 on the MIDI pieces and the synthetic songs
+  // tracked at their beat, waltzes aside; on the sum one rendering tracked at double tempo
+  // reads 0.17.
   double between_ratio = 0.12;
   double between_min_bpm = 60.0;
   // Accent halfway between the tracked beats (its lower quartile over the song) at least
@@ -107,8 +109,8 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // The beat DP: local score = the normalised onset envelope smoothed with a Gaussian of the
 // period's width; a beat's cumulative score adds the best predecessor between 1/2 and 2
 // periods back, penalised by −tightness·log(Δ/period)² and −continuity·log(Δ/Δ′)² (Δ′ the
-// predecessor's own interval; BeatOptions); the path is
-// backtracked from the best cumulative score in the last two periods, and (trim) beats whose smoothed onset is
+// predecessor's own interval; BeatOptions); the path is backtracked from the best
+// cumulative score in the last two periods, and (trim) beats whose smoothed onset is at or
 // below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
 // checks may track again at twice the tempo (BeatOptions::halfway_ratio), keep every other
 // beat at half the tempo (BeatOptions::subdivision_ratio) or track again at half the tempo

@@ -19,8 +19,8 @@
 //              t < 2: the first difference delayed by one frame, so a peak sits at the
 //              onset's time (librosa's onset_strength delays by n_fft/(2·hop) = 2 frames,
 //              which measured 27 ms late on drum hits; one frame measured within 5 ms).
-//              Taken over mel_magnitude(L) instead, the same difference is the magnitude
-//              flux the beat tracker adds (beats.hpp, BeatOptions::loudness_weight)
+//              OnsetScale::kMagnitude takes the same difference of the magnitudes
+//              10^(L/20): the flux the beat tracker adds (beats.hpp, loudness_weight)
 #pragma once
 
 #include <string>
@@ -85,14 +85,15 @@ Matrix mfcc_from_log_mel(const Matrix& log_mel, int n_coeffs = kMfcc);
 // Savitzky–Golay derivative of `order` (1 or 2) along rows (time), width 9 (odd, ≥ 3).
 // Fewer than `width` frames: the polynomial is fitted to all frames (0 if too few).
 Matrix delta(const Matrix& x, int order, int width = kDeltaWidth);
+// What the onset envelope takes the rise of: each band's level in dB (librosa's,
+// Analysis::onset), where every band's rise counts alike however quiet the band (a hi-hat out
+// of silence rises by tens of dB in each top band), or its magnitude 10^(dB/20), where loud
+// events count in proportion to their size, so the kick, the bass and a full chord outweigh
+// the hi-hats and the snare's noise (beats.hpp, BeatOptions::loudness_weight).
+enum class OnsetScale { kDecibel, kMagnitude };
 // The onset envelope of a log-mel matrix (see the header comment), over bands
 // [0, bands) (all when bands ≤ 0).
-std::vector<float> onset_strength(const Matrix& log_mel, int bands = 0);
-// The mel magnitudes 10^(dB/20) of a log-mel matrix. In dB every band's rise counts alike
-// however quiet the band (a hi-hat out of silence rises by tens of dB in each top band); the
-// onset envelope of the magnitudes counts loud events in proportion to their size, so the
-// kick, the bass and a full chord outweigh the hi-hats and the snare's noise.
-Matrix mel_magnitude(const Matrix& log_mel);
+std::vector<float> onset_strength(const Matrix& log_mel, int bands = 0, OnsetScale scale = OnsetScale::kDecibel);
 inline constexpr int kAccentBands = 25;  // mel bands 0..24: up to ≈ 2.9 kHz
 
 }  // namespace dancenet::audio
