@@ -247,7 +247,9 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
         if third >= swing * two and third >= 0.1 * on:
             b = b + np.floor(np.append(gap, gap[-1]) / 3 + 0.5).astype(int)
             b = b[b < len(accent)]
-    return (bpm if len(b) else 0.0), (b * HOP / SR).tolist()
+    if len(b) < 2:  # one beat has no interval: no pulse
+        return 0.0, []
+    return bpm, (b * HOP / SR).tolist()
 
 
 # ---- the committed test signals -----------------------------------------------------------

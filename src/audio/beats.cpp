@@ -422,6 +422,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
     check_tempo_octave(beats, bpm, periods, normalised, onset, accent, opt);
     move_off_swung_offbeat(beats, accent, opt.swing_ratio);
   }
+  if (beats.size() < 2) return out;  // one beat has no interval: no pulse was found (a 0.5 s sound)
   out.frames = beats;
   for (int b : beats) out.beats.push_back(frame_time(b));
   out.confidence = opt.bpm > 0 ? 1.0 : confidence(tempo.clarity, beats, periods, opt.min_clarity);

@@ -213,6 +213,16 @@ TEST(BeatTracker, SilenceNoiseAndSustainedTonesHaveNoBeats) {
     for (double f : {261.6, 329.6, 392.0}) chord[i] += float(0.2 * std::sin(2 * M_PI * f * i / kSampleRate));
   Analysis held = analyze(chord);
   EXPECT_TRUE(track_beats(held).beats.empty());
+  // A sound effect of half a second (funnyboat's blub.ogg, two bubbles): the beat envelopes
+  // its analysis gives, loudness mixed in, to one decimal. Its DP path is one beat, which has
+  // no interval and so no tempo: no beats (it was one beat at 129.5 BPM).
+  const std::vector<float> blub_onset = {0.0f, 0.0f, 8.8f, 2.5f, 0.4f, 0.5f, 0.4f, 10.1f, 11.0f, 7.9f, 2.3f, 0.9f,
+                                         0.3f, 0.3f, 1.7f, 5.8f, 6.4f, 7.9f, 1.7f, 0.8f, 0.4f, 0.0f, 4.4f, 0.7f};
+  const std::vector<float> blub_accent = {0.0f, 0.0f, 11.8f, 3.4f, 0.5f, 0.8f, 0.6f, 13.3f, 13.6f, 10.6f, 3.2f, 1.3f,
+                                          0.5f, 0.5f, 2.7f, 8.7f, 9.2f, 10.9f, 2.5f, 1.1f, 0.6f, 0.1f, 7.0f, 1.1f};
+  const BeatTrack one = track_beats(blub_onset, {}, blub_accent);
+  EXPECT_TRUE(one.beats.empty()) << one.beats.size() << " beats at " << one.tempo_bpm;
+  EXPECT_EQ(one.tempo_bpm, 0.0);
 }
 
 TEST(BeatTracker, TempoEstimateOfAPlainPulse) {
