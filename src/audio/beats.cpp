@@ -437,14 +437,11 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
 }
 
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
-  BeatTrack track;
-  if (opt.loudness_weight > 0) {
-    const auto loud = [&](int bands) { return onset_strength(analysis.log_mel, bands, OnsetScale::kMagnitude); };
-    track = track_beats(with_loudness(analysis.onset, loud(0), opt.loudness_weight), opt,
-                        with_loudness(analysis.accent, loud(kAccentBands), opt.loudness_weight));
-  } else {
-    track = track_beats(analysis.onset, opt, analysis.accent);
-  }
+  const auto beat_envelope = [&](const std::vector<float>& db, int bands) {
+    if (!(opt.loudness_weight > 0)) return db;
+    return with_loudness(db, onset_strength(analysis.log_mel, bands, OnsetScale::kMagnitude), opt.loudness_weight);
+  };
+  BeatTrack track = track_beats(beat_envelope(analysis.onset, 0), opt, beat_envelope(analysis.accent, kAccentBands));
   if (!opt.align_attacks || track.beats.empty()) return track;
   const double shift = attack_latency(analysis.block_energy, track.beats);
   std::vector<double> beats;

@@ -58,10 +58,11 @@ struct BeatOptions {
   double continuity = 200.0;
   // The track_beats(Analysis) form tracks, and judges the octave on, each dB envelope
   // (Analysis::onset, Analysis::accent) plus this weight times its magnitude twin
-  // (features.hpp's onset_strength with OnsetScale::kMagnitude) scaled to the same RMS. A dB rise counts a
-  // hi-hat or a snare's noise out of silence as much as a kick; the magnitude rise follows
-  // what is loud, so the DP stays on the kick and bass where hats and snares alone pull it onto
-  // the off-beats (slow four on the floor, dembow at 100 BPM, MIDI pieces' phase slides).
+  // (features.hpp's onset_strength with OnsetScale::kMagnitude) scaled to the same RMS. A dB
+  // rise counts a hi-hat or a snare's noise out of silence as much as a kick; the magnitude
+  // rise follows what is loud, so the DP stays on the kick and bass where hats and snares
+  // alone pull it onto the off-beats (slow four on the floor, dembow at 100 BPM, MIDI pieces'
+  // phase slides).
   // 0: dB only. Measured against 0 in docs/audio.md ("Loudness in the beat envelope").
   double loudness_weight = 0.75;
   bool trim = true;          // drop weak beats at the start and end
