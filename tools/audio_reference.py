@@ -203,7 +203,8 @@ def track_at(onset, period, tightness, continuity):
 
 
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
-          halfway=0.35, swing=2.5, max_bpm=205.0, between_ratio=0.12, between_min_bpm=60.0):
+          halfway=0.35, swing=2.5, max_bpm=205.0, between_ratio=0.12, between_min_bpm=60.0, bass=None,
+          bass_phase=1.3):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
     sd = onset.std(ddof=1) if T > 1 else 0
@@ -247,6 +248,15 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
         if third >= swing * two and third >= 0.1 * on:
             b = b + np.floor(np.append(gap, gap[-1]) / 3 + 0.5).astype(int)
             b = b[b < len(accent)]
+    if bass is not None and len(b) >= 8:  # bass phase: the lowest bands' rise halfway, not on the beats
+        on = np.array([peak_of(bass, x) for x in b[:-1]])
+        half = np.array([peak_of(bass, (x + y) // 2) for x, y in zip(b[:-1], b[1:])])
+        m = (on.mean() + half.mean()) / 2
+        if m > 0 and np.sort(np.log((half + 0.1 * m) / (on + 0.1 * m)))[(len(b) - 1) // 2] > np.log(bass_phase):
+            last = b[-1] + (b[-1] - b[-2]) // 2
+            b = (b[:-1] + b[1:]) // 2
+            if last < len(bass):
+                b = np.append(b, last)
     if len(b) < 2:  # one beat has no interval: no pulse
         return 0.0, []
     return bpm, (b * HOP / SR).tolist()
@@ -300,7 +310,8 @@ def bench(path):
         x = scipy.signal.resample_poly(x, SR // g, rate // g)
     log_mel, feats, onset, accent = analyse(x)
     magnitude = 10.0 ** (log_mel / 20.0)
-    bpm, b = beats(with_loudness(onset, onset_strength(magnitude)), with_loudness(accent, onset_strength(magnitude[:, :25])))
+    bpm, b = beats(with_loudness(onset, onset_strength(magnitude)), with_loudness(accent, onset_strength(magnitude[:, :25])),
+                   bass=onset_strength(magnitude[:, :2]))
     ms = (time.perf_counter() - t0) * 1000
     print(json.dumps({"ms": ms, "frames": int(feats.shape[0]), "tempo_bpm": bpm, "beats": b}))
 

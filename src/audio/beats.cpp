@@ -375,6 +375,33 @@ std::vector<float> with_loudness(const std::vector<float>& db, const std::vector
   return mixed;
 }
 
+// The bass phase check (BeatOptions::bass_phase_ratio): a tracker that sits between the beats
+// of music whose bass notes or kicks mark the beat (an oom-pah's "pah" chord louder than its
+// "oom", dembow's off-beat snares) finds the loudness rise in the lowest bands halfway between
+// its beats, not on them. Then every beat moves to the point halfway to the next (the last by
+// half its interval, within the song). The median over the intervals, not the mean, so a few
+// loud syncopated bass notes do not count for a whole song; each ratio adds a tenth of the
+// mean rise to both sides, so intervals without bass count as even and the level of the
+// signal does not matter.
+void move_onto_bass(std::vector<int>& beats, const std::vector<float>& bass, double ratio) {
+  const int n = int(beats.size()), T = int(bass.size());
+  if (n < 8 || !(ratio > 0)) return;
+  std::vector<double> on(n - 1), halfway(n - 1), log_ratio(n - 1);
+  double mean = 0;
+  for (int i = 0; i + 1 < n; ++i) {
+    on[i] = peak_near(bass, beats[i]), halfway[i] = peak_near(bass, (beats[i] + beats[i + 1]) / 2);
+    mean += (on[i] + halfway[i]) / (2 * (n - 1));
+  }
+  if (!(mean > 0)) return;
+  for (int i = 0; i + 1 < n; ++i) log_ratio[i] = std::log((halfway[i] + 0.1 * mean) / (on[i] + 0.1 * mean));
+  std::nth_element(log_ratio.begin(), log_ratio.begin() + (n - 1) / 2, log_ratio.end());
+  if (!(log_ratio[(n - 1) / 2] > std::log(ratio))) return;
+  const int last = beats[n - 1] + (beats[n - 1] - beats[n - 2]) / 2;
+  for (int i = 0; i + 1 < n; ++i) beats[i] = (beats[i] + beats[i + 1]) / 2;
+  beats.pop_back();
+  if (last < T) beats.push_back(last);
+}
+
 }  // namespace
 
 // Beats and onsets are a frame or two apart after smoothing and jitter (beats.hpp).
@@ -442,7 +469,13 @@ BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
     return with_loudness(db, onset_strength(analysis.log_mel, bands, OnsetScale::kMagnitude), opt.loudness_weight);
   };
   BeatTrack track = track_beats(beat_envelope(analysis.onset, 0), opt, beat_envelope(analysis.accent, kAccentBands));
-  if (!opt.align_attacks || track.beats.empty()) return track;
+  if (track.beats.empty()) return track;
+  if (opt.bass_phase_ratio > 0) {  // the envelope form's beats are its frames' times
+    move_onto_bass(track.frames, onset_strength(analysis.log_mel, kBassPhaseBands, OnsetScale::kMagnitude), opt.bass_phase_ratio);
+    track.beats.resize(track.frames.size());
+    for (size_t i = 0; i < track.frames.size(); ++i) track.beats[i] = frame_time(track.frames[i]);
+  }
+  if (!opt.align_attacks) return track;
   const double shift = attack_latency(analysis.block_energy, track.beats);
   std::vector<double> beats;
   std::vector<int> frames;

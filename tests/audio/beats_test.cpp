@@ -164,6 +164,53 @@ TEST(BeatTracker, SlowFourOnTheFloorKeepsItsKick) {
     }
 }
 
+// An oom-pah: a low bass note (a root and its fifth, 55 and 82 Hz) on every beat and a louder
+// chord (three tones of 262–392 Hz with four harmonics each) halfway between. The chord's
+// onset is the stronger one in every band but the lowest, so the DP follows the chords.
+synth::GrooveSong oom_pah(double bpm, double seconds) {
+  synth::GrooveSong song;
+  song.samples.assign(size_t(seconds * kSampleRate), 0.0f);
+  const double beat = 60.0 / bpm, two_pi = 2 * std::acos(-1.0);
+  auto note = [&](double start, double length, const std::vector<double>& hz, double level, double decay) {
+    const size_t from = size_t(start * kSampleRate), to = std::min(song.samples.size(), size_t((start + length) * kSampleRate));
+    for (size_t k = from; k < to; ++k) {
+      const double t = double(k - from) / kSampleRate;
+      double v = 0;
+      for (double f : hz)
+        for (int h = 1; h <= 4; ++h) v += std::sin(two_pi * f * h * t) / h;
+      song.samples[k] += float(level * std::exp(-t / decay) * std::min(1.0, t / 0.005) * v);
+    }
+  };
+  for (int i = 0; (i + 1) * beat < seconds; ++i) {
+    song.beats.push_back(i * beat);
+    note(i * beat, 0.45 * beat, {i % 2 ? 82.4 : 55.0}, 0.12, 0.3);
+    note((i + 0.5) * beat, 0.45 * beat, {261.6, 329.6, 392.0}, 0.08, 0.15);
+  }
+  return song;
+}
+
+// Bass marks the beat (BeatOptions::bass_phase_ratio): where the DP sits on off-beat chords
+// (an oom-pah) or snares (dembow), the loudness rise of the lowest bands halfway between its
+// beats moves them there. Four on the floor's off-beat bass sits under its on-beat kicks and
+// stays (SlowFourOnTheFloorKeepsItsKick and the dance-tempo grooves above).
+TEST(BeatTracker, TheBassMarksTheBeat) {
+  BeatOptions off;
+  off.bass_phase_ratio = 0;
+  for (double bpm : {90.0, 120.0, 150.0}) {
+    const synth::GrooveSong song = oom_pah(bpm, 20);
+    const Analysis a = analyze(song.samples);
+    EXPECT_LE(beat_f_measure(song.beats, track_beats(a, off).beats), 0.2) << bpm << " BPM: the case is no longer hard";
+    const BeatTrack b = track_beats(a);
+    EXPECT_NEAR(b.tempo_bpm, bpm, 0.03 * bpm) << bpm << " BPM";
+    EXPECT_GE(beat_f_measure(song.beats, b.beats), 0.95) << bpm << " BPM";
+  }
+  // make_song's dembow renderings that the DP had tracked on the off-beat snares (F 0).
+  for (auto [bpm, seed] : {std::pair{110.0, 101}, {120.0, 101}, {130.0, 101}, {120.0, 150}}) {
+    const synth::GrooveSong song = synth::make_song({.bpm = bpm, .groove = Groove::kDembow, .seconds = 20, .seed = uint64_t(seed)});
+    EXPECT_GE(beat_f_measure(song.beats, track_beats(analyze(song.samples)).beats), 0.95) << "dembow " << bpm << " BPM, seed " << seed;
+  }
+}
+
 TEST(BeatTracker, BeatsFollowTheMusicAfterLeadingSilence) {
   synth::GrooveSong song = synth::make_song({.bpm = 128, .seconds = 20, .leading_silence = 7.3});
   BeatTrack b = track_beats(analyze(song.samples));

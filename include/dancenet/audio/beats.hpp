@@ -93,7 +93,15 @@ struct BeatOptions {
   // thirds of the way (and at least a tenth of the accent on them) mean the tracker sits on the
   // swung off-beat: every beat moves a third of its interval later.
   double swing_ratio = 2.5;
+  // Bass phase (the track_beats(Analysis) form): the loudness rise (magnitude flux) of the
+  // lowest mel bands (kBassPhaseBands, centred at ≈ 80 and 160 Hz: bass notes, kicks)
+  // halfway between the tracked beats above this many times that on them (the median over
+  // the intervals) means the tracker sits on the off-beat (an oom-pah's chord, dembow's
+  // snares): every beat moves halfway to the next. Applied with a given tempo too (bpm fixes
+  // the tempo, not the phase). Measured in docs/audio.md (step 3, "bass phase"). 0: off.
+  double bass_phase_ratio = 1.3;
 };
+inline constexpr int kBassPhaseBands = 2;
 
 struct BeatTrack {
   double tempo_bpm = 0;
@@ -125,8 +133,9 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {},
                       const std::vector<float>& accent = {});
 // The beats of an analysed song: its onset envelope, with its accent envelope for the
-// tempo octave checks, each with its loudness twin mixed in (BeatOptions::loudness_weight).
-// Every caller that has an Analysis should use this form.
+// tempo octave checks, each with its loudness twin mixed in (BeatOptions::loudness_weight);
+// then the bass phase check (BeatOptions::bass_phase_ratio) and the move onto the attacks
+// (BeatOptions::align_attacks). Every caller that has an Analysis should use this form.
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt = {});
 
 // The envelope's peak within ±2 frames (≈ ±23 ms) of frame t (0 outside it): where the
