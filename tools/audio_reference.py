@@ -203,8 +203,8 @@ def track_at(onset, period, tightness, continuity):
 
 
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
-          halfway=0.35, swing=2.5, max_bpm=205.0, between_ratio=0.12, between_min_bpm=60.0, bass=None,
-          bass_phase=1.3):
+          subdivision_between=0.35, halfway=0.35, swing=2.5, max_bpm=205.0, between_ratio=0.12,
+          between_min_bpm=60.0, bass=None, bass_phase=1.3):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
     sd = onset.std(ddof=1) if T > 1 else 0
@@ -221,25 +221,24 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
         peaks = np.array([peak(x) for x in b])
         mid = np.sort([peak((x + y) // 2) for x, y in zip(b[:-1], b[1:])])
         even, odd = peaks[0::2].mean(), peaks[1::2].mean()
+        # The onset envelope between the beats (at the half or either third) against its mean on them.
+        at = lambda x: peak_of(onset, x)
+        gap = np.diff(b)
+        between = max(np.mean([at(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[:-1], gap)])
+                      for f in (1 / 3, 0.5, 2 / 3)) / max(1e-12, np.mean([at(x) for x in b]))
+        thirds = np.array([peaks[k::3].mean() for k in range(3)])
+        triple = 1 - thirds.min() / max(1e-12, thirds.max())
+        duple = 1 - min(even, odd) / max(1e-12, max(even, odd))
         if peaks.mean() > 0 and 2 * bpm <= max_bpm and mid[len(mid) // 4] >= halfway * peaks.mean():
             bpm *= 2
             b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
-        elif bpm / 2 >= 30 and min(even, odd) < subdivision * max(even, odd):
+        elif bpm / 2 >= 30 and min(even, odd) < subdivision * max(even, odd) and between < subdivision_between:
             b = b[0::2] if even >= odd else b[1::2]
             bpm /= 2
-        elif bpm / 2 >= between_min_bpm:
-            # Nothing between the beats (at the half or either third, on the onset envelope),
-            # unless the beats group in threes: track again at half the tempo.
-            at = lambda x: peak_of(onset, x)
-            gap = np.diff(b)
-            between = max(np.mean([at(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[:-1], gap)])
-                          for f in (1 / 3, 0.5, 2 / 3))
-            thirds = np.array([peaks[k::3].mean() for k in range(3)])
-            triple = 1 - thirds.min() / max(1e-12, thirds.max())
-            duple = 1 - min(even, odd) / max(1e-12, max(even, odd))
-            if triple <= duple and between < between_ratio * np.mean([at(x) for x in b]):
-                bpm /= 2
-                b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
+        elif bpm / 2 >= between_min_bpm and triple <= duple and between < between_ratio:
+            # Nothing between the beats, unless they group in threes: track again at half the tempo.
+            bpm /= 2
+            b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
     if len(b) >= 8:  # swing: on the swung off-beat, the beat is a third of the way on
         gap = np.diff(b)
         on = np.mean([peak(x) for x in b[:-1]])

@@ -235,9 +235,10 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 }
 
 // The tempo octave checks' verdict on beats[first, last) (BeatOptions::halfway_ratio,
-// subdivision_ratio, between_ratio), read from the accent envelope (low bands: kick, snare,
-// bass) at the tracked beats, halfway between them and at every other beat, and from the onset
-// envelope (every band) at the beats and at the half and thirds of their intervals: 2 when fast
+// subdivision_ratio, subdivision_between_ratio, between_ratio), read from the accent envelope
+// (low bands: kick, snare, bass) at the tracked beats, halfway between them and at every other
+// beat, and from the onset envelope (every band) at the beats and at the half and thirds of
+// their intervals: 2 when fast
 // music was tracked at half tempo, 0.5 when a subdivision was tracked (`strong`: which of the
 // even and odd beats, counted from `first`, are the beats; `retrack`: the DP is to find them),
 // 1 otherwise. `bpm` is the run's tempo.
@@ -266,9 +267,17 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
   // Fast music tracked at half tempo: the skipped beats (snare backbeats, bass notes) are as
   // strong as the tracked ones.
   if (on_beat > 0 && 2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) return {2.0, 0};
-  // Every other beat much weaker than its neighbours: the tracker is following a subdivision
-  // (eighth-note hi-hats at a slow tempo).
-  if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd))
+  // The onset envelope between the beats (at the half or either third of their intervals,
+  // whichever is highest) against its mean on them.
+  double on = 0;
+  for (int i = first; i < last; ++i) on += peak_near(onset, beats[i]);
+  const double between = std::max({mean_peak_at(onset, beats, first, last, 1.0 / 3), mean_peak_at(onset, beats, first, last, 0.5),
+                                   mean_peak_at(onset, beats, first, last, 2.0 / 3)}) / std::max(1e-12, on / n);
+  // Every other beat much weaker than its neighbours, and little between them: the tracker is
+  // following a subdivision (eighth-note hi-hats at a slow tempo). Notes between weak and strong
+  // beats alike mean the weak ones are beats too (a ballad's soft backbeat under its eighths).
+  if (bpm / 2 >= opt.tempo.min_bpm && std::min(even, odd) < opt.subdivision_ratio * std::max(even, odd) &&
+      between < opt.subdivision_between_ratio)
     return {0.5, even >= odd ? 0 : 1};
   // Nothing between the beats, neither at the half nor at either third of their intervals (a
   // swung off-beat): the tracked pulse is the music's fastest, a subdivision of the beat (the
@@ -279,13 +288,7 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
   for (int k = 0; k < 3; ++k) third_of[k] /= (n - k + 2) / 3;  // means, as even and odd are
   const double triple = 1.0 - *std::min_element(third_of, third_of + 3) / std::max(1e-12, *std::max_element(third_of, third_of + 3));
   const double duple = 1.0 - std::min(even, odd) / std::max(1e-12, std::max(even, odd));
-  if (bpm / 2 >= opt.between_min_bpm && triple <= duple) {
-    double on = 0;
-    for (int i = first; i < last; ++i) on += peak_near(onset, beats[i]);
-    const double between = std::max({mean_peak_at(onset, beats, first, last, 1.0 / 3), mean_peak_at(onset, beats, first, last, 0.5),
-                                     mean_peak_at(onset, beats, first, last, 2.0 / 3)});
-    if (between < opt.between_ratio * on / n) return {0.5, 0, true};
-  }
+  if (bpm / 2 >= opt.between_min_bpm && triple <= duple && between < opt.between_ratio) return {0.5, 0, true};
   return {};
 }
 

@@ -16,6 +16,7 @@
 
 #include "common/synth_corpus.hpp"
 #include "dancenet/audio/features.hpp"
+#include "dancenet/synth/dataset.hpp"
 #include "dancenet/synth/groove_song.hpp"
 
 namespace dancenet::audio {
@@ -208,6 +209,21 @@ TEST(BeatTracker, TheBassMarksTheBeat) {
   for (auto [bpm, seed] : {std::pair{110.0, 101}, {120.0, 101}, {130.0, 101}, {120.0, 150}}) {
     const synth::GrooveSong song = synth::make_song({.bpm = bpm, .groove = Groove::kDembow, .seconds = 20, .seed = uint64_t(seed)});
     EXPECT_GE(beat_f_measure(song.beats, track_beats(analyze(song.samples)).beats), 0.95) << "dembow " << bpm << " BPM, seed " << seed;
+  }
+}
+
+// A ballad's soft backbeat under its eighth notes: every other beat is weak, which alone reads
+// as a tracked subdivision, but the notes between the beats say the weak ones are beats too.
+// These two corpus songs (`dancenet synth --seed 23 --instruments mixed`, 4/4 at 95 and 88
+// BPM, General MIDI with a brush kit) were halved to 48 and 44 BPM before the subdivision
+// check looked between the beats.
+TEST(BeatTracker, ABalladsSoftBackbeatIsNotHalved) {
+  for (int index : {11, 41}) {
+    const synth::SynthSong song = synth::make_synth_song({.songs = 48, .seconds = 30, .seed = 23}, index);
+    ASSERT_EQ(song.plan.style, synth::Style::Ballad) << index;
+    const BeatTrack b = track_beats(analyze(song.audio));
+    EXPECT_NEAR(b.tempo_bpm, song.plan.tempo_bpm, 0.03 * song.plan.tempo_bpm) << song.id;
+    EXPECT_GE(beat_f_measure(song.plan.beats, b.beats), 0.95) << song.id;
   }
 }
 

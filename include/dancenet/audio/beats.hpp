@@ -72,6 +72,12 @@ struct BeatOptions {
   // accent envelope) means a subdivision was tracked: the strong beats are kept at half
   // the tempo.
   double subdivision_ratio = 0.35;
+  // ... unless the onset envelope between the tracked beats (as for between_ratio below)
+  // reaches this fraction of its mean on them: notes between the weak and the strong beats
+  // alike make the weak ones beats (a ballad's soft backbeat under its eighth notes, which
+  // the subdivision check had halved to 44–48 BPM; 0.46–0.47 there, ≤ 0.27 wherever the
+  // check halved rightly).
+  double subdivision_between_ratio = 0.35;
   // The onset envelope between the tracked beats (its mean peak at the half or at either third
   // of their intervals, whichever is highest) below this fraction of its mean peak on them means
   // nothing subdivides the tracked pulse: it is the music's fastest level, the eighth notes of
