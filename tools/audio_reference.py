@@ -203,7 +203,7 @@ def track_at(onset, period, tightness, continuity):
 
 
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
-          subdivision_between=0.35, halfway=0.35, swing=2.5, max_bpm=205.0, between_ratio=0.12,
+          subdivision_between=0.35, halfway=0.35, swing=2.5, swing_window=64, max_bpm=205.0, between_ratio=0.12,
           between_min_bpm=60.0, bass=None, bass_phase=1.3):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
@@ -241,12 +241,20 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
             b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
     if len(b) >= 8:  # swing: on the swung off-beat, the beat is a third of the way on
         gap = np.diff(b)
-        on = np.mean([peak(x) for x in b[:-1]])
-        third = np.mean([peak(x + int(np.floor(g / 3 + 0.5))) for x, g in zip(b[:-1], gap)])
-        two = np.mean([peak(x + int(np.floor(2 * g / 3 + 0.5))) for x, g in zip(b[:-1], gap)])
-        if third >= swing * two and third >= 0.1 * on:
-            b = b + np.floor(np.append(gap, gap[-1]) / 3 + 0.5).astype(int)
-            b = b[b < len(accent)]
+
+        def swung(lo, hi, bar):  # over the intervals starting at beats lo .. hi-2
+            at = lambda f: np.mean([peak(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[lo:hi - 1], gap[lo:hi - 1])])
+            return at(1 / 3) >= bar * at(2 / 3) and at(1 / 3) >= 0.1 * at(0)
+
+        song = swung(0, len(b), swing)
+        sections = max(1, int(np.floor(len(b) / max(8, swing_window) + 0.5)))
+        shift = np.floor(np.append(gap, gap[-1]) / 3 + 0.5).astype(int)
+        move = np.zeros(len(b), dtype=bool)
+        for k in range(sections):  # each section of about swing_window beats on its own
+            lo, hi = k * len(b) // sections, (k + 1) * len(b) // sections
+            move[lo:hi] = swung(lo, hi, 1.0 if song else swing)
+        b = b + np.where(move, shift, 0)
+        b = b[b < len(accent)]
     if bass is not None and len(b) >= 8:  # bass phase: the lowest bands' rise halfway, not on the beats
         on = np.array([peak_of(bass, x) for x in b[:-1]])
         half = np.array([peak_of(bass, (x + y) // 2) for x, y in zip(b[:-1], b[1:])])

@@ -217,21 +217,35 @@ double mean_peak_at(const std::vector<float>& env, const std::vector<int>& beats
   return sum / std::max(1, last - first - 1);
 }
 
-// The swing check (BeatOptions::swing_ratio): a shuffle's beat is long–short (accents at the
-// beat and two thirds of the way to the next); a tracker on the swung note sees short–long
-// (accents at its beat and a third of the way on), and the true beat is that third.
-void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio) {
+// The swing check (BeatOptions::swing_ratio, swing_window): a shuffle's beat is long–short
+// (accents at the beat and two thirds of the way to the next); a tracker on the swung note sees
+// short–long (accents at its beat and a third of the way on), and the true beat is that third.
+// Judged in sections of about `window` beats, each on its own: where the swung notes of a
+// section are louder the DP slides onto them there and back on the beat elsewhere. A section
+// of a song that passes as a whole needs only a third at least as loud as the two thirds (a
+// section at the bar's edge is not left behind), one of a song that does not needs `ratio`.
+void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio, int window) {
   const int n = int(beats.size());
   if (n < 8) return;
-  const double on = mean_peak_at(accent, beats, 0, n, 0.0), third = mean_peak_at(accent, beats, 0, n, 1.0 / 3),
-               two_thirds = mean_peak_at(accent, beats, 0, n, 2.0 / 3);
-  if (third < ratio * two_thirds || third < 0.1 * on) return;
-  const int T = int(accent.size());
-  for (int i = 0; i < n; ++i) {
-    const int gap = i + 1 < n ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1];
-    beats[i] += int(std::lround(gap / 3.0));
+  auto swung = [&](int first, int last, double bar) {
+    const double on = mean_peak_at(accent, beats, first, last, 0.0), third = mean_peak_at(accent, beats, first, last, 1.0 / 3),
+                 two_thirds = mean_peak_at(accent, beats, first, last, 2.0 / 3);
+    return third >= bar * two_thirds && third >= 0.1 * on;
+  };
+  const bool song = swung(0, n, ratio);
+  const int sections = std::max(1, int(std::lround(double(n) / std::max(8, window))));
+  std::vector<int> moved = beats;
+  for (int k = 0; k < sections; ++k) {
+    const int first = k * n / sections, last = (k + 1) * n / sections;
+    if (!swung(first, last, song ? 1.0 : ratio)) continue;
+    for (int i = first; i < last; ++i) {
+      const int gap = i + 1 < n ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1];
+      moved[i] = beats[i] + int(std::lround(gap / 3.0));
+    }
   }
-  while (!beats.empty() && beats.back() >= T) beats.pop_back();
+  const int T = int(accent.size());
+  while (!moved.empty() && moved.back() >= T) moved.pop_back();
+  beats = std::move(moved);
 }
 
 // The tempo octave checks' verdict on beats[first, last) (BeatOptions::halfway_ratio,
@@ -450,7 +464,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   std::vector<int> beats = track_at_period(normalised, periods, opt);
   if (opt.bpm <= 0) {
     check_tempo_octave(beats, bpm, periods, normalised, onset, accent, opt);
-    move_off_swung_offbeat(beats, accent, opt.swing_ratio);
+    move_off_swung_offbeat(beats, accent, opt.swing_ratio, opt.swing_window);
   }
   if (beats.size() < 2) return out;  // one beat has no interval: no pulse was found (a 0.5 s sound)
   out.frames = beats;

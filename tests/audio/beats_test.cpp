@@ -328,6 +328,29 @@ TEST(BeatTracker, ShuffleWithALouderSwungNoteKeepsTheBeat) {
   }
 }
 
+// The same shuffle for 150 s, its swung note the louder one only in the middle 100 s: the DP
+// slides onto the swung notes there and back. The swing check judges sections of about 64
+// beats each (BeatOptions::swing_window) and moves the middle ones alone; judged as one
+// song they do not reach the ratio and nothing moves. The sections do not know where the
+// music changes: the beats of a section that straddles the change stay as tracked.
+TEST(BeatTracker, ASwungMiddleSectionIsMovedBackOnTheBeat) {
+  std::vector<std::pair<double, float>> notes;
+  std::vector<double> truth;
+  for (int k = 0; k < 300; ++k) {
+    const bool middle = k >= 50 && k < 250;
+    truth.push_back(k * 0.5);
+    notes.push_back({k * 0.5, middle ? 0.2f : 1.0f});
+    notes.push_back({k * 0.5 + 1.0 / 3.0, middle ? 1.3f : 0.5f});
+  }
+  const std::vector<float> env = pulses(notes, 150.0);
+  BeatOptions whole;
+  whole.swing_window = 1000;
+  EXPECT_LE(beat_f_measure(truth, track_beats(env, whole, env).beats), 0.6) << "the case is no longer hard";
+  const BeatTrack b = track_beats(env, {}, env);
+  EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
+  EXPECT_GE(beat_f_measure(truth, b.beats), 0.9);
+}
+
 TEST(BeatTracker, NoBeatFasterThanTheTempoCeiling) {
   // Even pulses at 240 BPM (straight eighths of 120 BPM): reported at 120, every other pulse.
   std::vector<std::pair<double, float>> notes;

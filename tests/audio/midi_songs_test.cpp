@@ -70,12 +70,12 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   const double n = double(songs.size());
   std::printf("mean F %.3f, any level %.3f, downbeat F %.3f over %zu pieces\n", sum_notated / n, sum_any / n,
               sum_down / n, songs.size());
-  // Measured 0.837 and 0.882; before the bass phase check 0.776 and 0.882, before the beat
-  // envelope weighed loudness 0.754 and 0.857, before the tempo ceiling and the swing check
-  // 0.654 and 0.782.
-  EXPECT_GE(sum_notated / n, 0.82);
-  EXPECT_GE(sum_any / n, 0.86);
-  // Downbeats (bars.hpp) measured 0.487 (0.640 on the notated beats); docs/audio.md says why.
+  // Measured 0.854 and 0.897; before the swing check judged sections 0.837 and 0.882, before
+  // the bass phase check 0.776 and 0.882, before the beat envelope weighed loudness 0.754 and
+  // 0.857, before the tempo ceiling and the swing check 0.654 and 0.782.
+  EXPECT_GE(sum_notated / n, 0.84);
+  EXPECT_GE(sum_any / n, 0.88);
+  // Downbeats (bars.hpp) measured 0.485 (0.640 on the notated beats); docs/audio.md says why.
   EXPECT_GE(sum_down / n, 0.46);
 }
 

@@ -99,6 +99,11 @@ struct BeatOptions {
   // thirds of the way (and at least a tenth of the accent on them) mean the tracker sits on the
   // swung off-beat: every beat moves a third of its interval later.
   double swing_ratio = 2.5;
+  // The swing check judges sections of about this many beats each on its own (a song of fewer
+  // than 1.5 sections is one): a piece whose DP slid onto the swung note for a minute and
+  // back is moved there only. In a song that passes as a whole a section needs only its
+  // third at least as loud as its two thirds.
+  int swing_window = 64;
   // Bass phase (the track_beats(Analysis) form): the loudness rise (magnitude flux) of the
   // lowest mel bands (kBassPhaseBands, centred at ≈ 80 and 160 Hz: bass notes, kicks)
   // halfway between the tracked beats above this many times that on them (the median over
@@ -128,11 +133,12 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // cumulative score in the last two periods, and (trim) beats whose smoothed onset is at or
 // below half the RMS of the beats' onsets are removed from both ends; then the tempo octave
 // checks may track again at twice the tempo (BeatOptions::halfway_ratio), keep every other
-// beat at half the tempo (BeatOptions::subdivision_ratio) or track again at half the tempo
-// (BeatOptions::between_ratio) — with a tempo change each section at one local tempo gets its
-// own verdict, and where they differ the DP tracks again — and the swing check may move
-// the beats off the swung off-beat (BeatOptions::swing_ratio). A silent or beatless
-// envelope gives no beats and tempo 0.
+// beat at half the tempo (BeatOptions::subdivision_ratio, subdivision_between_ratio) or
+// track again at half the tempo (BeatOptions::between_ratio) — with a tempo change each
+// section at one local tempo gets its own verdict, and where they differ the DP tracks
+// again — and the swing check may move the beats off the swung off-beat, section by section
+// (BeatOptions::swing_ratio, swing_window). A silent or beatless envelope gives no beats and
+// tempo 0.
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
 // subdivisions do not); empty: the onset envelope itself.
