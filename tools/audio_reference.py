@@ -221,11 +221,13 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
         peaks = np.array([peak(x) for x in b])
         mid = np.sort([peak((x + y) // 2) for x, y in zip(b[:-1], b[1:])])
         even, odd = peaks[0::2].mean(), peaks[1::2].mean()
-        # The onset envelope between the beats (at the half or either third) against its mean on them.
-        at = lambda x: peak_of(onset, x)
+        # The onset envelope between the beats (at the half or either third) against its mean
+        # on them (infinite where the beats have no onset: nothing to compare with).
+        onset_at = lambda x: peak_of(onset, x)
         gap = np.diff(b)
-        between = max(np.mean([at(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[:-1], gap)])
-                      for f in (1 / 3, 0.5, 2 / 3)) / max(1e-12, np.mean([at(x) for x in b]))
+        on = np.mean([onset_at(x) for x in b])
+        between = max(np.mean([onset_at(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[:-1], gap)])
+                      for f in (1 / 3, 0.5, 2 / 3)) / on if on > 0 else np.inf
         thirds = np.array([peaks[k::3].mean() for k in range(3)])
         triple = 1 - thirds.min() / max(1e-12, thirds.max())
         duple = 1 - min(even, odd) / max(1e-12, max(even, odd))
@@ -243,8 +245,8 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
         gap = np.diff(b)
 
         def swung(lo, hi, bar):  # over the intervals starting at beats lo .. hi-2
-            at = lambda f: np.mean([peak(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[lo:hi - 1], gap[lo:hi - 1])])
-            return at(1 / 3) >= bar * at(2 / 3) and at(1 / 3) >= 0.1 * at(0)
+            part = lambda f: np.mean([peak(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[lo:hi - 1], gap[lo:hi - 1])])
+            return part(1 / 3) > 0 and part(1 / 3) >= bar * part(2 / 3) and part(1 / 3) >= 0.1 * part(0)
 
         song = swung(0, len(b), swing)
         sections = max(1, int(np.floor(len(b) / max(8, swing_window) + 0.5)))
@@ -252,10 +254,10 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
         move = np.zeros(len(b), dtype=bool)
         for k in range(sections):  # each section of about swing_window beats on its own
             lo, hi = k * len(b) // sections, (k + 1) * len(b) // sections
-            move[lo:hi] = swung(lo, hi, 1.0 if song else swing)
+            move[lo:hi] = swung(lo, hi, np.sqrt(swing) if song else swing)
         b = b + np.where(move, shift, 0)
         b = b[b < len(accent)]
-    if bass is not None and len(b) >= 8:  # bass phase: the lowest bands' rise halfway, not on the beats
+    if bass is not None and bass_phase > 0 and len(b) >= 8:  # bass phase: the lowest bands' rise halfway
         on = np.array([peak_of(bass, x) for x in b[:-1]])
         half = np.array([peak_of(bass, (x + y) // 2) for x, y in zip(b[:-1], b[1:])])
         m = (on.mean() + half.mean()) / 2

@@ -222,22 +222,23 @@ double mean_peak_at(const std::vector<float>& env, const std::vector<int>& beats
 // short–long (accents at its beat and a third of the way on), and the true beat is that third.
 // Judged in sections of about `window` beats, each on its own: where the swung notes of a
 // section are louder the DP slides onto them there and back on the beat elsewhere. A section
-// of a song that passes as a whole needs only a third at least as loud as the two thirds (a
-// section at the bar's edge is not left behind), one of a song that does not needs `ratio`.
+// of a song that passes as a whole needs only √ratio (halfway, on a log scale, between no
+// evidence and the song's bar), so a section just under the bar is not left behind; one of a
+// song that does not needs `ratio`. A section with nothing a third of the way never moves.
 void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio, int window) {
   const int n = int(beats.size());
   if (n < 8) return;
   auto swung = [&](int first, int last, double bar) {
     const double on = mean_peak_at(accent, beats, first, last, 0.0), third = mean_peak_at(accent, beats, first, last, 1.0 / 3),
                  two_thirds = mean_peak_at(accent, beats, first, last, 2.0 / 3);
-    return third >= bar * two_thirds && third >= 0.1 * on;
+    return third > 0 && third >= bar * two_thirds && third >= 0.1 * on;
   };
   const bool song = swung(0, n, ratio);
   const int sections = std::max(1, int(std::lround(double(n) / std::max(8, window))));
   std::vector<int> moved = beats;
   for (int k = 0; k < sections; ++k) {
     const int first = k * n / sections, last = (k + 1) * n / sections;
-    if (!swung(first, last, song ? 1.0 : ratio)) continue;
+    if (!swung(first, last, song ? std::sqrt(ratio) : ratio)) continue;
     for (int i = first; i < last; ++i) {
       const int gap = i + 1 < n ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1];
       moved[i] = beats[i] + int(std::lround(gap / 3.0));
@@ -252,10 +253,9 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 // subdivision_ratio, subdivision_between_ratio, between_ratio), read from the accent envelope
 // (low bands: kick, snare, bass) at the tracked beats, halfway between them and at every other
 // beat, and from the onset envelope (every band) at the beats and at the half and thirds of
-// their intervals: 2 when fast
-// music was tracked at half tempo, 0.5 when a subdivision was tracked (`strong`: which of the
-// even and odd beats, counted from `first`, are the beats; `retrack`: the DP is to find them),
-// 1 otherwise. `bpm` is the run's tempo.
+// their intervals: 2 when fast music was tracked at half tempo, 0.5 when a subdivision was
+// tracked (`strong`: which of the even and odd beats, counted from `first`, are the beats;
+// `retrack`: the DP is to find them), 1 otherwise. `bpm` is the run's tempo.
 struct Octave {
   double factor = 1.0;
   int strong = 0;
@@ -282,11 +282,13 @@ Octave octave_verdict(const std::vector<int>& beats, int first, int last, double
   // strong as the tracked ones.
   if (on_beat > 0 && 2 * bpm <= opt.tempo.max_bpm && halfway_low >= opt.halfway_ratio * on_beat) return {2.0, 0};
   // The onset envelope between the beats (at the half or either third of their intervals,
-  // whichever is highest) against its mean on them.
+  // whichever is highest) against its mean on them; a run with no onset on its beats has
+  // nothing to compare with, and neither check below reads it as a subdivision.
   double on = 0;
   for (int i = first; i < last; ++i) on += peak_near(onset, beats[i]);
-  const double between = std::max({mean_peak_at(onset, beats, first, last, 1.0 / 3), mean_peak_at(onset, beats, first, last, 0.5),
-                                   mean_peak_at(onset, beats, first, last, 2.0 / 3)}) / std::max(1e-12, on / n);
+  const double between = on > 0 ? std::max({mean_peak_at(onset, beats, first, last, 1.0 / 3), mean_peak_at(onset, beats, first, last, 0.5),
+                                            mean_peak_at(onset, beats, first, last, 2.0 / 3)}) / (on / n)
+                                : INFINITY;
   // Every other beat much weaker than its neighbours, and little between them: the tracker is
   // following a subdivision (eighth-note hi-hats at a slow tempo). Notes between weak and strong
   // beats alike mean the weak ones are beats too (a ballad's soft backbeat under its eighths).
@@ -419,6 +421,12 @@ void move_onto_bass(std::vector<int>& beats, const std::vector<float>& bass, dou
   if (last < T) beats.push_back(last);
 }
 
+std::vector<double> frame_times(const std::vector<int>& frames) {
+  std::vector<double> times(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) times[i] = frame_time(frames[i]);
+  return times;
+}
+
 }  // namespace
 
 // Beats and onsets are a frame or two apart after smoothing and jitter (beats.hpp).
@@ -468,7 +476,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   }
   if (beats.size() < 2) return out;  // one beat has no interval: no pulse was found (a 0.5 s sound)
   out.frames = beats;
-  for (int b : beats) out.beats.push_back(frame_time(b));
+  out.beats = frame_times(beats);
   out.confidence = opt.bpm > 0 ? 1.0 : confidence(tempo.clarity, beats, periods, opt.min_clarity);
   // The song's main tempo: the estimate's (after the octave checks), or with a tempo change the
   // median of the local one.
@@ -487,10 +495,9 @@ BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
   };
   BeatTrack track = track_beats(beat_envelope(analysis.onset, 0), opt, beat_envelope(analysis.accent, kAccentBands));
   if (track.beats.empty()) return track;
-  if (opt.bass_phase_ratio > 0) {  // the envelope form's beats are its frames' times
+  if (opt.bass_phase_ratio > 0) {
     move_onto_bass(track.frames, onset_strength(analysis.log_mel, kBassPhaseBands, OnsetScale::kMagnitude), opt.bass_phase_ratio);
-    track.beats.resize(track.frames.size());
-    for (size_t i = 0; i < track.frames.size(); ++i) track.beats[i] = frame_time(track.frames[i]);
+    track.beats = frame_times(track.frames);
   }
   if (!opt.align_attacks) return track;
   const double shift = attack_latency(analysis.block_energy, track.beats);

@@ -208,7 +208,10 @@ TEST(BeatTracker, TheBassMarksTheBeat) {
   // make_song's dembow renderings that the DP had tracked on the off-beat snares (F 0).
   for (auto [bpm, seed] : {std::pair{110.0, 101}, {120.0, 101}, {130.0, 101}, {120.0, 150}}) {
     const synth::GrooveSong song = synth::make_song({.bpm = bpm, .groove = Groove::kDembow, .seconds = 20, .seed = uint64_t(seed)});
-    EXPECT_GE(beat_f_measure(song.beats, track_beats(analyze(song.samples)).beats), 0.95) << "dembow " << bpm << " BPM, seed " << seed;
+    const Analysis a = analyze(song.samples);
+    EXPECT_LE(beat_f_measure(song.beats, track_beats(a, off).beats), 0.2) << "dembow " << bpm << " BPM, seed " << seed
+                                                                           << ": the case is no longer hard";
+    EXPECT_GE(beat_f_measure(song.beats, track_beats(a).beats), 0.95) << "dembow " << bpm << " BPM, seed " << seed;
   }
 }
 
@@ -218,10 +221,15 @@ TEST(BeatTracker, TheBassMarksTheBeat) {
 // BPM, General MIDI with a brush kit) were halved to 48 and 44 BPM before the subdivision
 // check looked between the beats.
 TEST(BeatTracker, ABalladsSoftBackbeatIsNotHalved) {
+  BeatOptions blind;  // the subdivision check as it was, not looking between the beats
+  blind.subdivision_between_ratio = INFINITY;
   for (int index : {11, 41}) {
     const synth::SynthSong song = synth::make_synth_song({.songs = 48, .seconds = 30, .seed = 23}, index);
     ASSERT_EQ(song.plan.style, synth::Style::Ballad) << index;
-    const BeatTrack b = track_beats(analyze(song.audio));
+    const Analysis a = analyze(song.audio);
+    EXPECT_NEAR(track_beats(a, blind).tempo_bpm, song.plan.tempo_bpm / 2, 0.03 * song.plan.tempo_bpm)
+        << song.id << ": the case is no longer hard";
+    const BeatTrack b = track_beats(a);
     EXPECT_NEAR(b.tempo_bpm, song.plan.tempo_bpm, 0.03 * song.plan.tempo_bpm) << song.id;
     EXPECT_GE(beat_f_measure(song.plan.beats, b.beats), 0.95) << song.id;
   }
@@ -349,6 +357,25 @@ TEST(BeatTracker, ASwungMiddleSectionIsMovedBackOnTheBeat) {
   const BeatTrack b = track_beats(env, {}, env);
   EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
   EXPECT_GE(beat_f_measure(truth, b.beats), 0.9);
+}
+
+// A shuffle swung throughout whose swung note is the louder (the DP sits on it), with a ghost
+// note a third of the way into each beat; for one 30 s stretch the ghost note is louder, and
+// that stretch's own swing ratio (beat / ghost, 1.7) falls short of the song's bar (2.5). The
+// song as a whole passes, so the stretch needs only √2.5 and moves back with the rest.
+TEST(BeatTracker, ASectionJustUnderTheSwingBarMovesWithItsSong) {
+  std::vector<std::pair<double, float>> notes;
+  std::vector<double> truth;
+  for (int k = 0; k < 300; ++k) {
+    truth.push_back(k * 0.5);
+    notes.push_back({k * 0.5, 0.5f});
+    notes.push_back({k * 0.5 + 1.0 / 6.0, k >= 120 && k < 180 ? 0.3f : 0.1f});
+    notes.push_back({k * 0.5 + 1.0 / 3.0, 1.3f});
+  }
+  const std::vector<float> env = pulses(notes, 150.0);
+  const BeatTrack b = track_beats(env, {}, env);
+  EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
+  EXPECT_GE(beat_f_measure(truth, b.beats), 0.95);
 }
 
 TEST(BeatTracker, NoBeatFasterThanTheTempoCeiling) {

@@ -40,7 +40,8 @@ struct BeatOptions {
   TempoOptions tempo;
   // A known tempo (BPM, kMinGivenBpm..kMaxGivenBpm, e.g. a user's `--tempo`; 0: estimate it):
   // the DP runs at it, and neither the tempo estimate nor the octave and swing checks
-  // second-guess it; only silence gives no beats. Outside the range track_beats throws
+  // second-guess it (the bass phase check still may move the beats: a tempo fixes no phase);
+  // only silence gives no beats. Outside the range track_beats throws
   // std::invalid_argument (the DP's work grows with the square of the period).
   double bpm = 0;
   // Follow tempo changes inside the song (tempogram.hpp's local_period): the DP's period
@@ -97,12 +98,12 @@ struct BeatOptions {
   // Swing phase: in swung music the long note of each long–short pair starts on the beat, so
   // accents a third of the way after the tracked beats at least this many times those two
   // thirds of the way (and at least a tenth of the accent on them) mean the tracker sits on the
-  // swung off-beat: every beat moves a third of its interval later.
+  // swung off-beat: every beat moves a third of its interval later. Judged per section:
   double swing_ratio = 2.5;
-  // The swing check judges sections of about this many beats each on its own (a song of fewer
-  // than 1.5 sections is one): a piece whose DP slid onto the swung note for a minute and
-  // back is moved there only. In a song that passes as a whole a section needs only its
-  // third at least as loud as its two thirds.
+  // The swing check judges sections of about this many beats (at least 8; a song of fewer
+  // than 1.5 sections, or any song when this is huge, is one) each on its own: a piece whose
+  // DP slid onto the swung note for a minute and back is moved there only. In a song that
+  // passes as a whole a section needs only √swing_ratio.
   int swing_window = 64;
   // Bass phase (the track_beats(Analysis) form): the loudness rise (magnitude flux) of the
   // lowest mel bands (kBassPhaseBands, centred at ≈ 80 and 160 Hz: bass notes, kicks)
@@ -112,6 +113,8 @@ struct BeatOptions {
   // the tempo, not the phase). Measured in docs/audio.md (step 3, "bass phase"). 0: off.
   double bass_phase_ratio = 1.3;
 };
+// Mel bands 0–1, centred at ≈ 80 and 160 Hz. (bars.cpp's bass cue reads bands 0–2 in dB,
+// chosen for the bars; the phase check was measured on these two.)
 inline constexpr int kBassPhaseBands = 2;
 
 struct BeatTrack {
