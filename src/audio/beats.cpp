@@ -489,14 +489,17 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
 }
 
 BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
-  const auto beat_envelope = [&](const std::vector<float>& db, int bands) {
-    if (!(opt.loudness_weight > 0)) return db;
-    return with_loudness(db, onset_strength(analysis.log_mel, bands, OnsetScale::kMagnitude), opt.loudness_weight);
+  // The magnitude twins of the onset and accent envelopes, and the bass phase check's
+  // envelope, in one pass over the log-mel.
+  const std::vector<std::vector<float>> magnitude =
+      onset_strengths(analysis.log_mel, {0, kAccentBands, kBassPhaseBands}, OnsetScale::kMagnitude);
+  const auto beat_envelope = [&](const std::vector<float>& db, const std::vector<float>& twin) {
+    return opt.loudness_weight > 0 ? with_loudness(db, twin, opt.loudness_weight) : db;
   };
-  BeatTrack track = track_beats(beat_envelope(analysis.onset, 0), opt, beat_envelope(analysis.accent, kAccentBands));
+  BeatTrack track = track_beats(beat_envelope(analysis.onset, magnitude[0]), opt, beat_envelope(analysis.accent, magnitude[1]));
   if (track.beats.empty()) return track;
   if (opt.bass_phase_ratio > 0) {
-    move_onto_bass(track.frames, onset_strength(analysis.log_mel, kBassPhaseBands, OnsetScale::kMagnitude), opt.bass_phase_ratio);
+    move_onto_bass(track.frames, magnitude[2], opt.bass_phase_ratio);
     track.beats = frame_times(track.frames);
   }
   if (!opt.align_attacks) return track;

@@ -142,8 +142,9 @@ Analysis FrameAnalyzer::finish() {
   a.frames.middleCols(kMfccOffset, kMfcc) = mfcc;
   a.frames.middleCols(kDeltaOffset, kMfcc) = delta(mfcc, 1);
   a.frames.middleCols(kDelta2Offset, kMfcc) = delta(mfcc, 2);
-  a.onset = onset_strength(a.log_mel);
-  a.accent = onset_strength(a.log_mel, kAccentBands);
+  std::vector<std::vector<float>> envelopes = onset_strengths(a.log_mel, {0, kAccentBands});
+  a.onset = std::move(envelopes[0]);
+  a.accent = std::move(envelopes[1]);
   return a;
 }
 
@@ -218,9 +219,11 @@ Matrix delta(const Matrix& x, int order, int width) {
   return out;
 }
 
-std::vector<float> onset_strength(const Matrix& log_mel, int bands, OnsetScale scale) {
-  const int B = bands > 0 ? std::min<int>(bands, int(log_mel.cols())) : int(log_mel.cols());
-  const int T = int(log_mel.rows());
+std::vector<std::vector<float>> onset_strengths(const Matrix& log_mel, const std::vector<int>& bands, OnsetScale scale) {
+  const int T = int(log_mel.rows()), cols = int(log_mel.cols());
+  std::vector<int> width(bands.size());
+  for (size_t k = 0; k < bands.size(); ++k) width[k] = bands[k] > 0 ? std::min(bands[k], cols) : cols;
+  const int B = width.empty() ? 0 : *std::max_element(width.begin(), width.end());
   // Lag 1 plus one frame of centring delay. librosa delays n_fft/(2·hop) = 2 frames; on
   // drum onsets that puts the envelope's peaks (and so the beats) 27 ms late, one frame
   // puts them within 5 ms (measured on synth::make_song drums, see docs/audio.md).
@@ -232,16 +235,25 @@ std::vector<float> onset_strength(const Matrix& log_mel, int bands, OnsetScale s
     for (int m = 0; m < B; ++m)
       row[m] = scale == OnsetScale::kMagnitude ? std::exp(log_mel(t, m) * to_log_magnitude) : log_mel(t, m);
   };
-  std::vector<float> o(T, 0.0f), prev(B), cur(B);
+  std::vector<std::vector<float>> o(bands.size(), std::vector<float>(T, 0.0f));
+  std::vector<float> prev(B), cur(B);
   if (T > 0) levels(0, prev);
   for (int t = kDelay; t < T; ++t) {
     levels(t - kDelay + 1, cur);
+    // One running sum over the bands: each envelope's mean is the sum so far at its width.
     float s = 0;
-    for (int m = 0; m < B; ++m) s += std::max(0.0f, cur[m] - prev[m]);
-    o[t] = s / float(B);
+    for (int m = 0; m < B; ++m) {
+      s += std::max(0.0f, cur[m] - prev[m]);
+      for (size_t k = 0; k < width.size(); ++k)
+        if (width[k] == m + 1) o[k][t] = s / float(width[k]);
+    }
     std::swap(prev, cur);
   }
   return o;
+}
+
+std::vector<float> onset_strength(const Matrix& log_mel, int bands, OnsetScale scale) {
+  return onset_strengths(log_mel, {bands}, scale)[0];
 }
 
 }  // namespace dancenet::audio

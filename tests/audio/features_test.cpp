@@ -143,5 +143,36 @@ TEST(Features, OnsetEnvelopePeaksAtTheOnset) {
   EXPECT_NEAR(frame_time(peak), 1.0, 0.035);
 }
 
+// Every band count of onset_strengths, in dB and in magnitude, against the definition
+// written out: the mean over bands [0, B) of the positive rise from frame t − 2 to t − 1.
+TEST(Features, OnsetEnvelopesOfEveryWidthFollowTheDefinition) {
+  std::vector<float> x = tones({110.0, 440.0}, 2.0);
+  for (size_t i = kSampleRate; i < kSampleRate + 3000; ++i) x[i] += 0.5f * std::sin(float(i) * 0.9f) * std::exp(-float(i - kSampleRate) / 500.0f);
+  const Analysis a = analyze(x);
+  const std::vector<int> widths = {0, kAccentBands, 2, 1};
+  for (OnsetScale scale : {OnsetScale::kDecibel, OnsetScale::kMagnitude}) {
+    const auto level = [&](int t, int m) {
+      return scale == OnsetScale::kMagnitude ? std::pow(10.0, a.log_mel(t, m) / 20.0) : double(a.log_mel(t, m));
+    };
+    const std::vector<std::vector<float>> envelopes = onset_strengths(a.log_mel, widths, scale);
+    ASSERT_EQ(envelopes.size(), widths.size());
+    for (size_t k = 0; k < widths.size(); ++k) {
+      const int B = widths[k] > 0 ? widths[k] : kMelBands;
+      ASSERT_EQ(int(envelopes[k].size()), a.num_frames());
+      EXPECT_EQ(envelopes[k], onset_strength(a.log_mel, widths[k], scale)) << B << " bands";
+      double peak = 0;
+      for (float v : envelopes[k]) peak = std::max(peak, double(v));
+      for (int t = 0; t < a.num_frames(); ++t) {
+        double want = 0;
+        if (t >= 2)
+          for (int m = 0; m < B; ++m) want += std::max(0.0, level(t - 1, m) - level(t - 2, m)) / B;
+        ASSERT_NEAR(envelopes[k][t], want, 1e-4 * peak + 1e-6) << B << " bands, frame " << t;
+      }
+    }
+  }
+  EXPECT_EQ(a.onset, onset_strength(a.log_mel));
+  EXPECT_EQ(a.accent, onset_strength(a.log_mel, kAccentBands));
+}
+
 }  // namespace
 }  // namespace dancenet::audio

@@ -94,6 +94,10 @@ enum class OnsetScale { kDecibel, kMagnitude };
 // The onset envelope of a log-mel matrix (see the header comment), over bands
 // [0, bands) (all when bands ≤ 0).
 std::vector<float> onset_strength(const Matrix& log_mel, int bands = 0, OnsetScale scale = OnsetScale::kDecibel);
+// The onset envelopes over bands [0, bands[k]) for each k, in one pass over the log-mel (each
+// frame's levels taken once): equal, bit for bit, to onset_strength for each band count.
+std::vector<std::vector<float>> onset_strengths(const Matrix& log_mel, const std::vector<int>& bands,
+                                                OnsetScale scale = OnsetScale::kDecibel);
 inline constexpr int kAccentBands = 25;  // mel bands 0..24: up to ≈ 2.9 kHz
 
 }  // namespace dancenet::audio
