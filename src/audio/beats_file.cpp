@@ -13,30 +13,36 @@
 namespace dancenet::audio {
 namespace {
 
-void check_times(const std::string& path, const std::vector<double>& beats) {
+// `what` names a time in the messages; `need` says why fewer than 2 will not do.
+void check_times(const std::string& path, const std::vector<double>& beats, const std::string& what = "beat",
+                 const std::string& need = "a dance needs at least 2") {
   for (size_t i = 0; i < beats.size(); ++i) {
     const double t = beats[i];
-    const std::string where = path + ": beat " + std::to_string(i + 1) + " (" + std::to_string(t) + " s)";
+    const std::string where = path + ": " + what + " " + std::to_string(i + 1) + " (" + std::to_string(t) + " s)";
     if (!std::isfinite(t) || t < 0) throw std::runtime_error(where + " is not a time (negative or not finite)");
     if (t > kMaxDurationSeconds) throw std::runtime_error(where + " is past audio's 3-hour limit");
-    if (i > 0 && !(t > beats[i - 1])) throw std::runtime_error(where + " is not after the beat before it");
+    if (i > 0 && !(t > beats[i - 1])) throw std::runtime_error(where + " is not after the " + what + " before it");
   }
-  if (beats.size() < 2) throw std::runtime_error(path + ": " + std::to_string(beats.size()) + " beat(s); a dance needs at least 2");
+  if (beats.size() < 2)
+    throw std::runtime_error(path + ": " + std::to_string(beats.size()) + " " + what + "(s); " + need);
 }
 
-std::vector<double> from_json(const std::string& path, const nlohmann::json& j) {
+// The array `key` of an object, or the whole of a bare array; `what` names one of its times.
+std::vector<double> from_json(const std::string& path, const nlohmann::json& j, const std::string& key = "beats",
+                              const std::string& what = "beat") {
   const nlohmann::json* list = &j;
   if (j.is_object()) {
-    if (!j.contains("beats")) throw std::runtime_error(path + ": JSON object without a \"beats\" array");
-    list = &j["beats"];
+    if (!j.contains(key)) throw std::runtime_error(path + ": JSON object without a \"" + key + "\" array");
+    list = &j[key];
   }
-  if (!list->is_array()) throw std::runtime_error(path + ": \"beats\" is not an array of times");
+  if (!list->is_array()) throw std::runtime_error(path + ": \"" + key + "\" is not an array of times");
   if (list->size() > kMaxBeatsInFile)
-    throw std::runtime_error(path + ": " + std::to_string(list->size()) + " beats, more than the limit of " +
+    throw std::runtime_error(path + ": " + std::to_string(list->size()) + " " + what + "s, more than the limit of " +
                              std::to_string(kMaxBeatsInFile));
   std::vector<double> beats;
   for (size_t i = 0; i < list->size(); ++i) {
-    if (!(*list)[i].is_number()) throw std::runtime_error(path + ": beat " + std::to_string(i + 1) + " is not a number");
+    if (!(*list)[i].is_number())
+      throw std::runtime_error(path + ": " + what + " " + std::to_string(i + 1) + " is not a number");
     beats.push_back((*list)[i].get<double>());
   }
   return beats;
@@ -78,6 +84,15 @@ std::vector<double> read_beats_file(const std::string& path) {
   }
   check_times(path, beats);
   return beats;
+}
+
+KnownBars read_known_bars(const std::string& path) {
+  const nlohmann::json j = core::read_json_file(path, "beats file");
+  if (!j.is_object()) throw std::runtime_error(path + ": not a JSON object with \"beats\" and \"downbeats\"");
+  KnownBars bars{from_json(path, j), from_json(path, j, "downbeats", "downbeat")};
+  check_times(path, bars.beats);
+  check_times(path, bars.downbeats, "downbeat", "bars need at least 2");
+  return bars;
 }
 
 BeatTrack beat_track_from_times(const std::vector<double>& beats, double duration_s, const std::string& path) {

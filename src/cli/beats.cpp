@@ -39,6 +39,7 @@ int run(const Args& a) {
                         {"beats", bt.beats},
                         {"confidence", bt.confidence},
                         {"beats_per_bar", bars.beats_per_bar},
+                        {"bar_confidence", bars.confidence},
                         {"downbeats", bars.downbeats},
                         {"beat_in_bar", bars.beat_in_bar},
                         {"phrase_starts", bars.phrase_starts},
@@ -62,7 +63,7 @@ const Command command{"beats", "Beat times (seconds) of a music file", kBeats, [
                         sub.add_option("music", a->music, "Music file (WAV, FLAC, OGG, MP3, ...)")->required();
                         sub.add_option("--out", a->out, "Write to this file instead of stdout");
                         sub.add_flag("--json", a->json,
-                                     "Print {tempo_bpm, beats, confidence, beats_per_bar, downbeats, beat_in_bar, "
+                                     "Print {tempo_bpm, beats, confidence, beats_per_bar, bar_confidence, downbeats, beat_in_bar, "
                                      "phrase_starts, sample_rate, duration_s}");
                         sub.add_option("--tempo", a->tempo, "Track at this tempo (BPM) instead of estimating it")
                             ->check(CLI::Range(audio::kMinGivenBpm, audio::kMaxGivenBpm));

@@ -25,7 +25,7 @@ struct Command {
 
 // DESIGN.md's order of the subcommands, for `--help`.
 enum Order : int {
-  kSynth = 10, kBeats = 20, kFeatures = 30, kFit = 40, kPrepare = 50, kTrain = 60,
+  kSynth = 10, kBeats = 20, kFitBars = 25, kFeatures = 30, kFit = 40, kPrepare = 50, kTrain = 60,
   kGenerate = 70, kView = 75, kEval = 80, kInfo = 90, kBench = 100,
 };
 

@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/constants.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/synth/groove_song.hpp"
 
@@ -73,7 +75,68 @@ TEST(Bars, PositionsAndPhrasesAreConsistent) {
   }
   EXPECT_EQ(downbeats, b.downbeats.size());
   EXPECT_EQ(phrases, b.phrase_starts.size());
-  EXPECT_GT(b.contrast, 0.5);
+  EXPECT_GT(b.confidence, 0.5);
+}
+
+// n beats at 120 BPM from 0.25 s, and the silence they fit in (half a beat to spare).
+std::vector<double> beat_times(int n) {
+  std::vector<double> beats;
+  for (int i = 0; i < n; ++i) beats.push_back(0.25 + 0.5 * i);
+  return beats;
+}
+std::vector<float> silence_for(const std::vector<double>& beats) {
+  return std::vector<float>(size_t((beats.back() + 0.75) * kSampleRate), 0.0f);
+}
+
+// A tone burst of `seconds` at `hz` added to `x` at `t0`, decaying.
+void add_burst(std::vector<float>& x, double t0, double hz, double seconds, double amplitude) {
+  for (int k = 0; k < int(seconds * kSampleRate) && size_t(t0 * kSampleRate) + k < x.size(); ++k) {
+    const double t = double(k) / kSampleRate;
+    x[size_t(t0 * kSampleRate) + k] += float(amplitude * std::exp(-t / (0.3 * seconds)) * std::sin(2 * M_PI * hz * t));
+  }
+}
+
+// The phrase grid is the one whose starts are the stronger downbeats: a bass note on every
+// downbeat, louder on every other one, and a tick on every beat; the first beat is a pickup.
+TEST(Bars, PhrasesStartOnTheStrongerOfTheBarPairs) {
+  const int n = 48;
+  const std::vector<double> beats = beat_times(n);
+  std::vector<float> x = silence_for(beats);
+  for (int i = 0; i < n; ++i) {
+    add_burst(x, beats[i], 5000.0, 0.03, 0.1);
+    if (i % 4 == 1) add_burst(x, beats[i], 60.0, 0.4, i % 8 == 5 ? 0.8 : 0.3);
+  }
+  const BarTrack b = track_bars(analyze(x), beats);
+  ASSERT_EQ(b.beats_per_bar, 4);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(b.beat_in_bar[i], (i + 3) % 4) << i;
+    EXPECT_EQ(b.beat_in_phrase[i], (i + 3) % 8) << i;
+  }
+}
+
+// Each cue reads what its name says: on a signal with a low note (60 Hz) on the even beats and
+// a short high tone (5 kHz) on the odd ones, the bass cues are up on the even beats, the high
+// onset on the odd ones.
+TEST(Bars, EachCueReadsItsOwnPartOfTheSpectrum) {
+  const int n = 40;
+  const std::vector<double> beats = beat_times(n);
+  std::vector<float> x = silence_for(beats);
+  for (int i = 0; i < n; ++i) add_burst(x, beats[i], i % 2 ? 5000.0 : 60.0, i % 2 ? 0.05 : 0.3, 0.5);
+  const BarCues c = bar_cues(analyze(x), beats);
+  ASSERT_EQ(c.rows(), n);
+  auto mean_at = [&](int cue, int parity) {
+    double sum = 0;
+    for (int i = parity; i < n; i += 2) sum += c(i, cue);
+    return sum / (n / 2);
+  };
+  for (int cue : {kBassOnset, kBassLoudnessRise}) EXPECT_GT(mean_at(cue, 0), mean_at(cue, 1) + 1.0) << cue;
+  EXPECT_GT(mean_at(kHighOnset, 1), mean_at(kHighOnset, 0) + 1.0);
+  // z-scored: mean 0, standard deviation 1 (or all 0 where a cue never varies).
+  for (int cue = 0; cue < kNumBarCues; ++cue) {
+    EXPECT_NEAR(c.col(cue).mean(), 0.0, 1e-9) << cue;
+    const double sd = std::sqrt(c.col(cue).squaredNorm() / n);
+    EXPECT_TRUE(std::fabs(sd - 1.0) < 1e-9 || sd == 0.0) << cue << ": " << sd;
+  }
 }
 
 TEST(Bars, TooFewBeatsGiveNoBars) {

@@ -1,5 +1,6 @@
 // A user's beat times (beats_file.hpp): the formats `dancenet beats` writes and JSON read back;
-// every malformed file refused with one line naming it; random bytes never crash the reader.
+// a song's known bars; every malformed file refused with one line naming it; random bytes
+// never crash the readers.
 #include "dancenet/audio/beats_file.hpp"
 
 #include "common/temp_dir.hpp"
@@ -64,6 +65,34 @@ TEST(BeatsFile, BadFilesFailWithOneLineNamingThem) {
   EXPECT_NE(error_of(dir.file("missing.txt")).find("cannot open"), std::string::npos);
 }
 
+TEST(BeatsFile, KnownBarsReadBothListsAndRefuseBadOnes) {
+  const test::TempDir dir;
+  const KnownBars k = read_known_bars(write(dir, "ok.json", R"({"beats": [0.5, 1, 1.5, 2], "downbeats": [0.5, 2]})"));
+  EXPECT_EQ(k.beats, (std::vector<double>{0.5, 1, 1.5, 2}));
+  EXPECT_EQ(k.downbeats, (std::vector<double>{0.5, 2}));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"([0.5, 1.0])", "not a JSON object with \"beats\" and \"downbeats\""},
+      {R"({"beats": [0.5, 1.0]})", "without a \"downbeats\" array"},
+      {R"({"downbeats": [0.5, 1.0]})", "without a \"beats\" array"},
+      {R"({"beats": [0.5, 1.0], "downbeats": [0.5]})", "1 downbeat(s); bars need at least 2"},
+      {R"({"beats": [0.5, 1.0], "downbeats": [1.0, 0.5]})", "downbeat 2 (0.500000 s) is not after the downbeat"},
+      {R"({"beats": [0.5, 1.0], "downbeats": [0.5, "x"]})", "downbeat 2 is not a number"},
+      {R"({"beats": [0.5], "downbeats": [0.5, 1.0]})", "1 beat(s)"},
+  };
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = write(dir, "bad" + std::to_string(i) + ".json", cases[i].first);
+    std::string e;
+    try {
+      read_known_bars(path);
+    } catch (const std::runtime_error& x) {
+      e = x.what();
+    }
+    EXPECT_EQ(e.rfind(path + ": ", 0), 0u) << e;
+    EXPECT_NE(e.find(cases[i].second), std::string::npos) << cases[i].first << ": " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 TEST(BeatsFile, TrackFromTimesChecksTheSongLength) {
   const BeatTrack t = beat_track_from_times({1.0, 1.5, 2.0, 2.6}, 10.0, "b.txt");
   EXPECT_NEAR(t.tempo_bpm, 120.0, 1e-9);  // the median interval
@@ -90,6 +119,13 @@ TEST(BeatsFile, RandomBytesNeverCrash) {
       const std::vector<double> b = read_beats_file(path);
       ASSERT_GE(b.size(), 2u);
       for (size_t k = 1; k < b.size(); ++k) ASSERT_GT(b[k], b[k - 1]);
+    } catch (const std::runtime_error& e) {
+      ASSERT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+    try {
+      const KnownBars k = read_known_bars(path);
+      ASSERT_GE(k.beats.size(), 2u);
+      ASSERT_GE(k.downbeats.size(), 2u);
     } catch (const std::runtime_error& e) {
       ASSERT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
     }

@@ -5,6 +5,7 @@
 
 #include "common/command.hpp"
 #include "common/one_line.hpp"
+#include "common/synth_corpus.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -114,6 +115,64 @@ TEST(Cli, FeaturesWritesFrameBeatAndIntervalFeatures) {
   EXPECT_EQ(j["beats_per_bar"], 4);
   EXPECT_EQ(int(j["beat_in_bar"].size()), L);
   EXPECT_EQ(int(j["beat_in_phrase"].size()), L);
+}
+
+// `dancenet fit-bars`: fits on a synth dataset and on a folder of NAME.json beside NAME.wav,
+// reports each folder, and writes the model as C++ source; bad folders fail in one line.
+TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
+  const test::SynthCorpus& corpus = test::synth_corpus({8, 30, 11});
+  const test::TempDir dir;
+  // A folder of the other layout: one corpus song as NAME.wav + NAME.json.
+  const std::string pairs = dir.file("pairs");
+  std::filesystem::create_directories(pairs);
+  const nlohmann::json index = nlohmann::json::parse(std::ifstream(corpus.root + "/index.json"));
+  const auto& item = index["items"][0];
+  std::filesystem::copy_file(corpus.root + "/" + item["music"].get<std::string>(), pairs + "/one.wav");
+  std::filesystem::copy_file(corpus.root + "/" + item["beats"].get<std::string>(), pairs + "/one.json");
+
+  const std::string cpp = dir.file("bar_model.cpp");
+  const test::CommandResult r =
+      run_dancenet("fit-bars " + corpus.root + " --test " + pairs + " --leave-one-out --cpp " + cpp);
+  ASSERT_EQ(r.status, 0) << r;
+  const std::string name = std::filesystem::path(corpus.root).filename().string();
+  // The summary lines: "FOLDER  N songs: downbeat F X, on the tracked beats Y[; each left out ...]".
+  auto summary = [&](const std::string& folder, int songs) {
+    const std::string tail = " " + std::to_string(songs) + " songs: downbeat F ";
+    const size_t at = r.out.find(tail, r.out.rfind("\n" + folder + " "));
+    return at == std::string::npos ? std::string() : r.out.substr(at + tail.size(), r.out.find('\n', at) - at - tail.size());
+  };
+  const std::string fitted = summary(name, 8), tested = summary("pairs (test)", 1);
+  ASSERT_FALSE(fitted.empty()) << r.out;
+  ASSERT_FALSE(tested.empty()) << r.out;
+  EXPECT_GE(std::stod(fitted), 0.9) << r.out;
+  EXPECT_NE(fitted.find("each left out"), std::string::npos) << r.out;
+  EXPECT_EQ(tested.find("each left out"), std::string::npos) << r.out;  // scored, not fitted
+  std::ifstream in(cpp);
+  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(source.find("const BarModel& default_bar_model()"), std::string::npos) << source;
+  EXPECT_NE(source.find("meter(3, 0,"), std::string::npos) << source;
+  EXPECT_NE(source.find("meter(4, "), std::string::npos) << source;
+  EXPECT_NE(source.find(name + " (8 songs)"), std::string::npos) << source;
+
+  const test::CommandResult missing = run_dancenet("fit-bars " + dir.file("nope"));
+  EXPECT_TRUE(test::fails_with_one_clear_line(missing, dir.file("nope"), "no such folder"));
+  const std::string empty = dir.file("empty");
+  std::filesystem::create_directories(empty);
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + empty), empty, "no songs"));
+  // One song cannot be left out of its own fit; a folder named with a trailing slash is
+  // labelled by its name.
+  const test::CommandResult one = run_dancenet("fit-bars " + pairs + "/ --leave-one-out");
+  EXPECT_TRUE(test::fails_with_one_clear_line(one, pairs, "--leave-one-out needs at least 2 songs"));
+  const test::CommandResult slash = run_dancenet("fit-bars " + pairs + "/");
+  ASSERT_EQ(slash.status, 0) << slash;
+  EXPECT_NE(slash.out.find("\npairs "), std::string::npos) << slash.out;
+  std::ofstream(pairs + "/one.json") << R"({"beats": [0.5, 1.0, 1.5], "downbeats": [0.5]})";
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs), pairs + "/one.json",
+                                              "1 downbeat(s); bars need at least 2"));
+  std::ofstream(pairs + "/one.json") << R"({"beats": [0.5, 1.0, 1.5]})";
+  const test::CommandResult no_downbeats = run_dancenet("fit-bars " + pairs + " --cpp " + dir.file("x.cpp"));
+  EXPECT_TRUE(test::fails_with_one_clear_line(no_downbeats, pairs + "/one.json", "downbeats"));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.cpp")));
 }
 
 }  // namespace

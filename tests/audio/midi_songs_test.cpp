@@ -6,6 +6,7 @@
 #include "dancenet/audio/beats.hpp"
 
 #include "common/command.hpp"
+#include "common/synth_corpus.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "dancenet/audio/bar_fit.hpp"
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/features.hpp"
 
@@ -40,6 +42,18 @@ std::vector<std::vector<double>> other_levels(const std::vector<double>& beats) 
   return {twice, half0, half1, off};
 }
 
+// The downbeats `model` finds among `beats`.
+std::vector<double> downbeats_of(const BarModel& model, const BarCues& cues, const std::vector<double>& beats) {
+  return grid_downbeats(beats, best_bar_grid(model, cues).grid);
+}
+
+// One piece's bars as the fit sees them.
+struct Piece {
+  std::vector<double> notated, tracked, downbeats;
+  BarExample on_truth;
+  BarCues on_tracked;
+};
+
 TEST(MidiSongs, BeatsOfRenderedCompositions) {
   const test::TempDir dir;
   const std::string cmd = "/usr/bin/python3 " DANCENET_SOURCE_DIR "/tools/midi_songs.py " + dir.path();
@@ -52,6 +66,7 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   ASSERT_GE(songs.size(), 30u);
 
   double sum_notated = 0, sum_any = 0, sum_down = 0;
+  std::vector<Piece> pieces;
   for (const auto& meta : songs) {
     std::ifstream in(meta);
     const nlohmann::json j = nlohmann::json::parse(in);
@@ -64,6 +79,9 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
     for (const auto& level : other_levels(truth)) any = std::max(any, beat_f_measure(level, b.beats));
     const double down = beat_f_measure(j["downbeats"].get<std::vector<double>>(), track_bars(a, b.beats).downbeats);
     sum_notated += notated, sum_any += any, sum_down += down;
+    const auto downbeats = j["downbeats"].get<std::vector<double>>();
+    pieces.push_back({truth, b.beats, downbeats, {bar_cues(a, truth), true_bar_grid(truth, downbeats, {3, 4})},
+                      bar_cues(a, b.beats)});
     std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f  downbeat F %.3f\n", meta.stem().c_str(), b.tempo_bpm,
                 notated, any, down);
   }
@@ -75,8 +93,37 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   // 0.857, before the tempo ceiling and the swing check 0.654 and 0.782.
   EXPECT_GE(sum_notated / n, 0.84);
   EXPECT_GE(sum_any / n, 0.88);
-  // Downbeats (bars.hpp) measured 0.485 (0.640 on the notated beats); docs/audio.md says why.
-  EXPECT_GE(sum_down / n, 0.46);
+  // Downbeats with the shipped bar model, which was fitted on these pieces among others
+  // (bar_model.cpp): measured 0.718. The hand-weighted cues before it: 0.485.
+  EXPECT_GE(sum_down / n, 0.70);
+
+  // How the bar model does on pieces it has not seen: fitted on the 8 corpus songs and the
+  // other pieces (the 5/4 and 6/4 ones lie on no grid of 3 or 4 and are skipped), each piece
+  // in turn. Measured 0.782 on the notated beats and 0.658 on the
+  // tracked ones (the hand-weighted cues: 0.640 and 0.485).
+  std::vector<BarExample> corpus;
+  const test::SynthCorpus& synth = test::synth_corpus({8, 30, 11});
+  const nlohmann::json index = nlohmann::json::parse(std::ifstream(synth.root + "/index.json"));
+  for (const auto& item : index["items"]) {
+    const nlohmann::json t = nlohmann::json::parse(std::ifstream(synth.root + "/" + item["beats"].get<std::string>()));
+    const auto beats = t["beats"].get<std::vector<double>>();
+    const Analysis a = analyze_file(synth.root + "/" + item["music"].get<std::string>());
+    corpus.push_back({bar_cues(a, beats), true_bar_grid(beats, t["downbeats"].get<std::vector<double>>(), {3, 4})});
+  }
+  double left_out_truth = 0, left_out_tracked = 0;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    std::vector<BarExample> others = corpus;
+    for (size_t k = 0; k < pieces.size(); ++k)
+      if (k != i) others.push_back(pieces[k].on_truth);
+    const BarModel model = fit_bar_model(others).model;
+    const Piece& p = pieces[i];
+    left_out_truth += beat_f_measure(p.downbeats, downbeats_of(model, p.on_truth.cues, p.notated));
+    left_out_tracked += beat_f_measure(p.downbeats, downbeats_of(model, p.on_tracked, p.tracked));
+  }
+  std::printf("each piece left out of the bar model's fit: downbeat F %.3f, on the tracked beats %.3f\n",
+              left_out_truth / n, left_out_tracked / n);
+  EXPECT_GE(left_out_truth / n, 0.74);
+  EXPECT_GE(left_out_tracked / n, 0.62);
 }
 
 }  // namespace

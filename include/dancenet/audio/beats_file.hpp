@@ -19,6 +19,14 @@ inline constexpr size_t kMaxBeatsInFile = 100000;  // 3 hours at 550 BPM
 // kMaxBeatsInFile.
 std::vector<double> read_beats_file(const std::string& path);
 
+// A song's known beats and downbeats: a JSON object with "beats" and "downbeats" arrays (the
+// synthetic corpus's beats/*.json, tools/midi_songs.py's files), each checked as
+// read_beats_file checks beats.
+struct KnownBars {
+  std::vector<double> beats, downbeats;
+};
+KnownBars read_known_bars(const std::string& path);
+
 // Given beat times as a BeatTrack for a song of `duration_s` seconds: frames at the nearest
 // analysis frame, tempo_bpm from the median interval, confidence 1. Throws "PATH: beat N (T s)
 // is after the end of the song (D s)" when a beat lies past the song.
