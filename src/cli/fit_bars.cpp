@@ -104,9 +104,10 @@ std::string cpp_source(const audio::BarModel& model, const std::map<std::string,
   std::snprintf(num, sizeof num, "%g", l2);
   std::string s =
       "// The shipped bar model (bars.hpp), written by `dancenet fit-bars --cpp`: remake it with\n"
-      "// tools/fit-bars rather than editing it. Fitted with l2 " + std::string(num) + " on";
-  for (const auto& [folder, n] : counts) s += " " + folder + " (" + std::to_string(n) + " songs)";
-  s += ".\n#include \"dancenet/audio/bars.hpp\"\n\nnamespace dancenet::audio {\nnamespace {\n\n"
+      "// tools/fit-bars rather than editing it. Fitted with l2 " + std::string(num) + " on the songs of\n//  ";
+  for (const auto& [folder, n] : counts) s += " " + folder + " (" + std::to_string(n) + "),";
+  s.back() = '.';
+  s += "\n#include \"dancenet/audio/bars.hpp\"\n\nnamespace dancenet::audio {\nnamespace {\n\n"
        "MeterTemplate meter(int m, double bias, std::vector<double> position, std::vector<double> repeat) {\n"
        "  MeterTemplate t;\n  t.beats_per_bar = m;\n  t.bias = bias;\n"
        "  t.position_weights = Eigen::Map<const decltype(t.position_weights)>(position.data(), m, kNumBarCues);\n"

@@ -96,15 +96,17 @@ void add_burst(std::vector<float>& x, double t0, double hz, double seconds, doub
   }
 }
 
-// The phrase grid is the one whose starts are the stronger downbeats: a bass note on every
-// downbeat, louder on every other one, and a tick on every beat; the first beat is a pickup.
+// The phrase grid is the one whose starts are the stronger downbeats: a new note held through
+// each bar (a bass line of four pitches) struck harder on every other downbeat, and a tick on
+// every beat; the first beat is a pickup.
 TEST(Bars, PhrasesStartOnTheStrongerOfTheBarPairs) {
   const int n = 48;
   const std::vector<double> beats = beat_times(n);
   std::vector<float> x = silence_for(beats);
+  const double line[] = {110.0, 147.0, 165.0, 131.0};
   for (int i = 0; i < n; ++i) {
     add_burst(x, beats[i], 5000.0, 0.03, 0.1);
-    if (i % 4 == 1) add_burst(x, beats[i], 60.0, 0.4, i % 8 == 5 ? 0.8 : 0.3);
+    if (i % 4 == 1) add_burst(x, beats[i], line[(i / 4) % 4], 2.0, i % 8 == 5 ? 0.8 : 0.3);
   }
   const BarTrack b = track_bars(analyze(x), beats);
   ASSERT_EQ(b.beats_per_bar, 4);

@@ -152,7 +152,7 @@ TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
   EXPECT_NE(source.find("const BarModel& default_bar_model()"), std::string::npos) << source;
   EXPECT_NE(source.find("meter(3, 0,"), std::string::npos) << source;
   EXPECT_NE(source.find("meter(4, "), std::string::npos) << source;
-  EXPECT_NE(source.find(name + " (8 songs)"), std::string::npos) << source;
+  EXPECT_NE(source.find(name + " (8)."), std::string::npos) << source;
 
   const test::CommandResult missing = run_dancenet("fit-bars " + dir.file("nope"));
   EXPECT_TRUE(test::fails_with_one_clear_line(missing, dir.file("nope"), "no such folder"));

@@ -93,14 +93,14 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   // 0.857, before the tempo ceiling and the swing check 0.654 and 0.782.
   EXPECT_GE(sum_notated / n, 0.84);
   EXPECT_GE(sum_any / n, 0.88);
-  // Downbeats with the shipped bar model, which was fitted on these pieces among others
-  // (bar_model.cpp): measured 0.718. The hand-weighted cues before it: 0.485.
-  EXPECT_GE(sum_down / n, 0.70);
+  // Downbeats with the shipped bar model, which was fitted on these pieces, MMA's grooves and
+  // synthetic songs (bar_model.cpp): measured 0.632. The hand-weighted cues before it: 0.485.
+  EXPECT_GE(sum_down / n, 0.61);
 
   // How the bar model does on pieces it has not seen: fitted on the 8 corpus songs and the
   // other pieces (the 5/4 and 6/4 ones lie on no grid of 3 or 4 and are skipped), each piece
-  // in turn. Measured 0.782 on the notated beats and 0.658 on the
-  // tracked ones (the hand-weighted cues: 0.640 and 0.485).
+  // in turn. Measured 0.795 on the notated beats and 0.671 on the tracked ones (the
+  // hand-weighted cues: 0.640 and 0.485).
   std::vector<BarExample> corpus;
   const test::SynthCorpus& synth = test::synth_corpus({8, 30, 11});
   const nlohmann::json index = nlohmann::json::parse(std::ifstream(synth.root + "/index.json"));
@@ -122,8 +122,8 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   }
   std::printf("each piece left out of the bar model's fit: downbeat F %.3f, on the tracked beats %.3f\n",
               left_out_truth / n, left_out_tracked / n);
-  EXPECT_GE(left_out_truth / n, 0.74);
-  EXPECT_GE(left_out_tracked / n, 0.62);
+  EXPECT_GE(left_out_truth / n, 0.76);
+  EXPECT_GE(left_out_tracked / n, 0.64);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ BarGrid true_bar_grid(const std::vector<double>& beats, const std::vector<double
 
 struct BarFitOptions {
   std::vector<int> meters = {3, 4};
-  double l2 = 1.0;          // penalty on the squared weights (a hundredth of it on the biases)
+  double l2 = 3.0;          // penalty on the squared weights (a hundredth of it on the biases)
   int max_steps = 50;       // Newton steps; each solves one small linear system
   double tolerance = 1e-9;  // stop when the step's loss decrease is below this
 };
