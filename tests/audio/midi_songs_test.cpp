@@ -6,7 +6,7 @@
 #include "dancenet/audio/beats.hpp"
 
 #include "common/command.hpp"
-#include "common/synth_corpus.hpp"
+#include "common/known_bars.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +19,6 @@
 #include <string>
 #include <vector>
 
-#include "dancenet/audio/bar_fit.hpp"
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/features.hpp"
 
@@ -42,31 +41,13 @@ std::vector<std::vector<double>> other_levels(const std::vector<double>& beats) 
   return {twice, half0, half1, off};
 }
 
-// The downbeats `model` finds among `beats`.
-std::vector<double> downbeats_of(const BarModel& model, const BarCues& cues, const std::vector<double>& beats) {
-  return grid_downbeats(beats, best_bar_grid(model, cues).grid);
-}
-
-// One piece's bars as the fit sees them.
-struct Piece {
-  std::vector<double> notated, tracked, downbeats;
-  BarExample on_truth;
-  BarCues on_tracked;
-};
-
 TEST(MidiSongs, BeatsOfRenderedCompositions) {
   const test::TempDir dir;
-  const std::string cmd = "/usr/bin/python3 " DANCENET_SOURCE_DIR "/tools/midi_songs.py " + dir.path();
-  const test::CommandResult rendered = test::run_command(cmd);
-  ASSERT_EQ(rendered.status, 0) << cmd << " failed (run tools/setup): " << rendered;
-  std::vector<std::filesystem::path> songs;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
-    if (e.path().extension() == ".json") songs.push_back(e.path());
-  std::sort(songs.begin(), songs.end());
+  const std::vector<std::filesystem::path> songs = test::render_known_songs("midi_songs.py", dir);
   ASSERT_GE(songs.size(), 30u);
 
   double sum_notated = 0, sum_any = 0, sum_down = 0;
-  std::vector<Piece> pieces;
+  std::vector<test::KnownBarsSong> pieces;
   for (const auto& meta : songs) {
     std::ifstream in(meta);
     const nlohmann::json j = nlohmann::json::parse(in);
@@ -80,8 +61,7 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
     const double down = beat_f_measure(j["downbeats"].get<std::vector<double>>(), track_bars(a, b.beats).downbeats);
     sum_notated += notated, sum_any += any, sum_down += down;
     const auto downbeats = j["downbeats"].get<std::vector<double>>();
-    pieces.push_back({truth, b.beats, downbeats, {bar_cues(a, truth), true_bar_grid(truth, downbeats, {3, 4})},
-                      bar_cues(a, b.beats)});
+    pieces.push_back(test::known_bars_song(a, truth, b.beats, downbeats));
     std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f  downbeat F %.3f\n", meta.stem().c_str(), b.tempo_bpm,
                 notated, any, down);
   }
@@ -101,29 +81,9 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   // other pieces (the 5/4 and 6/4 ones lie on no grid of 3 or 4 and are skipped), each piece
   // in turn. Measured 0.795 on the notated beats and 0.671 on the tracked ones (the
   // hand-weighted cues: 0.640 and 0.485).
-  std::vector<BarExample> corpus;
-  const test::SynthCorpus& synth = test::synth_corpus({8, 30, 11});
-  const nlohmann::json index = nlohmann::json::parse(std::ifstream(synth.root + "/index.json"));
-  for (const auto& item : index["items"]) {
-    const nlohmann::json t = nlohmann::json::parse(std::ifstream(synth.root + "/" + item["beats"].get<std::string>()));
-    const auto beats = t["beats"].get<std::vector<double>>();
-    const Analysis a = analyze_file(synth.root + "/" + item["music"].get<std::string>());
-    corpus.push_back({bar_cues(a, beats), true_bar_grid(beats, t["downbeats"].get<std::vector<double>>(), {3, 4})});
-  }
-  double left_out_truth = 0, left_out_tracked = 0;
-  for (size_t i = 0; i < pieces.size(); ++i) {
-    std::vector<BarExample> others = corpus;
-    for (size_t k = 0; k < pieces.size(); ++k)
-      if (k != i) others.push_back(pieces[k].on_truth);
-    const BarModel model = fit_bar_model(others).model;
-    const Piece& p = pieces[i];
-    left_out_truth += beat_f_measure(p.downbeats, downbeats_of(model, p.on_truth.cues, p.notated));
-    left_out_tracked += beat_f_measure(p.downbeats, downbeats_of(model, p.on_tracked, p.tracked));
-  }
-  std::printf("each piece left out of the bar model's fit: downbeat F %.3f, on the tracked beats %.3f\n",
-              left_out_truth / n, left_out_tracked / n);
-  EXPECT_GE(left_out_truth / n, 0.76);
-  EXPECT_GE(left_out_tracked / n, 0.64);
+  const test::LeftOut left_out = test::left_out_downbeat_f(pieces, test::corpus_bar_examples(), "piece");
+  EXPECT_GE(left_out.on_truth, 0.76);
+  EXPECT_GE(left_out.on_tracked, 0.64);
 }
 
 }  // namespace
