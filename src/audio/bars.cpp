@@ -65,12 +65,13 @@ BarCues bar_cues(const Analysis& a, const std::vector<double>& beats) {
   for (int i = 2; i + 1 < n; ++i)
     cues(i, kHalfBarChange) = cosine_distance(chroma[i - 2] + chroma[i - 1], chroma[i] + chroma[i + 1]);
 
-  const std::vector<std::vector<float>> db = onset_strengths(a.log_mel, {kBassBands, kHighFrom, kMelBands});
+  // Analysis::onset is the dB onset over all the bands; the top bands' mean onset is the
+  // difference of its sum and the sum over [0, 20).
+  const std::vector<std::vector<float>> db = onset_strengths(a.log_mel, {kBassBands, kHighFrom});
   const std::vector<float> bass_rise = onset_strength(a.log_mel, kBassBands, OnsetScale::kMagnitude);
-  // The top bands' mean onset from the means over [0, 20) and [0, 40).
   std::vector<float> high(T);
   for (int t = 0; t < T; ++t)
-    high[t] = (kMelBands * db[2][t] - kHighFrom * db[1][t]) / float(kMelBands - kHighFrom);
+    high[t] = (kMelBands * a.onset[t] - kHighFrom * db[1][t]) / float(kMelBands - kHighFrom);
   for (int i = 0; i < n; ++i) {
     cues(i, kBassOnset) = peak_near(db[0], frames[i]);
     cues(i, kBassLoudnessRise) = peak_near(bass_rise, frames[i]);

@@ -48,7 +48,7 @@ struct KnownBarsSong {
 
 inline KnownBarsSong known_bars_song(const audio::Analysis& a, const std::vector<double>& beats,
                                      const std::vector<double>& tracked, const std::vector<double>& downbeats) {
-  return {beats, tracked, downbeats, {audio::bar_cues(a, beats), audio::true_bar_grid(beats, downbeats, {3, 4})},
+  return {beats, tracked, downbeats, {audio::bar_cues(a, beats), audio::true_bar_grid(beats, downbeats, audio::BarFitOptions{}.meters)},
           audio::bar_cues(a, tracked)};
 }
 
@@ -61,7 +61,7 @@ inline std::vector<audio::BarExample> corpus_bar_examples() {
     const nlohmann::json t = nlohmann::json::parse(std::ifstream(synth.root + "/" + item["beats"].get<std::string>()));
     const auto beats = t["beats"].get<std::vector<double>>();
     const audio::Analysis a = audio::analyze_file(synth.root + "/" + item["music"].get<std::string>());
-    out.push_back({audio::bar_cues(a, beats), audio::true_bar_grid(beats, t["downbeats"].get<std::vector<double>>(), {3, 4})});
+    out.push_back({audio::bar_cues(a, beats), audio::true_bar_grid(beats, t["downbeats"].get<std::vector<double>>(), audio::BarFitOptions{}.meters)});
   }
   return out;
 }
