@@ -2,10 +2,11 @@
  * ABI (C, C++, Unity's P/Invoke, Unreal, Godot, Python's ctypes). It is libdancenet's whole
  * interface: the shared library exports these functions and nothing else.
  *
- * C99, no C++ types. Objects are opaque handles made by dancenet_model_open and
- * dancenet_generate_* and released by the matching dancenet_*_free (a null handle is a
- * no-op). Arrays the library hands out are either read-only views into a handle (valid until
- * the handle is freed) or, where the call says so, blocks to release with dancenet_free.
+ * C99, no C++ types. Objects are opaque handles made by dancenet_model_open,
+ * dancenet_generate_* and dancenet_rhythm_file / _pcm and released by the matching
+ * dancenet_*_free (a null handle is a no-op). Arrays the library hands out are either
+ * read-only views into a handle (valid until the handle is freed) or, where the call says
+ * so, blocks to release with dancenet_free.
  *
  * Errors: every call except the free functions, dancenet_version and dancenet_last_error
  * returns a dancenet_status. On failure an output handle or block is set to NULL (when the
@@ -16,7 +17,8 @@
  *
  * Thread safety: every function may be called from any thread. A dancenet_model is
  * read-only once open: several threads may generate with one model at once. A dancenet_dance
- * is read-only once made: any number of threads may read and export it at once. Freeing a
+ * or dancenet_rhythm is read-only once made: any number of threads may read it (and export
+ * the dance) at once. Freeing a
  * handle while another thread uses it is the caller's race. The error message is per thread.
  *
  * Conventions (docs/design.md): right-handed, +Y up, metres, seconds; quaternions x, y, z, w;
@@ -174,9 +176,60 @@ DANCENET_API dancenet_status dancenet_export_memory(const dancenet_dance* dance,
  * floats to release with dancenet_free. */
 DANCENET_API dancenet_status dancenet_load_audio(const char* path, int sample_rate, float** samples, size_t* count);
 
-/* Beat times in seconds: *times is a block of *count doubles to release with dancenet_free. */
+/* Beat times in seconds: *times is a block of *count doubles to release with dancenet_free.
+ * (dancenet_rhythm_pcm gives the same beats with their bars, tempo and confidence.) */
 DANCENET_API dancenet_status dancenet_beats(const float* samples, size_t frames, int channels, double sample_rate,
                                             double** times, size_t* count);
+
+/* ---- rhythm: a song's beats, bars and 8-count phrases (`dancenet beats --json`) -------- */
+
+typedef struct dancenet_rhythm_options {
+  double tempo_bpm;      /* 30..400: the beats are tracked at this tempo; 0: the tracker estimates it */
+  const double* beats;   /* not NULL: the bars of these `beat_count` times in seconds (increasing,
+                            at least 2, none past the song's end; tempo_bpm then 0) instead of
+                            tracked beats; read during the call only */
+  size_t beat_count;
+  const char* bar_model; /* the bar model file to find the bars with (`dancenet fit-bars
+                            --model`, docs/audio.md); NULL or "": the model shipped with the library */
+} dancenet_rhythm_options;
+
+/* The defaults of `dancenet beats`: tracked beats, the shipped bar model (all zero). */
+DANCENET_API dancenet_status dancenet_rhythm_options_init(dancenet_rhythm_options* options);
+
+typedef struct dancenet_rhythm dancenet_rhythm;
+
+/* The beats, bars and phrases of a music file (as for dancenet_generate_file) or of PCM
+ * samples (as for dancenet_generate_pcm); `options` NULL: the defaults. Music without a pulse
+ * is no failure: its rhythm has no beats (and no bars). The same numbers `dancenet beats --json`
+ * prints for the same song and options. */
+DANCENET_API dancenet_status dancenet_rhythm_file(const char* music_path, const dancenet_rhythm_options* options,
+                                                  dancenet_rhythm** rhythm);
+DANCENET_API dancenet_status dancenet_rhythm_pcm(const float* samples, size_t frames, int channels, double sample_rate,
+                                                 const dancenet_rhythm_options* options, dancenet_rhythm** rhythm);
+DANCENET_API void dancenet_rhythm_free(dancenet_rhythm* rhythm);
+
+typedef struct dancenet_rhythm_info {
+  size_t beats;          /* N: the beat times; beat_in_bar and beat_in_phrase have N too, or 0 without bars */
+  double tempo_bpm;      /* the song's tempo; 0 without beats */
+  double confidence;     /* the beat tracker's, 0..1 (DANCENET_LOW_BEAT_CONFIDENCE); 1 for a given tempo or beats */
+  int beats_per_bar;     /* m, the meter; 0: too few beats for two bars */
+  double bar_confidence; /* the chosen bars' probability among every meter and phase, 0..1 */
+} dancenet_rhythm_info;
+
+DANCENET_API dancenet_status dancenet_rhythm_get_info(const dancenet_rhythm* rhythm, dancenet_rhythm_info* info);
+
+/* Views into the rhythm (valid until dancenet_rhythm_free), each with its number of values:
+ *   beat times      N: seconds
+ *   beat_in_bar     N: each beat's position in its bar, 0 at a downbeat .. m - 1 (beats before
+ *                   the first downbeat count up to it)
+ *   beat_in_phrase  N: the same in its 8-count phrase (2 bars), 0 .. 2m - 1
+ *   downbeats       seconds: the beats at position 0 of their bar
+ *   phrase starts   seconds: the beats at position 0 of their phrase */
+DANCENET_API dancenet_status dancenet_rhythm_beat_times(const dancenet_rhythm* rhythm, const double** data, size_t* count);
+DANCENET_API dancenet_status dancenet_rhythm_beat_in_bar(const dancenet_rhythm* rhythm, const int** data, size_t* count);
+DANCENET_API dancenet_status dancenet_rhythm_beat_in_phrase(const dancenet_rhythm* rhythm, const int** data, size_t* count);
+DANCENET_API dancenet_status dancenet_rhythm_downbeats(const dancenet_rhythm* rhythm, const double** data, size_t* count);
+DANCENET_API dancenet_status dancenet_rhythm_phrase_starts(const dancenet_rhythm* rhythm, const double** data, size_t* count);
 
 /* Frame features (`dancenet features`' frame_features): *rows frames (frame t centred at
  * t * 512 / 22050 s) × *cols (52: 13 MFCC, 13 delta, 13 delta-delta, log energy, 12 chroma),

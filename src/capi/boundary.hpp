@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace dancenet::capi {
 
@@ -62,6 +63,20 @@ dancenet_status boundary(Body&& body) noexcept {
     set_last_error("unknown error");
     return DANCENET_ERROR_FAILED;
   }
+}
+
+// A view into a handle (`name` in messages) of the array `of` picks from it, after the
+// common checks: the caller reads it until the handle is freed.
+template <class Handle, class T, class Of>
+dancenet_status view(const Handle* handle, const char* name, const T** data, size_t* count, Of of) {
+  return boundary([&] {
+    require(handle, name);
+    require(data, "data");
+    require(count, "count");
+    const std::vector<T>& v = of(*handle);
+    *data = v.data();
+    *count = v.size();
+  });
 }
 
 }  // namespace dancenet::capi

@@ -5,23 +5,7 @@
 using dancenet::capi::boundary;
 using dancenet::capi::Failure;
 using dancenet::capi::require;
-
-namespace {
-
-// A view of the array `of` picks from the dance, after the common checks.
-template <class T, class Of>
-dancenet_status view(const dancenet_dance* dance, const T** data, size_t* count, Of of) {
-  return boundary([&] {
-    require(dance, "dance");
-    require(data, "data");
-    require(count, "count");
-    const std::vector<T>& v = of(*dance);
-    *data = v.data();
-    *count = v.size();
-  });
-}
-
-}  // namespace
+using dancenet::capi::view;
 
 extern "C" {
 
@@ -62,19 +46,19 @@ dancenet_status dancenet_dance_joint(const dancenet_dance* dance, int joint, con
 }
 
 dancenet_status dancenet_dance_root_positions(const dancenet_dance* dance, const float** data, size_t* count) {
-  return view(dance, data, count, [](const dancenet_dance& d) -> const std::vector<float>& { return d.roots; });
+  return view(dance, "dance", data, count, [](const dancenet_dance& d) -> const std::vector<float>& { return d.roots; });
 }
 
 dancenet_status dancenet_dance_rotations(const dancenet_dance* dance, const float** data, size_t* count) {
-  return view(dance, data, count, [](const dancenet_dance& d) -> const std::vector<float>& { return d.rotations; });
+  return view(dance, "dance", data, count, [](const dancenet_dance& d) -> const std::vector<float>& { return d.rotations; });
 }
 
 dancenet_status dancenet_dance_key_poses(const dancenet_dance* dance, const float** data, size_t* count) {
-  return view(dance, data, count, [](const dancenet_dance& d) -> const std::vector<float>& { return d.key_poses; });
+  return view(dance, "dance", data, count, [](const dancenet_dance& d) -> const std::vector<float>& { return d.key_poses; });
 }
 
 dancenet_status dancenet_dance_beat_times(const dancenet_dance* dance, const double** data, size_t* count) {
-  return view(dance, data, count, [](const dancenet_dance& d) -> const std::vector<double>& { return d.dance.motion.beats; });
+  return view(dance, "dance", data, count, [](const dancenet_dance& d) -> const std::vector<double>& { return d.dance.motion.beats; });
 }
 
 }  // extern "C"

@@ -23,16 +23,12 @@ audio::BeatTrack beats_of(const audio::Analysis& song, const std::string& name, 
 }
 
 // The C options as the CLI's (its checks: fps 30 or 60, variation 0..3, a tempo or beats but
-// not both), then as DanceOptions.
+// not both: check_beat_options), then as DanceOptions.
 generate::DanceOptions dance_options(const dancenet_options* o) {
   dancenet_options d;
   dancenet_options_init(&d);
   if (!o) o = &d;
-  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_tempo(o->tempo_bpm); });
-  if (o->beats && o->tempo_bpm != 0) throw Failure(DANCENET_ERROR_ARGUMENT, "options.beats excludes options.tempo_bpm");
-  if (o->beats && o->beat_count > audio::kMaxBeatsInFile)
-    throw Failure(DANCENET_ERROR_ARGUMENT, "options.beats: " + std::to_string(o->beat_count) +
-                                               " beats, more than the limit of " + std::to_string(audio::kMaxBeatsInFile));
+  check_beat_options(o->tempo_bpm, o->beats, o->beat_count);
   if (o->fps != 30 && o->fps != 60)
     throw Failure(DANCENET_ERROR_ARGUMENT, "options.fps must be 30 or 60, not " + std::to_string(o->fps));
   if (!(o->variation >= 0 && o->variation <= 3))
@@ -65,6 +61,14 @@ dancenet_dance* make_dance(const dancenet_model* m, const audio::Analysis& song,
 }
 
 }  // namespace
+
+void check_beat_options(double tempo_bpm, const double* beats, size_t beat_count) {
+  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_tempo(tempo_bpm); });
+  if (beats && tempo_bpm != 0) throw Failure(DANCENET_ERROR_ARGUMENT, "options.beats excludes options.tempo_bpm");
+  if (beats && beat_count > audio::kMaxBeatsInFile)
+    throw Failure(DANCENET_ERROR_ARGUMENT, "options.beats: " + std::to_string(beat_count) +
+                                               " beats, more than the limit of " + std::to_string(audio::kMaxBeatsInFile));
+}
 
 audio::Analysis analyze_pcm(const float* samples, size_t frames, int channels, double sample_rate) {
   const audio::Audio a = with_status(DANCENET_ERROR_ARGUMENT, [&] {

@@ -4,6 +4,7 @@
 #include "dancenet/dancenet.h"
 
 #include "dancenet/audio/features.hpp"
+#include "dancenet/audio/rhythm.hpp"
 #include "dancenet/generate/dance.hpp"
 #include "dancenet/model/checkpoint.hpp"
 
@@ -24,11 +25,19 @@ struct dancenet_dance {
   double beat_confidence = 0;      // the tracker's audio::BeatTrack::confidence for its beats
 };
 
+struct dancenet_rhythm {
+  dancenet::audio::Rhythm rhythm;
+};
+
 namespace dancenet::capi {
 
 // The analysis of a caller's PCM buffer (audio::pcm_to_audio, then audio::analyze); a bad
 // buffer is an argument failure.
 audio::Analysis analyze_pcm(const float* samples, size_t frames, int channels, double sample_rate);
+
+// The options' tempo and beats, checked as the command line checks --tempo and --beats (a
+// tempo in 30..400 or 0, not both, at most kMaxBeatsInFile beats): argument failures.
+void check_beat_options(double tempo_bpm, const double* beats, size_t beat_count);
 
 // What the C API's PCM buffers are called in messages.
 inline constexpr const char* kPcmName = "PCM buffer";

@@ -1,16 +1,14 @@
-// `dancenet beats MUSIC [--out FILE] [--json] [--tempo BPM]`: the beat times of a music file,
-// one per line in seconds (3 decimals), or a JSON object with the bars and phrases as well.
+// `dancenet beats MUSIC [--out FILE] [--json] [--tempo BPM | --beats FILE] [--bar-model FILE]`:
+// the beat times of a music file, one per line in seconds (3 decimals), or a JSON object with
+// the bars and phrases as well (of the given beats, with --beats).
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/command.hpp"
-#include "dancenet/audio/bars.hpp"
-#include "dancenet/audio/beats.hpp"
-#include "dancenet/audio/features.hpp"
+#include "cli/rhythm_options.hpp"
 #include "dancenet/audio/io.hpp"
-#include "dancenet/generate/song_file.hpp"
 
 namespace dancenet::cli {
 namespace {
@@ -18,23 +16,17 @@ namespace {
 struct Args {
   std::string music, out;
   bool json = false;
-  double tempo = 0;
+  RhythmArgs rhythm;
 };
 
 int run(const Args& a) {
-  generate::check_tempo(a.tempo);  // NaN passes the option's range check
-  audio::Analysis an = audio::analyze_file(a.music);
-  audio::BeatOptions opt;
-  opt.bpm = a.tempo;
-  const audio::BeatTrack bt = audio::track_beats(an, opt);
-  if (bt.beats.empty())
-    std::fprintf(stderr, "dancenet: warning: %s: no beat found (silence, or no steady pulse)\n", a.music.c_str());
-  else if (bt.confidence < audio::kLowBeatConfidence)
-    std::fprintf(stderr, "dancenet: warning: %s: unsure of the beat (confidence %.2f); check it, or give --tempo\n",
-                 a.music.c_str(), bt.confidence);
+  const RhythmInputs inputs = read_rhythm_inputs(a.rhythm);
+  const audio::Analysis an = audio::analyze_file(a.music);
+  const audio::Rhythm rhythm = song_rhythm(an, a.music, inputs);
+  const audio::BeatTrack& bt = rhythm.beats;
+  const audio::BarTrack& bars = rhythm.bars;
   std::string text;
   if (a.json) {
-    const audio::BarTrack bars = audio::track_bars(an, bt.beats);
     nlohmann::json j = {{"tempo_bpm", bt.tempo_bpm},
                         {"beats", bt.beats},
                         {"confidence", bt.confidence},
@@ -65,8 +57,7 @@ const Command command{"beats", "Beat times (seconds) of a music file", kBeats, [
                         sub.add_flag("--json", a->json,
                                      "Print {tempo_bpm, beats, confidence, beats_per_bar, bar_confidence, downbeats, beat_in_bar, "
                                      "phrase_starts, sample_rate, duration_s}");
-                        sub.add_option("--tempo", a->tempo, "Track at this tempo (BPM) instead of estimating it")
-                            ->check(CLI::Range(audio::kMinGivenBpm, audio::kMaxGivenBpm));
+                        add_rhythm_options(sub, a->rhythm);
                         return [a] { return run(*a); };
                       }};
 

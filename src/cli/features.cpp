@@ -1,13 +1,12 @@
-// `dancenet features MUSIC --out FILE.json`: frame, per-beat and per-interval features of
-// a music file, with the beats they are pooled on (layout in docs/audio.md).
+// `dancenet features MUSIC --out FILE.json [--tempo BPM | --beats FILE] [--bar-model FILE]`:
+// frame, per-beat and per-interval features of a music file, with the beats they are pooled
+// on and their bars (layout in docs/audio.md).
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/command.hpp"
-#include "dancenet/audio/bars.hpp"
-#include "dancenet/audio/beats.hpp"
-#include "dancenet/audio/features.hpp"
+#include "cli/rhythm_options.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/audio/segments.hpp"
 
@@ -17,6 +16,7 @@ namespace {
 struct Args {
   std::string music, out;
   int sub_windows = audio::kDefaultSubWindows;
+  RhythmArgs rhythm;
 };
 
 nlohmann::json matrix_json(const audio::Matrix& m) {
@@ -27,13 +27,12 @@ nlohmann::json matrix_json(const audio::Matrix& m) {
 }
 
 int run(const Args& a) {
-  audio::Analysis an = audio::analyze_file(a.music);
-  audio::BeatTrack bt = audio::track_beats(an);
-  if (bt.beats.empty())
-    std::fprintf(stderr, "dancenet: warning: %s: no beat found; beat and interval features are empty\n",
-                 a.music.c_str());
+  const RhythmInputs inputs = read_rhythm_inputs(a.rhythm);
+  const audio::Analysis an = audio::analyze_file(a.music);
+  const audio::Rhythm rhythm = song_rhythm(an, a.music, inputs);  // no beat: the beat features are empty
+  const audio::BeatTrack& bt = rhythm.beats;
+  const audio::BarTrack& bars = rhythm.bars;
   using namespace audio;
-  const BarTrack bars = track_bars(an, bt.beats);
   nlohmann::json j = {
       {"music", a.music},
       {"sample_rate", kSampleRate},
@@ -68,6 +67,7 @@ const Command command{
       sub.add_option("music", a->music, "Music file (WAV, FLAC, OGG, MP3, ...)")->required();
       sub.add_option("--out", a->out, "Output JSON file")->required();
       sub.add_option("--sub-windows", a->sub_windows, "Sub-windows S per beat interval")->check(CLI::Range(1, 64));
+      add_rhythm_options(sub, a->rhythm);
       return [a] { return run(*a); };
     }};
 

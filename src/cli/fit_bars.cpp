@@ -1,10 +1,11 @@
-// `dancenet fit-bars FOLDER... [--test FOLDER...] [--l2 X] [--leave-one-out] [--cpp FILE]`:
+// `dancenet fit-bars FOLDER... [--test FOLDER...] [--l2 X] [--leave-one-out] [--model FILE] [--cpp FILE]`:
 // fits the bar model (bars.hpp, bar_fit.hpp) to songs whose downbeats are known and reports
 // how well it finds them, on the true beats and on the tracked ones (--test: songs only
 // scored). A folder is a `dancenet synth` dataset (index.json) or holds NAME.json files
 // ({"beats", "downbeats"}, as tools/midi_songs.py writes) each beside a music file
-// NAME.wav/.flac/.ogg/.mp3. --cpp writes the model as the source of default_bar_model()
-// (src/audio/bar_model.cpp; tools/fit-bars remakes it).
+// NAME.wav/.flac/.ogg/.mp3. --model writes the model as a file for --bar-model
+// (bar_model_file.hpp); --cpp as the source of default_bar_model() (src/audio/bar_model.cpp;
+// tools/fit-bars remakes it).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 
 #include "cli/command.hpp"
 #include "dancenet/audio/bar_fit.hpp"
+#include "dancenet/audio/bar_model_file.hpp"
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/beats_file.hpp"
@@ -29,7 +31,7 @@ namespace fs = std::filesystem;
 
 struct Args {
   std::vector<std::string> folders, test;
-  std::string cpp;
+  std::string model, cpp;
   double l2 = audio::BarFitOptions{}.l2;
   bool leave_one_out = false;
 };
@@ -138,9 +140,10 @@ int run(const Args& a) {
     const audio::KnownBars known = audio::read_known_bars(s.truth_file);
     s.beats = known.beats, s.downbeats = known.downbeats;
   }
-  if (!a.cpp.empty()) {
-    const fs::path parent = fs::absolute(a.cpp).parent_path();
-    if (!fs::is_directory(parent)) throw std::runtime_error(a.cpp + ": no folder " + parent.string() + " to write into");
+  for (const std::string& out : {a.model, a.cpp}) {
+    if (out.empty()) continue;
+    const fs::path parent = fs::absolute(out).parent_path();
+    if (!fs::is_directory(parent)) throw std::runtime_error(out + ": no folder " + parent.string() + " to write into");
   }
 
   std::map<std::string, int> counts;  // per fitted folder, the songs whose bars the fit can use
@@ -211,6 +214,7 @@ int run(const Args& a) {
     if (sum.left_out) std::printf("; each left out %.3f, %.3f", sum.loo_true / sum.n, sum.loo_tracked / sum.n);
     std::printf("\n");
   }
+  if (!a.model.empty()) audio::write_bar_model(a.model, fit.model);
   if (!a.cpp.empty()) audio::write_text_file(a.cpp, cpp_source(fit.model, counts, a.l2));
   return 0;
 }
@@ -225,6 +229,8 @@ const Command command{"fit-bars", "Fit the bar model to songs with known downbea
                         sub.add_option("--l2", a->l2, "Penalty on the squared weights")->check(CLI::Range(1e-6, 1e6));
                         sub.add_flag("--leave-one-out", a->leave_one_out,
                                      "Also fit without each song in turn and report how that model finds its downbeats");
+                        sub.add_option("--model", a->model,
+                                       "Write the model as a bar model file (JSON), for --bar-model of beats and features");
                         sub.add_option("--cpp", a->cpp, "Write the model as the C++ source of default_bar_model()");
                         return [a] { return run(*a); };
                       }};

@@ -134,6 +134,20 @@ std::shared_ptr<Model> default_model() {
   return m;
 }
 
+// A copy of a view into a library handle as a numpy array of `shape` (empty: 1-D, as many as
+// the view has).
+template <class T, class Handle>
+py::array_t<T> view_array(const Handle* h, dancenet_status (*get)(const Handle*, const T**, size_t*),
+                          std::vector<py::ssize_t> shape = {}) {
+  const T* data = nullptr;
+  size_t n = 0;
+  check(get(h, &data, &n));
+  if (shape.empty()) shape = {py::ssize_t(n)};
+  py::array_t<T> out(shape);
+  std::copy(data, data + n, out.mutable_data());
+  return out;
+}
+
 // A generated dance: numpy arrays of its frames, beats and key poses, and export().
 class Dance {
  public:
@@ -153,12 +167,7 @@ class Dance {
 
   template <class T>
   py::array_t<T> view(dancenet_status (*get)(const dancenet_dance*, const T**, size_t*), std::vector<py::ssize_t> shape) const {
-    const T* p = nullptr;
-    size_t n = 0;
-    check(get(d_, &p, &n));
-    py::array_t<T> out(shape);
-    std::copy(p, p + n, out.mutable_data());
-    return out;
+    return view_array(d_, get, std::move(shape));
   }
 
   const dancenet_dance* get() const { return d_; }
@@ -220,6 +229,32 @@ std::vector<double> times_of(const py::handle& a, const char* name) {
   return std::vector<double>(t.data(), t.data() + t.shape(0));
 }
 
+// The caller's `beats` as the C options' beats and beat_count (either options struct). An
+// empty list stays the caller's list (a pointer that is not NULL, which would mean "none
+// given"), so it is refused as too few beats rather than tracked.
+template <class Options>
+void give_beats(Options& o, const std::optional<py::object>& beats, std::vector<double>& given) {
+  if (!beats) return;
+  static const double none = 0;
+  given = times_of(*beats, "beats");
+  o.beats = given.empty() ? &none : given.data();
+  o.beat_count = given.size();
+}
+
+// Runs the library's call for a music file, or its call for samples with their rate.
+template <class FileCall, class PcmCall>
+void call_on_music(const Music& music, std::optional<double> rate, FileCall&& file, PcmCall&& pcm) {
+  if (const auto* path = std::get_if<std::string>(&music)) {
+    if (rate) throw py::value_error("rate is for samples; a file has its own");
+    call([&] { return file(path->c_str()); });
+  } else {
+    const Pcm p = pcm_of(std::get<py::array>(music));
+    const double r = rate_of(rate);
+    const float* samples = p.data.data();
+    call([&] { return pcm(samples, p.frames, p.channels, r); });
+  }
+}
+
 std::unique_ptr<Dance> generate(const Music& music, std::optional<double> rate, uint64_t seed, const ModelArg& model,
                                 int fps, float variation, std::optional<double> tempo, const std::optional<py::object>& beats) {
   std::shared_ptr<Model> m;
@@ -233,21 +268,47 @@ std::unique_ptr<Dance> generate(const Music& music, std::optional<double> rate, 
   o.variation = variation;
   o.tempo_bpm = tempo.value_or(0);
   std::vector<double> given;
-  if (beats) {
-    given = times_of(*beats, "beats");
-    o.beats = given.data();
-    o.beat_count = given.size();
-  }
+  give_beats(o, beats, given);
   dancenet_dance* d = nullptr;
-  if (const auto* path = std::get_if<std::string>(&music)) {
-    if (rate) throw py::value_error("rate is for samples; a file has its own");
-    call([&] { return dancenet_generate_file(m->get(), path->c_str(), &o, &d); });
-  } else {
-    const Pcm p = pcm_of(std::get<py::array>(music));
-    const double r = rate_of(rate);
-    call([&] { return dancenet_generate_pcm(m->get(), p.data.data(), p.frames, p.channels, r, &o, &d); });
-  }
+  call_on_music(
+      music, rate, [&](const char* path) { return dancenet_generate_file(m->get(), path, &o, &d); },
+      [&](const float* s, size_t frames, int channels, double r) {
+        return dancenet_generate_pcm(m->get(), s, frames, channels, r, &o, &d);
+      });
   return std::make_unique<Dance>(d);
+}
+
+struct FreeRhythm {
+  void operator()(dancenet_rhythm* r) const { dancenet_rhythm_free(r); }
+};
+
+// `dancenet beats --json` for a file or samples: the C API's dancenet_rhythm as a dict.
+py::dict rhythm(const Music& music, std::optional<double> rate, std::optional<double> tempo,
+                const std::optional<py::object>& beats, const std::optional<std::string>& bar_model) {
+  dancenet_rhythm_options o;
+  check(dancenet_rhythm_options_init(&o));
+  o.tempo_bpm = tempo.value_or(0);
+  std::vector<double> given;
+  give_beats(o, beats, given);
+  if (bar_model) o.bar_model = bar_model->c_str();
+  dancenet_rhythm* made = nullptr;
+  call_on_music(
+      music, rate, [&](const char* path) { return dancenet_rhythm_file(path, &o, &made); },
+      [&](const float* s, size_t frames, int channels, double r) { return dancenet_rhythm_pcm(s, frames, channels, r, &o, &made); });
+  const std::unique_ptr<dancenet_rhythm, FreeRhythm> owned(made);
+  dancenet_rhythm_info info;
+  check(dancenet_rhythm_get_info(made, &info));
+  py::dict d;
+  d["tempo_bpm"] = info.tempo_bpm;
+  d["beats"] = view_array(made, dancenet_rhythm_beat_times);
+  d["confidence"] = info.confidence;
+  d["beats_per_bar"] = info.beats_per_bar;
+  d["bar_confidence"] = info.bar_confidence;
+  d["downbeats"] = view_array(made, dancenet_rhythm_downbeats);
+  d["beat_in_bar"] = view_array(made, dancenet_rhythm_beat_in_bar);
+  d["beat_in_phrase"] = view_array(made, dancenet_rhythm_beat_in_phrase);
+  d["phrase_starts"] = view_array(made, dancenet_rhythm_phrase_starts);
+  return d;
 }
 
 // `dancenet fit MOTION (--music | --beats | --interval) [--start-frame] --json` (motion/fit_report.hpp).
@@ -422,6 +483,17 @@ PYBIND11_MODULE(dancenet, mod) {
       "beats(samples, rate) -> numpy array of beat times in seconds\n\n"
       "`samples`: 1-D mono or 2-D frames x channels, any rate in (0, 768000] Hz. "
       "Raises ValueError for an empty buffer, NaN samples or a bad rate.");
+
+  mod.def("rhythm", &rhythm, py::arg("music"), py::arg("rate") = py::none(), py::kw_only(), py::arg("tempo") = py::none(),
+          py::arg("beats") = py::none(), py::arg("bar_model") = py::none(),
+          "rhythm(music, rate=None, *, tempo=None, beats=None, bar_model=None) -> dict\n\n"
+          "`dancenet beats --json`: the beats, bars and 8-count phrases of `music` (a file path, or samples with "
+          "their `rate` in Hz). Returns {'tempo_bpm', 'beats', 'confidence', 'beats_per_bar', 'bar_confidence', "
+          "'downbeats', 'beat_in_bar', 'beat_in_phrase', 'phrase_starts'}, times in seconds as numpy arrays; no "
+          "pulse gives no beats. `tempo`: track at this tempo (30..400 BPM); `beats`: the bars of these beat times "
+          "instead (not with `tempo`); `bar_model`: a bar model file (`dancenet fit-bars --model`) instead of the "
+          "shipped one. Raises ValueError (bad samples, tempo or beats) or OSError (an unreadable song or bar "
+          "model).");
 
   mod.def(
       "features",

@@ -1,4 +1,5 @@
 // `dancenet beats` and `dancenet features` as a user runs them.
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/synth/groove_song.hpp"
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -117,6 +119,61 @@ TEST(Cli, FeaturesWritesFrameBeatAndIntervalFeatures) {
   EXPECT_EQ(int(j["beat_in_phrase"].size()), L);
 }
 
+// --beats FILE, --bar-model FILE of beats and features: the bars of the user's beats, by the
+// user's model; bad files fail in one line before the song is read, and write nothing.
+TEST(Cli, BeatsAndFeaturesTakeTheUsersBeatsAndBarModel) {
+  const test::TempDir dir;
+  const synth::GrooveSong song = synth::make_song({.bpm = 100, .beats_per_bar = 4, .seconds = 14, .seed = 6});
+  const std::string wav = dir.file("song.wav");
+  write_audio(wav, song.samples, kSampleRate);
+  // Every other true beat: half-time beats whose bars the model still finds.
+  std::string text;
+  std::vector<double> half;
+  for (size_t i = 0; i < song.beats.size(); i += 2) half.push_back(song.beats[i]), text += std::to_string(song.beats[i]) + "\n";
+  const std::string beats = dir.file("half.txt");
+  std::ofstream(beats) << text;
+  const test::CommandResult given = run_dancenet("beats " + wav + " --json --beats " + beats);
+  ASSERT_EQ(given.status, 0) << given;
+  const nlohmann::json g = nlohmann::json::parse(given.out);
+  ASSERT_EQ(g["beats"].size(), half.size());
+  for (size_t i = 0; i < half.size(); ++i) EXPECT_NEAR(g["beats"][i].get<double>(), half[i], 1e-6);
+  EXPECT_EQ(g["confidence"], 1.0);
+  EXPECT_EQ(g["beat_in_bar"].size(), half.size());
+  const test::CommandResult both = run_dancenet("beats " + wav + " --beats " + beats + " --tempo 90");
+  EXPECT_NE(both.status, 0);
+  EXPECT_NE(both.err.find("--tempo excludes --beats"), std::string::npos) << both;
+
+  // A model of one meter, 5 beats: every song's bars are 5 beats long.
+  const std::string five = dir.file("five.json");
+  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", kBarCueNames}};
+  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0}, {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(kNumBarCues, 0.0))},
+                  {"repeat_weights", std::vector<double>(kNumBarCues, 0.0)}}};
+  std::ofstream(five) << m.dump();
+  const test::CommandResult b = run_dancenet("beats " + wav + " --json --bar-model " + five);
+  ASSERT_EQ(b.status, 0) << b;
+  EXPECT_EQ(nlohmann::json::parse(b.out)["beats_per_bar"], 5);
+  const std::string features = dir.file("f.json");
+  const test::CommandResult f = run_dancenet("features " + wav + " --out " + features + " --bar-model " + five + " --beats " + beats);
+  ASSERT_EQ(f.status, 0) << f;
+  const nlohmann::json fj = nlohmann::json::parse(std::ifstream(features));
+  EXPECT_EQ(fj["beats_per_bar"], 5);
+  EXPECT_EQ(fj["beats"].size(), half.size());
+  EXPECT_EQ(fj["beat_features"]["shape"][0], half.size());
+
+  // Bad files: one line naming the file, before the song is read (a missing song is not
+  // reported), and no output.
+  std::ofstream(dir.file("bad.json")) << R"({"format": "dancenet-bar-model", "version": 9})";
+  const std::string out = dir.file("out.txt");
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("beats " + dir.file("none.wav") + " --bar-model " + dir.file("bad.json") + " --out " + out),
+                                              dir.file("bad.json"), "version 9"));
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("features " + dir.file("none.wav") + " --out " + out + " --bar-model " + dir.file("no.json")),
+                                              dir.file("no.json"), "cannot open bar model"));
+  std::ofstream(dir.file("late.txt")) << "1.0\n2.0\n30.0\n";
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("beats " + wav + " --json --beats " + dir.file("late.txt") + " --out " + out),
+                                              dir.file("late.txt"), "after the end of the song"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 // `dancenet fit-bars`: fits on a synth dataset and on a folder of NAME.json beside NAME.wav,
 // reports each folder, and writes the model as C++ source; bad folders fail in one line.
 TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
@@ -132,7 +189,7 @@ TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
 
   const std::string cpp = dir.file("bar_model.cpp");
   const test::CommandResult r =
-      run_dancenet("fit-bars " + corpus.root + " --test " + pairs + " --leave-one-out --cpp " + cpp);
+      run_dancenet("fit-bars " + corpus.root + " --test " + pairs + " --leave-one-out --cpp " + cpp + " --model " + dir.file("bars.json"));
   ASSERT_EQ(r.status, 0) << r;
   const std::string name = std::filesystem::path(corpus.root).filename().string();
   // The summary lines: "FOLDER  N songs: downbeat F X, on the tracked beats Y[; each left out ...]".
@@ -153,6 +210,18 @@ TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
   EXPECT_NE(source.find("meter(3, 0,"), std::string::npos) << source;
   EXPECT_NE(source.find("meter(4, "), std::string::npos) << source;
   EXPECT_NE(source.find(name + " (8)."), std::string::npos) << source;
+  // The model file holds the fitted model (the source's 4/4 bias is the file's), and `dancenet
+  // beats` reads it.
+  const nlohmann::json file = nlohmann::json::parse(std::ifstream(dir.file("bars.json")));
+  ASSERT_EQ(file["meters"].size(), 2u);
+  char bias[64];
+  std::snprintf(bias, sizeof bias, "meter(4, %.9g,", file["meters"][1]["bias"].get<double>());
+  EXPECT_NE(source.find(bias), std::string::npos) << bias << "\n" << source;
+  EXPECT_NE(file["meters"][1]["bias"].get<double>(), 0.0);
+  const test::CommandResult with_model = run_dancenet("beats " + pairs + "/one.wav --json --bar-model " + dir.file("bars.json"));
+  ASSERT_EQ(with_model.status, 0) << with_model;
+  const nlohmann::json found = nlohmann::json::parse(with_model.out);
+  EXPECT_EQ(found["beats_per_bar"], item["meter"]);
 
   const test::CommandResult missing = run_dancenet("fit-bars " + dir.file("nope"));
   EXPECT_TRUE(test::fails_with_one_clear_line(missing, dir.file("nope"), "no such folder"));
@@ -166,6 +235,8 @@ TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
   const test::CommandResult slash = run_dancenet("fit-bars " + pairs + "/");
   ASSERT_EQ(slash.status, 0) << slash;
   EXPECT_NE(slash.out.find("\npairs "), std::string::npos) << slash.out;
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs + " --model " + dir.file("no/bars.json")),
+                                              dir.file("no/bars.json"), "no folder"));
   std::ofstream(pairs + "/one.json") << R"({"beats": [0.5, 1.0, 1.5], "downbeats": [0.5]})";
   EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs), pairs + "/one.json",
                                               "1 downbeat(s); bars need at least 2"));

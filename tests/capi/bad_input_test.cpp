@@ -59,6 +59,17 @@ TEST(CApiBadInput, NullPointersAreArgumentErrors) {
   EXPECT_EQ(times, nullptr);
   EXPECT_TRUE(fails(dancenet_features(kSecond.data(), kSecond.size(), 1, 22050, nullptr, &n, &n), DANCENET_ERROR_ARGUMENT,
                     "features"));
+  dancenet_rhythm* r = reinterpret_cast<dancenet_rhythm*>(1);
+  EXPECT_TRUE(fails(dancenet_rhythm_file(nullptr, nullptr, &r), DANCENET_ERROR_ARGUMENT, "music_path"));
+  EXPECT_EQ(r, nullptr);
+  EXPECT_TRUE(fails(dancenet_rhythm_file(capi_song().c_str(), nullptr, nullptr), DANCENET_ERROR_ARGUMENT, "rhythm"));
+  EXPECT_TRUE(fails(dancenet_rhythm_pcm(nullptr, 10, 1, 22050, nullptr, &r), DANCENET_ERROR_ARGUMENT, "samples"));
+  EXPECT_TRUE(fails(dancenet_rhythm_options_init(nullptr), DANCENET_ERROR_ARGUMENT, "options"));
+  dancenet_rhythm_info rhythm_info;
+  EXPECT_TRUE(fails(dancenet_rhythm_get_info(nullptr, &rhythm_info), DANCENET_ERROR_ARGUMENT, "rhythm"));
+  const int* positions = nullptr;
+  EXPECT_TRUE(fails(dancenet_rhythm_beat_in_bar(nullptr, &positions, &n), DANCENET_ERROR_ARGUMENT, "rhythm"));
+  dancenet_rhythm_free(nullptr);
   dancenet_model_free(nullptr);  // no-ops
   dancenet_dance_free(nullptr);
   dancenet_free(nullptr);
@@ -121,6 +132,61 @@ std::string cli_message(const std::string& option) {
   EXPECT_EQ(r.status, 1) << r;
   const std::string prefix = "dancenet: ";
   return r.err.rfind(prefix, 0) == 0 ? r.err.substr(prefix.size(), r.err.find('\n') - prefix.size()) : r.err;
+}
+
+TEST(CApiBadInput, SilenceHasARhythmWithoutBeats) {
+  const std::vector<float> silence(22050 * 4, 0.0f);
+  dancenet_rhythm* r = nullptr;
+  ASSERT_EQ(dancenet_rhythm_pcm(silence.data(), silence.size(), 1, 22050, nullptr, &r), DANCENET_OK) << dancenet_last_error();
+  dancenet_rhythm_info info;
+  ASSERT_EQ(dancenet_rhythm_get_info(r, &info), DANCENET_OK);
+  EXPECT_EQ(info.beats, 0u);
+  EXPECT_EQ(info.beats_per_bar, 0);
+  const double* downbeats = reinterpret_cast<const double*>(1);
+  size_t n = 7;
+  ASSERT_EQ(dancenet_rhythm_downbeats(r, &downbeats, &n), DANCENET_OK);
+  EXPECT_EQ(n, 0u);
+  EXPECT_TRUE(fails(dancenet_rhythm_downbeats(r, nullptr, &n), DANCENET_ERROR_ARGUMENT, "data"));
+  dancenet_rhythm_free(r);
+}
+
+// A rhythm's options are checked as a dance's, before the song is read; its bar model file is
+// an I/O error naming the file.
+TEST(CApiBadInput, BadRhythmOptionsAreErrorsNamingTheOption) {
+  const test::TempDir tmp;
+  dancenet_rhythm* r = nullptr;
+  // Each call fails and clears the handle it was given.
+  auto failed = [&](dancenet_status s) {
+    const bool cleared = r == nullptr;
+    r = reinterpret_cast<dancenet_rhythm*>(1);
+    return cleared ? s : dancenet_status(-1);  // a status no call returns: fails() reports it
+  };
+  r = reinterpret_cast<dancenet_rhythm*>(1);
+  dancenet_rhythm_options o;
+  dancenet_rhythm_options_init(&o);
+  o.tempo_bpm = 500;
+  EXPECT_TRUE(fails(failed(dancenet_rhythm_file(tmp.file("none.wav").c_str(), &o, &r)), DANCENET_ERROR_ARGUMENT, "tempo 500 BPM",
+                    "is not in 30..400"));
+  const std::vector<double> beats = {1.0, 2.0, 30.0};
+  o.beats = beats.data();
+  o.beat_count = beats.size();
+  o.tempo_bpm = 120;
+  EXPECT_TRUE(fails(failed(dancenet_rhythm_file(capi_song().c_str(), &o, &r)), DANCENET_ERROR_ARGUMENT, "options.beats",
+                    "excludes options.tempo_bpm"));
+  o.tempo_bpm = 0;
+  EXPECT_TRUE(fails(failed(dancenet_rhythm_file(capi_song().c_str(), &o, &r)), DANCENET_ERROR_ARGUMENT, "options.beats",
+                    "is after the end of the song"));
+  o.beats = nullptr;
+  const std::string missing = tmp.file("missing.json"), corrupt = tmp.write("corrupt.json", "{\"format\": \"dancenet-bar-model\"");
+  o.bar_model = missing.c_str();
+  EXPECT_TRUE(fails(failed(dancenet_rhythm_file(tmp.file("none.wav").c_str(), &o, &r)), DANCENET_ERROR_IO, missing, "cannot open bar model"));
+  o.bar_model = corrupt.c_str();
+  EXPECT_TRUE(fails(failed(dancenet_rhythm_pcm(kSecond.data(), kSecond.size(), 1, 22050, &o, &r)), DANCENET_ERROR_IO, corrupt,
+                    "not valid JSON"));
+  o.bar_model = nullptr;
+  EXPECT_TRUE(fails(failed(dancenet_rhythm_file(tmp.file("none.wav").c_str(), &o, &r)), DANCENET_ERROR_IO, tmp.file("none.wav"),
+                    "no such file"));
+  EXPECT_TRUE(fails(failed(dancenet_rhythm_pcm(kSecond.data(), kSecond.size(), 1, -5, &o, &r)), DANCENET_ERROR_ARGUMENT, "PCM buffer"));
 }
 
 // A bad tempo or bad beats of the caller: an argument error, no dance, and the command line's

@@ -1,17 +1,21 @@
 // The C API against the command line and the library it wraps: a dance from a file is the one
 // `dancenet generate` writes, byte for byte; from PCM the same as from the file it was read
 // from; the views agree with the dance; memory export equals file export; beats and features
-// equal the audio module's; two threads generating with one model both get the right dance.
+// equal the audio module's, a rhythm `dancenet beats --json`; two threads generating with one
+// model both get the right dance.
 #include "capi_song.hpp"
 #include "common/command.hpp"
 #include "common/files.hpp"
 #include "common/temp_dir.hpp"
 
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/io.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -41,8 +45,8 @@ DancePtr dance_of_file(uint64_t seed) {
   return DancePtr(d);
 }
 
-template <class T>
-std::vector<T> copy(dancenet_status (*get)(const dancenet_dance*, const T**, size_t*), const dancenet_dance* d) {
+template <class T, class Handle>
+std::vector<T> copy(dancenet_status (*get)(const Handle*, const T**, size_t*), const Handle* d) {
   const T* p = nullptr;
   size_t n = 0;
   EXPECT_EQ(get(d, &p, &n), DANCENET_OK) << dancenet_last_error();
@@ -285,6 +289,86 @@ TEST(CApiAnalysis, BeatsAndFeaturesOfABufferAreTheAudioModules) {
   ASSERT_EQ(cols, 52u);
   EXPECT_EQ(std::memcmp(f, ref.frames.data(), rows * cols * sizeof(float)), 0);
   dancenet_free(f);
+}
+
+struct RhythmDeleter {
+  void operator()(dancenet_rhythm* r) const { dancenet_rhythm_free(r); }
+};
+using RhythmPtr = std::unique_ptr<dancenet_rhythm, RhythmDeleter>;
+
+RhythmPtr rhythm_of_file(const std::string& path, const dancenet_rhythm_options* o) {
+  dancenet_rhythm* r = nullptr;
+  EXPECT_EQ(dancenet_rhythm_file(path.c_str(), o, &r), DANCENET_OK) << dancenet_last_error();
+  return RhythmPtr(r);
+}
+
+TEST(CApiAnalysis, ARhythmIsTheCommandLinesBeatsJson) {
+  const test::CommandResult cli = test::run_dancenet("beats " + capi_song() + " --json");
+  ASSERT_EQ(cli.status, 0) << cli;
+  const nlohmann::json j = nlohmann::json::parse(cli.out);
+  const RhythmPtr r = rhythm_of_file(capi_song(), nullptr);
+  ASSERT_TRUE(r);
+  dancenet_rhythm_info info;
+  ASSERT_EQ(dancenet_rhythm_get_info(r.get(), &info), DANCENET_OK);
+  EXPECT_EQ(info.tempo_bpm, j["tempo_bpm"].get<double>());
+  EXPECT_EQ(info.confidence, j["confidence"].get<double>());
+  EXPECT_EQ(info.beats_per_bar, j["beats_per_bar"].get<int>());
+  EXPECT_EQ(info.bar_confidence, j["bar_confidence"].get<double>());
+  const std::vector<double> beats = copy(dancenet_rhythm_beat_times, r.get());
+  EXPECT_EQ(info.beats, beats.size());
+  EXPECT_EQ(beats, j["beats"].get<std::vector<double>>());
+  EXPECT_EQ(copy(dancenet_rhythm_beat_in_bar, r.get()), j["beat_in_bar"].get<std::vector<int>>());
+  EXPECT_EQ(copy(dancenet_rhythm_downbeats, r.get()), j["downbeats"].get<std::vector<double>>());
+  EXPECT_EQ(copy(dancenet_rhythm_phrase_starts, r.get()), j["phrase_starts"].get<std::vector<double>>());
+  // Phrases are two bars: a beat starts one where its bar starts and its phrase does.
+  const std::vector<int> in_bar = copy(dancenet_rhythm_beat_in_bar, r.get()), in_phrase = copy(dancenet_rhythm_beat_in_phrase, r.get());
+  ASSERT_EQ(in_phrase.size(), beats.size());
+  ASSERT_GE(info.beats_per_bar, 3);
+  for (size_t i = 0; i < beats.size(); ++i) EXPECT_EQ(in_phrase[i] % info.beats_per_bar, in_bar[i]) << i;
+
+  // PCM of the same song: the same rhythm.
+  const audio::Audio a = audio::load_audio(capi_song(), 22050);
+  dancenet_rhythm* p = nullptr;
+  ASSERT_EQ(dancenet_rhythm_pcm(a.samples.data(), a.samples.size(), 1, 22050, nullptr, &p), DANCENET_OK) << dancenet_last_error();
+  const RhythmPtr pcm(p);
+  EXPECT_EQ(copy(dancenet_rhythm_beat_times, pcm.get()), beats);
+  EXPECT_EQ(copy(dancenet_rhythm_beat_in_bar, pcm.get()), in_bar);
+}
+
+TEST(CApiAnalysis, ARhythmTakesTheCallersTempoBeatsAndBarModel) {
+  dancenet_rhythm_options o;
+  ASSERT_EQ(dancenet_rhythm_options_init(&o), DANCENET_OK);
+  EXPECT_EQ(o.tempo_bpm, 0);
+  EXPECT_EQ(o.beats, nullptr);
+  EXPECT_EQ(o.bar_model, nullptr);
+  o.bar_model = "";  // as NULL: the shipped model
+  const RhythmPtr shipped = rhythm_of_file(capi_song(), &o);
+  const RhythmPtr plain = rhythm_of_file(capi_song(), nullptr);
+  EXPECT_EQ(copy(dancenet_rhythm_downbeats, shipped.get()), copy(dancenet_rhythm_downbeats, plain.get()));
+  o.tempo_bpm = 60;
+  dancenet_rhythm_info info;
+  const RhythmPtr slow = rhythm_of_file(capi_song(), &o);
+  ASSERT_EQ(dancenet_rhythm_get_info(slow.get(), &info), DANCENET_OK);
+  EXPECT_EQ(info.tempo_bpm, 60);
+
+  const std::vector<double> given = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0};
+  dancenet_rhythm_options_init(&o);
+  o.beats = given.data();
+  o.beat_count = given.size();
+  // A bar model of one meter of 5 beats, as `dancenet fit-bars --model` writes one.
+  const test::TempDir tmp;
+  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
+  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
+                  {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
+                  {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
+  const std::string five = tmp.write("five.json", m.dump());
+  o.bar_model = five.c_str();
+  const RhythmPtr r = rhythm_of_file(capi_song(), &o);
+  ASSERT_EQ(dancenet_rhythm_get_info(r.get(), &info), DANCENET_OK);
+  EXPECT_EQ(copy(dancenet_rhythm_beat_times, r.get()), given);
+  EXPECT_EQ(info.confidence, 1.0);
+  EXPECT_EQ(info.beats_per_bar, 5);
+  EXPECT_EQ(copy(dancenet_rhythm_downbeats, r.get()), std::vector<double>({0.5, 3.0}));
 }
 
 TEST(CApiAnalysis, LoadAudioIsTheAudioModules) {

@@ -26,8 +26,8 @@ def song(tmp_path_factory):
     return path
 
 
-def cli(*args):
-    return subprocess.run([BINARY, *args], capture_output=True, text=True, check=True)
+def cli(*args, check=True):
+    return subprocess.run([BINARY, *args], capture_output=True, text=True, check=check)
 
 
 def test_version_is_the_librarys():
@@ -139,6 +139,7 @@ def test_bad_tempi_and_beats_raise_the_command_lines_message(song, tmp_path):
         assert str(raised.value) == message
     for beats, problem in (([1.0, 2.0, 1.5], "beat 3 (1.500000 s) is not after the beat before it"),
                            ([1.0], "1 beat(s); a dance needs at least 2"),
+                           ([], "0 beat(s); a dance needs at least 2"),
                            ([0.5, float("nan")], "is not a time"),
                            ([1.0, 2.0, 30.0], "is after the end of the song")):
         with pytest.raises(ValueError, match=r"^options\.beats: .*" + problem.replace("(", r"\(").replace(")", r"\)")):
@@ -148,6 +149,48 @@ def test_bad_tempi_and_beats_raise_the_command_lines_message(song, tmp_path):
     with pytest.raises(ValueError, match="1-D"):
         dancenet.generate(song, beats=np.ones((2, 2)))
     assert not (tmp_path / "x.json").exists()
+
+
+def test_rhythm_is_what_dancenet_beats_json_prints(song, tmp_path):
+    want = json.loads(cli("beats", song, "--json").stdout)
+    got = dancenet.rhythm(song)
+    for key in ("tempo_bpm", "confidence", "beats_per_bar", "bar_confidence"):
+        assert got[key] == want[key], key
+    for key in ("beats", "downbeats", "beat_in_bar", "phrase_starts"):
+        np.testing.assert_array_equal(got[key], want[key], err_msg=key)
+    assert got["beat_in_phrase"].shape == got["beats"].shape
+    samples, rate = dancenet.load_audio(song)
+    np.testing.assert_array_equal(dancenet.rhythm(samples, rate)["beats"], got["beats"])
+    # The caller's beats (every other one) and bar model, as `dancenet beats --beats --bar-model`.
+    beats_file, model = tmp_path / "half.json", tmp_path / "bars.json"
+    beats_file.write_text(json.dumps({"beats": got["beats"][::2].tolist()}))
+    model.write_text(json.dumps({
+        "format": "dancenet-bar-model", "version": 1,
+        "cues": ["harmony_change", "half_bar_change", "bass_onset", "bass_loudness_rise", "onset", "high_onset", "level"],
+        "meters": [{"beats_per_bar": 3, "bias": 0, "position_weights": [[0.0] * 7] * 3, "repeat_weights": [0.0] * 7}]}))
+    ours = dancenet.rhythm(song, beats=got["beats"][::2], bar_model=str(model))
+    theirs = json.loads(cli("beats", song, "--json", "--beats", str(beats_file), "--bar-model", str(model)).stdout)
+    assert ours["beats_per_bar"] == theirs["beats_per_bar"] == 3
+    np.testing.assert_array_equal(ours["downbeats"], theirs["downbeats"])
+    assert dancenet.rhythm(song, tempo=90)["tempo_bpm"] == 90
+    assert len(dancenet.rhythm(np.zeros(22050 * 3, dtype=np.float32), 22050)["beats"]) == 0  # no pulse, no beats
+
+
+def test_rhythm_bad_input_raises_with_the_librarys_message(song, tmp_path):
+    missing = str(tmp_path / "none.json")
+    with pytest.raises(OSError, match="cannot open bar model") as e:
+        dancenet.rhythm(song, bar_model=missing)
+    assert str(e.value) == cli("beats", song, "--bar-model", missing, check=False).stderr.strip()[len("dancenet: "):]
+    with pytest.raises(ValueError, match="0 beat"):
+        dancenet.rhythm(song, beats=[])  # the caller's empty list, not "track them"
+    with pytest.raises(ValueError, match="excludes"):
+        dancenet.rhythm(song, tempo=100, beats=[1.0, 2.0])
+    with pytest.raises(ValueError, match="is not in 30..400"):
+        dancenet.rhythm(song, tempo=1000)
+    with pytest.raises(ValueError, match="after the end of the song"):
+        dancenet.rhythm(song, beats=[1.0, 2.0, 60.0])
+    with pytest.raises(ValueError, match="rate"):
+        dancenet.rhythm(song, 44100)
 
 
 def test_fit_reports_what_dancenet_fit_reports(song, tmp_path):

@@ -30,6 +30,10 @@ enum BarCue {
   kNumBarCues
 };
 
+// The cues' names, in BarCue's order: the columns of a bar model file (bar_model_file.hpp).
+inline constexpr const char* kBarCueNames[kNumBarCues] = {
+    "harmony_change", "half_bar_change", "bass_onset", "bass_loudness_rise", "onset", "high_onset", "level"};
+
 // Beats × kNumBarCues, row i the cues of beat i (z-scored over the beats).
 using BarCues = Eigen::Matrix<double, Eigen::Dynamic, kNumBarCues, Eigen::RowMajor>;
 
