@@ -1,8 +1,9 @@
-// Beat times from a text or JSON file, checked (beats_file.hpp).
+// Beat times from a text or JSON file, checked; folders of songs with known bars (beats_file.hpp).
 #include "dancenet/audio/beats_file.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -93,6 +94,41 @@ KnownBars read_known_bars(const std::string& path) {
   check_times(path, bars.beats);
   check_times(path, bars.downbeats, "downbeat", "bars need at least 2");
   return bars;
+}
+
+std::vector<KnownSong> find_known_songs(const std::string& folder) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(folder)) throw std::runtime_error(folder + ": no such folder");
+  std::vector<KnownSong> songs;
+  const fs::path index = fs::path(folder) / "index.json";
+  if (fs::exists(index)) {
+    const nlohmann::json j = core::read_json_file(index.string(), "dataset index");
+    if (!j.is_object() || !j.contains("items") || !j["items"].is_array())
+      throw std::runtime_error(index.string() + ": no \"items\" list");
+    for (const auto& item : j["items"]) {
+      if (!item.is_object() || !item.contains("music") || !item.contains("beats") || !item["music"].is_string() ||
+          !item["beats"].is_string())
+        throw std::runtime_error(index.string() + ": an item without \"music\" and \"beats\" paths");
+      const std::string music = item["music"];
+      songs.push_back({fs::path(music).stem().string(), (fs::path(folder) / music).string(),
+                       (fs::path(folder) / item["beats"].get<std::string>()).string()});
+    }
+  } else {
+    std::vector<fs::path> truths;
+    for (const auto& e : fs::directory_iterator(folder))
+      if (e.path().extension() == ".json") truths.push_back(e.path());
+    std::sort(truths.begin(), truths.end());
+    for (const fs::path& t : truths)
+      for (const char* ext : {".wav", ".flac", ".ogg", ".mp3"}) {
+        fs::path music = t;
+        if (fs::exists(music.replace_extension(ext))) {
+          songs.push_back({t.stem().string(), music.string(), t.string()});
+          break;
+        }
+      }
+  }
+  if (songs.empty()) throw std::runtime_error(folder + ": no songs (index.json, or NAME.json beside NAME.wav)");
+  return songs;
 }
 
 BeatTrack beat_track_from_times(const std::vector<double>& beats, double duration_s, const std::string& path) {

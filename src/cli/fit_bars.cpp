@@ -6,12 +6,10 @@
 // NAME.wav/.flac/.ogg/.mp3. --model writes the model as a file for --bar-model
 // (bar_model_file.hpp); --cpp as the source of default_bar_model() (src/audio/bar_model.cpp;
 // tools/fit-bars remakes it).
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -22,7 +20,6 @@
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/beats_file.hpp"
 #include "dancenet/audio/io.hpp"
-#include "dancenet/core/json_file.hpp"
 
 namespace dancenet::cli {
 namespace {
@@ -44,39 +41,18 @@ struct Song {
   bool fitted = true;  // false: a --test song, only scored
 };
 
+// The folder's songs (audio::find_known_songs), labelled by the folder's name ("out/midi/"
+// too: its lexical filename is empty).
 std::vector<Song> find_songs(const std::string& folder) {
-  if (!fs::is_directory(folder)) throw std::runtime_error(folder + ": no such folder");
-  std::vector<Song> songs;
-  // The folder's name labels its songs ("out/midi/" too: its lexical filename is empty).
   fs::path tidy = fs::path(folder).lexically_normal();
   if (tidy.filename().empty()) tidy = tidy.parent_path();
   const std::string label = tidy.filename().empty() ? folder : tidy.filename().string();
-  const fs::path index = fs::path(folder) / "index.json";
-  if (fs::exists(index)) {
-    const nlohmann::json j = core::read_json_file(index.string(), "dataset index");
-    if (!j.contains("items") || !j["items"].is_array()) throw std::runtime_error(index.string() + ": no \"items\" list");
-    for (const auto& item : j["items"]) {
-      if (!item.contains("music") || !item.contains("beats") || !item["music"].is_string() || !item["beats"].is_string())
-        throw std::runtime_error(index.string() + ": an item without \"music\" and \"beats\" paths");
-      songs.push_back({label, fs::path(item["music"].get<std::string>()).stem().string(),
-                       (fs::path(folder) / item["music"].get<std::string>()).string(),
-                       (fs::path(folder) / item["beats"].get<std::string>()).string()});
-    }
-  } else {
-    std::vector<fs::path> truths;
-    for (const auto& e : fs::directory_iterator(folder))
-      if (e.path().extension() == ".json") truths.push_back(e.path());
-    std::sort(truths.begin(), truths.end());
-    for (const fs::path& t : truths)
-      for (const char* ext : {".wav", ".flac", ".ogg", ".mp3"}) {
-        fs::path music = t;
-        if (fs::exists(music.replace_extension(ext))) {
-          songs.push_back({label, t.stem().string(), music.string(), t.string()});
-          break;
-        }
-      }
+  std::vector<Song> songs;
+  for (const audio::KnownSong& k : audio::find_known_songs(folder)) {
+    Song s;
+    s.folder = label, s.name = k.name, s.music = k.music, s.truth_file = k.truth;
+    songs.push_back(std::move(s));
   }
-  if (songs.empty()) throw std::runtime_error(folder + ": no songs (index.json, or NAME.json beside NAME.wav)");
   return songs;
 }
 

@@ -3,10 +3,12 @@
 // never crash the readers.
 #include "dancenet/audio/beats_file.hpp"
 
+#include "common/one_line.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -105,6 +107,43 @@ TEST(BeatsFile, TrackFromTimesChecksTheSongLength) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("after the end of the song"), std::string::npos) << e.what();
   }
+}
+
+// Folders of songs with known bars, in both layouts; the truth files are named, not read.
+TEST(BeatsFile, FindsTheSongsOfAFolder) {
+  const test::TempDir dir;
+  const std::string pairs = dir.file("pairs");
+  std::filesystem::create_directories(pairs);
+  for (const char* f : {"b.json", "b.flac", "a.json", "a.wav", "lonely.json", "notes.txt"}) write(dir, std::string("pairs/") + f, "x");
+  const std::vector<KnownSong> songs = find_known_songs(pairs);
+  ASSERT_EQ(songs.size(), 2u);  // lonely.json has no music beside it
+  EXPECT_EQ(songs[0].name, "a");
+  EXPECT_EQ(songs[0].music, pairs + "/a.wav");
+  EXPECT_EQ(songs[0].truth, pairs + "/a.json");
+  EXPECT_EQ(songs[1].music, pairs + "/b.flac");
+
+  const std::string set = dir.file("set");
+  std::filesystem::create_directories(set);
+  write(dir, "set/index.json", R"({"items": [{"music": "music/s2.wav", "beats": "beats/s2.json"}, {"music": "music/s1.wav", "beats": "beats/s1.json"}]})");
+  const std::vector<KnownSong> indexed = find_known_songs(set);
+  ASSERT_EQ(indexed.size(), 2u);
+  EXPECT_EQ(indexed[0].name, "s2");  // the index's order
+  EXPECT_EQ(indexed[0].music, set + "/music/s2.wav");
+  EXPECT_EQ(indexed[1].truth, set + "/beats/s1.json");
+
+  auto fails = [](const std::string& folder, const std::string& named, const std::string& problem) {
+    return test::throws_one_clear_line([&] { find_known_songs(folder); }, named, problem);
+  };
+  EXPECT_TRUE(fails(dir.file("none"), dir.file("none"), "no such folder"));
+  const std::string empty = dir.file("empty");
+  std::filesystem::create_directories(empty);
+  EXPECT_TRUE(fails(empty, empty, "no songs"));
+  write(dir, "set/index.json", R"({"items": [{"music": "m.wav"}]})");
+  EXPECT_TRUE(fails(set, set + "/index.json", "an item without \"music\" and \"beats\""));
+  write(dir, "set/index.json", R"([1, 2])");
+  EXPECT_TRUE(fails(set, set + "/index.json", "no \"items\" list"));
+  write(dir, "set/index.json", R"({"items": [)");
+  EXPECT_TRUE(fails(set, set + "/index.json", "not valid JSON"));
 }
 
 TEST(BeatsFile, RandomBytesNeverCrash) {

@@ -4,18 +4,16 @@
 // people wrote (shuffles, stride piano, marches, 3/4 and 5/4), so they test the tempo octave
 // and phase choices on music the tests were not built around. Figures are in docs/audio.md.
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/beats_file.hpp"
 
 #include "common/command.hpp"
 #include "common/known_bars.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -43,26 +41,23 @@ std::vector<std::vector<double>> other_levels(const std::vector<double>& beats) 
 
 TEST(MidiSongs, BeatsOfRenderedCompositions) {
   const test::TempDir dir;
-  const std::vector<std::filesystem::path> songs = test::render_known_songs("midi_songs.py", dir);
+  const std::vector<KnownSong> songs = test::render_known_songs("midi_songs.py", dir);
   ASSERT_GE(songs.size(), 30u);
 
   double sum_notated = 0, sum_any = 0, sum_down = 0;
   std::vector<test::KnownBarsSong> pieces;
-  for (const auto& meta : songs) {
-    std::ifstream in(meta);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    const auto truth = j["beats"].get<std::vector<double>>();
-    std::filesystem::path wav = meta;
-    const Analysis a = analyze_file(wav.replace_extension(".wav").string());
+  for (const KnownSong& song : songs) {
+    const KnownBars known = read_known_bars(song.truth);
+    const std::vector<double>& truth = known.beats;
+    const Analysis a = analyze_file(song.music);
     const BeatTrack b = track_beats(a);
     const double notated = beat_f_measure(truth, b.beats);
     double any = notated;
     for (const auto& level : other_levels(truth)) any = std::max(any, beat_f_measure(level, b.beats));
-    const double down = beat_f_measure(j["downbeats"].get<std::vector<double>>(), track_bars(a, b.beats).downbeats);
+    const double down = beat_f_measure(known.downbeats, track_bars(a, b.beats).downbeats);
     sum_notated += notated, sum_any += any, sum_down += down;
-    const auto downbeats = j["downbeats"].get<std::vector<double>>();
-    pieces.push_back(test::known_bars_song(a, truth, b.beats, downbeats));
-    std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f  downbeat F %.3f\n", meta.stem().c_str(), b.tempo_bpm,
+    pieces.push_back(test::known_bars_song(a, truth, b.beats, known.downbeats));
+    std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f  downbeat F %.3f\n", song.name.c_str(), b.tempo_bpm,
                 notated, any, down);
   }
   const double n = double(songs.size());

@@ -10,13 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/beats_file.hpp"
 #include "dancenet/audio/features.hpp"
 
 namespace dancenet::audio {
@@ -24,20 +24,19 @@ namespace {
 
 TEST(MmaSongs, BarsOfGroovesInManyStyles) {
   const test::TempDir dir;
-  const std::vector<std::filesystem::path> metas = test::render_known_songs("mma_songs.py", dir);
-  ASSERT_GE(metas.size(), 100u);
+  const std::vector<KnownSong> known = test::render_known_songs("mma_songs.py", dir);
+  ASSERT_GE(known.size(), 100u);
 
   std::vector<test::KnownBarsSong> songs;
   double shipped = 0, threes = 0;
-  for (const auto& meta : metas) {
-    const nlohmann::json j = nlohmann::json::parse(std::ifstream(meta));
-    std::filesystem::path wav = meta;
-    const Analysis a = analyze_file(wav.replace_extension(".wav").string());
+  for (const KnownSong& song : known) {
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(song.truth));  // its meter, besides the bars
+    const KnownBars bars = read_known_bars(song.truth);
+    const Analysis a = analyze_file(song.music);
     const std::vector<double> beats = track_beats(a).beats;
-    const auto downbeats = j["downbeats"].get<std::vector<double>>();
-    shipped += beat_f_measure(downbeats, track_bars(a, beats).downbeats);
+    shipped += beat_f_measure(bars.downbeats, track_bars(a, beats).downbeats);
     threes += j["meter"] == "3/4";
-    songs.push_back(test::known_bars_song(a, j["beats"].get<std::vector<double>>(), beats, downbeats));
+    songs.push_back(test::known_bars_song(a, bars.beats, beats, bars.downbeats));
   }
   const double n = double(songs.size());
   EXPECT_GE(threes, 10);  // both meters are tested

@@ -8,36 +8,29 @@
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "dancenet/audio/bar_fit.hpp"
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
+#include "dancenet/audio/beats_file.hpp"
 #include "dancenet/audio/features.hpp"
 
 namespace dancenet::test {
 
 // Runs `tools/SCRIPT DIR` (a renderer of songs with known beats: midi_songs.py, mma_songs.py)
-// and returns the NAME.json files it wrote, sorted; none, with a test failure, if it fails.
-inline std::vector<std::filesystem::path> render_known_songs(const std::string& script, const TempDir& dir) {
+// and returns the songs it wrote (audio::find_known_songs); none, with a test failure, if it fails.
+inline std::vector<audio::KnownSong> render_known_songs(const std::string& script, const TempDir& dir) {
   const std::string cmd = "/usr/bin/python3 " DANCENET_SOURCE_DIR "/tools/" + script + " " + dir.path();
   const CommandResult rendered = run_command(cmd);
   if (rendered.status != 0) {
     ADD_FAILURE() << cmd << " failed (run tools/setup --tests): " << rendered;
     return {};
   }
-  std::vector<std::filesystem::path> metas;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
-    if (e.path().extension() == ".json") metas.push_back(e.path());
-  std::sort(metas.begin(), metas.end());
-  return metas;
+  return audio::find_known_songs(dir.path());
 }
 
 struct KnownBarsSong {
@@ -54,14 +47,11 @@ inline KnownBarsSong known_bars_song(const audio::Analysis& a, const std::vector
 
 // The 8 songs of the tests' synthetic corpus (synth_corpus({8, 30, 11})) as fit examples.
 inline std::vector<audio::BarExample> corpus_bar_examples() {
-  const SynthCorpus& synth = synth_corpus({8, 30, 11});
-  const nlohmann::json index = nlohmann::json::parse(std::ifstream(synth.root + "/index.json"));
   std::vector<audio::BarExample> out;
-  for (const auto& item : index["items"]) {
-    const nlohmann::json t = nlohmann::json::parse(std::ifstream(synth.root + "/" + item["beats"].get<std::string>()));
-    const auto beats = t["beats"].get<std::vector<double>>();
-    const audio::Analysis a = audio::analyze_file(synth.root + "/" + item["music"].get<std::string>());
-    out.push_back({audio::bar_cues(a, beats), audio::true_bar_grid(beats, t["downbeats"].get<std::vector<double>>(), audio::BarFitOptions{}.meters)});
+  for (const audio::KnownSong& song : audio::find_known_songs(synth_corpus({8, 30, 11}).root)) {
+    const audio::KnownBars known = audio::read_known_bars(song.truth);
+    const audio::Analysis a = audio::analyze_file(song.music);
+    out.push_back({audio::bar_cues(a, known.beats), audio::true_bar_grid(known.beats, known.downbeats, audio::BarFitOptions{}.meters)});
   }
   return out;
 }

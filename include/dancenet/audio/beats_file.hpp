@@ -27,6 +27,20 @@ struct KnownBars {
 };
 KnownBars read_known_bars(const std::string& path);
 
+// A song with known bars in a folder: its name, its music file and its truth file (for
+// read_known_bars).
+struct KnownSong {
+  std::string name, music, truth;
+};
+
+// The songs of `folder`, which is either a `dancenet synth` dataset (index.json: each item's
+// "music" and "beats" paths, in the index's order) or holds NAME.json truth files each beside
+// a music file NAME.wav, .flac, .ogg or .mp3 (tools/midi_songs.py, mma_songs.py; sorted by
+// name; a .json without music beside it is not a song). The truth files are not read. Throws
+// std::runtime_error naming the folder (or its index): no such folder, an index that is not
+// a dataset's, no songs.
+std::vector<KnownSong> find_known_songs(const std::string& folder);
+
 // Given beat times as a BeatTrack for a song of `duration_s` seconds: frames at the nearest
 // analysis frame, tempo_bpm from the median interval, confidence 1. Throws "PATH: beat N (T s)
 // is after the end of the song (D s)" when a beat lies past the song.
