@@ -1,4 +1,5 @@
-// `dancenet fit-bars FOLDER... [--test FOLDER...] [--l2 X] [--leave-one-out] [--model FILE] [--cpp FILE]`:
+// `dancenet fit-bars FOLDER... [--test FOLDER...] [--meters M,...] [--l2 X] [--leave-one-out] [--model FILE]
+// [--cpp FILE]`:
 // fits the bar model (bars.hpp, bar_fit.hpp) to songs whose downbeats are known and reports
 // how well it finds them, on the true beats and on the tracked ones (--test: songs only
 // scored). A folder is a `dancenet synth` dataset (index.json) or holds NAME.json files
@@ -6,6 +7,7 @@
 // NAME.wav/.flac/.ogg/.mp3. --model writes the model as a file for --bar-model
 // (bar_model_file.hpp); --cpp as the source of default_bar_model() (src/audio/bar_model.cpp;
 // tools/fit-bars remakes it).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -29,6 +31,7 @@ namespace fs = std::filesystem;
 struct Args {
   std::vector<std::string> folders, test;
   std::string model, cpp;
+  std::vector<int> meters = audio::BarFitOptions{}.meters;
   double l2 = audio::BarFitOptions{}.l2;
   bool leave_one_out = false;
 };
@@ -56,9 +59,12 @@ std::vector<Song> find_songs(const std::string& folder) {
   return songs;
 }
 
-const std::vector<int>& meters() {
-  static const std::vector<int> m = audio::BarFitOptions{}.meters;
-  return m;
+// "3 or 4", "3, 4 or 5": the meters, for the messages.
+std::string meter_list(const std::vector<int>& meters) {
+  std::string s;
+  for (size_t i = 0; i < meters.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == meters.size() ? " or " : ", ") + std::to_string(meters[i]);
+  return s;
 }
 
 double downbeat_f(const audio::BarModel& model, const audio::BarCues& cues, const std::vector<double>& beats,
@@ -106,6 +112,9 @@ std::string cpp_source(const audio::BarModel& model, const std::map<std::string,
 }
 
 int run(const Args& a) {
+  for (size_t i = 0; i < a.meters.size(); ++i)
+    if (std::count(a.meters.begin(), a.meters.begin() + i, a.meters[i]))
+      throw std::runtime_error("--meters: " + std::to_string(a.meters[i]) + " is given twice");
   std::vector<Song> songs;
   for (const std::string& f : a.folders)
     for (Song& s : find_songs(f)) songs.push_back(std::move(s));
@@ -130,7 +139,7 @@ int run(const Args& a) {
     const audio::Analysis an = audio::analyze_file(s.music);
     audio::beat_track_from_times(s.beats, an.duration(), s.truth_file);  // throws on beats past the end
     s.tracked = audio::track_beats(an).beats;
-    s.example = {audio::bar_cues(an, s.beats), audio::true_bar_grid(s.beats, s.downbeats, meters())};
+    s.example = {audio::bar_cues(an, s.beats), audio::true_bar_grid(s.beats, s.downbeats, a.meters)};
     s.tracked_cues = audio::bar_cues(an, s.tracked);
     if (!s.fitted) continue;
     if (s.example.truth.beats_per_bar) {
@@ -139,17 +148,19 @@ int run(const Args& a) {
       examples.push_back(s.example);
     } else {
       std::fprintf(stderr,
-                   "dancenet: %s: its downbeats after 5 s lie on no grid of 3 or 4 beats, or it has fewer than two "
+                   "dancenet: %s: its downbeats after 5 s lie on no grid of %s beats, or it has fewer than two "
                    "bars of beats; left out of the fit\n",
-                   s.truth_file.c_str());
+                   s.truth_file.c_str(), meter_list(a.meters).c_str());
     }
   }
   std::string named;
   for (const std::string& f : a.folders) named += (named.empty() ? "" : ", ") + f;
-  if (examples.empty()) throw std::runtime_error(named + ": no song whose downbeats lie on a grid of 3 or 4 beats");
+  if (examples.empty())
+    throw std::runtime_error(named + ": no song whose downbeats lie on a grid of " + meter_list(a.meters) + " beats");
   if (a.leave_one_out && examples.size() < 2)
     throw std::runtime_error(named + ": --leave-one-out needs at least 2 songs the fit can use, found 1");
   audio::BarFitOptions opt;
+  opt.meters = a.meters;
   opt.l2 = a.l2;
   const audio::BarFit fit = audio::fit_bar_model(examples, opt);
   std::printf("fitted on %zu songs in %d Newton steps, loss %.3f\n", examples.size(), fit.steps, fit.loss);
@@ -202,6 +213,9 @@ const Command command{"fit-bars", "Fit the bar model to songs with known downbea
                                        "Folders of songs: a synth dataset, or NAME.json {beats, downbeats} beside NAME.wav")
                             ->required();
                         sub.add_option("--test", a->test, "Folders of songs only scored, not fitted");
+                        sub.add_option("--meters", a->meters, "The meters (beats per bar) to fit and choose among")
+                            ->delimiter(',')
+                            ->check(CLI::Range(2, audio::kMaxBeatsPerBar));
                         sub.add_option("--l2", a->l2, "Penalty on the squared weights")->check(CLI::Range(1e-6, 1e6));
                         sub.add_flag("--leave-one-out", a->leave_one_out,
                                      "Also fit without each song in turn and report how that model finds its downbeats");

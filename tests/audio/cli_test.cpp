@@ -237,6 +237,20 @@ TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
   EXPECT_NE(slash.out.find("\npairs "), std::string::npos) << slash.out;
   EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs + " --model " + dir.file("no/bars.json")),
                                               dir.file("no/bars.json"), "no folder"));
+  // Other meters: the model holds the ones asked for, in that order; a song of none of them is
+  // left out with a warning that names them, and a fit with no song left fails.
+  const test::CommandResult two = run_dancenet("fit-bars " + pairs + " --meters 4,2 --model " + dir.file("two.json"));
+  ASSERT_EQ(two.status, 0) << two;
+  const nlohmann::json two_file = nlohmann::json::parse(std::ifstream(dir.file("two.json")));
+  std::vector<int> meters;
+  for (const auto& m : two_file["meters"]) meters.push_back(m["beats_per_bar"]);
+  EXPECT_EQ(meters, std::vector<int>({4, 2}));
+  const test::CommandResult five = run_dancenet("fit-bars " + pairs + " --meters 5,7");
+  EXPECT_EQ(five.status, 1) << five;
+  EXPECT_NE(five.err.find("one.json: its downbeats after 5 s lie on no grid of 5 or 7 beats"), std::string::npos) << five;
+  EXPECT_NE(five.err.find(pairs + ": no song whose downbeats lie on a grid of 5 or 7 beats\n"), std::string::npos) << five;
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs + " --meters 3,4,3"), "--meters", "3 is given twice"));
+  EXPECT_NE(run_dancenet("fit-bars " + pairs + " --meters 1").status, 0);
   std::ofstream(pairs + "/one.json") << R"({"beats": [0.5, 1.0, 1.5], "downbeats": [0.5]})";
   EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs), pairs + "/one.json",
                                               "1 downbeat(s); bars need at least 2"));
