@@ -29,32 +29,6 @@ std::string weight_range() {
 
 bool weight_ok(double w) { return std::abs(w) <= kMaxBarWeight; }  // false for NaN too
 
-// What a model must be to be read or written; `where` starts each message.
-void check_bar_model(const BarModel& model, const std::string& where) {
-  if (model.meters.empty()) throw std::runtime_error(where + ": no meters");
-  std::set<int> seen;
-  for (size_t i = 0; i < model.meters.size(); ++i) {
-    const MeterTemplate& t = model.meters[i];
-    const std::string meter = where + ": meter " + std::to_string(i + 1);
-    if (!meter_in_range(t.beats_per_bar))
-      throw std::runtime_error(meter + ": beats_per_bar " + std::to_string(t.beats_per_bar) + " is not in " + meter_range());
-    if (!seen.insert(t.beats_per_bar).second)
-      throw std::runtime_error(meter + " has " + std::to_string(t.beats_per_bar) + " beats per bar, as an earlier one");
-    if (t.position_weights.rows() != t.beats_per_bar)
-      throw std::runtime_error(meter + ": " + std::to_string(t.position_weights.rows()) + " rows of position weights for " +
-                               std::to_string(t.beats_per_bar) + " beats");
-    if (!weight_ok(t.bias)) throw std::runtime_error(meter + ": the bias is not " + weight_range());
-    for (int k = 0; k < t.beats_per_bar; ++k)
-      for (int c = 0; c < kNumBarCues; ++c)
-        if (!weight_ok(t.position_weights(k, c)))
-          throw std::runtime_error(meter + ": position weight " + std::to_string(c + 1) + " of row " + std::to_string(k + 1) +
-                                   " is not " + weight_range());
-    for (int c = 0; c < kNumBarCues; ++c)
-      if (!weight_ok(t.repeat_weights(c)))
-        throw std::runtime_error(meter + ": repeat weight " + std::to_string(c + 1) + " is not " + weight_range());
-  }
-}
-
 // A row of kNumBarCues numbers from `j`; `where` names it in the message.
 template <class Row>
 void read_row(const nlohmann::json& j, Row&& row, const std::string& where) {
@@ -111,6 +85,31 @@ BarModel model_of(const nlohmann::json& j, const std::string& path) {
 }
 
 }  // namespace
+
+void check_bar_model(const BarModel& model, const std::string& where) {
+  if (model.meters.empty()) throw std::runtime_error(where + ": no meters");
+  std::set<int> seen;
+  for (size_t i = 0; i < model.meters.size(); ++i) {
+    const MeterTemplate& t = model.meters[i];
+    const std::string meter = where + ": meter " + std::to_string(i + 1);
+    if (!meter_in_range(t.beats_per_bar))
+      throw std::runtime_error(meter + ": beats_per_bar " + std::to_string(t.beats_per_bar) + " is not in " + meter_range());
+    if (!seen.insert(t.beats_per_bar).second)
+      throw std::runtime_error(meter + " has " + std::to_string(t.beats_per_bar) + " beats per bar, as an earlier one");
+    if (t.position_weights.rows() != t.beats_per_bar)
+      throw std::runtime_error(meter + ": " + std::to_string(t.position_weights.rows()) + " rows of position weights for " +
+                               std::to_string(t.beats_per_bar) + " beats");
+    if (!weight_ok(t.bias)) throw std::runtime_error(meter + ": the bias is not " + weight_range());
+    for (int k = 0; k < t.beats_per_bar; ++k)
+      for (int c = 0; c < kNumBarCues; ++c)
+        if (!weight_ok(t.position_weights(k, c)))
+          throw std::runtime_error(meter + ": position weight " + std::to_string(c + 1) + " of row " + std::to_string(k + 1) +
+                                   " is not " + weight_range());
+    for (int c = 0; c < kNumBarCues; ++c)
+      if (!weight_ok(t.repeat_weights(c)))
+        throw std::runtime_error(meter + ": repeat weight " + std::to_string(c + 1) + " is not " + weight_range());
+  }
+}
 
 std::string bar_model_text(const BarModel& model) {
   nlohmann::json meters = nlohmann::json::array();

@@ -14,9 +14,9 @@
 namespace dancenet::audio {
 namespace {
 
-// `what` names a time in the messages; `need` says why fewer than 2 will not do.
+// `what` names a time in the messages; `need` says that fewer than 2 will not do.
 void check_times(const std::string& path, const std::vector<double>& beats, const std::string& what = "beat",
-                 const std::string& need = "a dance needs at least 2") {
+                 const std::string& need = "at least 2 are needed") {
   for (size_t i = 0; i < beats.size(); ++i) {
     const double t = beats[i];
     const std::string where = path + ": " + what + " " + std::to_string(i + 1) + " (" + std::to_string(t) + " s)";

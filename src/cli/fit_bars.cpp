@@ -120,32 +120,20 @@ int run(const Args& a) {
     for (Song& s : find_songs(f)) songs.push_back(std::move(s));
   for (const std::string& f : a.test)
     for (Song& s : find_songs(f)) s.fitted = false, s.folder += " (test)", songs.push_back(std::move(s));
-  // Everything that can be checked before minutes of analysis is.
-  for (Song& s : songs) {
-    const audio::KnownBars known = audio::read_known_bars(s.truth_file);
-    s.beats = known.beats, s.downbeats = known.downbeats;
-  }
-  for (const std::string& out : {a.model, a.cpp}) {
-    if (out.empty()) continue;
-    const fs::path parent = fs::absolute(out).parent_path();
-    if (!fs::is_directory(parent)) throw std::runtime_error(out + ": no folder " + parent.string() + " to write into");
-  }
-
+  // Everything that can be checked before minutes of analysis is: the truth files, the grids
+  // their bars lie on, whether enough songs are left for the fit, the output folders.
   std::map<std::string, int> counts;  // per fitted folder, the songs whose bars the fit can use
-  std::vector<audio::BarExample> examples;
   std::vector<int> example_of(songs.size(), -1);  // song → its index in examples, −1 if unused
+  int usable = 0;
   for (size_t i = 0; i < songs.size(); ++i) {
     Song& s = songs[i];
-    const audio::Analysis an = audio::analyze_file(s.music);
-    audio::beat_track_from_times(s.beats, an.duration(), s.truth_file);  // throws on beats past the end
-    s.tracked = audio::track_beats(an).beats;
-    s.example = {audio::bar_cues(an, s.beats), audio::true_bar_grid(s.beats, s.downbeats, a.meters)};
-    s.tracked_cues = audio::bar_cues(an, s.tracked);
+    const audio::KnownBars known = audio::read_known_bars(s.truth_file);
+    s.beats = known.beats, s.downbeats = known.downbeats;
+    s.example.truth = audio::true_bar_grid(s.beats, s.downbeats, a.meters);
     if (!s.fitted) continue;
     if (s.example.truth.beats_per_bar) {
       ++counts[s.folder];
-      example_of[i] = int(examples.size());
-      examples.push_back(s.example);
+      example_of[i] = usable++;
     } else {
       std::fprintf(stderr,
                    "dancenet: %s: its downbeats after 5 s lie on no grid of %s beats, or it has fewer than two "
@@ -155,10 +143,26 @@ int run(const Args& a) {
   }
   std::string named;
   for (const std::string& f : a.folders) named += (named.empty() ? "" : ", ") + f;
-  if (examples.empty())
+  if (usable == 0)
     throw std::runtime_error(named + ": no song whose downbeats lie on a grid of " + meter_list(a.meters) + " beats");
-  if (a.leave_one_out && examples.size() < 2)
+  if (a.leave_one_out && usable < 2)
     throw std::runtime_error(named + ": --leave-one-out needs at least 2 songs the fit can use, found 1");
+  for (const std::string& out : {a.model, a.cpp}) {
+    if (out.empty()) continue;
+    const fs::path parent = fs::absolute(out).parent_path();
+    if (!fs::is_directory(parent)) throw std::runtime_error(out + ": no folder " + parent.string() + " to write into");
+  }
+
+  std::vector<audio::BarExample> examples;
+  for (size_t i = 0; i < songs.size(); ++i) {
+    Song& s = songs[i];
+    const audio::Analysis an = audio::analyze_file(s.music);
+    audio::beat_track_from_times(s.beats, an.duration(), s.truth_file);  // throws on beats past the end
+    s.tracked = audio::track_beats(an).beats;
+    s.example.cues = audio::bar_cues(an, s.beats);
+    s.tracked_cues = audio::bar_cues(an, s.tracked);
+    if (example_of[i] >= 0) examples.push_back(s.example);
+  }
   audio::BarFitOptions opt;
   opt.meters = a.meters;
   opt.l2 = a.l2;
@@ -201,6 +205,8 @@ int run(const Args& a) {
     if (sum.left_out) std::printf("; each left out %.3f, %.3f", sum.loo_true / sum.n, sum.loo_tracked / sum.n);
     std::printf("\n");
   }
+  // A fit gone wrong (a weight past the reader's limits) writes neither file.
+  if (!a.model.empty() || !a.cpp.empty()) audio::check_bar_model(fit.model, "the fitted bar model");
   if (!a.model.empty()) audio::write_bar_model(a.model, fit.model);
   if (!a.cpp.empty()) audio::write_text_file(a.cpp, cpp_source(fit.model, counts, a.l2));
   return 0;
@@ -213,7 +219,8 @@ const Command command{"fit-bars", "Fit the bar model to songs with known downbea
                                        "Folders of songs: a synth dataset, or NAME.json {beats, downbeats} beside NAME.wav")
                             ->required();
                         sub.add_option("--test", a->test, "Folders of songs only scored, not fitted");
-                        sub.add_option("--meters", a->meters, "The meters (beats per bar) to fit and choose among")
+                        sub.add_option("--meters", a->meters,
+                                       "The meters (beats per bar, 2..16, comma-separated; default 3,4) to fit and choose among")
                             ->delimiter(',')
                             ->check(CLI::Range(2, audio::kMaxBeatsPerBar));
                         sub.add_option("--l2", a->l2, "Penalty on the squared weights")->check(CLI::Range(1e-6, 1e6));

@@ -140,6 +140,10 @@ TEST(BeatsFile, FindsTheSongsOfAFolder) {
   EXPECT_TRUE(fails(empty, empty, "no songs"));
   write(dir, "set/index.json", R"({"items": [{"music": "m.wav"}]})");
   EXPECT_TRUE(fails(set, set + "/index.json", "an item without \"music\" and \"beats\""));
+  write(dir, "set/index.json", R"({"items": [1]})");
+  EXPECT_TRUE(fails(set, set + "/index.json", "an item without"));
+  write(dir, "set/index.json", R"({"items": [{"music": "m.wav", "beats": 7}]})");
+  EXPECT_TRUE(fails(set, set + "/index.json", "an item without"));
   write(dir, "set/index.json", R"([1, 2])");
   EXPECT_TRUE(fails(set, set + "/index.json", "no \"items\" list"));
   write(dir, "set/index.json", R"({"items": [)");

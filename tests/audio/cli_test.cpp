@@ -250,7 +250,12 @@ TEST(Cli, FitBarsReportsEachFolderAndWritesTheModelSource) {
   EXPECT_NE(five.err.find("one.json: its downbeats after 5 s lie on no grid of 5 or 7 beats"), std::string::npos) << five;
   EXPECT_NE(five.err.find(pairs + ": no song whose downbeats lie on a grid of 5 or 7 beats\n"), std::string::npos) << five;
   EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs + " --meters 3,4,3"), "--meters", "3 is given twice"));
-  EXPECT_NE(run_dancenet("fit-bars " + pairs + " --meters 1").status, 0);
+  for (const char* meters : {"1", "3,17"}) {
+    const test::CommandResult bad = run_dancenet("fit-bars " + pairs + " --meters " + meters);
+    EXPECT_NE(bad.status, 0) << meters;
+    EXPECT_NE(bad.err.find("--meters"), std::string::npos) << bad;
+    EXPECT_NE(bad.err.find("not in range 2 to 16"), std::string::npos) << bad;
+  }
   std::ofstream(pairs + "/one.json") << R"({"beats": [0.5, 1.0, 1.5], "downbeats": [0.5]})";
   EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("fit-bars " + pairs), pairs + "/one.json",
                                               "1 downbeat(s); bars need at least 2"));

@@ -6,7 +6,6 @@
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/beats_file.hpp"
 
-#include "common/command.hpp"
 #include "common/known_bars.hpp"
 #include "common/temp_dir.hpp"
 

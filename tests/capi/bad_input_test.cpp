@@ -212,8 +212,8 @@ TEST(CApiBadInput, BadTempiAndBeatsAreArgumentErrorsInTheCommandLinesWords) {
 
   const test::TempDir tmp;
   const std::vector<std::vector<double>> bad = {{1.0, 2.0, 1.5}, {1.0}, {}, {0.5, NAN, 2.0}, {-1.0, 1.0}, {1.0, 2.0, 30.0}};
-  const char* problems[] = {"is not after the beat before it", "1 beat(s); a dance needs at least 2",
-                            "0 beat(s); a dance needs at least 2", "is not a time", "is not a time",
+  const char* problems[] = {"is not after the beat before it", "1 beat(s); at least 2 are needed",
+                            "0 beat(s); at least 2 are needed", "is not a time", "is not a time",
                             "is after the end of the song"};
   for (size_t i = 0; i < bad.size(); ++i) {
     dancenet_options_init(&o);

@@ -10,8 +10,8 @@
 
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
-#include "dancenet/audio/io.hpp"
 #include "dancenet/audio/features.hpp"
+#include "dancenet/audio/io.hpp"
 #include "dancenet/motion/skeleton.hpp"
 
 #include <gtest/gtest.h>
@@ -331,8 +331,16 @@ TEST(CApiAnalysis, ARhythmIsTheCommandLinesBeatsJson) {
   dancenet_rhythm* p = nullptr;
   ASSERT_EQ(dancenet_rhythm_pcm(a.samples.data(), a.samples.size(), 1, 22050, nullptr, &p), DANCENET_OK) << dancenet_last_error();
   const RhythmPtr pcm(p);
+  dancenet_rhythm_info pcm_info;
+  ASSERT_EQ(dancenet_rhythm_get_info(pcm.get(), &pcm_info), DANCENET_OK);
+  EXPECT_EQ(pcm_info.tempo_bpm, info.tempo_bpm);
+  EXPECT_EQ(pcm_info.confidence, info.confidence);
+  EXPECT_EQ(pcm_info.bar_confidence, info.bar_confidence);
   EXPECT_EQ(copy(dancenet_rhythm_beat_times, pcm.get()), beats);
   EXPECT_EQ(copy(dancenet_rhythm_beat_in_bar, pcm.get()), in_bar);
+  EXPECT_EQ(copy(dancenet_rhythm_beat_in_phrase, pcm.get()), in_phrase);
+  EXPECT_EQ(copy(dancenet_rhythm_downbeats, pcm.get()), copy(dancenet_rhythm_downbeats, r.get()));
+  EXPECT_EQ(copy(dancenet_rhythm_phrase_starts, pcm.get()), copy(dancenet_rhythm_phrase_starts, r.get()));
 }
 
 TEST(CApiAnalysis, ARhythmTakesTheCallersTempoBeatsAndBarModel) {

@@ -138,8 +138,8 @@ def test_bad_tempi_and_beats_raise_the_command_lines_message(song, tmp_path):
             dancenet.generate(song, tempo=tempo)
         assert str(raised.value) == message
     for beats, problem in (([1.0, 2.0, 1.5], "beat 3 (1.500000 s) is not after the beat before it"),
-                           ([1.0], "1 beat(s); a dance needs at least 2"),
-                           ([], "0 beat(s); a dance needs at least 2"),
+                           ([1.0], "1 beat(s); at least 2 are needed"),
+                           ([], "0 beat(s); at least 2 are needed"),
                            ([0.5, float("nan")], "is not a time"),
                            ([1.0, 2.0, 30.0], "is after the end of the song")):
         with pytest.raises(ValueError, match=r"^options\.beats: .*" + problem.replace("(", r"\(").replace(")", r"\)")):

@@ -25,6 +25,11 @@ namespace dancenet::audio {
 inline constexpr int kMaxBeatsPerBar = 16;    // a meter's beats per bar (at least 2; each meter once)
 inline constexpr double kMaxBarWeight = 1e6;  // |weight| and |bias|: larger is a broken fit
 
+// Throws std::runtime_error "WHERE: problem" unless the model is one the reader accepts: at
+// least one meter, each of 2..kMaxBeatsPerBar beats and given once, a row of position weights
+// per beat, every weight and bias finite and within ±kMaxBarWeight.
+void check_bar_model(const BarModel& model, const std::string& where);
+
 // The model as the file's text; every number reads back to the same double.
 std::string bar_model_text(const BarModel& model);
 

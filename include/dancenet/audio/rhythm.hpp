@@ -14,7 +14,8 @@ namespace dancenet::audio {
 
 struct RhythmOptions {
   double bpm = 0;                              // BeatOptions::bpm: track at this tempo; 0: estimate it
-  const std::vector<double>* beats = nullptr;  // not null: these beats, not tracked ones (bpm 0)
+  const std::vector<double>* beats = nullptr;  // not null: these beats, not tracked ones (bpm is then
+                                               // not read; the callers refuse both)
   std::string beats_name = "beats";            // what the given beats are called in messages (their file)
   const BarModel* bar_model = nullptr;         // BarOptions::model; nullptr: default_bar_model()
 };
