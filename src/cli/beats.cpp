@@ -54,10 +54,11 @@ const Command command{"beats", "Beat times (seconds) of a music file", kBeats, [
                         auto a = std::make_shared<Args>();
                         sub.add_option("music", a->music, "Music file (WAV, FLAC, OGG, MP3, ...)")->required();
                         sub.add_option("--out", a->out, "Write to this file instead of stdout");
-                        sub.add_flag("--json", a->json,
-                                     "Print {tempo_bpm, beats, confidence, beats_per_bar, bar_confidence, downbeats, beat_in_bar, "
-                                     "phrase_starts, sample_rate, duration_s}");
+                        auto* json = sub.add_flag("--json", a->json,
+                                                  "Print {tempo_bpm, beats, confidence, beats_per_bar, bar_confidence, downbeats, "
+                                                  "beat_in_bar, phrase_starts, sample_rate, duration_s}");
                         add_rhythm_options(sub, a->rhythm);
+                        sub.get_option("--bar-model")->needs(json);  // the bars are in the JSON only
                         return [a] { return run(*a); };
                       }};
 

@@ -149,6 +149,9 @@ TEST(Cli, BeatsAndFeaturesTakeTheUsersBeatsAndBarModel) {
   m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0}, {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(kNumBarCues, 0.0))},
                   {"repeat_weights", std::vector<double>(kNumBarCues, 0.0)}}};
   std::ofstream(five) << m.dump();
+  const test::CommandResult plain = run_dancenet("beats " + wav + " --bar-model " + five);  // no bars to print
+  EXPECT_NE(plain.status, 0);
+  EXPECT_NE(plain.err.find("--bar-model requires --json"), std::string::npos) << plain;
   const test::CommandResult b = run_dancenet("beats " + wav + " --json --bar-model " + five);
   ASSERT_EQ(b.status, 0) << b;
   EXPECT_EQ(nlohmann::json::parse(b.out)["beats_per_bar"], 5);
@@ -164,7 +167,7 @@ TEST(Cli, BeatsAndFeaturesTakeTheUsersBeatsAndBarModel) {
   // reported), and no output.
   std::ofstream(dir.file("bad.json")) << R"({"format": "dancenet-bar-model", "version": 9})";
   const std::string out = dir.file("out.txt");
-  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("beats " + dir.file("none.wav") + " --bar-model " + dir.file("bad.json") + " --out " + out),
+  EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("beats " + dir.file("none.wav") + " --json --bar-model " + dir.file("bad.json") + " --out " + out),
                                               dir.file("bad.json"), "version 9"));
   EXPECT_TRUE(test::fails_with_one_clear_line(run_dancenet("features " + dir.file("none.wav") + " --out " + out + " --bar-model " + dir.file("no.json")),
                                               dir.file("no.json"), "cannot open bar model"));

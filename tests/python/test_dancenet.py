@@ -180,7 +180,7 @@ def test_rhythm_bad_input_raises_with_the_librarys_message(song, tmp_path):
     missing = str(tmp_path / "none.json")
     with pytest.raises(OSError, match="cannot open bar model") as e:
         dancenet.rhythm(song, bar_model=missing)
-    assert str(e.value) == cli("beats", song, "--bar-model", missing, check=False).stderr.strip()[len("dancenet: "):]
+    assert str(e.value) == cli("beats", song, "--json", "--bar-model", missing, check=False).stderr.strip()[len("dancenet: "):]
     with pytest.raises(ValueError, match="0 beat"):
         dancenet.rhythm(song, beats=[])  # the caller's empty list, not "track them"
     with pytest.raises(ValueError, match="excludes"):
