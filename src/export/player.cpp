@@ -93,7 +93,9 @@ void write_player(const std::string& path, const std::vector<PlayerDancer>& danc
   const audio::Analysis analysis = audio::analyze(song.samples);
   std::vector<double> beats = dancers[0].motion->beats;
   if (beats.empty()) beats = audio::track_beats(analysis).beats;
-  const audio::BarTrack bars = audio::track_bars(analysis, beats);
+  audio::BarOptions bar_options;
+  bar_options.model = options.bar_model;
+  const audio::BarTrack bars = audio::track_bars(analysis, beats, bar_options);
 
   nlohmann::json data;
   data["title"] = fs::path(options.music).filename().string();

@@ -1,7 +1,9 @@
 // The web player file without a browser (player_browser_test.cpp plays it in chromium): what
 // the page embeds (the glTF writer's own .glb, the song as Ogg Vorbis that decodes back to the
-// song's length, beats and bars), its size for a 3-minute song, and the one-line errors of
-// `dancenet view` and `generate --out X.html` on bad input, which write nothing.
+// song's length, beats and bars, by a user's bar model too), its size for a 3-minute song, and
+// the one-line errors of `dancenet view` and `generate --out X.html` on bad input, which write
+// nothing.
+#include "dancenet/audio/bar_model_file.hpp"
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
@@ -86,6 +88,27 @@ TEST(Player, EmbedsTheGltfWritersDanceAndTheSong) {
   EXPECT_EQ(page.find("<link"), std::string::npos);
 }
 
+// `view --bar-model`: the timeline's bars by the user's model (one meter of 5 beats here).
+TEST(Player, ViewMarksTheBarsOfTheUsersBarModel) {
+  test::TempDir dir;
+  const std::string song = dir.file("song.wav");
+  audio::write_audio(song, clicks(8, 22050), 22050);
+  const std::string motion = dir.file("m.json");
+  export_motion(motion, testing::smooth_motion(200, 30, 3));
+  audio::MeterTemplate five;
+  five.beats_per_bar = 5;
+  five.position_weights.setZero(5, audio::kNumBarCues);
+  five.repeat_weights.setZero();
+  audio::write_bar_model(dir.file("five.json"), audio::BarModel{{five}});
+  const test::CommandResult r = test::run_dancenet("view '" + motion + "' --music '" + song + "' --out '" +
+                                                   dir.file("page.html") + "' --bar-model '" + dir.file("five.json") + "'");
+  ASSERT_EQ(r.status, 0) << r;
+  const nlohmann::json data = page_data(test::read_bytes(dir.file("page.html")));
+  EXPECT_EQ(data["beats_per_bar"], 5);
+  ASSERT_GE(data["downbeats"].size(), 2u);
+  EXPECT_NEAR(data["downbeats"][1].get<double>() - data["downbeats"][0].get<double>(), 2.5, 1e-9);  // 5 beats of 0.5 s
+}
+
 // The size budget: a 3-minute song's page under ~10 MB.
 TEST(Player, ThreeMinutePageStaysUnderTenMegabytes) {
   test::TempDir dir;
@@ -140,6 +163,7 @@ TEST(Player, BadCommandLinesWriteNothing) {
       {"view '" + motion + "' --music '" + song + "' --out '" + dir.file("no/page.html") + "'", dir.file("no/page.html")},
       {"view '" + motion + "' --music '" + song + "' --out '" + out + "' --colour red", "--colour"},
       {"view '" + motion + "' --out '" + out + "'", "--music"},
+      {"view '" + motion + "' --music '" + song + "' --out '" + out + "' --bar-model '" + garbage + "'", garbage},
       {"generate '" + dir.file("none.wav") + "' --out '" + out + "'", dir.file("none.wav")},
       {"generate '" + song + "' --out '" + out + "' --sampling curves", out},
   };

@@ -10,6 +10,7 @@
 // tests and scripts it exposes a read-only `window.dancenet` (docs/export.md, "Web player").
 #pragma once
 
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
@@ -25,13 +26,14 @@ struct PlayerDancer {
 struct PlayerOptions {
   std::string music;             // the song file (anything audio::load_audio reads); required
   double vorbis_quality = 0.1;   // audio::encode_ogg_vorbis's quality: ≈ 30 kbit/s mono 22.05 kHz
+  const audio::BarModel* bar_model = nullptr;  // the timeline's bars by this model; nullptr: the shipped one
 };
 
 // Writes the page to `path` (.html), atomically. Several dancers stand side by side on one
 // floor, 1.5 m apart, left to right in the order given, each dance centred on its place (its
 // mean pelvis position) and tinted its own colour. The
 // timeline's beats are the first dancer's motion.beats, or the song's tracked beats when it
-// has none (a BVH); its bars come from audio::track_bars on the song. Throws
+// has none (a BVH); its bars come from audio::track_bars on the song (options.bar_model). Throws
 // std::runtime_error with one line naming the file and the problem: not .html, no dancer, no
 // song, an unreadable song, a bad motion (as write_gltf), or three.js not installed.
 void write_player(const std::string& path, const std::vector<PlayerDancer>& dancers, const PlayerOptions& options);
