@@ -10,11 +10,14 @@
 // tests and scripts it exposes a read-only `window.dancenet` (docs/export.md, "Web player").
 #pragma once
 
-#include "dancenet/audio/bars.hpp"
 #include "dancenet/motion/motion.hpp"
 
 #include <string>
 #include <vector>
+
+namespace dancenet::audio {
+struct BarModel;  // audio/bars.hpp: export's use of audio stays private to it
+}
 
 namespace dancenet::exporter {
 
