@@ -15,7 +15,7 @@ Rhythm track_rhythm(const Analysis& song, const RhythmOptions& opt) {
     r.beats = track_beats(song, tracking);
   }
   BarOptions bars;
-  bars.model = opt.bar_model;
+  if (opt.bar_model) bars.model = &*opt.bar_model;
   r.bars = track_bars(song, r.beats.beats, bars);
   return r;
 }

@@ -7,37 +7,26 @@
 #include "dancenet/audio/bar_model_file.hpp"
 
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace dancenet::capi {
 namespace {
 
-// What the options ask for, checked before the song is analysed: the tempo and beats
+// The options as audio's, checked before the song is analysed: the tempo and beats
 // (check_beat_options) and the bar model file (an I/O failure; "" is no file, as NULL).
-struct Request {
-  double tempo = 0;
-  std::optional<std::vector<double>> beats;
-  std::optional<audio::BarModel> model;
-};
-
-Request request_of(const dancenet_rhythm_options* o) {
-  Request r;
-  if (!o) return r;
+audio::RhythmOptions rhythm_options_of(const dancenet_rhythm_options* o) {
+  audio::RhythmOptions opt;
+  if (!o) return opt;
   check_beat_options(o->tempo_bpm, o->beats, o->beat_count);
-  r.tempo = o->tempo_bpm;
-  if (o->beats) r.beats.emplace(o->beats, o->beats + o->beat_count);
+  opt.bpm = o->tempo_bpm;
+  if (o->beats) opt.beats.emplace(o->beats, o->beats + o->beat_count), opt.beats_name = "options.beats";
   if (o->bar_model && *o->bar_model)
-    r.model = with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(o->bar_model); });
-  return r;
+    opt.bar_model = with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(o->bar_model); });
+  return opt;
 }
 
 // The caller's beats that do not fit the song are an argument failure.
-dancenet_rhythm* make_rhythm(const audio::Analysis& song, const Request& r) {
-  audio::RhythmOptions opt;
-  opt.bpm = r.tempo;
-  if (r.beats) opt.beats = &*r.beats, opt.beats_name = "options.beats";
-  if (r.model) opt.bar_model = &*r.model;
+dancenet_rhythm* make_rhythm(const audio::Analysis& song, const audio::RhythmOptions& opt) {
   auto rhythm = std::make_unique<dancenet_rhythm>();
   rhythm->rhythm = with_status(DANCENET_ERROR_ARGUMENT, [&] { return audio::track_rhythm(song, opt); });
   return rhythm.release();
@@ -66,10 +55,10 @@ dancenet_status dancenet_rhythm_file(const char* music_path, const dancenet_rhyt
     require(rhythm, "rhythm");
     *rhythm = nullptr;
     require(music_path, "music_path");
-    const dancenet::capi::Request r = dancenet::capi::request_of(options);
+    const dancenet::audio::RhythmOptions opt = dancenet::capi::rhythm_options_of(options);
     const dancenet::audio::Analysis song =
         with_status(DANCENET_ERROR_IO, [&] { return dancenet::audio::analyze_file(music_path); });
-    *rhythm = dancenet::capi::make_rhythm(song, r);
+    *rhythm = dancenet::capi::make_rhythm(song, opt);
   });
 }
 
@@ -79,8 +68,8 @@ dancenet_status dancenet_rhythm_pcm(const float* samples, size_t frames, int cha
     require(rhythm, "rhythm");
     *rhythm = nullptr;
     require(samples, "samples");
-    const dancenet::capi::Request r = dancenet::capi::request_of(options);
-    *rhythm = dancenet::capi::make_rhythm(dancenet::capi::analyze_pcm(samples, frames, channels, sample_rate), r);
+    const dancenet::audio::RhythmOptions opt = dancenet::capi::rhythm_options_of(options);
+    *rhythm = dancenet::capi::make_rhythm(dancenet::capi::analyze_pcm(samples, frames, channels, sample_rate), opt);
   });
 }
 

@@ -20,9 +20,9 @@ struct Args {
 };
 
 int run(const Args& a) {
-  const RhythmInputs inputs = read_rhythm_inputs(a.rhythm);
+  const audio::RhythmOptions rhythm_options = read_rhythm_options(a.rhythm);
   const audio::Analysis an = audio::analyze_file(a.music);
-  const audio::Rhythm rhythm = song_rhythm(an, a.music, inputs);
+  const audio::Rhythm rhythm = song_rhythm(an, a.music, rhythm_options);
   const audio::BeatTrack& bt = rhythm.beats;
   const audio::BarTrack& bars = rhythm.bars;
   std::string text;

@@ -27,9 +27,9 @@ nlohmann::json matrix_json(const audio::Matrix& m) {
 }
 
 int run(const Args& a) {
-  const RhythmInputs inputs = read_rhythm_inputs(a.rhythm);
+  const audio::RhythmOptions rhythm_options = read_rhythm_options(a.rhythm);
   const audio::Analysis an = audio::analyze_file(a.music);
-  const audio::Rhythm rhythm = song_rhythm(an, a.music, inputs);  // no beat: the beat features are empty
+  const audio::Rhythm rhythm = song_rhythm(an, a.music, rhythm_options);  // no beat: the beat features are empty
   const audio::BeatTrack& bt = rhythm.beats;
   const audio::BarTrack& bars = rhythm.bars;
   using namespace audio;

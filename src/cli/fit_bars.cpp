@@ -37,7 +37,8 @@ struct Args {
 };
 
 struct Song {
-  std::string folder, name, music, truth_file;
+  std::string folder;  // labels the song in the report
+  audio::KnownSong known;
   std::vector<double> beats, downbeats, tracked;
   audio::BarExample example;       // on the true beats
   audio::BarCues tracked_cues;
@@ -51,9 +52,9 @@ std::vector<Song> find_songs(const std::string& folder) {
   if (tidy.filename().empty()) tidy = tidy.parent_path();
   const std::string label = tidy.filename().empty() ? folder : tidy.filename().string();
   std::vector<Song> songs;
-  for (const audio::KnownSong& k : audio::find_known_songs(folder)) {
+  for (audio::KnownSong& k : audio::find_known_songs(folder)) {
     Song s;
-    s.folder = label, s.name = k.name, s.music = k.music, s.truth_file = k.truth;
+    s.folder = label, s.known = std::move(k);
     songs.push_back(std::move(s));
   }
   return songs;
@@ -127,8 +128,8 @@ int run(const Args& a) {
   int usable = 0;
   for (size_t i = 0; i < songs.size(); ++i) {
     Song& s = songs[i];
-    const audio::KnownBars known = audio::read_known_bars(s.truth_file);
-    s.beats = known.beats, s.downbeats = known.downbeats;
+    const audio::KnownBars bars = audio::read_known_bars(s.known.truth);
+    s.beats = bars.beats, s.downbeats = bars.downbeats;
     s.example.truth = audio::true_bar_grid(s.beats, s.downbeats, a.meters);
     if (!s.fitted) continue;
     if (s.example.truth.beats_per_bar) {
@@ -138,7 +139,7 @@ int run(const Args& a) {
       std::fprintf(stderr,
                    "dancenet: %s: its downbeats after 5 s lie on no grid of %s beats, or it has fewer than two "
                    "bars of beats; left out of the fit\n",
-                   s.truth_file.c_str(), meter_list(a.meters).c_str());
+                   s.known.truth.c_str(), meter_list(a.meters).c_str());
     }
   }
   std::string named;
@@ -156,8 +157,8 @@ int run(const Args& a) {
   std::vector<audio::BarExample> examples;
   for (size_t i = 0; i < songs.size(); ++i) {
     Song& s = songs[i];
-    const audio::Analysis an = audio::analyze_file(s.music);
-    audio::beat_track_from_times(s.beats, an.duration(), s.truth_file);  // throws on beats past the end
+    const audio::Analysis an = audio::analyze_file(s.known.music);
+    audio::beat_track_from_times(s.beats, an.duration(), s.known.truth);  // throws on beats past the end
     s.tracked = audio::track_beats(an).beats;
     s.example.cues = audio::bar_cues(an, s.beats);
     s.tracked_cues = audio::bar_cues(an, s.tracked);
@@ -183,7 +184,7 @@ int run(const Args& a) {
     const double t = downbeat_f(fit.model, s.example.cues, s.beats, s.downbeats);
     const double r = downbeat_f(fit.model, s.tracked_cues, s.tracked, s.downbeats);
     sum.on_true += t, sum.on_tracked += r, ++sum.n;
-    std::printf("%-12s %-28s %d/%d  downbeat F %.3f (tracked beats %.3f)", s.folder.c_str(), s.name.c_str(),
+    std::printf("%-12s %-28s %d/%d  downbeat F %.3f (tracked beats %.3f)", s.folder.c_str(), s.known.name.c_str(),
                 s.example.truth.beats_per_bar, s.example.truth.phase, t, r);
     if (a.leave_one_out && s.fitted) {
       audio::BarModel left = fit.model;

@@ -17,21 +17,18 @@ void add_rhythm_options(CLI::App& sub, RhythmArgs& args) {
   sub.add_option("--bar-model", args.bar_model, "Find the bars with this bar model file (`dancenet fit-bars --model`)");
 }
 
-RhythmInputs read_rhythm_inputs(const RhythmArgs& args) {
+audio::RhythmOptions read_rhythm_options(const RhythmArgs& args) {
   generate::check_tempo(args.tempo);  // NaN passes the option's range check
-  RhythmInputs in{args, std::nullopt, std::nullopt};
-  if (!args.beats_file.empty()) in.beats = audio::read_beats_file(args.beats_file);
-  if (!args.bar_model.empty()) in.bar_model = audio::read_bar_model(args.bar_model);
-  return in;
+  audio::RhythmOptions opt;
+  opt.bpm = args.tempo;
+  if (!args.beats_file.empty()) opt.beats = audio::read_beats_file(args.beats_file), opt.beats_name = args.beats_file;
+  if (!args.bar_model.empty()) opt.bar_model = audio::read_bar_model(args.bar_model);
+  return opt;
 }
 
-audio::Rhythm song_rhythm(const audio::Analysis& song, const std::string& music, const RhythmInputs& inputs) {
-  audio::RhythmOptions opt;
-  opt.bpm = inputs.args.tempo;
-  if (inputs.beats) opt.beats = &*inputs.beats, opt.beats_name = inputs.args.beats_file;
-  if (inputs.bar_model) opt.bar_model = &*inputs.bar_model;
+audio::Rhythm song_rhythm(const audio::Analysis& song, const std::string& music, const audio::RhythmOptions& opt) {
   audio::Rhythm r = audio::track_rhythm(song, opt);
-  if (inputs.beats) return r;
+  if (opt.beats) return r;
   if (r.beats.beats.empty())
     std::fprintf(stderr, "dancenet: warning: %s: no beat found (silence, or no steady pulse)\n", music.c_str());
   else if (r.beats.confidence < audio::kLowBeatConfidence)

@@ -4,9 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "dancenet/audio/rhythm.hpp"
 
@@ -21,16 +19,12 @@ struct RhythmArgs {
 // Adds --tempo, --beats (excluding each other) and --bar-model to `sub`.
 void add_rhythm_options(CLI::App& sub, RhythmArgs& args);
 
-// What the options name, read and checked before the song is analysed (a bad file fails fast).
-struct RhythmInputs {
-  RhythmArgs args;
-  std::optional<std::vector<double>> beats;
-  std::optional<audio::BarModel> bar_model;
-};
-RhythmInputs read_rhythm_inputs(const RhythmArgs& args);
+// The options with the files they name read and checked, before the song is analysed (a bad
+// file fails fast).
+audio::RhythmOptions read_rhythm_options(const RhythmArgs& args);
 
-// audio::track_rhythm with the inputs; tracked beats warn on stderr, naming `music`, when none
-// is found or the tracker is unsure.
-audio::Rhythm song_rhythm(const audio::Analysis& song, const std::string& music, const RhythmInputs& inputs);
+// audio::track_rhythm with `opt`; tracked beats warn on stderr, naming `music`, when none is
+// found or the tracker is unsure.
+audio::Rhythm song_rhythm(const audio::Analysis& song, const std::string& music, const audio::RhythmOptions& opt);
 
 }  // namespace dancenet::cli

@@ -3,6 +3,7 @@
 // and the C API's dancenet_rhythm and Python's dancenet.rhythm return.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,12 +13,14 @@
 
 namespace dancenet::audio {
 
+// What a caller reads before the song (a user's beats, a bar model file) is held here, so the
+// options are checked before the analysis and then passed as they are.
 struct RhythmOptions {
-  double bpm = 0;                              // BeatOptions::bpm: track at this tempo; 0: estimate it
-  const std::vector<double>* beats = nullptr;  // not null: these beats, not tracked ones (bpm is then
-                                               // not read; the callers refuse both)
-  std::string beats_name = "beats";            // what the given beats are called in messages (their file)
-  const BarModel* bar_model = nullptr;         // BarOptions::model; nullptr: default_bar_model()
+  double bpm = 0;                           // BeatOptions::bpm: track at this tempo; 0: estimate it
+  std::optional<std::vector<double>> beats; // these beats, not tracked ones (bpm is then not read;
+                                            // the callers refuse both)
+  std::string beats_name = "beats";         // what the given beats are called in messages (their file)
+  std::optional<BarModel> bar_model;        // none: default_bar_model()
 };
 
 struct Rhythm {
