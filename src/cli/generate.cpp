@@ -1,6 +1,6 @@
 // `dancenet generate MUSIC [--model FILE] --out FILE.(glb|gltf|fbx|bvh|json|png|html|mp4|gif) [--seed K]
 // [--fps 30|60] [--start-pose FILE] [--sampling linear|curves] [--variation X]
-// [--slopes knots|model] [--feet planted|free] [--tempo BPM | --beats FILE]
+// [--slopes knots|model] [--feet planted|free] [--tempo BPM | --beats FILE] [--bar-model FILE]
 // [--character FILE [--bone-map FILE]] [--size WxH] [--seconds S]`: a song in, a dance out
 // (on the user's own character with --character: retarget/dance_file.hpp; a video with the
 // song: export/video.hpp). Option parsing, the video's progress bar and the summary line
@@ -84,6 +84,7 @@ const Command command{
       auto* tempo = sub.add_option("--tempo", f.tempo_bpm, "Track the beats at this tempo (BPM, 30..400) instead of estimating it");
       sub.add_option("--beats", f.beats_file, "Dance on these beat times (a file `dancenet beats` writes, or JSON)")
           ->excludes(tempo);
+      sub.add_option("--bar-model", f.bar_model, "With --out X.html: mark the page's bars with this bar model file (`dancenet fit-bars --model`)");
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "Animation keys: linear (per frame) or curves (glTF CUBICSPLINE, FBX cubic keys; .glb/.gltf/.fbx only)")
           ->check(CLI::IsMember({"linear", "curves"}));

@@ -1,16 +1,20 @@
 // generate_song_file: a song file to a dance file, checks first so a typo costs nothing.
 #include "dancenet/generate/song_file.hpp"
 
+#include "dancenet/audio/bar_model_file.hpp"
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/beats_file.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/core/resources.hpp"
+#include "dancenet/core/text.hpp"
 #include "dancenet/export/export.hpp"
 #include "dancenet/model/checkpoint.hpp"
 #include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/pose.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,7 +84,7 @@ audio::BeatTrack song_beats(const audio::Analysis& song, const std::string& name
 }
 
 void export_dance(const std::string& out, const Dance& dance, const std::string& song_file, exporter::Sampling sampling,
-                  const exporter::VideoOptions& video) {
+                  const exporter::VideoOptions& video, const audio::BarModel* bar_model) {
   exporter::ExportOptions eo;
   eo.video = video;
   if (eo.video.music.empty()) eo.video.music = song_file;
@@ -89,6 +93,7 @@ void export_dance(const std::string& out, const Dance& dance, const std::string&
   eo.gltf.tempo_bpm = dance.tempo_bpm;
   eo.curves = &dance.curves;
   eo.player.music = song_file;
+  eo.player.bar_model = bar_model;
   exporter::export_motion(out, dance.motion, eo);
 }
 
@@ -98,6 +103,14 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   check_tempo(a.tempo_bpm);
   if (!a.write) check_dance_output(a.out, a.sampling, video);
   const std::vector<double> given = a.beats_file.empty() ? std::vector<double>{} : audio::read_beats_file(a.beats_file);
+  // Only a web player page marks bars; a model for any other output is a mistake, not a no-op.
+  std::optional<audio::BarModel> bar_model;
+  if (!a.bar_model.empty()) {
+    if (a.write || core::lower_extension(a.out) != ".html")
+      throw std::runtime_error(a.bar_model + ": a bar model marks the bars of a web player page (.html), not of '" +
+                               a.out + "'");
+    bar_model = audio::read_bar_model(a.bar_model);
+  }
   const audio::Analysis song = audio::analyze_file(a.music);
   // The user's beats, or tracked ones (at the user's tempo if given); before the model: no
   // pulse, no load.
@@ -107,7 +120,7 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   if (a.write)
     a.write(dance.motion);
   else
-    export_dance(a.out, dance, a.music, a.sampling, video);
+    export_dance(a.out, dance, a.music, a.sampling, video, bar_model ? &*bar_model : nullptr);
   return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames(), beats.confidence};
 }
 

@@ -1,6 +1,6 @@
 // The web player file without a browser (player_browser_test.cpp plays it in chromium): what
 // the page embeds (the glTF writer's own .glb, the song as Ogg Vorbis that decodes back to the
-// song's length, beats and bars, by a user's bar model too), its size for a 3-minute song, and
+// song's length, beats and bars, by a user's bar model too, from `view` and `generate`), its size for a 3-minute song, and
 // the one-line errors of `dancenet view` and `generate --out X.html` on bad input, which write
 // nothing.
 #include "dancenet/audio/bar_model_file.hpp"
@@ -88,8 +88,9 @@ TEST(Player, EmbedsTheGltfWritersDanceAndTheSong) {
   EXPECT_EQ(page.find("<link"), std::string::npos);
 }
 
-// `view --bar-model`: the timeline's bars by the user's model (one meter of 5 beats here).
-TEST(Player, ViewMarksTheBarsOfTheUsersBarModel) {
+// `view --bar-model` and `generate --out X.html --bar-model`: the timeline's bars by the user's
+// model (one meter of 5 beats here); any other output refuses the model and writes nothing.
+TEST(Player, ViewAndGenerateMarkTheBarsOfTheUsersBarModel) {
   test::TempDir dir;
   const std::string song = dir.file("song.wav");
   audio::write_audio(song, clicks(8, 22050), 22050);
@@ -99,14 +100,22 @@ TEST(Player, ViewMarksTheBarsOfTheUsersBarModel) {
   five.beats_per_bar = 5;
   five.position_weights.setZero(5, audio::kNumBarCues);
   five.repeat_weights.setZero();
-  audio::write_bar_model(dir.file("five.json"), audio::BarModel{{five}});
-  const test::CommandResult r = test::run_dancenet("view '" + motion + "' --music '" + song + "' --out '" +
-                                                   dir.file("page.html") + "' --bar-model '" + dir.file("five.json") + "'");
-  ASSERT_EQ(r.status, 0) << r;
-  const nlohmann::json data = page_data(test::read_bytes(dir.file("page.html")));
-  EXPECT_EQ(data["beats_per_bar"], 5);
-  ASSERT_GE(data["downbeats"].size(), 2u);
-  EXPECT_NEAR(data["downbeats"][1].get<double>() - data["downbeats"][0].get<double>(), 2.5, 1e-9);  // 5 beats of 0.5 s
+  const std::string model = dir.file("five.json");
+  audio::write_bar_model(model, audio::BarModel{{five}});
+  for (const std::string command : {"view '" + motion + "' --music '" + song + "'", "generate '" + song + "'"}) {
+    const std::string page = dir.file("page.html");
+    const test::CommandResult r = test::run_dancenet(command + " --out '" + page + "' --bar-model '" + model + "'");
+    ASSERT_EQ(r.status, 0) << r;
+    const nlohmann::json data = page_data(test::read_bytes(page));
+    EXPECT_EQ(data["beats_per_bar"], 5) << command;
+    ASSERT_GE(data["downbeats"].size(), 2u) << command;
+    EXPECT_NEAR(data["downbeats"][1].get<double>() - data["downbeats"][0].get<double>(), 2.5, 0.05) << command;  // 5 beats of 0.5 s
+    fs::remove(page);
+  }
+  const std::string glb = dir.file("dance.glb");
+  EXPECT_TRUE(test::fails_with_one_clear_line(
+      test::run_dancenet("generate '" + song + "' --out '" + glb + "' --bar-model '" + model + "'"), model, "web player page"));
+  EXPECT_FALSE(fs::exists(glb));
 }
 
 // The size budget: a 3-minute song's page under ~10 MB.
