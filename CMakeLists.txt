@@ -47,6 +47,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(OGG REQUIRED IMPORTED_TARGET ogg)  # the embedded Vorbis stream's page checksums
 pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 pkg_check_modules(KISSFFT REQUIRED IMPORTED_TARGET kissfft-float)
 pkg_check_modules(FLUIDSYNTH REQUIRED IMPORTED_TARGET fluidsynth)  # real instruments for synthetic songs
@@ -60,7 +61,7 @@ pkg_check_modules(FFMPEG IMPORTED_TARGET libavcodec libavformat libswscale libav
 
 # Which external libraries each module links (PUBLIC: its headers may use them).
 set(DANCENET_EXTERNAL_core   Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
-set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::KISSFFT)
+set(DANCENET_EXTERNAL_audio  Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::OGG PkgConfig::SOXR PkgConfig::KISSFFT)
 set(DANCENET_EXTERNAL_motion Eigen3::Eigen nlohmann_json::nlohmann_json)
 set(DANCENET_EXTERNAL_synth  Eigen3::Eigen OpenMP::OpenMP_CXX PkgConfig::FLUIDSYNTH)
 set(DANCENET_EXTERNAL_data   OpenMP::OpenMP_CXX)
@@ -84,7 +85,7 @@ set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
 set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core audio)
 set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
 set(DANCENET_MODULE_DEPS_retarget PUBLIC motion PRIVATE core data)
-set(DANCENET_MODULE_DEPS_capi     PRIVATE audio model generate)
+set(DANCENET_MODULE_DEPS_capi     PRIVATE audio core model generate)
 
 # Every module is position-independent: libdancenet (the capi module, include/dancenet/dancenet.h)
 # links them into one library. What the shared library exports is its version script's choice
@@ -263,7 +264,7 @@ file(RELATIVE_PATH DANCENET_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig 
 set(DANCENET_PC_LIBS_PRIVATE "")
 if(DANCENET_STATIC)
   set(pc_flags "")
-  foreach(pkg SNDFILE SOXR KISSFFT FFMPEG)
+  foreach(pkg SNDFILE OGG SOXR KISSFFT FFMPEG)
     list(APPEND pc_flags ${${pkg}_LDFLAGS})
   endforeach()
   list(APPEND pc_flags -ltinygltf -lz ${OpenMP_CXX_FLAGS} -lstdc++ -lm)

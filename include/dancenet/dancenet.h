@@ -164,6 +164,14 @@ DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, c
 DANCENET_API dancenet_status dancenet_export_video(const dancenet_dance* dance, const char* path, const char* music_path,
                                                    int width, int height, double seconds);
 
+/* The web player page (.html) of a dance generated from a music file, as `dancenet generate
+ * --out X.html --bar-model FILE` writes it: its timeline's bars found by the bar model file
+ * `bar_model_path` (`dancenet fit-bars --model`; NULL or "": the shipped model, as
+ * dancenet_export_file). A path not ending in .html or a dance from PCM (no song to embed) is
+ * DANCENET_ERROR_ARGUMENT; a missing or bad bar model file DANCENET_ERROR_IO, naming it. */
+DANCENET_API dancenet_status dancenet_export_player(const dancenet_dance* dance, const char* path,
+                                                    const char* bar_model_path);
+
 /* The same file's bytes in memory: `format` is an extension ("glb", ".json", ...; .gltf, two
  * files, is not offered). *data is a block to release with dancenet_free. */
 DANCENET_API dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* format,

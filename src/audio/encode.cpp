@@ -1,13 +1,16 @@
 // encode_ogg_vorbis: libsndfile writing into a growing string through its virtual I/O
-// callbacks, so no temporary file is needed for audio that ends up inside another file.
+// callbacks, so no temporary file is needed for audio that ends up inside another file; then
+// every Ogg page's serial number fixed (libogg recomputes each page's checksum).
 #include "dancenet/audio/encode.hpp"
 
 #include "sndfile_blocks.hpp"
 
+#include <ogg/ogg.h>
 #include <sndfile.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -52,6 +55,29 @@ sf_count_t mem_tell(void* user) { return static_cast<MemoryFile*>(user)->pos; }
   throw std::runtime_error(what + ": " + problem);
 }
 
+// libsndfile gives each Ogg stream a random serial number (in every page's header, bytes
+// 14–17, little-endian, under the page's CRC), so two encodings of the same samples differed
+// in those bytes, and so did every web player page embedding them. A file of one logical
+// stream may use any serial: a fixed one makes the same samples the same bytes.
+constexpr uint32_t kSerialNumber = 0x646e6364;  // "dcnd"
+
+void fix_serial_number(const std::string& what, std::string& ogg) {
+  size_t at = 0;
+  while (at + 27 <= ogg.size() && ogg.compare(at, 4, "OggS") == 0) {
+    auto* header = reinterpret_cast<unsigned char*>(ogg.data() + at);
+    const size_t header_size = 27 + size_t(header[26]);  // 27 bytes, then one per segment
+    if (at + header_size > ogg.size()) break;
+    size_t body_size = 0;
+    for (size_t k = 27; k < header_size; ++k) body_size += header[k];
+    if (at + header_size + body_size > ogg.size()) break;
+    for (int k = 0; k < 4; ++k) header[14 + k] = (kSerialNumber >> (8 * k)) & 0xff;
+    ogg_page page{header, long(header_size), header + header_size, long(body_size)};
+    ogg_page_checksum_set(&page);
+    at += header_size + body_size;
+  }
+  if (at != ogg.size()) fail(what, "the Vorbis encoder wrote Ogg pages that do not parse");
+}
+
 }  // namespace
 
 std::string encode_ogg_vorbis(const std::string& what, const std::vector<float>& mono, int sample_rate, double quality) {
@@ -77,6 +103,7 @@ std::string encode_ogg_vorbis(const std::string& what, const std::vector<float>&
     if (!write_in_blocks(sf.get(), mono.data(), mono.size()))
       fail(what, std::string("Vorbis encoding failed: ") + sf_strerror(sf.get()));
   }  // closing flushes the last Ogg pages
+  fix_serial_number(what, file.bytes);
   return std::move(file.bytes);
 }
 

@@ -4,6 +4,9 @@
 #include "boundary.hpp"
 #include "handles.hpp"
 
+#include "dancenet/audio/bar_model_file.hpp"
+#include "dancenet/audio/bars.hpp"
+#include "dancenet/core/text.hpp"
 #include "dancenet/generate/song_file.hpp"
 
 #include <cstdlib>
@@ -11,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 
 namespace dancenet::capi {
@@ -24,12 +28,18 @@ exporter::Sampling sampling_of(int s) {
   throw Failure(DANCENET_ERROR_ARGUMENT, "sampling " + std::to_string(s) + " is neither linear (0) nor curves (1)");
 }
 
-// A video's sound is the dance's song file unless `video` names another (a PCM dance has none).
-void export_to(const dancenet_dance& d, const std::string& path, int sampling, exporter::VideoOptions video = {}) {
+// A video's sound is the dance's song file unless `video` names another (a PCM dance has none);
+// a web player page embeds the song file (a PCM dance has none either) and marks its bars by the
+// bar model file `bar_model` (empty: the shipped model), read once the output is known good.
+void export_to(const dancenet_dance& d, const std::string& path, int sampling, exporter::VideoOptions video = {},
+               const std::string& bar_model = "") {
   const exporter::Sampling s = sampling_of(sampling);
   if (video.music.empty()) video.music = d.song_file;
-  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s, video); });
-  with_status(DANCENET_ERROR_IO, [&] { generate::export_dance(path, d.dance, d.song_file, s, video); });
+  with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s, d.song_file, video); });
+  std::optional<audio::BarModel> model;
+  if (!bar_model.empty()) model = with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(bar_model); });
+  with_status(DANCENET_ERROR_IO,
+              [&] { generate::export_dance(path, d.dance, d.song_file, s, video, model ? &*model : nullptr); });
 }
 
 // A folder of its own under the system's temporary folder, removed with everything in it.
@@ -76,6 +86,16 @@ dancenet_status dancenet_export_video(const dancenet_dance* dance, const char* p
     video.seconds = seconds;
     if (music_path) video.music = music_path;
     dancenet::capi::export_to(*dance, path, DANCENET_SAMPLING_LINEAR, video);
+  });
+}
+
+dancenet_status dancenet_export_player(const dancenet_dance* dance, const char* path, const char* bar_model_path) {
+  return boundary([&] {
+    require(dance, "dance");
+    require(path, "path");
+    if (dancenet::core::lower_extension(path) != ".html")
+      throw Failure(DANCENET_ERROR_ARGUMENT, "cannot write '" + std::string(path) + "': a web player page's name ends in .html");
+    dancenet::capi::export_to(*dance, path, DANCENET_SAMPLING_LINEAR, {}, bar_model_path ? bar_model_path : "");
   });
 }
 

@@ -30,7 +30,7 @@ struct ViewArgs {
 int run_view(const ViewArgs& a) {
   if (core::lower_extension(a.out) != ".html")
     throw std::runtime_error("cannot write '" + a.out + "': view writes a web page, its name ends in .html");
-  generate::check_dance_output(a.out, exporter::Sampling::linear);  // its folder exists
+  generate::check_dance_output(a.out, exporter::Sampling::linear, a.music);  // its folder exists
   std::optional<audio::BarModel> bar_model;
   if (!a.bar_model.empty()) bar_model = audio::read_bar_model(a.bar_model);
   std::vector<std::string> files{a.motion};

@@ -27,7 +27,11 @@ void check_export(const std::string& path, const ExportOptions& options) {
   if (!has_curves(ext) && !is_video(ext) && ext != ".bvh" && ext != ".json" && ext != ".png" && ext != ".html")
     throw std::runtime_error("cannot write '" + path + "': unknown output format '" + ext + "' (want one of " +
                              export_formats() + ")");
-  if (ext == ".html") check_player(path);
+  if (ext == ".html") {
+    if (options.player.music.empty())
+      throw std::runtime_error("cannot write '" + path + "': the web player needs the song (the music file the dance is for)");
+    check_player(path);
+  }
   if (is_video(ext)) check_video(path, options.video);
   // BVH, JSON, PNG, the web player and video hold frames only; writing them would quietly drop the curves asked for.
   if (!has_curves(ext) && options.gltf.sampling != Sampling::linear)

@@ -24,12 +24,14 @@ namespace fs = std::filesystem;
 
 std::string default_model_path() { return core::resource_path("data/default_model.safetensors"); }
 
-void check_dance_output(const std::string& out_path, exporter::Sampling sampling, const exporter::VideoOptions& video) {
+void check_dance_output(const std::string& out_path, exporter::Sampling sampling, const std::string& song_file,
+                        const exporter::VideoOptions& video) {
   const fs::path out(out_path);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   if (!fs::is_directory(dir)) throw std::runtime_error(out_path + ": folder " + dir.string() + " does not exist");
   exporter::ExportOptions eo;
   eo.gltf.sampling = sampling;
+  eo.player.music = song_file;
   eo.video = video;
   exporter::check_export(out_path, eo);
 }
@@ -101,7 +103,7 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   exporter::VideoOptions video = a.video;
   if (video.music.empty()) video.music = a.music;
   check_tempo(a.tempo_bpm);
-  if (!a.write) check_dance_output(a.out, a.sampling, video);
+  if (!a.write) check_dance_output(a.out, a.sampling, a.music, video);
   const std::vector<double> given = a.beats_file.empty() ? std::vector<double>{} : audio::read_beats_file(a.beats_file);
   // Only a web player page marks bars; a model for any other output is a mistake, not a no-op.
   std::optional<audio::BarModel> bar_model;

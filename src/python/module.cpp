@@ -555,6 +555,18 @@ PYBIND11_MODULE(dancenet, mod) {
       "glTF CUBICSPLINE keys.");
 
   mod.def(
+      "export_player",
+      [](const Dance& d, const std::string& path, const std::optional<std::string>& bar_model) {
+        call([&] { return dancenet_export_player(d.get(), path.c_str(), bar_model ? bar_model->c_str() : nullptr); });
+      },
+      py::arg("dance"), py::arg("path"), py::arg("bar_model") = py::none(),
+      "export_player(dance, path, bar_model=None)\n\n"
+      "The web player page (.html) of a dance made from a music file, as `dancenet generate --out X.html "
+      "--bar-model FILE` writes it: the timeline's bars by the bar model file `bar_model` (`dancenet fit-bars "
+      "--model`; None or '': the shipped model). Raises ValueError for a path not ending in .html or a dance "
+      "made from samples (no song to embed), OSError for a missing or bad bar model file.");
+
+  mod.def(
       "export_video",
       [](const Dance& d, const std::string& path, const std::optional<std::string>& music, int width, int height,
          double seconds) {

@@ -1,6 +1,7 @@
 // Decoding, mixing, resampling and writing: round trips through every format libsndfile
 // writes, and one clear error for each kind of bad input.
 #include "dancenet/audio/io.hpp"
+#include "dancenet/audio/encode.hpp"
 
 #include "common/files.hpp"
 #include "common/one_line.hpp"
@@ -8,9 +9,11 @@
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
+#include <ogg/ogg.h>
 #include <sndfile.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -81,6 +84,36 @@ TEST(AudioIo, ThreeMinutesOfVorbisWriteAndReadBack) {
   const std::string path = dir.file("long.ogg");
   write_audio(path, sine(440, 180.0, kSampleRate), kSampleRate);
   EXPECT_NEAR(load_audio(path).duration(), 180.0, 1e-3);
+}
+
+// The same samples encode to the same bytes (libsndfile alone gives each stream a random
+// serial number), and the rewritten pages' checksums hold: libogg's page reader takes every
+// page (a wrong CRC is a gap, -1), all of one fixed serial, and the stream decodes whole.
+TEST(AudioIo, VorbisInMemoryIsTheSameBytesEveryTime) {
+  const std::vector<float> x = sine(440, 5.0, kSampleRate, 0.5);
+  const std::string a = encode_ogg_vorbis("tone", x, kSampleRate, 0.1), b = encode_ogg_vorbis("tone", x, kSampleRate, 0.1);
+  EXPECT_TRUE(a == b);
+  ogg_sync_state sync;
+  ogg_sync_init(&sync);
+  char* buffer = ogg_sync_buffer(&sync, long(a.size()));
+  std::memcpy(buffer, a.data(), a.size());
+  ogg_sync_wrote(&sync, long(a.size()));
+  ogg_page page;
+  int pages = 0, result = 0;
+  size_t bytes = 0;
+  while ((result = ogg_sync_pageout(&sync, &page)) != 0) {
+    ASSERT_EQ(result, 1) << "a page libogg refuses, after " << pages;
+    EXPECT_EQ(ogg_page_serialno(&page), 0x646e6364) << "page " << pages;
+    bytes += size_t(page.header_len + page.body_len);
+    ++pages;
+  }
+  ogg_sync_clear(&sync);
+  EXPECT_GT(pages, 2);
+  EXPECT_EQ(bytes, a.size());
+  const test::TempDir dir;
+  const std::string path = dir.file("tone.ogg");
+  std::ofstream(path, std::ios::binary) << a;
+  EXPECT_NEAR(load_audio(path).duration(), 5.0, 1e-3);
 }
 
 TEST(AudioIo, PcmDepthsAndFloatDecodeAlike) {

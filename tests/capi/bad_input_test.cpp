@@ -54,6 +54,7 @@ TEST(CApiBadInput, NullPointersAreArgumentErrors) {
   size_t n = 0;
   EXPECT_TRUE(fails(dancenet_dance_rotations(nullptr, &view, &n), DANCENET_ERROR_ARGUMENT, "dance"));
   EXPECT_TRUE(fails(dancenet_export_file(nullptr, "x.glb", DANCENET_SAMPLING_LINEAR), DANCENET_ERROR_ARGUMENT, "dance"));
+  EXPECT_TRUE(fails(dancenet_export_player(nullptr, "x.html", nullptr), DANCENET_ERROR_ARGUMENT, "dance"));
   double* times = reinterpret_cast<double*>(1);
   EXPECT_TRUE(fails(dancenet_beats(nullptr, 10, 1, 22050, &times, &n), DANCENET_ERROR_ARGUMENT, "samples"));
   EXPECT_EQ(times, nullptr);

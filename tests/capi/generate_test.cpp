@@ -1,6 +1,7 @@
 // The C API against the command line and the library it wraps: a dance from a file is the one
 // `dancenet generate` writes, byte for byte; from PCM the same as from the file it was read
-// from; the views agree with the dance; memory export equals file export; beats and features
+// from; the views agree with the dance; memory export equals file export; a player page by the
+// caller's bar model is the command line's; beats and features
 // equal the audio module's, a rhythm `dancenet beats --json`; two threads generating with one
 // model both get the right dance.
 #include "capi_song.hpp"
@@ -69,6 +70,51 @@ TEST(CApiGenerate, AFileDanceIsWhatTheCommandLineWritesByteForByte) {
   ASSERT_EQ(test::run_dancenet("generate '" + capi_song() + "' --seed 5 --sampling curves --out '" + cli + "'").status, 0);
   ASSERT_EQ(dancenet_export_file(d.get(), api.c_str(), DANCENET_SAMPLING_CURVES), DANCENET_OK) << dancenet_last_error();
   EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api));
+}
+
+// dancenet_export_player is `generate --out X.html --bar-model FILE`, byte for byte (a model of
+// one meter of 5 beats, so its bars are not the shipped model's); without a model it is
+// dancenet_export_file's page. Not .html, a PCM dance (no song to embed) or a bad model file:
+// an error naming it, and nothing written.
+TEST(CApiGenerate, APlayerPageMarksTheBarsOfTheCallersModel) {
+  const test::TempDir tmp;
+  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
+  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
+                  {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
+                  {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
+  const std::string five = tmp.write("five.json", m.dump());
+  const DancePtr d = dance_of_file(5);
+  ASSERT_TRUE(d);
+  const std::string cli = tmp.file("cli.html"), api = tmp.file("api.html"), plain = tmp.file("plain.html");
+  const test::CommandResult r =
+      test::run_dancenet("generate '" + capi_song() + "' --seed 5 --out '" + cli + "' --bar-model '" + five + "'");
+  ASSERT_EQ(r.status, 0) << r;
+  ASSERT_EQ(dancenet_export_player(d.get(), api.c_str(), five.c_str()), DANCENET_OK) << dancenet_last_error();
+  EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api));
+  EXPECT_NE(test::read_bytes(api).find("\"beats_per_bar\":5"), std::string::npos);
+  ASSERT_EQ(dancenet_export_player(d.get(), plain.c_str(), nullptr), DANCENET_OK) << dancenet_last_error();
+  const std::string shipped = tmp.file("shipped.html");
+  ASSERT_EQ(dancenet_export_file(d.get(), shipped.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_OK) << dancenet_last_error();
+  EXPECT_TRUE(test::read_bytes(plain) == test::read_bytes(shipped));
+
+  const std::string glb = tmp.file("x.glb"), page = tmp.file("x.html"), missing = tmp.file("none.json");
+  EXPECT_EQ(dancenet_export_player(d.get(), glb.c_str(), five.c_str()), DANCENET_ERROR_ARGUMENT);
+  EXPECT_NE(std::string(dancenet_last_error()).find(glb), std::string::npos) << dancenet_last_error();
+  EXPECT_EQ(dancenet_export_player(d.get(), page.c_str(), missing.c_str()), DANCENET_ERROR_IO);
+  EXPECT_NE(std::string(dancenet_last_error()).find(missing), std::string::npos) << dancenet_last_error();
+  const std::string broken = tmp.write("broken.json", R"({"format": "dancenet-bar-model", "version": 1, "cues": ["level"]})");
+  EXPECT_EQ(dancenet_export_player(d.get(), page.c_str(), broken.c_str()), DANCENET_ERROR_IO);
+  EXPECT_NE(std::string(dancenet_last_error()).find(broken), std::string::npos) << dancenet_last_error();
+  EXPECT_EQ(dancenet_export_player(d.get(), nullptr, nullptr), DANCENET_ERROR_ARGUMENT);
+  const audio::Audio song = audio::load_audio(capi_song());
+  dancenet_dance* raw = nullptr;
+  ASSERT_EQ(dancenet_generate_pcm(capi_default_model(), song.samples.data(), song.samples.size(), 1, song.sample_rate, nullptr, &raw),
+            DANCENET_OK) << dancenet_last_error();
+  const DancePtr pcm(raw);
+  EXPECT_EQ(dancenet_export_player(pcm.get(), page.c_str(), five.c_str()), DANCENET_ERROR_ARGUMENT);
+  EXPECT_NE(std::string(dancenet_last_error()).find("needs the song"), std::string::npos) << dancenet_last_error();
+  EXPECT_FALSE(std::filesystem::exists(glb));
+  EXPECT_FALSE(std::filesystem::exists(page));
 }
 
 // options.tempo_bpm and options.beats are `generate --tempo` and `--beats`: the same dances.

@@ -109,7 +109,9 @@ TEST(Player, ViewAndGenerateMarkTheBarsOfTheUsersBarModel) {
     const nlohmann::json data = page_data(test::read_bytes(page));
     EXPECT_EQ(data["beats_per_bar"], 5) << command;
     ASSERT_GE(data["downbeats"].size(), 2u) << command;
-    EXPECT_NEAR(data["downbeats"][1].get<double>() - data["downbeats"][0].get<double>(), 2.5, 0.05) << command;  // 5 beats of 0.5 s
+    // 5 beats of 0.5 s: the motion's own beats for view, tracked ones (to a frame) for generate
+    EXPECT_NEAR(data["downbeats"][1].get<double>() - data["downbeats"][0].get<double>(), 2.5,
+                command.rfind("view", 0) == 0 ? 1e-9 : 0.05) << command;
     fs::remove(page);
   }
   const std::string glb = dir.file("dance.glb");
@@ -175,6 +177,9 @@ TEST(Player, BadCommandLinesWriteNothing) {
       {"view '" + motion + "' --music '" + song + "' --out '" + out + "' --bar-model '" + garbage + "'", garbage},
       {"generate '" + dir.file("none.wav") + "' --out '" + out + "'", dir.file("none.wav")},
       {"generate '" + song + "' --out '" + out + "' --sampling curves", out},
+      {"generate '" + song + "' --out '" + out + "' --bar-model '" + garbage + "'", garbage},
+      // the model is read before the song: a missing song with a bad model names the model
+      {"generate '" + dir.file("none.wav") + "' --out '" + out + "' --bar-model '" + garbage + "'", garbage},
   };
   for (const Case& c : cases) {
     const test::CommandResult r = test::run_dancenet(c.args);

@@ -176,6 +176,27 @@ def test_rhythm_is_what_dancenet_beats_json_prints(song, tmp_path):
     assert len(dancenet.rhythm(np.zeros(22050 * 3, dtype=np.float32), 22050)["beats"]) == 0  # no pulse, no beats
 
 
+def test_a_player_page_marks_the_bars_of_the_callers_model(song, tmp_path):
+    model = tmp_path / "five.json"
+    model.write_text(json.dumps({
+        "format": "dancenet-bar-model", "version": 1,
+        "cues": ["harmony_change", "half_bar_change", "bass_onset", "bass_loudness_rise", "onset", "high_onset", "level"],
+        "meters": [{"beats_per_bar": 5, "bias": 0, "position_weights": [[0.0] * 7] * 5, "repeat_weights": [0.0] * 7}]}))
+    ours, theirs = tmp_path / "py.html", tmp_path / "cli.html"
+    dancenet.export_player(dancenet.generate(song, seed=5), str(ours), bar_model=str(model))
+    cli("generate", song, "--seed", "5", "--out", str(theirs), "--bar-model", str(model))
+    assert ours.read_bytes() == theirs.read_bytes()
+    assert b'"beats_per_bar":5' in ours.read_bytes()
+    with pytest.raises(OSError, match="cannot open bar model"):
+        dancenet.export_player(dancenet.generate(song), str(tmp_path / "x.html"), bar_model=str(tmp_path / "none.json"))
+    with pytest.raises(ValueError, match="ends in .html"):
+        dancenet.export_player(dancenet.generate(song), str(tmp_path / "x.glb"))
+    samples, rate = dancenet.load_audio(song)
+    with pytest.raises(ValueError, match="needs the song"):
+        dancenet.export_player(dancenet.generate(samples, rate=rate), str(tmp_path / "x.html"))
+    assert not (tmp_path / "x.html").exists() and not (tmp_path / "x.glb").exists()
+
+
 def test_rhythm_bad_input_raises_with_the_librarys_message(song, tmp_path):
     missing = str(tmp_path / "none.json")
     with pytest.raises(OSError, match="cannot open bar model") as e:

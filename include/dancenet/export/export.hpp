@@ -25,7 +25,7 @@ namespace dancenet::exporter {
 struct ExportOptions {
   GltfOptions gltf;        // .glb / .gltf, and .fbx (write_fbx takes the same options); song: also .json
   PreviewOptions preview;  // .png only
-  PlayerOptions player;    // .html only: player.music (the song) is required
+  PlayerOptions player;    // .html only: player.music (the song) is required (check_export)
   VideoOptions video;      // .mp4 / .gif only (an .mp4 needs video.music)
   // The curves `motion` was sampled from (motion::curves_to_motion, same skeleton), or null.
   // With gltf.sampling = curves and no gltf.tracks, the glTF/FBX curve tracks are built from

@@ -67,7 +67,8 @@ SongFileSummary generate_song_file(const SongFileOptions& options);
 
 // Checks, before any work, that `out`'s folder exists and its format takes `sampling` (and,
 // for a video, `video`: exporter::check_video).
-void check_dance_output(const std::string& out, exporter::Sampling sampling, const exporter::VideoOptions& video = {});
+void check_dance_output(const std::string& out, exporter::Sampling sampling, const std::string& song_file,
+                        const exporter::VideoOptions& video = {});
 
 // The checkpoint generation reads: `path`, or the default model when it is empty. Throws
 // naming the file when it is missing, unreadable, or lacks one of the two stages.
