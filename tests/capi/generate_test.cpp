@@ -54,6 +54,16 @@ std::vector<T> copy(dancenet_status (*get)(const Handle*, const T**, size_t*), c
   return std::vector<T>(p, p + n);
 }
 
+// A bar model file of one meter of 5 beats (all weights 0), as `dancenet fit-bars --model`
+// writes one: the bars it finds are not the shipped model's.
+std::string five_beat_bar_model(const test::TempDir& dir) {
+  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
+  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
+                  {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
+                  {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
+  return dir.write("five.json", m.dump());
+}
+
 TEST(CApiGenerate, AFileDanceIsWhatTheCommandLineWritesByteForByte) {
   ASSERT_NE(capi_default_model(), nullptr) << dancenet_last_error();
   const test::TempDir tmp;
@@ -78,11 +88,7 @@ TEST(CApiGenerate, AFileDanceIsWhatTheCommandLineWritesByteForByte) {
 // an error naming it, and nothing written.
 TEST(CApiGenerate, APlayerPageMarksTheBarsOfTheCallersModel) {
   const test::TempDir tmp;
-  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
-  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
-                  {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
-                  {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
-  const std::string five = tmp.write("five.json", m.dump());
+  const std::string five = five_beat_bar_model(tmp);
   const DancePtr d = dance_of_file(5);
   ASSERT_TRUE(d);
   const std::string cli = tmp.file("cli.html"), api = tmp.file("api.html"), plain = tmp.file("plain.html");
@@ -409,13 +415,8 @@ TEST(CApiAnalysis, ARhythmTakesTheCallersTempoBeatsAndBarModel) {
   dancenet_rhythm_options_init(&o);
   o.beats = given.data();
   o.beat_count = given.size();
-  // A bar model of one meter of 5 beats, as `dancenet fit-bars --model` writes one.
   const test::TempDir tmp;
-  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
-  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
-                  {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
-                  {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
-  const std::string five = tmp.write("five.json", m.dump());
+  const std::string five = five_beat_bar_model(tmp);
   o.bar_model = five.c_str();
   const RhythmPtr r = rhythm_of_file(capi_song(), &o);
   ASSERT_EQ(dancenet_rhythm_get_info(r.get(), &info), DANCENET_OK);
