@@ -165,6 +165,19 @@ audio.addEventListener('play', () => { playButton.textContent = 'Pause'; });
 audio.addEventListener('pause', () => { playButton.textContent = 'Play'; });
 speed.addEventListener('change', () => { audio.playbackRate = Number(speed.value); });
 
+// The count a dancer says on the beat at or before t: its place in the phrase, from 1 (a phrase
+// of two bars of 4/4 counts 1 to 8); 0 before the first beat or for a song without bars.
+const countLabel = document.getElementById('count');
+function countAt(t) {
+  const beats = data.beats;
+  let lo = 0, hi = beats.length;  // the first beat after t
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (beats[mid] <= t) lo = mid + 1; else hi = mid;
+  }
+  return lo > 0 && lo - 1 < data.beat_in_phrase.length ? data.beat_in_phrase[lo - 1] + 1 : 0;
+}
+
 function drawTimeline(t) {
   const dpr = window.devicePixelRatio || 1;
   const w = Math.round(timeline.clientWidth * dpr), h = Math.round(timeline.clientHeight * dpr);
@@ -179,6 +192,8 @@ function drawTimeline(t) {
   for (const b of data.beats) g.fillRect(Math.round(x(b)), h * 0.6, Math.max(1, dpr), h * 0.4);
   g.fillStyle = '#e8e8e8';
   for (const b of data.downbeats) g.fillRect(Math.round(x(b)), h * 0.2, Math.max(1, 2 * dpr), h * 0.8);
+  g.fillStyle = '#ffd27f';
+  for (const b of data.phrase_starts) g.fillRect(Math.round(x(b)), 0, Math.max(1, 2 * dpr), h);
   g.fillStyle = '#ff9f40';
   g.fillRect(Math.round(x(t)) - dpr, 0, 2 * dpr, h);
 }
@@ -209,6 +224,8 @@ function frame() {
   controls.update();
   placeLabels();
   drawTimeline(t);
+  const count = countAt(t);
+  countLabel.textContent = count ? String(count) : '';
   clock.textContent = `${fmt(t)} / ${fmt(length())}`;
   renderer.render(scene, camera);
 }
@@ -232,6 +249,8 @@ window.dancenet = Object.freeze({
   },
   beats: Object.freeze(data.beats.slice()),
   downbeats: Object.freeze(data.downbeats.slice()),
+  phraseStarts: Object.freeze(data.phrase_starts.slice()),
+  get count() { return countAt(audio.currentTime); },  // what the count shows (0: nothing)
   // Moves the song to t seconds, poses and draws the scene there; resolves to the song time.
   seek(t) {
     return new Promise((resolve) => {

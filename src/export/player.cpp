@@ -103,6 +103,8 @@ void write_player(const std::string& path, const std::vector<PlayerDancer>& danc
   data["beats"] = beats;
   data["downbeats"] = bars.downbeats;
   data["beats_per_bar"] = bars.beats_per_bar;
+  data["phrase_starts"] = bars.phrase_starts;
+  data["beat_in_phrase"] = bars.beat_in_phrase;  // the page counts them: "1 2 3 4 5 6 7 8"
   data["dancers"] = nlohmann::json::array();
   for (const PlayerDancer& d : dancers) {
     GltfOptions gltf;

@@ -10,11 +10,22 @@
 #include "motion/test_util.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <random>
 #include <string>
 
 namespace dancenet::exporter::testing {
+
+// A web player page's embedded data (the JSON in <script id="dancenet-data">); null when the
+// page has none.
+inline nlohmann::json page_data(const std::string& page) {
+  const std::string open = "<script type=\"application/json\" id=\"dancenet-data\">";
+  const size_t a = page.find(open);
+  if (a == std::string::npos) return nullptr;
+  const size_t b = page.find("</script>", a);
+  return nlohmann::json::parse(page.substr(a + open.size(), b - a - open.size()));
+}
 
 // A dance-like motion: every joint turns about its own random axis by a sinusoid of up to
 // `amplitude` radians, the pelvis bobs and walks a circle.

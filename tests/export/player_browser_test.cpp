@@ -5,7 +5,8 @@
 // process, so more tests would mean more browser starts); its checks are the functions below: console errors, network use,
 // the audio's duration, the scene's bone world positions after seeking (compared with our
 // forward kinematics of the same dance, read from the .json generate writes beside the page),
-// a screenshot, and a short playback at 0.5× driven by the speed menu and the play button.
+// the count shown after seeking (the beat's place in its phrase), a screenshot, and a short
+// playback at 0.5× driven by the speed menu and the play button.
 #include "dancenet/export/png.hpp"
 #include "dancenet/motion/formats.hpp"
 
@@ -103,6 +104,29 @@ void bones_match_forward_kinematics_after_seeking(const Pages& pages) {
   EXPECT_LT(worst, 1e-3);
 }
 
+// After each seek the count shows the place in its phrase, from 1, of the last beat at or before
+// that time (nothing before the first beat), from the page's own beats and phrases.
+void count_is_the_beats_place_in_its_phrase(const Pages& pages) {
+  const nlohmann::json data = page_data(test::read_bytes(pages.dir.file("dance.html")));
+  const std::vector<double> beats = data["beats"];
+  const std::vector<int> in_phrase = data["beat_in_phrase"];
+  ASSERT_EQ(in_phrase.size(), beats.size());
+  EXPECT_GT(pages.page(0)["phrase_starts"].get<int>(), 0);
+  std::vector<int> seen;
+  for (const auto& s : pages.page(0)["samples"]) {
+    const double t = s["time"];
+    const size_t after = size_t(std::upper_bound(beats.begin(), beats.end(), t) - beats.begin());
+    const int want = after == 0 ? 0 : in_phrase[after - 1] + 1;
+    EXPECT_EQ(s["count"].get<int>(), want) << "at " << t << " s";
+    EXPECT_EQ(s["shown"].get<std::string>(), want ? std::to_string(want) : "") << "at " << t << " s";
+    seen.push_back(want);
+  }
+  std::printf("[chromium] counts at the sampled times:");
+  for (int c : seen) std::printf(" %d", c);
+  std::printf("\n");
+  EXPECT_GT(*std::max_element(seen.begin(), seen.end()), 1);
+}
+
 void play_button_runs_the_dance_on_the_songs_clock_at_half_speed(const Pages& pages) {
   const nlohmann::json& played = pages.page(0)["played"];
   // 0.7 s of wall time at 0.5× (picked in the speed menu): the song moved about 0.35 s
@@ -173,6 +197,7 @@ TEST(PlayerBrowser, PagesPlayInChromium) {
   const std::unique_ptr<Pages> pages = make_pages();
   loads_without_errors_or_network(*pages);
   bones_match_forward_kinematics_after_seeking(*pages);
+  count_is_the_beats_place_in_its_phrase(*pages);
   play_button_runs_the_dance_on_the_songs_clock_at_half_speed(*pages);
   audio_duration_is_the_songs(*pages);
   compare_stands_two_labelled_dancers_apart(*pages);

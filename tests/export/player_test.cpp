@@ -46,15 +46,6 @@ std::vector<float> clicks(double seconds, int rate) {
   return s;
 }
 
-// The page's embedded data (the JSON in <script id="dancenet-data">).
-nlohmann::json page_data(const std::string& page) {
-  const std::string open = "<script type=\"application/json\" id=\"dancenet-data\">";
-  const size_t a = page.find(open);
-  if (a == std::string::npos) return nullptr;
-  const size_t b = page.find("</script>", a);
-  return nlohmann::json::parse(page.substr(a + open.size(), b - a - open.size()));
-}
-
 TEST(Player, EmbedsTheGltfWritersDanceAndTheSong) {
   test::TempDir dir;
   const std::string song = dir.file("song.wav");
@@ -63,7 +54,7 @@ TEST(Player, EmbedsTheGltfWritersDanceAndTheSong) {
 
   write_player(dir.file("page.html"), {{"mine", &m}}, {song});
   const std::string page = test::read_bytes(dir.file("page.html"));
-  const nlohmann::json data = page_data(page);
+  const nlohmann::json data = testing::page_data(page);
   ASSERT_TRUE(data.is_object());
   EXPECT_EQ(data["title"], "song.wav");
   EXPECT_EQ(data["beats"], m.beats);
@@ -72,6 +63,10 @@ TEST(Player, EmbedsTheGltfWritersDanceAndTheSong) {
   EXPECT_EQ(data["downbeats"], bars.downbeats);
   EXPECT_EQ(data["beats_per_bar"], bars.beats_per_bar);
   EXPECT_GE(bars.downbeats.size(), 3u);
+  // ... and its phrases, which the page counts (1 to 8 over two bars of 4/4).
+  EXPECT_EQ(data["phrase_starts"], bars.phrase_starts);
+  EXPECT_EQ(data["beat_in_phrase"], bars.beat_in_phrase);
+  EXPECT_FALSE(bars.phrase_starts.empty());
   ASSERT_EQ(data["dancers"].size(), 1u);
   EXPECT_EQ(data["dancers"][0]["label"], "mine");
   GltfOptions gltf;
@@ -106,7 +101,7 @@ TEST(Player, ViewAndGenerateMarkTheBarsOfTheUsersBarModel) {
     const std::string page = dir.file("page.html");
     const test::CommandResult r = test::run_dancenet(command + " --out '" + page + "' --bar-model '" + model + "'");
     ASSERT_EQ(r.status, 0) << r;
-    const nlohmann::json data = page_data(test::read_bytes(page));
+    const nlohmann::json data = testing::page_data(test::read_bytes(page));
     EXPECT_EQ(data["beats_per_bar"], 5) << command;
     ASSERT_GE(data["downbeats"].size(), 2u) << command;
     // 5 beats of 0.5 s: the motion's own beats for view, tracked ones (to a frame) for generate

@@ -2,7 +2,7 @@
 // chromium, headless with WebGL through SwiftShader, driven over the DevTools protocol by
 // puppeteer-core (no browser is downloaded), and reports what the page did as JSON on stdout:
 // console errors, requests that left the page (it must need no network), the audio's
-// duration, the dancers, and the scene's bone world positions after seeking to each time, read
+// duration, the dancers, and the scene's bone world positions and the count shown after seeking to each time, read
 // through the page's window.dancenet hook; optionally a screenshot, and a short playback.
 // tests/export/player_browser_test.cpp compares the numbers with our forward kinematics.
 //
@@ -39,14 +39,15 @@ try {
     await page.evaluate(() => window.dancenet.ready);
     const out = await page.evaluate(() => ({
       duration: dancenet.duration, dancers: dancenet.dancers,
-      beats: dancenet.beats.length, downbeats: dancenet.downbeats.length,
+      beats: dancenet.beats.length, downbeats: dancenet.downbeats.length, phrase_starts: dancenet.phraseStarts.length,
     }));
     out.path = p.path;
     out.samples = [];
     const positions = () => page.evaluate(() => dancenet.dancers.map((_, i) => dancenet.boneWorldPositions(i)));
     for (const t of p.times || []) {
       const time = await page.evaluate((s) => dancenet.seek(s), t);
-      out.samples.push({ requested: t, time, positions: await positions() });
+      out.samples.push({ requested: t, time, positions: await positions(), count: await page.evaluate(() => dancenet.count),
+                         shown: await page.evaluate(() => document.getElementById('count').textContent) });
     }
     if (p.screenshot) {
       await page.evaluate((s) => dancenet.seek(s), p.shot_time || 0);
