@@ -84,7 +84,7 @@ const Command command{
       auto* tempo = sub.add_option("--tempo", f.tempo_bpm, "Track the beats at this tempo (BPM, 30..400) instead of estimating it");
       sub.add_option("--beats", f.beats_file, "Dance on these beat times (a file `dancenet beats` writes, or JSON)")
           ->excludes(tempo);
-      sub.add_option("--bar-model", f.bar_model, "With --out X.html: mark the page's bars with this bar model file (`dancenet fit-bars --model`)");
+      sub.add_option("--bar-model", f.bar_model, "With --out X.html or X.json: find the bars it marks with this bar model file (`dancenet fit-bars --model`)");
       sub.add_option("--start-pose", f.start_pose, "Motion file whose first frame starts the dance");
       sub.add_option("--sampling", a->sampling, "Animation keys: linear (per frame) or curves (glTF CUBICSPLINE, FBX cubic keys; .glb/.gltf/.fbx only)")
           ->check(CLI::IsMember({"linear", "curves"}));

@@ -51,7 +51,7 @@ void export_motion(const std::string& path, const motion::Motion& motion, const 
     return write(gltf);
   }
   if (ext == ".bvh") return motion::write_bvh(path, motion);
-  if (ext == ".json") return motion::write_motion_json(path, motion, options.curves, options.gltf.song);
+  if (ext == ".json") return motion::write_motion_json(path, motion, options.curves, options.gltf.song, options.bars);
   if (ext == ".html") return write_player(path, {{"dance", &motion}}, options.player);
   if (is_video(ext)) return write_video(path, motion, options.video);
   write_preview_png(path, motion, options.preview);

@@ -1,6 +1,7 @@
 // Song → dance: stage 1 key poses on the beats, stage 2 curves between them, evaluated.
 #include "dancenet/generate/dance.hpp"
 
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/segments.hpp"
 #include "dancenet/core/autograd.hpp"
 #include "dancenet/core/rng.hpp"
@@ -339,6 +340,8 @@ Dance generate_dance(const model::Checkpoint& ckpt, const audio::Analysis& song,
   Dance d = generate_dance(ckpt, audio::beat_features(song.frames, track.beats),
                            audio::interval_features(song.frames, track.beats, S), track.beats, song.duration(), opt);
   d.tempo_bpm = track.tempo_bpm;
+  const audio::BarTrack bars = audio::track_bars(song, track.beats, {opt.bar_model});
+  d.bars = {bars.downbeats, bars.phrase_starts};
   return d;
 }
 

@@ -96,6 +96,7 @@ void export_dance(const std::string& out, const Dance& dance, const std::string&
   eo.curves = &dance.curves;
   eo.player.music = song_file;
   eo.player.bar_model = bar_model;
+  eo.bars = dance.bars;
   exporter::export_motion(out, dance.motion, eo);
 }
 
@@ -105,12 +106,14 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   check_tempo(a.tempo_bpm);
   if (!a.write) check_dance_output(a.out, a.sampling, a.music, video);
   const std::vector<double> given = a.beats_file.empty() ? std::vector<double>{} : audio::read_beats_file(a.beats_file);
-  // Only a web player page marks bars; a model for any other output is a mistake, not a no-op.
+  // Only a web player page and a dance file mark bars; a model for any other output is a
+  // mistake, not a no-op.
   std::optional<audio::BarModel> bar_model;
   if (!a.bar_model.empty()) {
-    if (a.write || core::lower_extension(a.out) != ".html")
-      throw std::runtime_error(a.bar_model + ": a bar model marks the bars of a web player page (.html), not of '" +
-                               a.out + "'");
+    const std::string ext = core::lower_extension(a.out);
+    if (a.write || (ext != ".html" && ext != ".json"))
+      throw std::runtime_error(a.bar_model + ": a bar model marks the bars of a web player page (.html) or a dance "
+                               "file (.json), not of '" + a.out + "'");
     bar_model = audio::read_bar_model(a.bar_model);
   }
   const audio::Analysis song = audio::analyze_file(a.music);
@@ -118,7 +121,9 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   // pulse, no load.
   const audio::BeatTrack beats = dance_beats(song, a.music, a.tempo_bpm, a.beats_file.empty() ? nullptr : &given, a.beats_file);
   const model::Checkpoint ckpt = load_dance_checkpoint(a.model);
-  const Dance dance = generate_dance(ckpt, song, beats, dance_options(a));
+  DanceOptions options = dance_options(a);
+  options.bar_model = bar_model ? &*bar_model : nullptr;
+  const Dance dance = generate_dance(ckpt, song, beats, options);
   if (a.write)
     a.write(dance.motion);
   else

@@ -260,7 +260,8 @@ json curves_json(const CurveFit& fit, const Motion& m, const std::string& path) 
 
 }  // namespace
 
-void write_motion_json(const std::string& path, const Motion& m, const CurveFit* curves, const std::string& song) {
+void write_motion_json(const std::string& path, const Motion& m, const CurveFit* curves, const std::string& song,
+                       const MusicBars& bars) {
   validate_motion(m, path);
   const WorldPose w = forward_kinematics(m);
   const int J = m.skeleton.joints();
@@ -285,6 +286,8 @@ void write_motion_json(const std::string& path, const Motion& m, const CurveFit*
               {"offsets", offsets},            {"local_rotations", locals}, {"joint_positions", joints}};
   if (curves) out["curves"] = curves_json(*curves, m, path);
   if (!song.empty()) out["song"] = song;
+  if (!bars.downbeats.empty()) out["bars"] = bars.downbeats;
+  if (!bars.phrase_starts.empty()) out["phrases"] = bars.phrase_starts;
   core::write_file_atomically(path, out.dump());
 }
 

@@ -4,6 +4,7 @@
 #include "common/command.hpp"
 #include "common/one_line.hpp"
 
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/synth/groove_song.hpp"
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -211,6 +213,42 @@ TEST(GenerateCommand, BeatsAndTempoOptionsSetTheDancesBeats) {
         << t;
   EXPECT_NE(run(base + " --tempo 120 --beats " + mine.string() + " --out " + never.string()), 0);
   EXPECT_FALSE(fs::exists(never));
+}
+
+// The dance file lists the song's bars and phrases at the dance's beats, as `dancenet beats
+// --json` finds them (the Blender add-on marks them); --bar-model FILE finds them by a user's
+// model (here one meter of 5 beats), and is refused for a file that marks no bars.
+TEST(GenerateCommand, TheDanceFileListsTheSongsBarsAndPhrases) {
+  const Fixture& f = fixture();
+  const std::string base = "generate " + f.song.string() + " --model " + f.model.string();
+  const fs::path dance = f.dir / "bars.json";
+  ASSERT_EQ(run(base + " --out " + dance.string()), 0);
+  const nlohmann::json d = nlohmann::json::parse(std::ifstream(dance));
+  const test::CommandResult beats = test::run_dancenet("beats " + f.song.string() + " --json");
+  ASSERT_EQ(beats.status, 0) << beats;
+  const nlohmann::json want = nlohmann::json::parse(beats.out);
+  EXPECT_EQ(d["beats"], want["beats"]);
+  EXPECT_EQ(d["bars"], want["downbeats"]);
+  EXPECT_EQ(d["phrases"], want["phrase_starts"]);
+  EXPECT_GE(d["bars"].size(), 4u);
+
+  nlohmann::json five = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
+  five["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
+                     {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
+                     {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
+  const fs::path model = f.dir / "five.json", mine = f.dir / "bars5.json";
+  std::ofstream(model) << five.dump();
+  ASSERT_EQ(run(base + " --bar-model " + model.string() + " --out " + mine.string()), 0);
+  const nlohmann::json m = nlohmann::json::parse(std::ifstream(mine));
+  const std::vector<double> b = m["beats"], bars = m["bars"];
+  ASSERT_GE(bars.size(), 2u);
+  const size_t first = size_t(std::find(b.begin(), b.end(), bars[0]) - b.begin());
+  ASSERT_LT(first + 5, b.size());
+  EXPECT_EQ(bars[1], b[first + 5]);
+  const fs::path glb = f.dir / "bars.glb";
+  EXPECT_TRUE(test::fails_with_one_clear_line(test::run_dancenet(base + " --bar-model " + model.string() + " --out " + glb.string()),
+                                              model.string(), "(.json)"));
+  EXPECT_FALSE(fs::exists(glb));
 }
 
 TEST(GenerateCommand, WritesGltfInBothSamplingsAndBvh) {

@@ -2,8 +2,9 @@
 #
 # Reads our JSON motion (docs/design.md; `dancenet generate SONG --out dance.json`) and builds
 # an editable scene: an armature of the file's skeleton, a simple box body skinned to it, the
-# dance as an action, timeline markers on the beats (and bars, when the file lists "bars"),
-# and the song as a sound strip so the scene plays with music.
+# dance as an action, timeline markers on the beats (and on the bars and 8-count phrases,
+# when the file lists "bars" and "phrases"), and the song as a sound strip so the scene plays
+# with music.
 #
 # The action keeps the model's curves exactly when the file has them ("curves": per beat
 # interval and pose parameter a 4-knot cubic Hermite curve): a keyframe at every knot (the
@@ -306,6 +307,8 @@ def load(context, path, song="", body=True):
         scene.timeline_markers.new(f"beat {i + 1}", frame=round(frame_of(b)))
     for i, b in enumerate(d.get("bars", [])):
         scene.timeline_markers.new(f"bar {i + 1}", frame=round(frame_of(b)))
+    for i, b in enumerate(d.get("phrases", [])):
+        scene.timeline_markers.new(f"phrase {i + 1}", frame=round(frame_of(b)))
 
     song = song or d.get("song", "")
     if song and not os.path.isabs(song):

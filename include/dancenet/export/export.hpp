@@ -15,6 +15,7 @@
 #include "dancenet/export/player.hpp"
 #include "dancenet/export/preview.hpp"
 #include "dancenet/export/video.hpp"
+#include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/motion.hpp"
 
@@ -27,6 +28,7 @@ struct ExportOptions {
   PreviewOptions preview;  // .png only
   PlayerOptions player;    // .html only: player.music (the song) is required (check_export)
   VideoOptions video;      // .mp4 / .gif only (an .mp4 needs video.music)
+  motion::MusicBars bars;  // .json only: the song's bars, written as "bars" and "phrases"
   // The curves `motion` was sampled from (motion::curves_to_motion, same skeleton), or null.
   // With gltf.sampling = curves and no gltf.tracks, the glTF/FBX curve tracks are built from
   // them (tracks_from_curves); .json stores them beside the frames (motion::write_motion_json);

@@ -11,6 +11,7 @@
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/model/checkpoint.hpp"
+#include "dancenet/motion/formats.hpp"
 #include "dancenet/motion/hermite.hpp"
 #include "dancenet/motion/motion.hpp"
 
@@ -19,6 +20,10 @@
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+namespace dancenet::audio {
+struct BarModel;  // audio/bars.hpp
+}
 
 namespace dancenet::generate {
 
@@ -45,12 +50,16 @@ struct DanceOptions {
   // foot on the floor stays put until the body pulls it along), written into the curves.
   bool plant_feet = true;
   std::optional<Eigen::VectorXf> start_pose;  // a 168-number pose vector; default: rest pose
+  const audio::BarModel* bar_model = nullptr;  // the bars of Dance::bars; nullptr: the shipped model
 };
 
 struct Dance {
   motion::Motion motion;    // frame k at k/fps seconds of the song; beats = the song's beats
   motion::CurveFit curves;  // the generated curves, times in seconds of the song
   double tempo_bpm = 0;
+  // The song's bars at the dance's beats (audio::track_bars with DanceOptions::bar_model), for
+  // the files that mark them (.json); empty for a dance made from features alone.
+  motion::MusicBars bars;
 };
 
 // The start pose for a seed: the SMPL rest pose standing on the floor, with every joint

@@ -32,8 +32,9 @@ struct SongFileOptions {
   bool plant_feet = DanceOptions{}.plant_feet;    // feet planted by IK where they bear weight
   double tempo_bpm = 0;    // kMinTempoBpm..kMaxTempoBpm: the beats are tracked at this tempo; 0: estimated
   std::string beats_file;  // not empty: the dance's beats are these (audio::read_beats_file)
-  // Not empty: a web player page's (.html) bars by this bar model file (audio::read_bar_model,
-  // `dancenet fit-bars --model`); other outputs mark no bars and refuse it. Empty: the shipped model.
+  // Not empty: the bars of a web player page (.html) or a dance file (.json: "bars", "phrases")
+  // by this bar model file (audio::read_bar_model, `dancenet fit-bars --model`); the other
+  // outputs mark no bars and refuse it. Empty: the shipped model.
   std::string bar_model;
   exporter::VideoOptions video;  // .mp4 / .gif: size, seconds, progress; music: `music` when empty
   // When set, the dance goes here instead of to `out`'s format (`dancenet generate
@@ -59,7 +60,7 @@ std::string default_model_path();
 // options are checked before the song is read. Throws std::runtime_error naming the input
 // and the problem: a missing folder, an unknown format or an option it cannot honour,
 // unreadable music, no beats, a bad beats file or one with beats past the song's end, a bad bar
-// model file or one for an output that is not .html, a wrong or missing model, a start pose off
+// model file or one for an output other than .html and .json, a wrong or missing model, a start pose off
 // the SMPL skeleton. The summary carries the beat
 // confidence for the caller to warn on. It is the steps below, in this order, and
 // generate_dance; the C API (dancenet/dancenet.h) calls the same.
@@ -99,7 +100,7 @@ audio::BeatTrack song_beats(const audio::Analysis& analysis, const std::string& 
 // glTF keys by `sampling` (curves: the dance's own curves), the glTF asset naming the song's
 // file name (`song_file`'s last component; empty: none) and tempo; a .html page embeds the song itself;
 // a video with `video`, its sound `song_file` unless video.music names another; a page's bars
-// by `bar_model` (nullptr: the shipped model).
+// by `bar_model` (nullptr: the shipped model); a .json's the dance's own (Dance::bars).
 void export_dance(const std::string& out, const Dance& dance, const std::string& song_file,
                   exporter::Sampling sampling, const exporter::VideoOptions& video = {},
                   const audio::BarModel* bar_model = nullptr);

@@ -33,8 +33,10 @@ void write_phantomdance(const std::string& path, const Motion& motion);
 // The reader needs `fps` (that is how it tells ours from PhantomDance) and takes the
 // skeleton from bone_name/parents/offsets (or SMPL, by name, when those are absent) and
 // rotations from local_rotations (or from the world rotations when absent).
-// Two optional fields, written when given and ignored by the reader (older files lack them):
-// `song` (the song's file name) and `curves`, the Hermite curves the frames were sampled
+// Optional fields, written when given and ignored by the reader (older files lack them):
+// `song` (the song's file name); `bars` and `phrases`, the song's downbeats and 8-count phrase
+// starts in seconds (MusicBars; the Blender add-on puts markers on them); and `curves`, the
+// Hermite curves the frames were sampled
 // from (hermite.hpp's CurveFit, as curves_to_motion samples them), so that tools can
 // rebuild editable curves (tools/blender/dancenet_import.py does):
 //   "curves": {"layout": "pose vector: 7 per joint, position x y z then rotation x y z w",
@@ -44,8 +46,12 @@ void write_phantomdance(const std::string& path, const Motion& motion);
 // the times a list of one number per pose parameter (7·J), in hermite.hpp's terms (u in
 // [0, 1], slopes per unit of u).
 Motion read_motion_json(const std::string& path);
+// The song's bars at a motion's beats (audio::BarTrack's downbeats and phrase_starts).
+struct MusicBars {
+  std::vector<double> downbeats, phrase_starts;  // seconds; both empty: none known
+};
 void write_motion_json(const std::string& path, const Motion& motion, const CurveFit* curves = nullptr,
-                       const std::string& song = "");
+                       const std::string& song = "", const MusicBars& bars = {});
 
 // Reads by extension and content: .bvh → read_bvh, .pkl → read_aistpp, .json → ours when
 // it has "fps", else PhantomDance.
