@@ -194,7 +194,7 @@ function drawTimeline(t) {
   for (const b of data.downbeats) g.fillRect(Math.round(x(b)), h * 0.2, Math.max(1, 2 * dpr), h * 0.8);
   g.fillStyle = '#ffd27f';
   for (const b of data.phrase_starts) g.fillRect(Math.round(x(b)), 0, Math.max(1, 2 * dpr), h);
-  g.fillStyle = '#ff9f40';
+  g.fillStyle = '#4fd8ff';  // the playhead: a colour no mark uses
   g.fillRect(Math.round(x(t)) - dpr, 0, 2 * dpr, h);
 }
 function seekFromPointer(e) {

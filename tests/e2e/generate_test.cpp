@@ -245,6 +245,11 @@ TEST(GenerateCommand, TheDanceFileListsTheSongsBarsAndPhrases) {
   const size_t first = size_t(std::find(b.begin(), b.end(), bars[0]) - b.begin());
   ASSERT_LT(first + 5, b.size());
   EXPECT_EQ(bars[1], b[first + 5]);
+  const std::vector<double> phrases = m["phrases"];  // two bars of 5
+  ASSERT_GE(phrases.size(), 2u);
+  const size_t start = size_t(std::find(b.begin(), b.end(), phrases[0]) - b.begin());
+  ASSERT_LT(start + 10, b.size());
+  EXPECT_EQ(phrases[1], b[start + 10]);
   const fs::path glb = f.dir / "bars.glb";
   EXPECT_TRUE(test::fails_with_one_clear_line(test::run_dancenet(base + " --bar-model " + model.string() + " --out " + glb.string()),
                                               model.string(), "(.json)"));

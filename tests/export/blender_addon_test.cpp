@@ -2,8 +2,8 @@
 // Blender 3.4 (tools/consumers/blender_addon_sample.py installs it as Preferences > Add-ons >
 // Install does, imports a dance and reports the result): its quaternion F-curves, evaluated
 // by Blender between keys, are our Hermite curves (1e-4 per component); the posed armature's
-// joints are where our forward kinematics puts them (1 mm); the beat markers (and a generated
-// dance's bar and phrase markers) and the song's sound strip exist; a broken file is refused; a `dancenet generate` JSON, and an older one
+// joints are where our forward kinematics puts them (1 mm); the beat markers (a generated
+// dance's named for its bars and phrases) and the song's sound strip exist; a broken file is refused; a `dancenet generate` JSON, and an older one
 // without curves, import to their own frames. One Blender start.
 #include "dancenet/audio/io.hpp"
 #include "dancenet/export/export.hpp"
@@ -22,14 +22,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <utility>
-#include <vector>
 
 namespace dancenet::exporter {
 namespace {
@@ -164,23 +163,26 @@ TEST(BlenderAddon, ImportsTheCurvesExactlyWithMarkersAndSong) {
     }
   }
   std::printf("[blender add-on] generated dance.json: %zu frames, rotations within %.2e of its frames, joints %.2e m of its "
-              "joint positions; %zu markers (beats, bars, phrases), %zu sound strips\n",
+              "joint positions; %zu beat markers (bars and phrases named), %zu sound strips\n",
               gen_times.size(), gen_rot, gen_pos, g["markers"].size(), g["sounds"].size());
   EXPECT_LT(gen_rot, 1e-4);
   EXPECT_LT(gen_pos, 1e-3);
-  // Its markers: one per beat, bar and phrase the file lists (`generate` writes all three).
+  // Its markers: one per beat, named by the largest unit the file lists starting there (a
+  // phrase, else a bar, else the beat; `generate` writes all three).
   const nlohmann::json file = nlohmann::json::parse(test::read_bytes(gen_dir + "/dance.json"));
   ASSERT_FALSE(file["bars"].empty());
   ASSERT_FALSE(file["phrases"].empty());
-  std::vector<std::pair<int, std::string>> want_markers;
+  std::map<int, std::string> want_markers;
   for (const auto& [key, name] : {std::pair{"beats", "beat"}, {"bars", "bar"}, {"phrases", "phrase"}})
     for (size_t i = 0; i < file[key].size(); ++i)
-      want_markers.push_back({int(std::lround(1 + file[key][i].get<double>() * 30)), std::string(name) + " " + std::to_string(i + 1)});
-  std::sort(want_markers.begin(), want_markers.end());
+      want_markers[int(std::lround(1 + file[key][i].get<double>() * 30))] = std::string(name) + " " + std::to_string(i + 1);
+  EXPECT_EQ(want_markers.size(), file["beats"].size());
   ASSERT_EQ(g["markers"].size(), want_markers.size());
-  for (size_t i = 0; i < want_markers.size(); ++i) {
-    EXPECT_EQ(g["markers"][i][0], want_markers[i].second) << i;
-    EXPECT_EQ(g["markers"][i][1].get<int>(), want_markers[i].first) << i;
+  size_t i = 0;
+  for (const auto& [frame, name] : want_markers) {
+    EXPECT_EQ(g["markers"][i][0], name) << i;
+    EXPECT_EQ(g["markers"][i][1].get<int>(), frame) << i;
+    ++i;
   }
   ASSERT_EQ(g["sounds"].size(), 1u);
   EXPECT_EQ(g["sounds"][0][1], gen_dir + "/song.wav");

@@ -98,7 +98,7 @@ TEST(MotionJson, RoundTripsEveryField) {
   expect_same_motion(m, read_motion_json(dir.write("world_only.json", k.dump())), 1e-3f, 1e-6f);
 }
 
-TEST(MotionJson, CarriesTheCurvesAndTheSongWhenGiven) {
+TEST(MotionJson, CarriesTheCurvesTheSongAndItsBarsWhenGiven) {
   const test::TempDir dir;
   const Motion src = testing::smooth_motion(smpl_skeleton(), 31, 30, 4);
   const CurveFit fit = fit_curves(to_pose_vectors(src), 30, {0, 15, 30}, FitMethod::kThirds);
@@ -120,7 +120,14 @@ TEST(MotionJson, CarriesTheCurvesAndTheSongWhenGiven) {
   expect_same_motion(m, read_motion(p), 1e-4f, 1e-6f);  // the reader ignores the additions
   write_motion_json(dir.file("plain.json"), m);           // and without them, none are written
   const json plain = json::parse(std::ifstream(dir.file("plain.json")));
-  EXPECT_FALSE(plain.contains("curves") || plain.contains("song"));
+  EXPECT_FALSE(plain.contains("curves") || plain.contains("song") || plain.contains("bars") || plain.contains("phrases"));
+  // The song's bars and phrases, as given, and ignored by the reader too.
+  const std::string barred = dir.file("bars.json");
+  write_motion_json(barred, m, nullptr, "", {{0.0, 0.5}, {0.0}});
+  const json b = json::parse(std::ifstream(barred));
+  EXPECT_EQ(b["bars"], json::array({0.0, 0.5}));
+  EXPECT_EQ(b["phrases"], json::array({0.0}));
+  expect_same_motion(m, read_motion(barred), 1e-4f, 1e-6f);
   // Curves of another skeleton are refused before anything is written.
   CurveFit wrong = fit;
   for (auto& iv : wrong.intervals) iv.curves.pop_back();

@@ -2,9 +2,9 @@
 #
 # Reads our JSON motion (docs/design.md; `dancenet generate SONG --out dance.json`) and builds
 # an editable scene: an armature of the file's skeleton, a simple box body skinned to it, the
-# dance as an action, timeline markers on the beats (and on the bars and 8-count phrases,
-# when the file lists "bars" and "phrases"), and the song as a sound strip so the scene plays
-# with music.
+# dance as an action, a timeline marker on every beat (named "bar N" or "phrase N" where a
+# bar or an 8-count phrase starts, when the file lists "bars" and "phrases"), and the song as
+# a sound strip so the scene plays with music.
 #
 # The action keeps the model's curves exactly when the file has them ("curves": per beat
 # interval and pose parameter a 4-knot cubic Hermite curve): a keyframe at every knot (the
@@ -303,12 +303,14 @@ def load(context, path, song="", body=True):
     scene.frame_start = 1
     scene.frame_end = max(2, math.ceil(frame_of(end)))
 
-    for i, b in enumerate(d.get("beats", [])):
-        scene.timeline_markers.new(f"beat {i + 1}", frame=round(frame_of(b)))
-    for i, b in enumerate(d.get("bars", [])):
-        scene.timeline_markers.new(f"bar {i + 1}", frame=round(frame_of(b)))
-    for i, b in enumerate(d.get("phrases", [])):
-        scene.timeline_markers.new(f"phrase {i + 1}", frame=round(frame_of(b)))
+    # One marker per beat, named by the largest unit starting there: a phrase, else a bar, else
+    # the beat itself (markers on one frame would print their names over each other).
+    marks = {}
+    for unit in ("beat", "bar", "phrase"):
+        for i, b in enumerate(d.get(unit + "s", [])):
+            marks[round(frame_of(b))] = f"{unit} {i + 1}"
+    for frame, name in sorted(marks.items()):
+        scene.timeline_markers.new(name, frame=frame)
 
     song = song or d.get("song", "")
     if song and not os.path.isabs(song):

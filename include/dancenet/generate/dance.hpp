@@ -50,7 +50,9 @@ struct DanceOptions {
   // foot on the floor stays put until the body pulls it along), written into the curves.
   bool plant_feet = true;
   std::optional<Eigen::VectorXf> start_pose;  // a 168-number pose vector; default: rest pose
-  const audio::BarModel* bar_model = nullptr;  // the bars of Dance::bars; nullptr: the shipped model
+  // The bars of Dance::bars (nullptr: the shipped model); read only where the song's analysis
+  // is given (the features-only overloads and dance_from_layout find no bars).
+  const audio::BarModel* bar_model = nullptr;
 };
 
 struct Dance {
@@ -111,7 +113,8 @@ Dance dance_from_layout(const float* key_poses, const float* curves, const std::
                         double duration_s, const DanceOptions& options = {});
 
 // Generates a dance for a song's analysis and beats: generate_key_poses, generate_curves and
-// dance_from_layout. Needs a checkpoint with both stages and their feature statistics;
+// dance_from_layout, then the song's bars at the beats (Dance::bars: audio::track_bars with
+// options.bar_model). Needs a checkpoint with both stages and their feature statistics;
 // throws std::runtime_error when it lacks them, or when the song has fewer than 2 beats.
 Dance generate_dance(const model::Checkpoint& model, const audio::Analysis& song,
                      const audio::BeatTrack& beats, const DanceOptions& options = {});
