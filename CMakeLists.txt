@@ -85,7 +85,7 @@ set(DANCENET_MODULE_DEPS_eval     PUBLIC motion data PRIVATE core)
 set(DANCENET_MODULE_DEPS_export   PUBLIC motion PRIVATE core audio)
 set(DANCENET_MODULE_DEPS_generate PUBLIC audio motion model data eval export PRIVATE core)
 set(DANCENET_MODULE_DEPS_retarget PUBLIC motion PRIVATE core data)
-set(DANCENET_MODULE_DEPS_capi     PRIVATE audio core model generate)
+set(DANCENET_MODULE_DEPS_capi     PRIVATE audio model generate export)
 
 # Every module is position-independent: libdancenet (the capi module, include/dancenet/dancenet.h)
 # links them into one library. What the shared library exports is its version script's choice

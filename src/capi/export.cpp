@@ -6,7 +6,7 @@
 
 #include "dancenet/audio/bar_model_file.hpp"
 #include "dancenet/audio/bars.hpp"
-#include "dancenet/core/text.hpp"
+#include "dancenet/export/player.hpp"
 #include "dancenet/generate/song_file.hpp"
 
 #include <cstdlib>
@@ -93,8 +93,8 @@ dancenet_status dancenet_export_player(const dancenet_dance* dance, const char* 
   return boundary([&] {
     require(dance, "dance");
     require(path, "path");
-    if (dancenet::core::lower_extension(path) != ".html")
-      throw Failure(DANCENET_ERROR_ARGUMENT, "cannot write '" + std::string(path) + "': a web player page's name ends in .html");
+    // A name that is not a page's is refused here: export_to would write it in its own format.
+    dancenet::capi::with_status(DANCENET_ERROR_ARGUMENT, [&] { dancenet::exporter::check_player(path); });
     dancenet::capi::export_to(*dance, path, DANCENET_SAMPLING_LINEAR, {}, bar_model_path ? bar_model_path : "");
   });
 }

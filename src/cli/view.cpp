@@ -5,7 +5,6 @@
 #include "cli/command.hpp"
 
 #include "dancenet/audio/bar_model_file.hpp"
-#include "dancenet/core/text.hpp"
 #include "dancenet/export/player.hpp"
 #include "dancenet/generate/song_file.hpp"
 #include "dancenet/motion/formats.hpp"
@@ -28,8 +27,7 @@ struct ViewArgs {
 };
 
 int run_view(const ViewArgs& a) {
-  if (core::lower_extension(a.out) != ".html")
-    throw std::runtime_error("cannot write '" + a.out + "': view writes a web page, its name ends in .html");
+  exporter::check_player(a.out);  // a page's name, before the folder and format checks
   generate::check_dance_output(a.out, exporter::Sampling::linear, a.music);  // its folder exists
   std::optional<audio::BarModel> bar_model;
   if (!a.bar_model.empty()) bar_model = audio::read_bar_model(a.bar_model);

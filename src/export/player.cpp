@@ -72,13 +72,14 @@ constexpr const char* kApp = "data/player/app.js";
 }  // namespace
 
 void check_player(const std::string& path) {
+  if (core::lower_extension(path) != ".html") fail(path, "a web player's file name ends in .html");
   three_root(path);
   for (const char* file : {kPage, kApp})
     if (!fs::exists(core::resource_path(file))) fail(path, "the player's " + core::resource_path(file) + " is missing");
 }
 
 void write_player(const std::string& path, const std::vector<PlayerDancer>& dancers, const PlayerOptions& options) {
-  if (core::lower_extension(path) != ".html") fail(path, "a web player's file name ends in .html");
+  check_player(path);
   if (dancers.empty()) fail(path, "no dance to play");
   for (const PlayerDancer& d : dancers)
     if (!d.motion) fail(path, "dancer '" + d.label + "' has no motion");

@@ -127,7 +127,7 @@ SongFileSummary generate_song_file(const SongFileOptions& a) {
   if (a.write)
     a.write(dance.motion);
   else
-    export_dance(a.out, dance, a.music, a.sampling, video, bar_model ? &*bar_model : nullptr);
+    export_dance(a.out, dance, a.music, a.sampling, video, options.bar_model);
   return {beats.beats.size(), beats.tempo_bpm, dance.motion.frames(), beats.confidence};
 }
 

@@ -5,6 +5,7 @@
 
 #include "common/mutation_fuzz.hpp"
 #include "common/one_line.hpp"
+#include "common/flat_bar_model.hpp"
 #include "common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -60,13 +61,8 @@ TEST(BarModelFile, TheShippedModelReadsBackExactlyAndFindsTheSameBars) {
 
 TEST(BarModelFile, AModelOfOtherMetersIsUsedAsWritten) {
   // One meter of 5 with all weights zero: every song is in 5, the phase the first beat's.
-  MeterTemplate five;
-  five.beats_per_bar = 5;
-  five.position_weights.setZero(5, kNumBarCues);
-  five.repeat_weights.setZero();
   const test::TempDir dir;
-  const std::string path = dir.file("five.json");
-  write_bar_model(path, BarModel{{five}});
+  const std::string path = test::write_flat_bar_model(dir.file("five.json"), 5);
   const BarModel read = read_bar_model(path);
   const synth::GrooveSong g = synth::make_song({.bpm = 120, .beats_per_bar = 4, .seconds = 12, .seed = 2});
   BarOptions opt;
@@ -153,11 +149,7 @@ TEST(BarModelFile, AModelTheReaderWouldRefuseIsNotWritten) {
 
 // A model whose only meter needs more beats than the song has (two bars of 16) finds no bars.
 TEST(BarModelFile, AMeterLongerThanTheSongGivesNoBars) {
-  MeterTemplate sixteen;
-  sixteen.beats_per_bar = 16;
-  sixteen.position_weights.setZero(16, kNumBarCues);
-  sixteen.repeat_weights.setZero();
-  const BarModel model{{sixteen}};
+  const BarModel model{{test::flat_meter(16)}};
   const synth::GrooveSong g = synth::make_song({.bpm = 120, .beats_per_bar = 4, .seconds = 12, .seed = 2});
   ASSERT_LT(g.beats.size(), 32u);
   BarOptions opt;

@@ -1,10 +1,10 @@
 // `dancenet beats` and `dancenet features` as a user runs them.
-#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/synth/groove_song.hpp"
 
 #include "common/command.hpp"
+#include "common/flat_bar_model.hpp"
 #include "common/one_line.hpp"
 #include "common/synth_corpus.hpp"
 #include "common/temp_dir.hpp"
@@ -144,11 +144,7 @@ TEST(Cli, BeatsAndFeaturesTakeTheUsersBeatsAndBarModel) {
   EXPECT_NE(both.err.find("--tempo excludes --beats"), std::string::npos) << both;
 
   // A model of one meter, 5 beats: every song's bars are 5 beats long.
-  const std::string five = dir.file("five.json");
-  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", kBarCueNames}};
-  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0}, {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(kNumBarCues, 0.0))},
-                  {"repeat_weights", std::vector<double>(kNumBarCues, 0.0)}}};
-  std::ofstream(five) << m.dump();
+  const std::string five = test::write_flat_bar_model(dir.file("five.json"), 5);
   const test::CommandResult plain = run_dancenet("beats " + wav + " --bar-model " + five);  // no bars to print
   EXPECT_NE(plain.status, 0);
   EXPECT_NE(plain.err.find("--bar-model requires --json"), std::string::npos) << plain;

@@ -7,9 +7,9 @@
 #include "capi_song.hpp"
 #include "common/command.hpp"
 #include "common/files.hpp"
+#include "common/flat_bar_model.hpp"
 #include "common/temp_dir.hpp"
 
-#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
@@ -54,16 +54,6 @@ std::vector<T> copy(dancenet_status (*get)(const Handle*, const T**, size_t*), c
   return std::vector<T>(p, p + n);
 }
 
-// A bar model file of one meter of 5 beats (all weights 0), as `dancenet fit-bars --model`
-// writes one: the bars it finds are not the shipped model's.
-std::string five_beat_bar_model(const test::TempDir& dir) {
-  nlohmann::json m = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
-  m["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
-                  {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
-                  {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
-  return dir.write("five.json", m.dump());
-}
-
 TEST(CApiGenerate, AFileDanceIsWhatTheCommandLineWritesByteForByte) {
   ASSERT_NE(capi_default_model(), nullptr) << dancenet_last_error();
   const test::TempDir tmp;
@@ -88,7 +78,7 @@ TEST(CApiGenerate, AFileDanceIsWhatTheCommandLineWritesByteForByte) {
 // an error naming it, and nothing written.
 TEST(CApiGenerate, APlayerPageMarksTheBarsOfTheCallersModel) {
   const test::TempDir tmp;
-  const std::string five = five_beat_bar_model(tmp);
+  const std::string five = test::write_flat_bar_model(tmp.file("five.json"), 5);
   const DancePtr d = dance_of_file(5);
   ASSERT_TRUE(d);
   const std::string cli = tmp.file("cli.html"), api = tmp.file("api.html"), plain = tmp.file("plain.html");
@@ -416,7 +406,7 @@ TEST(CApiAnalysis, ARhythmTakesTheCallersTempoBeatsAndBarModel) {
   o.beats = given.data();
   o.beat_count = given.size();
   const test::TempDir tmp;
-  const std::string five = five_beat_bar_model(tmp);
+  const std::string five = test::write_flat_bar_model(tmp.file("five.json"), 5);
   o.bar_model = five.c_str();
   const RhythmPtr r = rhythm_of_file(capi_song(), &o);
   ASSERT_EQ(dancenet_rhythm_get_info(r.get(), &info), DANCENET_OK);

@@ -2,9 +2,9 @@
 // weights (what the pipeline does with the model's numbers, not how well it dances), and
 // the `dancenet generate` command's files and errors.
 #include "common/command.hpp"
+#include "common/flat_bar_model.hpp"
 #include "common/one_line.hpp"
 
-#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/synth/groove_song.hpp"
@@ -232,12 +232,7 @@ TEST(GenerateCommand, TheDanceFileListsTheSongsBarsAndPhrases) {
   EXPECT_EQ(d["phrases"], want["phrase_starts"]);
   EXPECT_GE(d["bars"].size(), 4u);
 
-  nlohmann::json five = {{"format", "dancenet-bar-model"}, {"version", 1}, {"cues", audio::kBarCueNames}};
-  five["meters"] = {{{"beats_per_bar", 5}, {"bias", 0},
-                     {"position_weights", std::vector<std::vector<double>>(5, std::vector<double>(audio::kNumBarCues, 0.0))},
-                     {"repeat_weights", std::vector<double>(audio::kNumBarCues, 0.0)}}};
-  const fs::path model = f.dir / "five.json", mine = f.dir / "bars5.json";
-  std::ofstream(model) << five.dump();
+  const fs::path model = test::write_flat_bar_model((f.dir / "five.json").string(), 5), mine = f.dir / "bars5.json";
   ASSERT_EQ(run(base + " --bar-model " + model.string() + " --out " + mine.string()), 0);
   const nlohmann::json m = nlohmann::json::parse(std::ifstream(mine));
   const std::vector<double> b = m["beats"], bars = m["bars"];

@@ -15,6 +15,7 @@
 
 #include "common/command.hpp"
 #include "common/files.hpp"
+#include "common/flat_bar_model.hpp"
 #include "common/one_line.hpp"
 #include "common/temp_dir.hpp"
 
@@ -91,12 +92,7 @@ TEST(Player, ViewAndGenerateMarkTheBarsOfTheUsersBarModel) {
   audio::write_audio(song, clicks(8, 22050), 22050);
   const std::string motion = dir.file("m.json");
   export_motion(motion, testing::smooth_motion(200, 30, 3));
-  audio::MeterTemplate five;
-  five.beats_per_bar = 5;
-  five.position_weights.setZero(5, audio::kNumBarCues);
-  five.repeat_weights.setZero();
-  const std::string model = dir.file("five.json");
-  audio::write_bar_model(model, audio::BarModel{{five}});
+  const std::string model = test::write_flat_bar_model(dir.file("five.json"), 5);
   for (const std::string command : {"view '" + motion + "' --music '" + song + "'", "generate '" + song + "'"}) {
     const std::string page = dir.file("page.html");
     const test::CommandResult r = test::run_dancenet(command + " --out '" + page + "' --bar-model '" + model + "'");

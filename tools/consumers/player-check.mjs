@@ -2,8 +2,9 @@
 // chromium, headless with WebGL through SwiftShader, driven over the DevTools protocol by
 // puppeteer-core (no browser is downloaded), and reports what the page did as JSON on stdout:
 // console errors, requests that left the page (it must need no network), the audio's
-// duration, the dancers, and the scene's bone world positions and the count shown after seeking to each time, read
-// through the page's window.dancenet hook; optionally a screenshot, and a short playback.
+// duration, the dancers, and after seeking to each time the scene's bone world positions and
+// the count shown, read through the page's window.dancenet hook; optionally a screenshot, and
+// a short playback.
 // tests/export/player_browser_test.cpp compares the numbers with our forward kinematics.
 //
 // Usage: node player-check.mjs SPEC.json

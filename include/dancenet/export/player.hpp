@@ -41,9 +41,10 @@ struct PlayerOptions {
 // song, an unreadable song, a bad motion (as write_gltf), or three.js not installed.
 void write_player(const std::string& path, const std::vector<PlayerDancer>& dancers, const PlayerOptions& options);
 
-// Throws (one line naming `path`) when the page's own files are missing: three.js (where
-// tools/setup installs it) or the page template. export::check_export calls it for .html, so
-// `dancenet generate` says so before any work.
+// Throws (one line naming `path`) when `path` does not end in .html or the page's own files
+// are missing: three.js (where tools/setup installs it) or the page template.
+// export::check_export calls it for .html, so `dancenet generate` says so before any work, and
+// so do `dancenet view` and the C API's dancenet_export_player for the page they are asked for.
 void check_player(const std::string& path);
 
 }  // namespace dancenet::exporter
