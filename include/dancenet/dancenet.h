@@ -82,10 +82,15 @@ typedef struct dancenet_options {
                            (increasing, at least 2, none past the song's end; tempo_bpm then 0);
                            read during the call only */
   size_t beat_count;
+  /* The bar model file the dance's bars and 8-count phrases are found by (`dancenet generate
+   * --bar-model`, `dancenet fit-bars --model`; NULL or "": the shipped model): read during the
+   * call (a missing or bad file is DANCENET_ERROR_IO, naming it) and kept with the dance, whose
+   * .json and web player page mark those bars. */
+  const char* bar_model;
 } dancenet_options;
 
 /* The defaults of `dancenet generate`: seed 0, 30 fps, variation 0.25, knot slopes, planted
- * feet, tracked beats (tempo_bpm 0, beats NULL). */
+ * feet, tracked beats (tempo_bpm 0, beats NULL), the shipped bar model (bar_model NULL). */
 DANCENET_API dancenet_status dancenet_options_init(dancenet_options* options);
 
 typedef struct dancenet_dance dancenet_dance;
@@ -139,6 +144,12 @@ DANCENET_API dancenet_status dancenet_dance_rotations(const dancenet_dance* danc
 DANCENET_API dancenet_status dancenet_dance_beat_times(const dancenet_dance* dance, const double** data, size_t* count);
 DANCENET_API dancenet_status dancenet_dance_key_poses(const dancenet_dance* dance, const float** data, size_t* count);
 
+/* The song's bars at the dance's beats, by options.bar_model (doubles, seconds; as its .json's
+ * "bars" and "phrases"): the downbeats, and the starts of its 8-count phrases (two bars). Both
+ * are empty when the song has too few beats for two bars. */
+DANCENET_API dancenet_status dancenet_dance_downbeats(const dancenet_dance* dance, const double** data, size_t* count);
+DANCENET_API dancenet_status dancenet_dance_phrase_starts(const dancenet_dance* dance, const double** data, size_t* count);
+
 /* ---- export ------------------------------------------------------------------------- */
 
 typedef enum dancenet_sampling {
@@ -152,7 +163,8 @@ typedef enum dancenet_sampling {
 /* Writes the dance to `path` in the format its extension names (.glb, .gltf, .fbx, .bvh, .json, .png,
  * .html: the web player, and .mp4: a 1280x720 video with the song's sound, both for a dance
  * generated from a music file; .gif: a 4 s silent loop), atomically (nothing half-written on
- * failure); byte for byte what `dancenet generate` writes. Video needs a build with FFmpeg. */
+ * failure); byte for byte what `dancenet generate` writes (with `--bar-model` where the dance's
+ * options.bar_model named one). Video needs a build with FFmpeg. */
 DANCENET_API dancenet_status dancenet_export_file(const dancenet_dance* dance, const char* path,
                                                   int sampling);
 
@@ -166,8 +178,8 @@ DANCENET_API dancenet_status dancenet_export_video(const dancenet_dance* dance, 
 
 /* The web player page (.html) of a dance generated from a music file, as `dancenet generate
  * --out X.html --bar-model FILE` writes it: its timeline's bars found by the bar model file
- * `bar_model_path` (`dancenet fit-bars --model`; NULL or "": the shipped model, as
- * dancenet_export_file). A path not ending in .html or a dance from PCM (no song to embed) is
+ * `bar_model_path` (`dancenet fit-bars --model`; NULL or "": the dance's own, options.bar_model,
+ * as dancenet_export_file). A path not ending in .html or a dance from PCM (no song to embed) is
  * DANCENET_ERROR_ARGUMENT; a missing or bad bar model file DANCENET_ERROR_IO, naming it. */
 DANCENET_API dancenet_status dancenet_export_player(const dancenet_dance* dance, const char* path,
                                                     const char* bar_model_path);

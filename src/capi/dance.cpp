@@ -1,4 +1,4 @@
-// Reading a dance: its sizes, its skeleton and views of its frames, beats and key poses.
+// Reading a dance: its sizes, its skeleton and views of its frames, beats, key poses and bars.
 #include "boundary.hpp"
 #include "handles.hpp"
 
@@ -59,6 +59,15 @@ dancenet_status dancenet_dance_key_poses(const dancenet_dance* dance, const floa
 
 dancenet_status dancenet_dance_beat_times(const dancenet_dance* dance, const double** data, size_t* count) {
   return view(dance, "dance", data, count, [](const dancenet_dance& d) -> const std::vector<double>& { return d.dance.motion.beats; });
+}
+
+dancenet_status dancenet_dance_downbeats(const dancenet_dance* dance, const double** data, size_t* count) {
+  return view(dance, "dance", data, count, [](const dancenet_dance& d) -> const std::vector<double>& { return d.dance.bars.downbeats; });
+}
+
+dancenet_status dancenet_dance_phrase_starts(const dancenet_dance* dance, const double** data, size_t* count) {
+  return view(dance, "dance", data, count,
+              [](const dancenet_dance& d) -> const std::vector<double>& { return d.dance.bars.phrase_starts; });
 }
 
 }  // extern "C"

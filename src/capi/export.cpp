@@ -30,7 +30,8 @@ exporter::Sampling sampling_of(int s) {
 
 // A video's sound is the dance's song file unless `video` names another (a PCM dance has none);
 // a web player page embeds the song file (a PCM dance has none either) and marks its bars by the
-// bar model file `bar_model` (empty: the shipped model), read once the output is known good.
+// bar model file `bar_model`, read once the output is known good (empty: the dance's own model,
+// options.bar_model, else the shipped one).
 void export_to(const dancenet_dance& d, const std::string& path, int sampling, exporter::VideoOptions video = {},
                const std::string& bar_model = "") {
   const exporter::Sampling s = sampling_of(sampling);
@@ -38,8 +39,8 @@ void export_to(const dancenet_dance& d, const std::string& path, int sampling, e
   with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s, d.song_file, video); });
   std::optional<audio::BarModel> model;
   if (!bar_model.empty()) model = with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(bar_model); });
-  with_status(DANCENET_ERROR_IO,
-              [&] { generate::export_dance(path, d.dance, d.song_file, s, video, model ? &*model : nullptr); });
+  const audio::BarModel* bars = model ? &*model : d.bar_model ? &*d.bar_model : nullptr;
+  with_status(DANCENET_ERROR_IO, [&] { generate::export_dance(path, d.dance, d.song_file, s, video, bars); });
 }
 
 // A folder of its own under the system's temporary folder, removed with everything in it.

@@ -1,13 +1,15 @@
 // Models and generation: dancenet_model_open, dancenet_generate_file / _pcm, and the
-// options, through the steps `dancenet generate` takes (generate/song_file.hpp).
+// options (the bar model among them), through the steps `dancenet generate` takes (generate/song_file.hpp).
 #include "boundary.hpp"
 #include "handles.hpp"
 
+#include "dancenet/audio/bar_model_file.hpp"
 #include "dancenet/audio/beats_file.hpp"
 #include "dancenet/audio/io.hpp"
 #include "dancenet/generate/song_file.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace dancenet::capi {
@@ -42,11 +44,21 @@ generate::DanceOptions dance_options(const dancenet_options* o) {
   return generate::dance_options(f);
 }
 
-// The dance for an analysed song, as a handle with its flat views.
+// The options' bar model file, read before the song is (as `generate --bar-model`); none: the
+// shipped model.
+std::optional<audio::BarModel> bar_model_of(const dancenet_options* o) {
+  if (!o || !o->bar_model || !*o->bar_model) return std::nullopt;
+  return with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(o->bar_model); });
+}
+
+// The dance for an analysed song, as a handle with its flat views; its bars by `bar_model`.
 dancenet_dance* make_dance(const dancenet_model* m, const audio::Analysis& song, const std::string& name,
-                           const std::string& song_file, const dancenet_options* o, const generate::DanceOptions& opt) {
+                           const std::string& song_file, const dancenet_options* o, generate::DanceOptions opt,
+                           std::optional<audio::BarModel> bar_model) {
   const audio::BeatTrack beats = beats_of(song, name, o);
   auto d = std::make_unique<dancenet_dance>();
+  d->bar_model = std::move(bar_model);
+  opt.bar_model = d->bar_model ? &*d->bar_model : nullptr;
   d->dance = generate::generate_dance(m->checkpoint, song, beats, opt);
   d->song_file = song_file;
   d->beat_confidence = beats.confidence;
@@ -97,6 +109,7 @@ dancenet_status dancenet_options_init(dancenet_options* options) {
     options->tempo_bpm = cli.tempo_bpm;
     options->beats = nullptr;
     options->beat_count = 0;
+    options->bar_model = nullptr;
   });
 }
 
@@ -120,9 +133,10 @@ dancenet_status dancenet_generate_file(const dancenet_model* model, const char* 
     require(model, "model");
     require(music_path, "music_path");
     const dancenet::generate::DanceOptions opt = dancenet::capi::dance_options(options);
+    auto bars = dancenet::capi::bar_model_of(options);
     const dancenet::audio::Analysis song =
         with_status(DANCENET_ERROR_IO, [&] { return dancenet::audio::analyze_file(music_path); });
-    *dance = dancenet::capi::make_dance(model, song, music_path, music_path, options, opt);
+    *dance = dancenet::capi::make_dance(model, song, music_path, music_path, options, opt, std::move(bars));
   });
 }
 
@@ -134,8 +148,9 @@ dancenet_status dancenet_generate_pcm(const dancenet_model* model, const float* 
     require(model, "model");
     require(samples, "samples");
     const dancenet::generate::DanceOptions opt = dancenet::capi::dance_options(options);
+    auto bars = dancenet::capi::bar_model_of(options);
     const dancenet::audio::Analysis song = dancenet::capi::analyze_pcm(samples, frames, channels, sample_rate);
-    *dance = dancenet::capi::make_dance(model, song, dancenet::capi::kPcmName, "", options, opt);
+    *dance = dancenet::capi::make_dance(model, song, dancenet::capi::kPcmName, "", options, opt, std::move(bars));
   });
 }
 

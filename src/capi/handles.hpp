@@ -3,12 +3,14 @@
 
 #include "dancenet/dancenet.h"
 
+#include "dancenet/audio/bars.hpp"
 #include "dancenet/audio/features.hpp"
 #include "dancenet/audio/rhythm.hpp"
 #include "dancenet/generate/dance.hpp"
 #include "dancenet/model/checkpoint.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,8 @@ struct dancenet_dance {
   std::vector<float> rotations;    // T × J × 4, x y z w
   std::vector<float> key_poses;    // L × J × 7 (generate::key_poses)
   double beat_confidence = 0;      // the tracker's audio::BeatTrack::confidence for its beats
+  // options.bar_model's model, which found dance.bars and marks its pages; none: the shipped one.
+  std::optional<dancenet::audio::BarModel> bar_model;
 };
 
 struct dancenet_rhythm {

@@ -256,7 +256,8 @@ void call_on_music(const Music& music, std::optional<double> rate, FileCall&& fi
 }
 
 std::unique_ptr<Dance> generate(const Music& music, std::optional<double> rate, uint64_t seed, const ModelArg& model,
-                                int fps, float variation, std::optional<double> tempo, const std::optional<py::object>& beats) {
+                                int fps, float variation, std::optional<double> tempo, const std::optional<py::object>& beats,
+                                const std::optional<std::string>& bar_model) {
   std::shared_ptr<Model> m;
   if (const auto* path = std::get_if<std::string>(&model)) m = std::make_shared<Model>(*path);
   else if (const auto* given = std::get_if<std::shared_ptr<Model>>(&model)) m = *given;
@@ -269,6 +270,7 @@ std::unique_ptr<Dance> generate(const Music& music, std::optional<double> rate, 
   o.tempo_bpm = tempo.value_or(0);
   std::vector<double> given;
   give_beats(o, beats, given);
+  if (bar_model) o.bar_model = bar_model->c_str();
   dancenet_dance* d = nullptr;
   call_on_music(
       music, rate, [&](const char* path) { return dancenet_generate_file(m->get(), path, &o, &d); },
@@ -439,6 +441,13 @@ PYBIND11_MODULE(dancenet, mod) {
           "beats", [](const Dance& d) { return d.view(dancenet_dance_beat_times, {d.info().beats}); },
           "The song's beat times in seconds.")
       .def_property_readonly(
+          "downbeats", [](const Dance& d) { return d.view(dancenet_dance_downbeats, {}); },
+          "The song's downbeats in seconds (its bars at the dance's beats, by generate's bar_model; as the .json's "
+          "\"bars\"); empty when the song is too short for two bars.")
+      .def_property_readonly(
+          "phrase_starts", [](const Dance& d) { return d.view(dancenet_dance_phrase_starts, {}); },
+          "The starts of the song's 8-count phrases (two bars each) in seconds, as the .json's \"phrases\".")
+      .def_property_readonly(
           "joint_positions",
           [](const Dance& d) {
             const dancenet::eval::Sequence s = dancenet::eval::sequence_from_motion(d.motion(), "dance");
@@ -511,15 +520,18 @@ PYBIND11_MODULE(dancenet, mod) {
 
   mod.def("generate", &generate, py::arg("music"), py::arg("rate") = py::none(), py::arg("seed") = 0,
           py::arg("model") = py::none(), py::arg("fps") = 30, py::arg("variation") = 0.25f,
-          py::arg("tempo") = py::none(), py::arg("beats") = py::none(),
-          "generate(music, rate=None, seed=0, model=None, fps=30, variation=0.25, tempo=None, beats=None) -> Dance\n\n"
+          py::arg("tempo") = py::none(), py::arg("beats") = py::none(), py::arg("bar_model") = py::none(),
+          "generate(music, rate=None, seed=0, model=None, fps=30, variation=0.25, tempo=None, beats=None, "
+          "bar_model=None) -> Dance\n\n"
           "`music`: a file path, or samples (1-D mono or 2-D frames x channels) with their `rate` in Hz. "
           "`model`: None (the default model), a checkpoint path or a dancenet.Model. "
           "`tempo`: track the beats at this tempo (30..400 BPM) instead of estimating it; `beats`: dance on "
           "these beat times in seconds (increasing, at least 2, within the song), not with `tempo` "
-          "(`dancenet generate --tempo / --beats`). The same song, seed and model give the dance "
+          "(`dancenet generate --tempo / --beats`). `bar_model`: a bar model file (`dancenet fit-bars --model`) "
+          "that finds the dance's bars (Dance.downbeats, its .json and web player page; `generate --bar-model`) "
+          "instead of the shipped one. The same song, seed and model give the dance "
           "`dancenet generate --seed` writes. Raises ValueError (no beat, bad samples, tempo, beats or "
-          "options) or OSError (an unreadable song or model).");
+          "options) or OSError (an unreadable song, model or bar model).");
 
   mod.def("fit", &fit, py::arg("motion"), py::kw_only(), py::arg("music") = py::none(), py::arg("beats") = py::none(),
           py::arg("interval") = py::none(), py::arg("start_frame") = 0,
@@ -563,7 +575,7 @@ PYBIND11_MODULE(dancenet, mod) {
       "export_player(dance, path, bar_model=None)\n\n"
       "The web player page (.html) of a dance made from a music file, as `dancenet generate --out X.html "
       "--bar-model FILE` writes it: the timeline's bars by the bar model file `bar_model` (`dancenet fit-bars "
-      "--model`; None or '': the shipped model). Raises ValueError for a path not ending in .html or a dance "
+      "--model`; None or '': the dance's own, generate's bar_model, else the shipped model). Raises ValueError for a path not ending in .html or a dance "
       "made from samples (no song to embed), OSError for a missing or bad bar model file.");
 
   mod.def(

@@ -1,7 +1,7 @@
 // The C API against the command line and the library it wraps: a dance from a file is the one
 // `dancenet generate` writes, byte for byte; from PCM the same as from the file it was read
-// from; the views agree with the dance; memory export equals file export; a player page by the
-// caller's bar model is the command line's; beats and features
+// from; the views agree with the dance; memory export equals file export; a dance's bars and a
+// player page by the caller's bar model are the command line's; beats and features
 // equal the audio module's, a rhythm `dancenet beats --json`; two threads generating with one
 // model both get the right dance.
 #include "capi_song.hpp"
@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -111,6 +112,73 @@ TEST(CApiGenerate, APlayerPageMarksTheBarsOfTheCallersModel) {
   EXPECT_NE(std::string(dancenet_last_error()).find("needs the song"), std::string::npos) << dancenet_last_error();
   EXPECT_FALSE(std::filesystem::exists(glb));
   EXPECT_FALSE(std::filesystem::exists(page));
+}
+
+// options.bar_model is `generate --bar-model`: the dance's bars are the model's (a flat model of
+// 5 beats: every fifth beat a downbeat, every other downbeat a phrase), its .json and its page
+// (dancenet_export_file, dancenet_export_player without a model) the command line's bytes, and
+// a PCM dance has the same bars. A missing or bad model file: DANCENET_ERROR_IO naming it, no dance.
+TEST(CApiGenerate, TheOptionsBarModelFindsTheDancesBarsAndMarksItsFiles) {
+  const test::TempDir tmp;
+  const std::string five = test::write_flat_bar_model(tmp.file("five.json"), 5);
+  dancenet_options o;
+  ASSERT_EQ(dancenet_options_init(&o), DANCENET_OK);
+  EXPECT_EQ(o.bar_model, nullptr);
+  o.seed = 5;
+  o.bar_model = five.c_str();
+  dancenet_dance* raw = nullptr;
+  ASSERT_EQ(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &raw), DANCENET_OK) << dancenet_last_error();
+  const DancePtr d(raw);
+  const std::vector<double> beats = copy(dancenet_dance_beat_times, d.get());
+  const std::vector<double> downbeats = copy(dancenet_dance_downbeats, d.get());
+  const std::vector<double> phrases = copy(dancenet_dance_phrase_starts, d.get());
+  ASSERT_GE(downbeats.size(), 3u);
+  const size_t first = std::find(beats.begin(), beats.end(), downbeats[0]) - beats.begin();
+  ASSERT_LT(first, 5u);
+  for (size_t k = 0; k < downbeats.size(); ++k) EXPECT_EQ(downbeats[k], beats.at(first + 5 * k)) << k;
+  EXPECT_GE(first + 5 * downbeats.size(), beats.size()) << "a downbeat left out at the end";
+  ASSERT_FALSE(phrases.empty());
+  const size_t phase = std::find(downbeats.begin(), downbeats.end(), phrases[0]) - downbeats.begin();
+  ASSERT_LT(phase, 2u);
+  for (size_t k = 0; k < phrases.size(); ++k) EXPECT_EQ(phrases[k], downbeats.at(phase + 2 * k)) << k;
+  const DancePtr shipped = dance_of_file(5);
+  EXPECT_NE(copy(dancenet_dance_downbeats, shipped.get()), downbeats) << "the shipped model's bars";
+  EXPECT_EQ(copy(dancenet_dance_rotations, shipped.get()), copy(dancenet_dance_rotations, d.get())) << "same dance";
+
+  for (const char* ext : {".json", ".html"}) {
+    const std::string cli = tmp.file(std::string("cli") + ext), api = tmp.file(std::string("api") + ext);
+    const test::CommandResult r =
+        test::run_dancenet("generate '" + capi_song() + "' --seed 5 --out '" + cli + "' --bar-model '" + five + "'");
+    ASSERT_EQ(r.status, 0) << r;
+    ASSERT_EQ(dancenet_export_file(d.get(), api.c_str(), DANCENET_SAMPLING_LINEAR), DANCENET_OK) << dancenet_last_error();
+    EXPECT_TRUE(test::read_bytes(cli) == test::read_bytes(api)) << ext << " differs from the command line's";
+  }
+  const nlohmann::json file = nlohmann::json::parse(test::read_bytes(tmp.file("api.json")));
+  EXPECT_EQ(file.at("bars").get<std::vector<double>>(), downbeats);
+  EXPECT_EQ(file.at("phrases").get<std::vector<double>>(), phrases);
+  const std::string page = tmp.file("page.html");
+  ASSERT_EQ(dancenet_export_player(d.get(), page.c_str(), nullptr), DANCENET_OK) << dancenet_last_error();
+  EXPECT_TRUE(test::read_bytes(page) == test::read_bytes(tmp.file("api.html")));
+
+  const audio::Audio song = audio::load_audio(capi_song());
+  ASSERT_EQ(dancenet_generate_pcm(capi_default_model(), song.samples.data(), song.samples.size(), 1, song.sample_rate, &o, &raw),
+            DANCENET_OK) << dancenet_last_error();
+  const DancePtr pcm(raw);
+  EXPECT_EQ(copy(dancenet_dance_downbeats, pcm.get()), downbeats);
+
+  const std::string missing = tmp.file("none.json");
+  const std::string broken = tmp.write("broken.json", R"({"format": "dancenet-bar-model", "version": 1, "cues": ["level"]})");
+  for (const std::string& bad : {missing, broken}) {
+    o.bar_model = bad.c_str();
+    raw = d.get();  // must come back NULL
+    EXPECT_EQ(dancenet_generate_file(capi_default_model(), capi_song().c_str(), &o, &raw), DANCENET_ERROR_IO) << bad;
+    EXPECT_NE(std::string(dancenet_last_error()).find(bad), std::string::npos) << dancenet_last_error();
+    EXPECT_EQ(raw, nullptr);
+    raw = d.get();
+    EXPECT_EQ(dancenet_generate_pcm(capi_default_model(), song.samples.data(), song.samples.size(), 1, song.sample_rate, &o, &raw),
+              DANCENET_ERROR_IO) << bad;
+    EXPECT_EQ(raw, nullptr);
+  }
 }
 
 // options.tempo_bpm and options.beats are `generate --tempo` and `--beats`: the same dances.

@@ -30,6 +30,16 @@ def cli(*args, check=True):
     return subprocess.run([BINARY, *args], capture_output=True, text=True, check=check)
 
 
+def flat_bar_model(path, beats_per_bar):
+    """A bar model file of one meter with every weight 0: its bars are exactly that many beats."""
+    path.write_text(json.dumps({
+        "format": "dancenet-bar-model", "version": 1,
+        "cues": ["harmony_change", "half_bar_change", "bass_onset", "bass_loudness_rise", "onset", "high_onset", "level"],
+        "meters": [{"beats_per_bar": beats_per_bar, "bias": 0, "position_weights": [[0.0] * 7] * beats_per_bar,
+                    "repeat_weights": [0.0] * 7}]}))
+    return str(path)
+
+
 def test_version_is_the_librarys():
     assert dancenet.__version__.count(".") == 2
     assert "generate" in dancenet.generate.__doc__ and "seed" in dancenet.generate.__doc__
@@ -162,14 +172,10 @@ def test_rhythm_is_what_dancenet_beats_json_prints(song, tmp_path):
     samples, rate = dancenet.load_audio(song)
     np.testing.assert_array_equal(dancenet.rhythm(samples, rate)["beats"], got["beats"])
     # The caller's beats (every other one) and bar model, as `dancenet beats --beats --bar-model`.
-    beats_file, model = tmp_path / "half.json", tmp_path / "bars.json"
+    beats_file, model = tmp_path / "half.json", flat_bar_model(tmp_path / "bars.json", 3)
     beats_file.write_text(json.dumps({"beats": got["beats"][::2].tolist()}))
-    model.write_text(json.dumps({
-        "format": "dancenet-bar-model", "version": 1,
-        "cues": ["harmony_change", "half_bar_change", "bass_onset", "bass_loudness_rise", "onset", "high_onset", "level"],
-        "meters": [{"beats_per_bar": 3, "bias": 0, "position_weights": [[0.0] * 7] * 3, "repeat_weights": [0.0] * 7}]}))
-    ours = dancenet.rhythm(song, beats=got["beats"][::2], bar_model=str(model))
-    theirs = json.loads(cli("beats", song, "--json", "--beats", str(beats_file), "--bar-model", str(model)).stdout)
+    ours = dancenet.rhythm(song, beats=got["beats"][::2], bar_model=model)
+    theirs = json.loads(cli("beats", song, "--json", "--beats", str(beats_file), "--bar-model", model).stdout)
     assert ours["beats_per_bar"] == theirs["beats_per_bar"] == 3
     np.testing.assert_array_equal(ours["downbeats"], theirs["downbeats"])
     assert dancenet.rhythm(song, tempo=90)["tempo_bpm"] == 90
@@ -177,14 +183,10 @@ def test_rhythm_is_what_dancenet_beats_json_prints(song, tmp_path):
 
 
 def test_a_player_page_marks_the_bars_of_the_callers_model(song, tmp_path):
-    model = tmp_path / "five.json"
-    model.write_text(json.dumps({
-        "format": "dancenet-bar-model", "version": 1,
-        "cues": ["harmony_change", "half_bar_change", "bass_onset", "bass_loudness_rise", "onset", "high_onset", "level"],
-        "meters": [{"beats_per_bar": 5, "bias": 0, "position_weights": [[0.0] * 7] * 5, "repeat_weights": [0.0] * 7}]}))
+    model = flat_bar_model(tmp_path / "five.json", 5)
     ours, theirs = tmp_path / "py.html", tmp_path / "cli.html"
-    dancenet.export_player(dancenet.generate(song, seed=5), str(ours), bar_model=str(model))
-    cli("generate", song, "--seed", "5", "--out", str(theirs), "--bar-model", str(model))
+    dancenet.export_player(dancenet.generate(song, seed=5), str(ours), bar_model=model)
+    cli("generate", song, "--seed", "5", "--out", str(theirs), "--bar-model", model)
     assert ours.read_bytes() == theirs.read_bytes()
     assert b'"beats_per_bar":5' in ours.read_bytes()
     with pytest.raises(OSError, match="cannot open bar model"):
@@ -195,6 +197,29 @@ def test_a_player_page_marks_the_bars_of_the_callers_model(song, tmp_path):
     with pytest.raises(ValueError, match="needs the song"):
         dancenet.export_player(dancenet.generate(samples, rate=rate), str(tmp_path / "x.html"))
     assert not (tmp_path / "x.html").exists() and not (tmp_path / "x.glb").exists()
+
+
+def test_generate_finds_the_dances_bars_by_its_bar_model(song, tmp_path):
+    """generate(bar_model=...) is `dancenet generate --bar-model`: the dance's bars are the model's
+    (5 beats each), its .json and page the command line's bytes; a missing model is OSError."""
+    model = flat_bar_model(tmp_path / "five.json", 5)
+    dance = dancenet.generate(song, seed=5, bar_model=model)
+    beats, downbeats = list(dance.beats), list(dance.downbeats)
+    assert len(downbeats) >= 2
+    first = beats.index(downbeats[0])
+    assert downbeats == beats[first::5]
+    assert list(dance.phrase_starts) == downbeats[downbeats.index(dance.phrase_starts[0])::2]
+    shipped = dancenet.generate(song, seed=5)
+    assert list(shipped.downbeats) != downbeats
+    np.testing.assert_array_equal(shipped.rotations, dance.rotations)
+    for ext in (".json", ".html"):
+        ours, theirs = tmp_path / f"py{ext}", tmp_path / f"cli{ext}"
+        dancenet.export(dance, str(ours))
+        cli("generate", song, "--seed", "5", "--out", str(theirs), "--bar-model", model)
+        assert ours.read_bytes() == theirs.read_bytes(), ext
+    assert json.loads((tmp_path / "py.json").read_text())["bars"] == downbeats
+    with pytest.raises(OSError, match="none.json"):
+        dancenet.generate(song, bar_model=str(tmp_path / "none.json"))
 
 
 def test_rhythm_bad_input_raises_with_the_librarys_message(song, tmp_path):
