@@ -1,6 +1,6 @@
 // Export: a dance to a file or to memory in any of export's formats, as `dancenet generate`
 // writes it (generate::export_dance). Memory goes through a file in a private temporary
-// folder, so both are the same bytes by construction.
+// folder, so both are the same bytes by construction; its errors name the export, not that file.
 #include "boundary.hpp"
 #include "handles.hpp"
 
@@ -56,6 +56,13 @@ struct ScratchDir {
     fs::remove_all(path, ec);
   }
 };
+
+// `message` with the scratch file `file` (quoted or not) called `name`: the caller gave no path.
+std::string renamed(std::string message, const std::string& file, const std::string& name) {
+  for (const std::string& from : {"'" + file + "'", file})
+    for (size_t at; (at = message.find(from)) != std::string::npos;) message.replace(at, from.size(), name);
+  return message;
+}
 
 }  // namespace
 }  // namespace dancenet::capi
@@ -115,10 +122,14 @@ dancenet_status dancenet_export_memory(const dancenet_dance* dance, const char* 
     if (ext == "gltf") throw Failure(DANCENET_ERROR_ARGUMENT, "format gltf is two files; use glb in memory");
     const dancenet::capi::ScratchDir dir;
     const std::filesystem::path file = dir.path / ("dance." + ext);
-    dancenet::capi::export_to(*dance, file.string(), sampling);
+    try {
+      dancenet::capi::export_to(*dance, file.string(), sampling);
+    } catch (const Failure& e) {
+      throw Failure(e.status, dancenet::capi::renamed(e.what(), file.string(), "the ." + ext + " export in memory"));
+    }
     std::ifstream in(file, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in && !in.eof()) throw Failure(DANCENET_ERROR_IO, file.string() + ": cannot read the export back");
+    if (!in && !in.eof()) throw Failure(DANCENET_ERROR_IO, "the ." + ext + " export in memory: cannot read it back");
     void* block = std::malloc(bytes.size() ? bytes.size() : 1);
     if (!block) throw std::bad_alloc();
     std::memcpy(block, bytes.data(), bytes.size());

@@ -295,6 +295,10 @@ TEST(CApiBadInput, BadExportsAreErrorsAndWriteNothing) {
   for (const char* format : {"", "../x.glb", "usd"})
     EXPECT_TRUE(fails(dancenet_export_memory(d, format, DANCENET_SAMPLING_LINEAR, &data, &size), DANCENET_ERROR_ARGUMENT,
                       "")) << format;
+  // The caller gave no path, so a message names the export, not the private file it goes through.
+  EXPECT_TRUE(fails(dancenet_export_memory(d, ".usd", DANCENET_SAMPLING_LINEAR, &data, &size), DANCENET_ERROR_ARGUMENT,
+                    "cannot write the .usd export in memory: unknown output format"));
+  EXPECT_EQ(std::string(dancenet_last_error()).find("dancenet-export-"), std::string::npos) << dancenet_last_error();
   const char* name = nullptr;
   EXPECT_TRUE(fails(dancenet_dance_joint(d, 24, &name, nullptr, nullptr), DANCENET_ERROR_ARGUMENT, "joint 24"));
   dancenet_dance_free(d);
