@@ -2,6 +2,8 @@
 // with small timing and loudness variations so it is not a metronome.
 #include "dancenet/synth/groove_song.hpp"
 
+#include "dancenet/synth/reverb.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -97,6 +99,8 @@ GrooveSong make_song(const SongSpec& spec) {
     throw std::invalid_argument("make_song: beats_per_bar must be 3 or 4");
   if (!(spec.seconds > 0) || spec.leading_silence < 0 || spec.seconds + spec.leading_silence > 4 * 3600)
     throw std::invalid_argument("make_song: bad length");
+  if (!(spec.reverb_seconds >= 0 && spec.reverb_seconds <= 10))
+    throw std::invalid_argument("make_song: reverb_seconds must be in 0..10");
   const int rate = spec.sample_rate;
   const size_t n = size_t(std::ceil((spec.leading_silence + spec.seconds) * rate));
   Renderer r(n, rate, spec.seed);
@@ -154,6 +158,7 @@ GrooveSong make_song(const SongSpec& spec) {
       r.chord(t0, bar * beat, f, 0.3);
     }
   }
+  if (spec.reverb_seconds > 0) add_reverberation(r.out, rate, spec.reverb_seconds, spec.seed);
   if (std::isfinite(spec.noise_db)) {
     const double sigma = std::pow(10.0, spec.noise_db / 20.0);
     const size_t from = size_t(spec.leading_silence * rate);

@@ -1,5 +1,5 @@
 // The beat tracker on synthetic songs with known beats (drums, bass, chords) across
-// tempi, metres, leading silence, noise and swing, scored with the beat F-measure; the
+// tempi, metres, leading silence, noise, swing and a hall's reverberation, scored with the beat F-measure; the
 // F-measure itself; and beatless inputs.
 #include "dancenet/audio/beats.hpp"
 
@@ -87,6 +87,21 @@ TEST(BeatTracker, SyntheticSongsAcrossTempiMetresAndConditions) {
     std::printf("  %-28s %5.0f BPM  F %.3f  tempo %.1f\n", c.label, c.bpm, f, tempo);
     EXPECT_GE(f, 0.95) << c.label << " at " << c.bpm << " BPM (tracked at " << tempo << ")";
   }
+}
+
+// Straight songs in a hall (RT60 0.8 s, the tail as loud as the sound): every beat's onset is
+// smeared for a tenth of a second, which reaches the frames the swing check reads a third of
+// the way on. Without its dip test (BeatOptions::swing_dip) it took that for a swung note on
+// 5 of these 28 songs and moved every beat a third late (F 0–0.6; docs/audio.md).
+TEST(BeatTracker, AHallsReverberationIsNotTakenForSwing) {
+  for (int bar : {4, 3})
+    for (double bpm = 140; bpm <= 200; bpm += 10)
+      for (uint64_t take : {2, 3}) {
+        const synth::SongSpec spec{.bpm = bpm, .beats_per_bar = bar, .seconds = 20, .reverb_seconds = 0.8,
+                                   .seed = take * 1000 + uint64_t(bpm)};
+        double tempo = 0;
+        EXPECT_GE(score(spec, &tempo), 0.95) << bar << "/4 at " << bpm << " BPM, take " << take << " (tracked at " << tempo << ")";
+      }
 }
 
 TEST(BeatTracker, NoHalfOrDoubleTempoAt70And170) {

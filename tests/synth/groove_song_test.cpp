@@ -1,5 +1,5 @@
 // The synthetic song's ground truth: its beat grid (constant and ramping tempo), grooves
-// that differ in sound but share the grid, and refused specs.
+// that differ in sound but share the grid, a hall's reverberation, and refused specs.
 #include "dancenet/synth/groove_song.hpp"
 
 #include <gtest/gtest.h>
@@ -44,6 +44,17 @@ TEST(GrooveSong, GroovesShareTheGridButNotTheSound) {
   }
 }
 
+// A hall (SongSpec::reverb_seconds) changes the sound, not the beats.
+TEST(GrooveSong, AHallChangesTheSoundNotTheBeats) {
+  SongSpec s{.bpm = 90, .seconds = 4};
+  const GrooveSong dry = make_song(s);
+  s.reverb_seconds = 0.8;
+  const GrooveSong wet = make_song(s);
+  EXPECT_EQ(wet.beats, dry.beats);
+  ASSERT_EQ(wet.samples.size(), dry.samples.size());
+  EXPECT_NE(wet.samples, dry.samples);
+}
+
 TEST(GrooveSong, RefusesImpossibleSpecs) {
   auto with = [](auto change) {
     SongSpec s;
@@ -55,6 +66,8 @@ TEST(GrooveSong, RefusesImpossibleSpecs) {
   EXPECT_THROW(make_song(with([](SongSpec& s) { s.end_bpm = NAN; })), std::invalid_argument);
   EXPECT_THROW(make_song(with([](SongSpec& s) { s.beats_per_bar = 5; })), std::invalid_argument);
   EXPECT_THROW(make_song(with([](SongSpec& s) { s.seconds = 0; })), std::invalid_argument);
+  for (double rt60 : {-0.1, 11.0, double(NAN)})
+    EXPECT_THROW(make_song(with([&](SongSpec& s) { s.reverb_seconds = rt60; })), std::invalid_argument) << rt60;
 }
 
 }  // namespace

@@ -105,6 +105,13 @@ struct BeatOptions {
   // DP slid onto the swung note for a minute and back is moved there only. In a song that
   // passes as a whole a section needs only √swing_ratio.
   int swing_window = 64;
+  // ... and only where the accent dips between the tracked beat and the note a third on: the
+  // mean over the section's intervals of its lowest value after the beat, before the frames
+  // read a third on, at most this fraction of that note's mean peak. A swung note is an onset
+  // of its own; in a hall the tracked beat's own onset is smeared for a tenth of a second and
+  // reaches those frames at 140–200 BPM (docs/audio.md, "swing phase"). Larger: less dip
+  // needed (1e9: none, the check as it was before).
+  double swing_dip = 0.25;
   // Bass phase (the track_beats(Analysis) form): the loudness rise (magnitude flux) of the
   // lowest mel bands (kBassPhaseBands, centred at ≈ 80 and 160 Hz: bass notes, kicks)
   // halfway between the tracked beats above this many times that on them (the median over

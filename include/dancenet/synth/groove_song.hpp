@@ -1,5 +1,5 @@
 // A synthetic song with known beats: drums (kick, snare, hi-hat), bass and chords, at a
-// given tempo and metre, optionally with leading silence, swing and noise.
+// given tempo and metre, optionally with leading silence, swing, a room's reverberation and noise.
 //
 // Used by the beat-tracker tests (ground truth for the F-measure), by `dancenet bench
 // features`, and by anyone who needs music whose beats are known exactly. Deterministic
@@ -31,6 +31,8 @@ struct SongSpec {
   double leading_silence = 0.0; // seconds of silence before the first beat
   double swing = 0.5;           // where the off-beat eighth falls in the beat: 0.5 straight, 0.667 swung
   double noise_db = -INFINITY;  // white noise level relative to full scale (RMS, dBFS)
+  double reverb_seconds = 0.0;  // a hall's reverberation time (RT60) for synth/reverb.hpp's
+                                // add_reverberation, 0..10; 0: dry
   int sample_rate = 22050;
   uint64_t seed = 1;
 };
