@@ -203,7 +203,7 @@ def track_at(onset, period, tightness, continuity):
 
 
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
-          subdivision_between=0.35, halfway=0.35, swing=2.5, swing_window=64, swing_dip=0.25, max_bpm=205.0, between_ratio=0.12,
+          subdivision_between=0.35, halfway=0.35, swing=2.5, swing_window=64, swing_floor=0.3, max_bpm=205.0, between_ratio=0.12,
           between_min_bpm=60.0, bass=None, bass_phase=1.3):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
@@ -246,11 +246,7 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
 
         def swung(lo, hi, bar):  # over the intervals starting at beats lo .. hi-2
             part = lambda f: np.mean([peak(x + int(np.floor(f * g + 0.5))) for x, g in zip(b[lo:hi - 1], gap[lo:hi - 1])])
-            # The accent's lowest value after each beat, before the frames read a third of the way on.
-            dip = np.mean([accent[x + 1: max(x + 2, x + int(np.floor(g / 3 + 0.5)) - 2)].min() if x + 1 < len(accent) else 0.0
-                           for x, g in zip(b[lo:hi - 1], gap[lo:hi - 1])])
-            return (part(1 / 3) > 0 and part(1 / 3) >= bar * part(2 / 3) and part(1 / 3) >= 0.1 * part(0)
-                    and dip <= swing_dip * part(1 / 3))
+            return part(1 / 3) > 0 and part(1 / 3) >= bar * part(2 / 3) and part(1 / 3) >= swing_floor * part(0)
 
         song = swung(0, len(b), swing)
         sections = max(1, int(np.floor(len(b) / max(8, swing_window) + 0.5)))

@@ -145,8 +145,8 @@ DANCENET_API dancenet_status dancenet_dance_beat_times(const dancenet_dance* dan
 DANCENET_API dancenet_status dancenet_dance_key_poses(const dancenet_dance* dance, const float** data, size_t* count);
 
 /* The song's bars at the dance's beats, by options.bar_model (doubles, seconds; as its .json's
- * "bars" and "phrases"): the downbeats, and the starts of its 8-count phrases (two bars). Both
- * are empty when the song has too few beats for two bars. */
+ * "bars" and "phrases"): the downbeats, and the starts of its phrases of two bars (the 8 counts
+ * of 4/4). Both are empty when the song has too few beats for two bars. */
 DANCENET_API dancenet_status dancenet_dance_downbeats(const dancenet_dance* dance, const double** data, size_t* count);
 DANCENET_API dancenet_status dancenet_dance_phrase_starts(const dancenet_dance* dance, const double** data, size_t* count);
 

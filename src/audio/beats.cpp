@@ -225,26 +225,13 @@ double mean_peak_at(const std::vector<float>& env, const std::vector<int>& beats
 // of a song that passes as a whole needs only √ratio (halfway, on a log scale, between no
 // evidence and the song's bar), so a section just under the bar is not left behind; one of a
 // song that does not needs `ratio`. A section with nothing a third of the way never moves.
-void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio, int window, double dip) {
+void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio, int window, double floor) {
   const int n = int(beats.size());
   if (n < 8) return;
-  // The mean over the intervals of the accent's lowest value after the beat and before the
-  // frames peak_near reads a third of the way on (the frame after the beat where there are none).
-  auto mean_dip = [&](int first, int last) {
-    double sum = 0;
-    for (int i = first; i + 1 < last; ++i) {
-      const int window = beats[i] + int(std::lround((beats[i + 1] - beats[i]) / 3.0)) - 2;
-      const int T = int(accent.size());
-      float low = beats[i] + 1 < T ? accent[beats[i] + 1] : 0.0f;
-      for (int t = beats[i] + 2; t < window && t < T; ++t) low = std::min(low, accent[t]);
-      sum += low;
-    }
-    return sum / std::max(1, last - first - 1);
-  };
   auto swung = [&](int first, int last, double bar) {
     const double on = mean_peak_at(accent, beats, first, last, 0.0), third = mean_peak_at(accent, beats, first, last, 1.0 / 3),
                  two_thirds = mean_peak_at(accent, beats, first, last, 2.0 / 3);
-    return third > 0 && third >= bar * two_thirds && third >= 0.1 * on && mean_dip(first, last) <= dip * third;
+    return third > 0 && third >= bar * two_thirds && third >= floor * on;
   };
   const bool song = swung(0, n, ratio);
   const int sections = std::max(1, int(std::lround(double(n) / std::max(8, window))));
@@ -485,7 +472,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
   std::vector<int> beats = track_at_period(normalised, periods, opt);
   if (opt.bpm <= 0) {
     check_tempo_octave(beats, bpm, periods, normalised, onset, accent, opt);
-    move_off_swung_offbeat(beats, accent, opt.swing_ratio, opt.swing_window, opt.swing_dip);
+    move_off_swung_offbeat(beats, accent, opt.swing_ratio, opt.swing_window, opt.swing_floor);
   }
   if (beats.size() < 2) return out;  // one beat has no interval: no pulse was found (a 0.5 s sound)
   out.frames = beats;

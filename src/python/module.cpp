@@ -446,7 +446,8 @@ PYBIND11_MODULE(dancenet, mod) {
           "\"bars\"); empty when the song is too short for two bars.")
       .def_property_readonly(
           "phrase_starts", [](const Dance& d) { return d.view(dancenet_dance_phrase_starts, {}); },
-          "The starts of the song's 8-count phrases (two bars each) in seconds, as the .json's \"phrases\".")
+          "The starts of the song's phrases of two bars (the 8 counts of 4/4) in seconds, as the .json's "
+          "\"phrases\".")
       .def_property_readonly(
           "joint_positions",
           [](const Dance& d) {

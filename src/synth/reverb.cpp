@@ -10,7 +10,8 @@
 namespace dancenet::synth {
 
 void add_reverberation(std::vector<float>& x, int rate, double rt60, uint64_t seed) {
-  if (!(rt60 > 0 && rt60 <= 10) || rate <= 0) throw std::invalid_argument("add_reverberation: rt60 must be in (0, 10] s");
+  if (!(rt60 > 0 && rt60 <= 10)) throw std::invalid_argument("add_reverberation: rt60 must be in (0, 10] s");
+  if (rate <= 0) throw std::invalid_argument("add_reverberation: the sample rate must be positive");
   std::mt19937_64 rng(seed ^ 0x5eb0c1a5u);
   const int segment = std::max(1, rate / 1000);
   std::vector<std::pair<size_t, float>> taps;  // (delay in samples, gain)

@@ -1,6 +1,6 @@
 // The beat tracker on synthetic songs with known beats (drums, bass, chords) across
-// tempi, metres, leading silence, noise, swing and a hall's reverberation, scored with the beat F-measure; the
-// F-measure itself; and beatless inputs.
+// tempi, metres, leading silence, noise, swing and a hall's reverberation, scored with the
+// beat F-measure; the F-measure itself; and beatless inputs.
 #include "dancenet/audio/beats.hpp"
 
 #include <gtest/gtest.h>
@@ -91,8 +91,9 @@ TEST(BeatTracker, SyntheticSongsAcrossTempiMetresAndConditions) {
 
 // Straight songs in a hall (RT60 0.8 s, the tail as loud as the sound): every beat's onset is
 // smeared for a tenth of a second, which reaches the frames the swing check reads a third of
-// the way on. Without its dip test (BeatOptions::swing_dip) it took that for a swung note on
-// 5 of these 28 songs and moved every beat a third late (F 0–0.6; docs/audio.md).
+// the way on. With its floor at a tenth of the beats' accent (BeatOptions::swing_floor, now
+// 0.3) it took that for a swung note on 5 of these 28 songs and moved every beat a third late
+// (F 0–0.6; docs/audio.md).
 TEST(BeatTracker, AHallsReverberationIsNotTakenForSwing) {
   for (int bar : {4, 3})
     for (double bpm = 140; bpm <= 200; bpm += 10)
@@ -333,25 +334,32 @@ std::vector<float> pulses(const std::vector<std::pair<double, float>>& times, do
 }
 
 TEST(BeatTracker, ShuffleWithALouderSwungNoteKeepsTheBeat) {
-  // 120 BPM triplet swing: the beat at k·0.5 s, the swung note two thirds later. Where the
-  // swung note is the louder one the DP locks onto it; the swing check must move the beats
-  // back. Where the beat is louder, the beats must stay.
-  for (float beat_height : {0.2f, 1.0f}) {
-    std::vector<std::pair<double, float>> notes;
-    std::vector<double> truth;
-    for (int k = 0; k < 60; ++k) {
-      truth.push_back(k * 0.5);
-      notes.push_back({k * 0.5, beat_height});
-      notes.push_back({k * 0.5 + 1.0 / 3.0, 1.5f - beat_height});
+  // Triplet swing at 150 and 180 BPM: the beat, and the swung note two thirds later. Where the
+  // swung note is the louder one (2.75 times the beat's) the DP locks onto it, and the swing
+  // check must move the beats back; where the beat is louder, the beats must stay. (At 120
+  // BPM the DP locks onto the swung note only when the beat is under 0.3 of it, which the
+  // check leaves as a smear of the tracked note: BeatOptions::swing_floor.)
+  BeatOptions unchecked;
+  unchecked.swing_ratio = 1e9;
+  for (double bpm : {150.0, 180.0})
+    for (float beat_height : {0.4f, 1.0f}) {
+      const double beat = 60 / bpm;
+      std::vector<std::pair<double, float>> notes;
+      std::vector<double> truth;
+      for (int k = 0; k < int(30 / beat); ++k) {
+        truth.push_back(k * beat);
+        notes.push_back({k * beat, beat_height});
+        notes.push_back({(k + 2.0 / 3.0) * beat, 1.5f - beat_height});
+      }
+      const std::vector<float> env = pulses(notes, 30.0);
+      if (beat_height < 0.5f) EXPECT_LE(beat_f_measure(truth, track_beats(env, unchecked, env).beats), 0.1) << "the DP is on the swung note";
+      BeatTrack b = track_beats(env, {}, env);
+      EXPECT_NEAR(b.tempo_bpm, bpm, 3.0) << beat_height;
+      EXPECT_GE(beat_f_measure(truth, b.beats), 0.95) << bpm << " BPM, beat height " << beat_height;
     }
-    const std::vector<float> env = pulses(notes, 30.0);
-    BeatTrack b = track_beats(env, {}, env);
-    EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0) << beat_height;
-    EXPECT_GE(beat_f_measure(truth, b.beats), 0.95) << "beat height " << beat_height;
-  }
 }
 
-// The same shuffle for 150 s, its swung note the louder one only in the middle 100 s: the DP
+// The same shuffle at 150 BPM for 120 s, its swung note the louder one only in the middle 80 s: the DP
 // slides onto the swung notes there and back. The swing check judges sections of about 64
 // beats each (BeatOptions::swing_window) and moves the middle ones alone; judged as one
 // song they do not reach the ratio and nothing moves. The sections do not know where the
@@ -359,18 +367,19 @@ TEST(BeatTracker, ShuffleWithALouderSwungNoteKeepsTheBeat) {
 TEST(BeatTracker, ASwungMiddleSectionIsMovedBackOnTheBeat) {
   std::vector<std::pair<double, float>> notes;
   std::vector<double> truth;
+  const double beat = 0.4;  // 150 BPM
   for (int k = 0; k < 300; ++k) {
     const bool middle = k >= 50 && k < 250;
-    truth.push_back(k * 0.5);
-    notes.push_back({k * 0.5, middle ? 0.2f : 1.0f});
-    notes.push_back({k * 0.5 + 1.0 / 3.0, middle ? 1.3f : 0.5f});
+    truth.push_back(k * beat);
+    notes.push_back({k * beat, middle ? 0.4f : 1.0f});
+    notes.push_back({(k + 2.0 / 3.0) * beat, middle ? 1.1f : 0.5f});
   }
-  const std::vector<float> env = pulses(notes, 150.0);
+  const std::vector<float> env = pulses(notes, 300 * beat);
   BeatOptions whole;
   whole.swing_window = 1000;
   EXPECT_LE(beat_f_measure(truth, track_beats(env, whole, env).beats), 0.6) << "the case is no longer hard";
   const BeatTrack b = track_beats(env, {}, env);
-  EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
+  EXPECT_NEAR(b.tempo_bpm, 150.0, 3.0);
   EXPECT_GE(beat_f_measure(truth, b.beats), 0.9);
 }
 

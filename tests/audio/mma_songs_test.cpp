@@ -40,12 +40,12 @@ TEST(MmaSongs, BarsOfGroovesInManyStyles) {
   }
   const double n = double(songs.size());
   EXPECT_GE(threes, 10);  // both meters are tested
-  // The shipped model was fitted on these songs among others: measured 0.808 on the tracked
+  // The shipped model was fitted on these songs among others: measured 0.814 on the tracked
   // beats (the hand weights before it: 0.713).
   std::printf("shipped bar model: downbeat F %.3f on the tracked beats of %zu songs\n", shipped / n, songs.size());
   EXPECT_GE(shipped / n, 0.77);
   // Each song left out of a fit on the others and the tests' 8 corpus songs: measured 0.869 on
-  // the true beats and 0.771 on the tracked ones (hand weights: 0.791, 0.713).
+  // the true beats and 0.777 on the tracked ones (hand weights: 0.791, 0.713).
   const test::LeftOut left_out = test::left_out_downbeat_f(songs, test::corpus_bar_examples(), "song");
   EXPECT_GE(left_out.on_truth, 0.84);
   EXPECT_GE(left_out.on_tracked, 0.73);

@@ -97,21 +97,20 @@ struct BeatOptions {
   double halfway_ratio = 0.35;
   // Swing phase: in swung music the long note of each long–short pair starts on the beat, so
   // accents a third of the way after the tracked beats at least this many times those two
-  // thirds of the way (and at least a tenth of the accent on them) mean the tracker sits on the
-  // swung off-beat: every beat moves a third of its interval later. Judged per section:
+  // thirds of the way (and at least swing_floor of the accent on them) mean the tracker sits on
+  // the swung off-beat: every beat moves a third of its interval later. Judged per section:
   double swing_ratio = 2.5;
   // The swing check judges sections of about this many beats (at least 8; a song of fewer
   // than 1.5 sections, or any song when this is huge, is one) each on its own: a piece whose
   // DP slid onto the swung note for a minute and back is moved there only. In a song that
   // passes as a whole a section needs only √swing_ratio.
   int swing_window = 64;
-  // ... and only where the accent dips between the tracked beat and the note a third on: the
-  // mean over the section's intervals of its lowest value after the beat, before the frames
-  // read a third on, at most this fraction of that note's mean peak. A swung note is an onset
-  // of its own; in a hall the tracked beat's own onset is smeared for a tenth of a second and
-  // reaches those frames at 140–200 BPM (docs/audio.md, "swing phase"). Larger: less dip
-  // needed (1e9: none, the check as it was before).
-  double swing_dip = 0.25;
+  // ... and only where the accent a third of the way on is at least this fraction of the accent
+  // on the tracked beats: the true beat, a note of its own, is not much weaker than the swung
+  // note the tracker sits on (0.40–0.77 where the MIDI pieces are moved rightly), while what
+  // a hall's reverberation or a compressor's release leaves a third of the way after a beat is
+  // (0.11–0.24 where songs were moved a third late; docs/audio.md, "swing phase").
+  double swing_floor = 0.3;
   // Bass phase (the track_beats(Analysis) form): the loudness rise (magnitude flux) of the
   // lowest mel bands (kBassPhaseBands, centred at ≈ 80 and 160 Hz: bass notes, kicks)
   // halfway between the tracked beats above this many times that on them (the median over
