@@ -217,21 +217,24 @@ double mean_peak_at(const std::vector<float>& env, const std::vector<int>& beats
   return sum / std::max(1, last - first - 1);
 }
 
-// The swing check (BeatOptions::swing_ratio, swing_window): a shuffle's beat is long–short
-// (accents at the beat and two thirds of the way to the next); a tracker on the swung note sees
+// The swing check (BeatOptions::swing_ratio, swing_window, swing_floor): a shuffle's beat is
+// long–short (accents at the beat and two thirds of the way to the next); a tracker on the swung note sees
 // short–long (accents at its beat and a third of the way on), and the true beat is that third.
 // Judged in sections of about `window` beats, each on its own: where the swung notes of a
 // section are louder the DP slides onto them there and back on the beat elsewhere. A section
 // of a song that passes as a whole needs only √ratio (halfway, on a log scale, between no
 // evidence and the song's bar), so a section just under the bar is not left behind; one of a
-// song that does not needs `ratio`. A section with nothing a third of the way never moves.
-void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio, int window, double floor) {
+// song that does not needs `ratio`. A section with nothing a third of the way never moves, nor
+// one whose note a third on is under `min_share` of the accent on its beats: that is the tracked
+// note's own onset smeared by a hall, or a compressor's release, not a note of its own.
+void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& accent, double ratio, int window,
+                            double min_share) {
   const int n = int(beats.size());
   if (n < 8) return;
   auto swung = [&](int first, int last, double bar) {
     const double on = mean_peak_at(accent, beats, first, last, 0.0), third = mean_peak_at(accent, beats, first, last, 1.0 / 3),
                  two_thirds = mean_peak_at(accent, beats, first, last, 2.0 / 3);
-    return third > 0 && third >= bar * two_thirds && third >= floor * on;
+    return third > 0 && third >= bar * two_thirds && third >= min_share * on;
   };
   const bool song = swung(0, n, ratio);
   const int sections = std::max(1, int(std::lround(double(n) / std::max(8, window))));

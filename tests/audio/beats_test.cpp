@@ -338,7 +338,7 @@ TEST(BeatTracker, ShuffleWithALouderSwungNoteKeepsTheBeat) {
   // swung note is the louder one (2.75 times the beat's) the DP locks onto it, and the swing
   // check must move the beats back; where the beat is louder, the beats must stay. (At 120
   // BPM the DP locks onto the swung note only when the beat is under 0.3 of it, which the
-  // check leaves as a smear of the tracked note: BeatOptions::swing_floor.)
+  // check now takes for the tracked note's smear and leaves: BeatOptions::swing_floor.)
   BeatOptions unchecked;
   unchecked.swing_ratio = 1e9;
   for (double bpm : {150.0, 180.0})

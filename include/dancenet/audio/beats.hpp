@@ -106,10 +106,11 @@ struct BeatOptions {
   // passes as a whole a section needs only √swing_ratio.
   int swing_window = 64;
   // ... and only where the accent a third of the way on is at least this fraction of the accent
-  // on the tracked beats: the true beat, a note of its own, is not much weaker than the swung
-  // note the tracker sits on (0.40–0.77 where the MIDI pieces are moved rightly), while what
-  // a hall's reverberation or a compressor's release leaves a third of the way after a beat is
-  // (0.11–0.24 where songs were moved a third late; docs/audio.md, "swing phase").
+  // on the tracked beats. The true beat, a note of its own, is not much weaker than the swung
+  // note the tracker sits on (0.37–0.78 in the sections of MIDI pieces moved rightly); what a
+  // hall's reverberation or a compressor's release leaves a third of the way after a beat is
+  // much weaker (0.11–0.24 where songs were moved a third late; docs/audio.md, "swing
+  // phase"). 0: no floor; it was 0.1 until 25 Dec 2026.
   double swing_floor = 0.3;
   // Bass phase (the track_beats(Analysis) form): the loudness rise (magnitude flux) of the
   // lowest mel bands (kBassPhaseBands, centred at ≈ 80 and 160 Hz: bass notes, kicks)
@@ -146,7 +147,7 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // track again at half the tempo (BeatOptions::between_ratio) — with a tempo change each
 // section at one local tempo gets its own verdict, and where they differ the DP tracks
 // again — and the swing check may move the beats off the swung off-beat, section by section
-// (BeatOptions::swing_ratio, swing_window). A silent or beatless envelope gives no beats and
+// (BeatOptions::swing_ratio, swing_window, swing_floor). A silent or beatless envelope gives no beats and
 // tempo 0.
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
