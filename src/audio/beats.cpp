@@ -218,8 +218,9 @@ double mean_peak_at(const std::vector<float>& env, const std::vector<int>& beats
 }
 
 // The swing check (BeatOptions::swing_ratio, swing_window, swing_floor): a shuffle's beat is
-// long–short (accents at the beat and two thirds of the way to the next); a tracker on the swung note sees
-// short–long (accents at its beat and a third of the way on), and the true beat is that third.
+// long–short (accents at the beat and two thirds of the way to the next); a tracker on the
+// swung note sees short–long (accents at its beat and a third of the way on), and the true beat
+// is that third.
 // Judged in sections of about `window` beats, each on its own: where the swung notes of a
 // section are louder the DP slides onto them there and back on the beat elsewhere. A section
 // of a song that passes as a whole needs only √ratio (halfway, on a log scale, between no
