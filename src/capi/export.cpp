@@ -4,7 +4,6 @@
 #include "boundary.hpp"
 #include "handles.hpp"
 
-#include "dancenet/audio/bar_model_file.hpp"
 #include "dancenet/audio/bars.hpp"
 #include "dancenet/export/player.hpp"
 #include "dancenet/generate/song_file.hpp"
@@ -30,15 +29,14 @@ exporter::Sampling sampling_of(int s) {
 
 // A video's sound is the dance's song file unless `video` names another (a PCM dance has none);
 // a web player page embeds the song file (a PCM dance has none either) and marks its bars by the
-// bar model file `bar_model`, read once the output is known good (empty: the dance's own model,
-// options.bar_model, else the shipped one).
+// bar model file `bar_model`, read once the output is known good (NULL or "": the dance's own
+// model, options.bar_model, else the shipped one).
 void export_to(const dancenet_dance& d, const std::string& path, int sampling, exporter::VideoOptions video = {},
-               const std::string& bar_model = "") {
+               const char* bar_model = nullptr) {
   const exporter::Sampling s = sampling_of(sampling);
   if (video.music.empty()) video.music = d.song_file;
   with_status(DANCENET_ERROR_ARGUMENT, [&] { generate::check_dance_output(path, s, d.song_file, video); });
-  std::optional<audio::BarModel> model;
-  if (!bar_model.empty()) model = with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(bar_model); });
+  const std::optional<audio::BarModel> model = read_bar_model_option(bar_model);
   const audio::BarModel* bars = model ? &*model : d.bar_model ? &*d.bar_model : nullptr;
   with_status(DANCENET_ERROR_IO, [&] { generate::export_dance(path, d.dance, d.song_file, s, video, bars); });
 }
@@ -103,7 +101,7 @@ dancenet_status dancenet_export_player(const dancenet_dance* dance, const char* 
     require(path, "path");
     // A name that is not a page's is refused here: export_to would write it in its own format.
     dancenet::capi::with_status(DANCENET_ERROR_ARGUMENT, [&] { dancenet::exporter::check_player(path); });
-    dancenet::capi::export_to(*dance, path, DANCENET_SAMPLING_LINEAR, {}, bar_model_path ? bar_model_path : "");
+    dancenet::capi::export_to(*dance, path, DANCENET_SAMPLING_LINEAR, {}, bar_model_path);
   });
 }
 

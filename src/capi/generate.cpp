@@ -44,13 +44,6 @@ generate::DanceOptions dance_options(const dancenet_options* o) {
   return generate::dance_options(f);
 }
 
-// The options' bar model file, read before the song is (as `generate --bar-model`); none: the
-// shipped model.
-std::optional<audio::BarModel> bar_model_of(const dancenet_options* o) {
-  if (!o || !o->bar_model || !*o->bar_model) return std::nullopt;
-  return with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(o->bar_model); });
-}
-
 // The dance for an analysed song, as a handle with its flat views; its bars by `bar_model`.
 dancenet_dance* make_dance(const dancenet_model* m, const audio::Analysis& song, const std::string& name,
                            const std::string& song_file, const dancenet_options* o, generate::DanceOptions opt,
@@ -80,6 +73,11 @@ void check_beat_options(double tempo_bpm, const double* beats, size_t beat_count
   if (beats && beat_count > audio::kMaxBeatsInFile)
     throw Failure(DANCENET_ERROR_ARGUMENT, "options.beats: " + std::to_string(beat_count) +
                                                " beats, more than the limit of " + std::to_string(audio::kMaxBeatsInFile));
+}
+
+std::optional<audio::BarModel> read_bar_model_option(const char* path) {
+  if (!path || !*path) return std::nullopt;
+  return with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(path); });
 }
 
 audio::Analysis analyze_pcm(const float* samples, size_t frames, int channels, double sample_rate) {
@@ -133,7 +131,7 @@ dancenet_status dancenet_generate_file(const dancenet_model* model, const char* 
     require(model, "model");
     require(music_path, "music_path");
     const dancenet::generate::DanceOptions opt = dancenet::capi::dance_options(options);
-    auto bars = dancenet::capi::bar_model_of(options);
+    auto bars = dancenet::capi::read_bar_model_option(options ? options->bar_model : nullptr);  // before the song
     const dancenet::audio::Analysis song =
         with_status(DANCENET_ERROR_IO, [&] { return dancenet::audio::analyze_file(music_path); });
     *dance = dancenet::capi::make_dance(model, song, music_path, music_path, options, opt, std::move(bars));
@@ -148,7 +146,7 @@ dancenet_status dancenet_generate_pcm(const dancenet_model* model, const float* 
     require(model, "model");
     require(samples, "samples");
     const dancenet::generate::DanceOptions opt = dancenet::capi::dance_options(options);
-    auto bars = dancenet::capi::bar_model_of(options);
+    auto bars = dancenet::capi::read_bar_model_option(options ? options->bar_model : nullptr);  // before the song
     const dancenet::audio::Analysis song = dancenet::capi::analyze_pcm(samples, frames, channels, sample_rate);
     *dance = dancenet::capi::make_dance(model, song, dancenet::capi::kPcmName, "", options, opt, std::move(bars));
   });

@@ -43,6 +43,10 @@ audio::Analysis analyze_pcm(const float* samples, size_t frames, int channels, d
 // tempo in 30..400 or 0, not both, at most kMaxBeatsInFile beats): argument failures.
 void check_beat_options(double tempo_bpm, const double* beats, size_t beat_count);
 
+// A caller's bar model file (`dancenet fit-bars --model`): none for NULL or "", else the model,
+// a missing or bad file an I/O failure naming it. Every call that takes one reads it so.
+std::optional<audio::BarModel> read_bar_model_option(const char* path);
+
 // What the C API's PCM buffers are called in messages.
 inline constexpr const char* kPcmName = "PCM buffer";
 

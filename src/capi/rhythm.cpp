@@ -4,7 +4,6 @@
 #include "boundary.hpp"
 #include "handles.hpp"
 
-#include "dancenet/audio/bar_model_file.hpp"
 
 #include <memory>
 #include <string>
@@ -20,8 +19,7 @@ audio::RhythmOptions rhythm_options_of(const dancenet_rhythm_options* o) {
   check_beat_options(o->tempo_bpm, o->beats, o->beat_count);
   opt.bpm = o->tempo_bpm;
   if (o->beats) opt.beats.emplace(o->beats, o->beats + o->beat_count), opt.beats_name = "options.beats";
-  if (o->bar_model && *o->bar_model)
-    opt.bar_model = with_status(DANCENET_ERROR_IO, [&] { return audio::read_bar_model(o->bar_model); });
+  opt.bar_model = read_bar_model_option(o->bar_model);
   return opt;
 }
 

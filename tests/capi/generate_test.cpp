@@ -47,6 +47,11 @@ DancePtr dance_of_file(uint64_t seed) {
   return DancePtr(d);
 }
 
+// A bar model file whose cues are not this build's: read_bar_model refuses it.
+std::string write_broken_bar_model(const test::TempDir& tmp) {
+  return tmp.write("broken.json", R"({"format": "dancenet-bar-model", "version": 1, "cues": ["level"]})");
+}
+
 template <class T, class Handle>
 std::vector<T> copy(dancenet_status (*get)(const Handle*, const T**, size_t*), const Handle* d) {
   const T* p = nullptr;
@@ -99,7 +104,7 @@ TEST(CApiGenerate, APlayerPageMarksTheBarsOfTheCallersModel) {
   EXPECT_NE(std::string(dancenet_last_error()).find(glb), std::string::npos) << dancenet_last_error();
   EXPECT_EQ(dancenet_export_player(d.get(), page.c_str(), missing.c_str()), DANCENET_ERROR_IO);
   EXPECT_NE(std::string(dancenet_last_error()).find(missing), std::string::npos) << dancenet_last_error();
-  const std::string broken = tmp.write("broken.json", R"({"format": "dancenet-bar-model", "version": 1, "cues": ["level"]})");
+  const std::string broken = write_broken_bar_model(tmp);
   EXPECT_EQ(dancenet_export_player(d.get(), page.c_str(), broken.c_str()), DANCENET_ERROR_IO);
   EXPECT_NE(std::string(dancenet_last_error()).find(broken), std::string::npos) << dancenet_last_error();
   EXPECT_EQ(dancenet_export_player(d.get(), nullptr, nullptr), DANCENET_ERROR_ARGUMENT);
@@ -167,7 +172,7 @@ TEST(CApiGenerate, TheOptionsBarModelFindsTheDancesBarsAndMarksItsFiles) {
   EXPECT_EQ(copy(dancenet_dance_downbeats, pcm.get()), downbeats);
 
   const std::string missing = tmp.file("none.json");
-  const std::string broken = tmp.write("broken.json", R"({"format": "dancenet-bar-model", "version": 1, "cues": ["level"]})");
+  const std::string broken = write_broken_bar_model(tmp);
   for (const std::string& bad : {missing, broken}) {
     o.bar_model = bad.c_str();
     raw = d.get();  // must come back NULL
