@@ -1,8 +1,9 @@
-// The beat tracker on real compositions with exactly known beats: the 31 MIDI pieces of
-// Debian's openttd-openmsx, rendered with a General MIDI soundfont by tools/midi_songs.py,
-// their beats from each file's own tempo map. Unlike make_song's, these are arrangements
-// people wrote (shuffles, stride piano, marches, 3/4 and 5/4), so they test the tempo octave
-// and phase choices on music the tests were not built around. Figures are in docs/audio.md.
+// The beat tracker and the bars on real compositions with exactly known beats: the 31 MIDI
+// pieces of Debian's openttd-openmsx and the 10 of planetblupi-music-midi, rendered with a
+// General MIDI soundfont by tools/midi_songs.py, their beats from each file's own tempo map.
+// Unlike make_song's, these are arrangements people wrote (shuffles, stride piano, marches,
+// 3/4 and 5/4, a game's band tunes), so they test the tempo octave and phase choices on music
+// the tests were not built around. Figures are in docs/audio.md.
 #include "dancenet/audio/beats.hpp"
 #include "dancenet/audio/beats_file.hpp"
 
@@ -38,14 +39,17 @@ std::vector<std::vector<double>> other_levels(const std::vector<double>& beats) 
   return {twice, half0, half1, off};
 }
 
-TEST(MidiSongs, BeatsOfRenderedCompositions) {
-  const test::TempDir dir;
-  const std::vector<KnownSong> songs = test::render_known_songs("midi_songs.py", dir);
-  ASSERT_GE(songs.size(), 30u);
-
-  double sum_notated = 0, sum_any = 0, sum_down = 0;
-  std::vector<test::KnownBarsSong> pieces;
-  for (const KnownSong& song : songs) {
+// Mean beat F of the tracked beats at the notated level and at the best other level, and
+// the shipped bar model's downbeat F on the tracked and on the notated beats, over the pieces
+// a renderer (tools/midi_songs.py with its options) writes; each piece's figures printed.
+struct Scores {
+  size_t pieces = 0;
+  double notated = 0, any = 0, down = 0, down_on_truth = 0;
+  std::vector<test::KnownBarsSong> bars;  // each piece's cues, for the fits left out
+};
+Scores score_rendered(const std::string& renderer, const test::TempDir& dir) {
+  Scores s;
+  for (const KnownSong& song : test::render_known_songs(renderer, dir)) {
     const KnownBars known = read_known_bars(song.truth);
     const std::vector<double>& truth = known.beats;
     const Analysis a = analyze_file(song.music);
@@ -54,30 +58,58 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
     double any = notated;
     for (const auto& level : other_levels(truth)) any = std::max(any, beat_f_measure(level, b.beats));
     const double down = beat_f_measure(known.downbeats, track_bars(a, b.beats).downbeats);
-    sum_notated += notated, sum_any += any, sum_down += down;
-    pieces.push_back(test::known_bars_song(a, truth, b.beats, known.downbeats));
-    std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f  downbeat F %.3f\n", song.name.c_str(), b.tempo_bpm,
-                notated, any, down);
+    const double down_on_truth = beat_f_measure(known.downbeats, track_bars(a, truth).downbeats);
+    s.notated += notated, s.any += any, s.down += down, s.down_on_truth += down_on_truth, ++s.pieces;
+    s.bars.push_back(test::known_bars_song(a, truth, b.beats, known.downbeats));
+    std::printf("%-26s %6.1f BPM  F %.3f  any level %.3f  downbeat F %.3f (notated beats %.3f)\n", song.name.c_str(),
+                b.tempo_bpm, notated, any, down, down_on_truth);
   }
-  const double n = double(songs.size());
-  std::printf("mean F %.3f, any level %.3f, downbeat F %.3f over %zu pieces\n", sum_notated / n, sum_any / n,
-              sum_down / n, songs.size());
+  if (s.pieces > 0) {
+    const double n = double(s.pieces);
+    s.notated /= n, s.any /= n, s.down /= n, s.down_on_truth /= n;
+    std::printf("mean F %.3f, any level %.3f, downbeat F %.3f (notated beats %.3f) over %zu pieces\n", s.notated,
+                s.any, s.down, s.down_on_truth, s.pieces);
+  }
+  return s;
+}
+
+TEST(MidiSongs, BeatsOfRenderedCompositions) {
+  const test::TempDir dir;
+  const Scores s = score_rendered("midi_songs.py", dir);
+  ASSERT_GE(s.pieces, 30u);
   // Measured 0.854 and 0.897; before the swing check judged sections 0.837 and 0.882, before
   // the bass phase check 0.776 and 0.882, before the beat envelope weighed loudness 0.754 and
   // 0.857, before the tempo ceiling and the swing check 0.654 and 0.782.
-  EXPECT_GE(sum_notated / n, 0.84);
-  EXPECT_GE(sum_any / n, 0.88);
+  EXPECT_GE(s.notated, 0.84);
+  EXPECT_GE(s.any, 0.88);
   // Downbeats with the shipped bar model, which was fitted on these pieces, MMA's grooves and
   // synthetic songs (bar_model.cpp): measured 0.632. The hand-weighted cues before it: 0.485.
-  EXPECT_GE(sum_down / n, 0.61);
+  EXPECT_GE(s.down, 0.61);
 
   // How the bar model does on pieces it has not seen: fitted on the 8 corpus songs and the
   // other pieces (the 5/4 and 6/4 ones lie on no grid of 3 or 4 and are skipped), each piece
   // in turn. Measured 0.795 on the notated beats and 0.671 on the tracked ones (the
   // hand-weighted cues: 0.640 and 0.485).
-  const test::LeftOut left_out = test::left_out_downbeat_f(pieces, test::corpus_bar_examples(), "piece");
+  const test::LeftOut left_out = test::left_out_downbeat_f(s.bars, test::corpus_bar_examples(), "piece");
   EXPECT_GE(left_out.on_truth, 0.76);
   EXPECT_GE(left_out.on_tracked, 0.64);
+}
+
+// Another game's pieces (planetblupi-music-midi), which neither the tracker's checks nor the
+// shipped bar model were made on: what the tracker and the bars do on compositions they have
+// not seen. Figures and what fails in docs/audio.md.
+TEST(MidiSongs, BeatsAndBarsOfAnotherGamesPieces) {
+  const test::TempDir dir;
+  const Scores s = score_rendered("midi_songs.py --set blupi", dir);
+  ASSERT_EQ(s.pieces, 10u);
+  // Measured 0.604 and 0.771 (aubio: 0.232 at the notated level): the tracker slides onto the
+  // off-beat for whole sections, doubles one piece and takes another at 4:3.
+  EXPECT_GE(s.notated, 0.58);
+  EXPECT_GE(s.any, 0.75);
+  // On the notated beats the shipped bar model finds every piece's bars (measured 1.000); on the
+  // tracked ones it follows the beats (0.430).
+  EXPECT_GE(s.down_on_truth, 0.95);
+  EXPECT_GE(s.down, 0.41);
 }
 
 }  // namespace

@@ -21,8 +21,9 @@
 
 namespace dancenet::test {
 
-// Runs `tools/SCRIPT DIR` (a renderer of songs with known beats: midi_songs.py, mma_songs.py)
-// and returns the songs it wrote (audio::find_known_songs); none, with a test failure, if it fails.
+// Runs `tools/SCRIPT DIR` (a renderer of songs with known beats, with its options: midi_songs.py,
+// "midi_songs.py --set blupi", mma_songs.py) and returns the songs it wrote
+// (audio::find_known_songs); none, with a test failure, if it fails.
 inline std::vector<audio::KnownSong> render_known_songs(const std::string& script, const TempDir& dir) {
   const std::string cmd = "/usr/bin/python3 " DANCENET_SOURCE_DIR "/tools/" + script + " " + dir.path();
   const CommandResult rendered = run_command(cmd);
