@@ -204,7 +204,7 @@ def track_at(onset, period, tightness, continuity):
 
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
           subdivision_between=0.35, halfway=0.35, swing=2.5, swing_window=64, swing_floor=0.3, max_bpm=205.0, between_ratio=0.12,
-          between_min_bpm=60.0, bass=None, bass_phase=1.3):
+          between_min_bpm=60.0, bass=None, bass_phase=1.3, phase_grid=0.8, phase_min_beats=8):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
     sd = onset.std(ddof=1) if T > 1 else 0
@@ -257,6 +257,28 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
             move[lo:hi] = swung(lo, hi, np.sqrt(swing) if song else swing)
         b = b + np.where(move, shift, 0)
         b = b[b < len(accent)]
+    if phase_grid > 0 and len(b) >= max(3, 2 * phase_min_beats):  # one phase: sections slid half a beat move back
+        periods = (b[-1] - b[0]) / (len(b) - 1) * (1 + 1e-4 * np.arange(-300, 301))
+        z = np.exp(4j * np.pi * (b - b[0])[None, :] / periods[:, None]).mean(axis=1)
+        k = int(np.argmax(np.abs(z)))
+        if abs(z[k]) >= phase_grid:
+            p = periods[k]
+            halves = 2 * ((b - b[0]) / p - np.angle(z[k]) / (4 * np.pi))
+            nearest = np.floor(halves + 0.5).astype(int)
+            side = np.where(np.abs(halves - nearest) <= 0.25, nearest & 1, -1)  # -1: mid-slide, on neither side
+            count = [int((side == 0).sum()), int((side == 1).sum())]
+            fewer = 0 if count[0] < count[1] else 1
+            if count[fewer] >= phase_min_beats:
+                kept = sorted(x + (int(np.floor(p / 2 + 0.5)) if s_ == fewer else 0) for x, s_ in zip(b, side) if s_ >= 0)
+                out = []
+                for x in kept:
+                    if x >= len(accent) or (out and x - out[-1] < p / 2):
+                        continue
+                    if out and x - out[-1] > 1.5 * p and np.any((b > out[-1]) & (b < x)):  # a gap where beats were
+                        gaps, start = int(np.floor((x - out[-1]) / p + 0.5)), out[-1]
+                        out += [start + int(np.floor(q * (x - start) / gaps + 0.5)) for q in range(1, gaps)]
+                    out.append(x)
+                b = np.array(out, dtype=int)
     if bass is not None and bass_phase > 0 and len(b) >= 8:  # bass phase: the lowest bands' rise halfway
         on = np.array([peak_of(bass, x) for x in b[:-1]])
         half = np.array([peak_of(bass, (x + y) // 2) for x, y in zip(b[:-1], b[1:])])

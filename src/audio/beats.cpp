@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <numeric>
 #include <stdexcept>
@@ -253,6 +254,62 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
   beats = std::move(moved);
 }
 
+// The one-phase check (BeatOptions::phase_grid, phase_min_beats). The beats' phases against a
+// steady period, doubled onto a circle (so a beat on the grid and one half a period off it
+// count alike): their resultant length, maximised over periods within 3 % of the mean
+// interval, says whether one grid holds the song; the nearer half of the circle says on which
+// side of it each beat lies, and a beat more than an eighth of a period from both (in the
+// middle of a slide) on neither. The side with fewer beats moves half a period, the beats on
+// neither are dropped, a moved beat within half a period of a kept one is dropped too, and a
+// gap of more than 1.5 periods where the tracker had beats is filled evenly. A song whose
+// tempo changes has no one period, reads low, and is left as tracked.
+void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats) {
+  const int n = int(beats.size());
+  if (!(min_grid > 0) || n < 2 * min_beats || n < 3) return;
+  const double mean_interval = double(beats.back() - beats.front()) / (n - 1);
+  double grid = -1, period = mean_interval;
+  std::complex<double> best;
+  for (int k = -300; k <= 300; ++k) {
+    const double p = mean_interval * (1 + 1e-4 * k);
+    std::complex<double> z = 0;
+    for (int b : beats) z += std::polar(1.0, 4 * M_PI * (b - beats.front()) / p);
+    z /= double(n);
+    if (std::abs(z) > grid) grid = std::abs(z), period = p, best = z;
+  }
+  if (grid < min_grid) return;
+  const double centre = std::arg(best) / (4 * M_PI);  // in periods, modulo a half
+  std::vector<int> side(n);
+  int count[2] = {0, 0};
+  for (int i = 0; i < n; ++i) {
+    const double halves = 2 * ((beats[i] - beats.front()) / period - centre);
+    const long nearest = std::lround(halves);
+    side[i] = std::abs(halves - double(nearest)) <= 0.25 ? int(nearest & 1) : -1;
+    if (side[i] >= 0) ++count[side[i]];
+  }
+  const int fewer = count[0] < count[1] ? 0 : 1;
+  if (count[fewer] < min_beats) return;
+  std::vector<int> kept;
+  for (int i = 0; i < n; ++i) {
+    const int b = beats[i] + (side[i] == fewer ? int(std::lround(period / 2)) : 0);
+    if (side[i] >= 0 && b < frames) kept.push_back(b);
+  }
+  std::sort(kept.begin(), kept.end());
+  std::vector<int> out;
+  for (int b : kept) {
+    if (!out.empty() && b - out.back() < period / 2) continue;
+    const int from = out.empty() ? 0 : out.back();
+    if (!out.empty() && b - from > 1.5 * period) {
+      const auto inside = std::upper_bound(beats.begin(), beats.end(), from);
+      if (inside != beats.end() && *inside < b) {
+        const int gaps = int(std::lround((b - from) / period));
+        for (int q = 1; q < gaps; ++q) out.push_back(from + int(std::lround(double(q) * (b - from) / gaps)));
+      }
+    }
+    out.push_back(b);
+  }
+  beats = std::move(out);
+}
+
 // The tempo octave checks' verdict on beats[first, last) (BeatOptions::halfway_ratio,
 // subdivision_ratio, subdivision_between_ratio, between_ratio), read from the accent envelope
 // (low bands: kick, snare, bass) at the tracked beats, halfway between them and at every other
@@ -478,6 +535,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
     check_tempo_octave(beats, bpm, periods, normalised, onset, accent, opt);
     move_off_swung_offbeat(beats, accent, opt.swing_ratio, opt.swing_window, opt.swing_floor);
   }
+  keep_one_phase(beats, T, opt.phase_grid, opt.phase_min_beats);
   if (beats.size() < 2) return out;  // one beat has no interval: no pulse was found (a 0.5 s sound)
   out.frames = beats;
   out.beats = frame_times(beats);

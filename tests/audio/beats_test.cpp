@@ -402,6 +402,30 @@ TEST(BeatTracker, ASectionJustUnderTheSwingBarMovesWithItsSong) {
   EXPECT_GE(beat_f_measure(truth, b.beats), 0.95);
 }
 
+// A straight song at 120 BPM for 120 s whose off-beat notes are the louder ones for 40 s in
+// the middle (a section whose chords or snares fall between the beats): the DP slides half a
+// beat onto them there and back after. The one-phase check (BeatOptions::phase_grid) moves
+// the section, the third of the song on the other side, back onto the beats.
+TEST(BeatTracker, ASectionTrackedOnTheOffBeatsRejoinsTheSongsPhase) {
+  std::vector<std::pair<double, float>> notes;
+  std::vector<double> truth;
+  for (int k = 0; k < 240; ++k) {
+    const bool middle = k >= 100 && k < 180;
+    truth.push_back(k * 0.5);
+    notes.push_back({k * 0.5, middle ? 0.6f : 1.0f});
+    notes.push_back({k * 0.5 + 0.25, middle ? 1.4f : 0.5f});
+  }
+  const std::vector<float> env = pulses(notes, 120.0);
+  BeatOptions off;
+  off.phase_grid = 0;
+  const BeatTrack slid = track_beats(env, off, env);
+  EXPECT_LE(beat_f_measure(truth, slid.beats), 0.8) << "the DP no longer slides";
+  const BeatTrack b = track_beats(env, {}, env);
+  EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
+  EXPECT_GE(beat_f_measure(truth, b.beats), 0.97);
+  for (size_t i = 1; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i] - b.beats[i - 1], 0.5, 0.05) << "beat " << i;
+}
+
 TEST(BeatTracker, NoBeatFasterThanTheTempoCeiling) {
   // Even pulses at 240 BPM (straight eighths of 120 BPM): reported at 120, every other pulse.
   std::vector<std::pair<double, float>> notes;

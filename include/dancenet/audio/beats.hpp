@@ -119,6 +119,15 @@ struct BeatOptions {
   // snares): every beat moves halfway to the next. Applied with a given tempo too (bpm fixes
   // the tempo, not the phase). Measured in docs/audio.md (step 3, "bass phase"). 0: off.
   double bass_phase_ratio = 1.3;
+  // One phase through the song: where the off-beats are louder for a section the DP slides half
+  // a beat onto them and back after it, and a song's beat never changes phase. When the beats
+  // lie on one steady grid or on its half-period twin (the resultant length of their phases
+  // on the half-period circle at least phase_grid; 0.8 is a jitter of about 5 % of a period)
+  // and at least phase_min_beats of them lie on the side that has fewer, those move half a
+  // period onto the other side (docs/audio.md, step 3, "one phase"). Before the bass phase
+  // check, which then judges one phase. 0: off.
+  double phase_grid = 0.8;
+  int phase_min_beats = 8;
 };
 // Mel bands 0–1, centred at ≈ 80 and 160 Hz. (bars.cpp's bass cue reads bands 0–2 in dB,
 // chosen for the bars; the phase check was measured on these two.)
@@ -147,8 +156,9 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // track again at half the tempo (BeatOptions::between_ratio) — with a tempo change each
 // section at one local tempo gets its own verdict, and where they differ the DP tracks
 // again — and the swing check may move the beats off the swung off-beat, section by section
-// (BeatOptions::swing_ratio, swing_window, swing_floor). A silent or beatless envelope gives no beats and
-// tempo 0.
+// (BeatOptions::swing_ratio, swing_window, swing_floor); then sections that slid half a beat
+// rejoin the song's majority phase (BeatOptions::phase_grid, phase_min_beats). A silent or
+// beatless envelope gives no beats and tempo 0.
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
 // subdivisions do not); empty: the onset envelope itself.
