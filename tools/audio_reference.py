@@ -257,7 +257,8 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
             move[lo:hi] = swung(lo, hi, np.sqrt(swing) if song else swing)
         b = b + np.where(move, shift, 0)
         b = b[b < len(accent)]
-    if phase_grid > 0 and len(b) >= max(3, 2 * phase_min_beats):  # one phase: sections slid half a beat move back
+    min_run = max(1, phase_min_beats)
+    if phase_grid > 0 and len(b) >= max(3, 2 * min_run):  # one phase: runs that slid half a beat move back
         periods = (b[-1] - b[0]) / (len(b) - 1) * (1 + 1e-4 * np.arange(-300, 301))
         z = np.exp(4j * np.pi * (b - b[0])[None, :] / periods[:, None]).mean(axis=1)
         k = int(np.argmax(np.abs(z)))
@@ -266,18 +267,36 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
             halves = 2 * ((b - b[0]) / p - np.angle(z[k]) / (4 * np.pi))
             nearest = np.floor(halves + 0.5).astype(int)
             side = np.where(np.abs(halves - nearest) <= 0.25, nearest & 1, -1)  # -1: mid-slide, on neither side
-            count = [int((side == 0).sum()), int((side == 1).sum())]
-            fewer = 0 if count[0] < count[1] else 1
-            if count[fewer] >= phase_min_beats:
-                kept = sorted(x + (int(np.floor(p / 2 + 0.5)) if s_ == fewer else 0) for x, s_ in zip(b, side) if s_ >= 0)
-                out = []
-                for x in kept:
-                    if x >= len(accent) or (out and x - out[-1] < p / 2):
+            fewer = 0 if (side == 0).sum() < (side == 1).sum() else 1
+            fate = np.zeros(len(b), dtype=int)  # 0 kept, 1 moved half a period, -1 dropped
+            i = 0
+            while i < len(b):
+                end = i
+                while end < len(b) and side[end] == fewer:
+                    end += 1
+                if end - i >= min_run:
+                    fate[i:end] = 1
+                    lo, hi = i - 1, end
+                    while lo >= 0 and side[lo] == -1:
+                        fate[lo], lo = -1, lo - 1
+                    while hi < len(b) and side[hi] == -1:
+                        fate[hi], hi = -1, hi + 1
+                i = max(end, i + 1)
+            if (fate == 1).any():
+                placed = sorted((x + (int(np.floor(p / 2 + 0.5)) if f == 1 else 0), f == 1) for x, f in zip(b, fate) if f >= 0)
+                out, last_moved = [], False
+                for x, moved in placed:
+                    if x >= len(accent):
+                        continue
+                    if out and x - out[-1] < p / 2:  # two beats in one: keep the unmoved one
+                        if last_moved and not moved:
+                            out[-1], last_moved = x, False
                         continue
                     if out and x - out[-1] > 1.5 * p and np.any((b > out[-1]) & (b < x)):  # a gap where beats were
                         gaps, start = int(np.floor((x - out[-1]) / p + 0.5)), out[-1]
                         out += [start + int(np.floor(q * (x - start) / gaps + 0.5)) for q in range(1, gaps)]
                     out.append(x)
+                    last_moved = moved
                 b = np.array(out, dtype=int)
     if bass is not None and bass_phase > 0 and len(b) >= 8:  # bass phase: the lowest bands' rise halfway
         on = np.array([peak_of(bass, x) for x in b[:-1]])

@@ -12,8 +12,8 @@ The collections (--set):
   blupi    planetblupi-music-midi: the 10 pieces of the game Planet Blupi (band arrangements,
            96-140 BPM, 4/4). Their files loop for 10-28 minutes; each is cut at 150 s. The
            later six play every note a few ticks after the grid (17-22 of 192): each
-           piece's grid is moved by its notes' mean offset within a sixteenth (a circular
-           mean), so the beats lie where its notes are.
+           piece's grid is moved by its notes' offset within a sixteenth (grid_offset), so
+           the beats lie where its notes are.
 
 Usage: /usr/bin/python3 tools/midi_songs.py [--set openmsx|blupi] OUTDIR
 Writes OUTDIR/NAME.wav and OUTDIR/NAME.json ({"beats", "downbeats", "bpm", "meter"}) per piece, and
@@ -21,8 +21,8 @@ skips pieces already rendered. Needs the Debian packages of the set, fluidsynth,
 timgm6mb-soundfont and python3-mido (tools/setup installs them).
 """
 import glob
-import math
 import json
+import math
 import os
 import subprocess
 import sys
@@ -53,10 +53,14 @@ def seconds_of(tempos, tpb):
 
 
 def grid_offset(notes, tpb):
-    """The notes' mean offset from the sixteenths' grid, in ticks (early ones negative): their
-    circular mean within a sixteenth, rounded."""
+    """The notes' offset from the sixteenths' grid, in ticks (early ones negative): the
+    commonest offset within a sixteenth, refined by the circular mean of the notes within an
+    eighth of a sixteenth of it (humanised timing spreads them; triplets lie elsewhere)."""
     sixteenth = max(1, tpb // 4)
-    angle = [2 * math.pi * (t % sixteenth) / sixteenth for t in notes]
+    residues = [t % sixteenth for t in notes]
+    mode = max(set(residues), key=residues.count)
+    near = [r for r in residues if min((r - mode) % sixteenth, (mode - r) % sixteenth) <= sixteenth / 8]
+    angle = [2 * math.pi * r / sixteenth for r in near]
     return round(math.atan2(sum(map(math.sin, angle)), sum(map(math.cos, angle))) / (2 * math.pi) * sixteenth)
 
 
@@ -96,7 +100,8 @@ def beat_times(path, keep_seconds=None, shifted=False):
         raise SystemExit(f"{path}: no notes")
     offset = grid_offset(notes, tpb) if shifted else 0
     first, last = min(notes), max(notes)
-    beats = [seconds(max(0, offset + k * tpb)) for k in range((first - offset) // tpb, (last - offset) // tpb + 1)]
+    # From the quarter at or before the first note (the grid's first at tick 0 or after) to the last.
+    beats = [seconds(offset + k * tpb) for k in range(max((first - offset) // tpb, -(offset // tpb)), (last - offset) // tpb + 1)]
     bpm = 60e6 / (tempos[0][1] if tempos else 500000)
     downbeats = bar_starts(metres, tpb, first, last, offset, seconds)
     return beats, downbeats, bpm, (min(metres)[1] if metres else "4/4")
@@ -115,7 +120,7 @@ def bar_starts(metres, tpb, first, last, offset, seconds):
         end = changes[i + 1][0] if i + 1 < len(changes) else last + 1
         ticks += range(tick + offset, end + offset, bar)
     lo = (first - offset) // tpb * tpb + offset
-    return [round(seconds(max(0, t)), 5) for t in ticks if lo <= t <= last]
+    return [round(seconds(t), 5) for t in ticks if max(0, lo) <= t <= last]
 
 
 def cut(mid, keep_seconds, path):
@@ -138,7 +143,6 @@ def cut(mid, keep_seconds, path):
         kept.append(mido.MetaMessage("end_of_track", time=0))
         out.tracks.append(kept)
     out.save(path)
-
 
 
 def main(args):

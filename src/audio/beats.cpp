@@ -259,12 +259,15 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 // count alike): their resultant length, maximised over periods within 3 % of the mean
 // interval, says whether one grid holds the song; the nearer half of the circle says on which
 // side of it each beat lies, and a beat more than an eighth of a period from both (in the
-// middle of a slide) on neither. The side with fewer beats moves half a period, the beats on
-// neither are dropped, a moved beat within half a period of a kept one is dropped too, and a
-// gap of more than 1.5 periods where the tracker had beats is filled evenly. A song whose
+// middle of a slide) on neither. A run of at least min_beats consecutive beats on the side with
+// fewer beats in all slid there: it moves half a period, the beats on neither side next to it
+// are dropped, a moved beat within half a period of a kept one is dropped too, and a gap of
+// more than 1.5 periods where the tracker had beats is filled evenly. Shorter runs are left:
+// a ritardando or a fill passes through the other side a beat or two at a time. A song whose
 // tempo changes has no one period, reads low, and is left as tracked.
 void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats) {
   const int n = int(beats.size());
+  min_beats = std::max(1, min_beats);
   if (!(min_grid > 0) || n < 2 * min_beats || n < 3) return;
   const double mean_interval = double(beats.back() - beats.front()) / (n - 1);
   double grid = -1, period = mean_interval;
@@ -287,18 +290,36 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
     if (side[i] >= 0) ++count[side[i]];
   }
   const int fewer = count[0] < count[1] ? 0 : 1;
-  if (count[fewer] < min_beats) return;
-  std::vector<int> kept;
-  for (int i = 0; i < n; ++i) {
-    const int b = beats[i] + (side[i] == fewer ? int(std::lround(period / 2)) : 0);
-    if (side[i] >= 0 && b < frames) kept.push_back(b);
+  // What happens to each beat: 0 kept, 1 moved half a period, -1 dropped.
+  std::vector<int> fate(n, 0);
+  bool any = false;
+  for (int i = 0; i < n;) {
+    int end = i;
+    while (end < n && side[end] == fewer) ++end;
+    if (end - i >= min_beats) {
+      any = true;
+      std::fill(fate.begin() + i, fate.begin() + end, 1);
+      for (int k = i - 1; k >= 0 && side[k] == -1; --k) fate[k] = -1;
+      for (int k = end; k < n && side[k] == -1; ++k) fate[k] = -1;
+    }
+    i = std::max(end, i + 1);
   }
-  std::sort(kept.begin(), kept.end());
+  if (!any) return;
+  std::vector<std::pair<int, bool>> placed;  // (frame, moved)
+  for (int i = 0; i < n; ++i) {
+    const int b = beats[i] + (fate[i] == 1 ? int(std::lround(period / 2)) : 0);
+    if (fate[i] >= 0 && b < frames) placed.push_back({b, fate[i] == 1});
+  }
+  std::sort(placed.begin(), placed.end());
   std::vector<int> out;
-  for (int b : kept) {
-    if (!out.empty() && b - out.back() < period / 2) continue;
-    const int from = out.empty() ? 0 : out.back();
-    if (!out.empty() && b - from > 1.5 * period) {
+  bool last_moved = false;
+  for (const auto& [b, moved] : placed) {
+    if (!out.empty() && b - out.back() < period / 2) {  // two beats in one: keep the unmoved one
+      if (last_moved && !moved) out.back() = b, last_moved = false;
+      continue;
+    }
+    if (!out.empty() && b - out.back() > 1.5 * period) {
+      const int from = out.back();
       const auto inside = std::upper_bound(beats.begin(), beats.end(), from);
       if (inside != beats.end() && *inside < b) {
         const int gaps = int(std::lround((b - from) / period));
@@ -306,6 +327,7 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
       }
     }
     out.push_back(b);
+    last_moved = moved;
   }
   beats = std::move(out);
 }

@@ -122,10 +122,11 @@ struct BeatOptions {
   // One phase through the song: where the off-beats are louder for a section the DP slides half
   // a beat onto them and back after it, and a song's beat never changes phase. When the beats
   // lie on one steady grid or on its half-period twin (the resultant length of their phases
-  // on the half-period circle at least phase_grid; 0.8 is a jitter of about 5 % of a period)
-  // and at least phase_min_beats of them lie on the side that has fewer, those move half a
-  // period onto the other side (docs/audio.md, step 3, "one phase"). Before the bass phase
-  // check, which then judges one phase. 0: off.
+  // on the half-period circle at least phase_grid; 0.8 is a jitter of about 5 % of a period),
+  // each run of at least phase_min_beats consecutive beats on the side that has fewer moves
+  // half a period onto the other side (docs/audio.md, step 3, "one phase"); a ritardando
+  // crosses the other side a beat or two at a time and stays. Before the bass phase check,
+  // which then judges one phase. 0: off.
   double phase_grid = 0.8;
   int phase_min_beats = 8;
 };
