@@ -270,18 +270,24 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
             fewer = 0 if (side == 0).sum() < (side == 1).sum() else 1
             fate = np.zeros(len(b), dtype=int)  # 0 kept, 1 moved half a period, -1 dropped
             i = 0
-            while i < len(b):
-                end = i
-                while end < len(b) and side[end] == fewer:
+            while i < len(b):  # a run: from a beat on the side with fewer, over it and mid-slide beats, at steady intervals
+                if side[i] != fewer:
+                    i += 1
+                    continue
+                end, on_side = i + 1, 1
+                while end < len(b) and side[end] != 1 - fewer and abs(b[end] - b[end - 1] - p) <= 0.25 * p:
+                    on_side += int(side[end] == fewer)
                     end += 1
-                if end - i >= min_run:
-                    fate[i:end] = 1
+                while side[end - 1] == -1:
+                    end -= 1
+                if on_side >= min_run:
+                    fate[i:end] = np.where(side[i:end] == fewer, 1, -1)
                     lo, hi = i - 1, end
                     while lo >= 0 and side[lo] == -1:
                         fate[lo], lo = -1, lo - 1
                     while hi < len(b) and side[hi] == -1:
                         fate[hi], hi = -1, hi + 1
-                i = max(end, i + 1)
+                i = end
             if (fate == 1).any():
                 placed = sorted((x + (int(np.floor(p / 2 + 0.5)) if f == 1 else 0), f == 1) for x, f in zip(b, fate) if f >= 0)
                 out, last_moved = [], False

@@ -259,11 +259,12 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 // count alike): their resultant length, maximised over periods within 3 % of the mean
 // interval, says whether one grid holds the song; the nearer half of the circle says on which
 // side of it each beat lies, and a beat more than an eighth of a period from both (in the
-// middle of a slide) on neither. A run of at least min_beats consecutive beats on the side with
-// fewer beats in all slid there: it moves half a period, the beats on neither side next to it
-// are dropped, a moved beat within half a period of a kept one is dropped too, and a gap of
-// more than 1.5 periods where the tracker had beats is filled evenly. Shorter runs are left:
-// a ritardando or a fill passes through the other side a beat or two at a time. A song whose
+// middle of a slide) on neither. A run of at least min_beats beats on the side with fewer beats
+// in all, at steady intervals, slid there: it moves half a period, the beats on neither side in
+// it and next to it are dropped, a moved beat within half a period of a kept one is dropped
+// too, and a gap of more than 1.5 periods where the tracker had beats is filled evenly.
+// Shorter runs are left: a ritardando or a fill passes through the other side a beat or two at
+// a time. A song whose
 // tempo changes has no one period, reads low, and is left as tracked.
 void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats) {
   const int n = int(beats.size());
@@ -290,19 +291,28 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
     if (side[i] >= 0) ++count[side[i]];
   }
   const int fewer = count[0] < count[1] ? 0 : 1;
-  // What happens to each beat: 0 kept, 1 moved half a period, -1 dropped.
+  // What happens to each beat: 0 kept, 1 moved half a period, -1 dropped. A run starts on the
+  // side with fewer and goes on over it and over mid-slide beats while each interval stays
+  // within a quarter of the period (a ritardando that settles at half the tempo would put
+  // every beat on one side).
   std::vector<int> fate(n, 0);
   bool any = false;
   for (int i = 0; i < n;) {
-    int end = i;
-    while (end < n && side[end] == fewer) ++end;
-    if (end - i >= min_beats) {
+    if (side[i] != fewer) {
+      ++i;
+      continue;
+    }
+    int end = i + 1, on_side = 1;
+    while (end < n && side[end] != 1 - fewer && std::abs(beats[end] - beats[end - 1] - period) <= 0.25 * period)
+      on_side += side[end++] == fewer;
+    while (side[end - 1] == -1) --end;  // the run ends on its side; what follows is mid-slide
+    if (on_side >= min_beats) {
       any = true;
-      std::fill(fate.begin() + i, fate.begin() + end, 1);
+      for (int k = i; k < end; ++k) fate[k] = side[k] == fewer ? 1 : -1;
       for (int k = i - 1; k >= 0 && side[k] == -1; --k) fate[k] = -1;
       for (int k = end; k < n && side[k] == -1; ++k) fate[k] = -1;
     }
-    i = std::max(end, i + 1);
+    i = end;
   }
   if (!any) return;
   std::vector<std::pair<int, bool>> placed;  // (frame, moved)

@@ -427,24 +427,26 @@ TEST(BeatTracker, ASectionTrackedOnTheOffBeatsRejoinsTheSongsPhase) {
 }
 
 // 300 s of a steady 120 BPM pulse, then a closing ritardando: 24 beats, each interval 3 %
-// longer than the one before. Its beats drift off the song's grid a beat or two at a time;
-// the one-phase check, which moves only runs of phase_min_beats on the other side, leaves
-// them where the DP put them.
+// longer than the one before (to half the tempo). Its beats drift off the song's grid a beat or
+// two at a time; the one-phase check, which moves only runs of phase_min_beats at the song's
+// period, leaves every one of them where the DP put them.
 TEST(BeatTracker, AClosingRitardandoIsNotPutBackOnTheGrid) {
   std::vector<std::pair<double, float>> notes;
-  std::vector<double> truth, ritardando;
+  std::vector<double> truth;
   double t = 0, interval = 0.5;
   for (int k = 0; k < 624; ++k) {
     truth.push_back(t);
-    if (k >= 600) ritardando.push_back(t);
     notes.push_back({t, 1.0f});
     notes.push_back({t + interval / 2, 0.4f});
     if (k >= 600) interval *= 1.03;
     t += interval;
   }
   const std::vector<float> env = pulses(notes, t + 1.0);
+  BeatOptions off;
+  off.phase_grid = 0;
   const BeatTrack b = track_beats(env, {}, env);
-  EXPECT_GE(beat_f_measure(ritardando, b.beats, 0.07, ritardando.front() - 0.1), 0.9);
+  EXPECT_EQ(b.beats, track_beats(env, off, env).beats);
+  EXPECT_GE(beat_f_measure(truth, b.beats, 0.07, truth[600]), 0.9);
   EXPECT_GE(beat_f_measure(truth, b.beats), 0.98);
 }
 
