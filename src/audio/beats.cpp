@@ -264,8 +264,7 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 // it and next to it are dropped, a moved beat within half a period of a kept one is dropped
 // too, and a gap of more than 1.5 periods where the tracker had beats is filled evenly.
 // Shorter runs are left: a ritardando or a fill passes through the other side a beat or two at
-// a time. A song whose
-// tempo changes has no one period, reads low, and is left as tracked.
+// a time. A song whose tempo changes has no one period, reads low, and is left as tracked.
 void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats) {
   const int n = int(beats.size());
   min_beats = std::max(1, min_beats);
@@ -296,7 +295,6 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
   // within a quarter of the period (a ritardando that settles at half the tempo would put
   // every beat on one side).
   std::vector<int> fate(n, 0);
-  bool any = false;
   for (int i = 0; i < n;) {
     if (side[i] != fewer) {
       ++i;
@@ -307,14 +305,13 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
       on_side += side[end++] == fewer;
     while (side[end - 1] == -1) --end;  // the run ends on its side; what follows is mid-slide
     if (on_side >= min_beats) {
-      any = true;
       for (int k = i; k < end; ++k) fate[k] = side[k] == fewer ? 1 : -1;
       for (int k = i - 1; k >= 0 && side[k] == -1; --k) fate[k] = -1;
       for (int k = end; k < n && side[k] == -1; ++k) fate[k] = -1;
     }
     i = end;
   }
-  if (!any) return;
+  if (std::find(fate.begin(), fate.end(), 1) == fate.end()) return;
   std::vector<std::pair<int, bool>> placed;  // (frame, moved)
   for (int i = 0; i < n; ++i) {
     const int b = beats[i] + (fate[i] == 1 ? int(std::lround(period / 2)) : 0);

@@ -4,7 +4,6 @@
 #include "boundary.hpp"
 #include "handles.hpp"
 
-
 #include <memory>
 #include <string>
 
