@@ -202,9 +202,16 @@ def track_at(onset, period, tightness, continuity):
     return b[valid.min(): valid.max() + 1] if len(valid) else b[:0]
 
 
+def typical_log_ratio(over, under):
+    """The median of log((over + f) / (under + f)), f a tenth of the mean of both (0 when both are silent)."""
+    over, under = np.asarray(over, dtype=np.float64), np.asarray(under, dtype=np.float64)
+    m = (over.mean() + under.mean()) / 2 if len(over) else 0.0
+    return float(np.sort(np.log((over + 0.1 * m) / (under + 0.1 * m)))[len(over) // 2]) if m > 0 else 0.0
+
+
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
           subdivision_between=0.35, halfway=0.35, swing=2.5, swing_window=64, swing_floor=0.3, max_bpm=205.0, between_ratio=0.12,
-          between_min_bpm=60.0, bass=None, bass_phase=1.3, phase_grid=0.8, phase_min_beats=8):
+          between_min_bpm=60.0, bass=None, bass_phase=1.3, phase_grid=0.7, phase_min_beats=8):
     onset = np.asarray(onset, dtype=np.float64)
     T = len(onset)
     sd = onset.std(ddof=1) if T > 1 else 0
@@ -268,20 +275,31 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
             nearest = np.floor(halves + 0.5).astype(int)
             side = np.where(np.abs(halves - nearest) <= 0.25, nearest & 1, -1)  # -1: mid-slide, on neither side
             fewer = 0 if (side == 0).sum() < (side == 1).sum() else 1
+            wrong = fewer
+            if bass is not None and bass_phase > 0 and 4 * (side == fewer).sum() >= (side >= 0).sum():
+                first, even, odd, q = b[0] + np.angle(z[k]) / (4 * np.pi) * p, [], [], 0  # the bass's side of the grid
+                while first + q * p + p / 2 <= b[-1] + 1:
+                    x, y = int(np.floor(first + q * p + 0.5)), int(np.floor(first + q * p + p / 2 + 0.5))
+                    if x >= 0 and y < len(bass):
+                        even.append(peak_of(bass, x))
+                        odd.append(peak_of(bass, y))
+                    q += 1
+                r = typical_log_ratio(odd, even)
+                wrong = 0 if r > np.log(bass_phase) else 1 if r < -np.log(bass_phase) else fewer
             fate = np.zeros(len(b), dtype=int)  # 0 kept, 1 moved half a period, -1 dropped
             i = 0
-            while i < len(b):  # a run: from a beat on the side with fewer, over it and mid-slide beats, at steady intervals
-                if side[i] != fewer:
+            while i < len(b):  # a run: from a beat on the wrong side, over it and mid-slide beats, at steady intervals
+                if side[i] != wrong:
                     i += 1
                     continue
                 end, on_side = i + 1, 1
-                while end < len(b) and side[end] != 1 - fewer and abs(b[end] - b[end - 1] - p) <= 0.25 * p:
-                    on_side += int(side[end] == fewer)
+                while end < len(b) and side[end] != 1 - wrong and abs(b[end] - b[end - 1] - p) <= 0.25 * p:
+                    on_side += int(side[end] == wrong)
                     end += 1
                 while side[end - 1] == -1:
                     end -= 1
                 if on_side >= min_run:
-                    fate[i:end] = np.where(side[i:end] == fewer, 1, -1)
+                    fate[i:end] = np.where(side[i:end] == wrong, 1, -1)
                     lo, hi = i - 1, end
                     while lo >= 0 and side[lo] == -1:
                         fate[lo], lo = -1, lo - 1
@@ -305,10 +323,9 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
                     last_moved = moved
                 b = np.array(out, dtype=int)
     if bass is not None and bass_phase > 0 and len(b) >= 8:  # bass phase: the lowest bands' rise halfway
-        on = np.array([peak_of(bass, x) for x in b[:-1]])
-        half = np.array([peak_of(bass, (x + y) // 2) for x, y in zip(b[:-1], b[1:])])
-        m = (on.mean() + half.mean()) / 2
-        if m > 0 and np.sort(np.log((half + 0.1 * m) / (on + 0.1 * m)))[(len(b) - 1) // 2] > np.log(bass_phase):
+        on = [peak_of(bass, x) for x in b[:-1]]
+        half = [peak_of(bass, (x + y) // 2) for x, y in zip(b[:-1], b[1:])]
+        if typical_log_ratio(half, on) > np.log(bass_phase):
             last = b[-1] + (b[-1] - b[-2]) // 2
             b = (b[:-1] + b[1:]) // 2
             if last < len(bass):

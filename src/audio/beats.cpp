@@ -254,18 +254,53 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
   beats = std::move(moved);
 }
 
+// How many times `over` typically exceeds `under`, pair by pair: the median over the pairs of
+// log((over + f) / (under + f)), f a tenth of the mean of both. The median, so a few loud
+// syncopated bass notes do not count for a whole song; the floor f, so pairs without bass
+// count as even and the signal's level does not matter. 0 when both are silent.
+double typical_log_ratio(const std::vector<double>& over, const std::vector<double>& under) {
+  const size_t n = std::min(over.size(), under.size());
+  double mean = 0;
+  for (size_t i = 0; i < n; ++i) mean += (over[i] + under[i]) / (2.0 * double(n));
+  if (n == 0 || !(mean > 0)) return 0;
+  std::vector<double> r(n);
+  for (size_t i = 0; i < n; ++i) r[i] = std::log((over[i] + 0.1 * mean) / (under[i] + 0.1 * mean));
+  std::nth_element(r.begin(), r.begin() + n / 2, r.end());
+  return r[n / 2];
+}
+
+// Which side of a grid of points half a period apart, from frame `first` (side 0) to `last`,
+// the bass marks: the side whose points' bass is typically `ratio` times the other's
+// (typical_log_ratio over each point of side 0 and the next); −1 when neither is, or without
+// a bass envelope.
+int bass_side(const std::vector<float>& bass, double first, double period, int last, double ratio) {
+  if (bass.empty() || !(ratio > 0)) return -1;
+  std::vector<double> even, odd;
+  for (int q = 0; first + q * period + period / 2 <= last + 1; ++q) {
+    const long a = std::lround(first + q * period), b = std::lround(first + q * period + period / 2);
+    if (a < 0 || b >= long(bass.size())) continue;
+    even.push_back(peak_near(bass, int(a)));
+    odd.push_back(peak_near(bass, int(b)));
+  }
+  const double r = typical_log_ratio(odd, even);
+  return r > std::log(ratio) ? 1 : r < -std::log(ratio) ? 0 : -1;
+}
+
 // The one-phase check (BeatOptions::phase_grid, phase_min_beats). The beats' phases against a
 // steady period, doubled onto a circle (so a beat on the grid and one half a period off it
 // count alike): their resultant length, maximised over periods within 3 % of the mean
 // interval, says whether one grid holds the song; the nearer half of the circle says on which
 // side of it each beat lies, and a beat more than an eighth of a period from both (in the
-// middle of a slide) on neither. A run of at least min_beats beats on the side with fewer beats
-// in all, at steady intervals, slid there: it moves half a period, the beats on neither side in
-// it and next to it are dropped, a moved beat within half a period of a kept one is dropped
-// too, and a gap of more than 1.5 periods where the tracker had beats is filled evenly.
-// Shorter runs are left: a ritardando or a fill passes through the other side a beat or two at
-// a time. A song whose tempo changes has no one period, reads low, and is left as tracked.
-void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats) {
+// middle of a slide) on neither. The song belongs on the side where the bass is (bass_side);
+// where the bass does not tell, on the side with more beats. A run of at least min_beats beats
+// on the other side, at steady intervals, slid there: it moves half a period, the beats on
+// neither side in it and next to it are dropped, a moved beat within half a period of a kept
+// one is dropped too, and a gap of more than 1.5 periods where the tracker had beats is filled
+// evenly. Shorter runs are left: a ritardando or a fill passes through the other side a beat
+// or two at a time. A song whose tempo changes has no one period, reads low, and is left as
+// tracked.
+void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats, const std::vector<float>& bass,
+                    double bass_ratio) {
   const int n = int(beats.size());
   min_beats = std::max(1, min_beats);
   if (!(min_grid > 0) || n < 2 * min_beats || n < 3) return;
@@ -289,23 +324,28 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
     side[i] = std::abs(halves - double(nearest)) <= 0.25 ? int(nearest & 1) : -1;
     if (side[i] >= 0) ++count[side[i]];
   }
+  // A side with under a quarter of the beats is the wrong one; between sides nearer even, the
+  // bass (when it marks one side) tells which is the song's.
   const int fewer = count[0] < count[1] ? 0 : 1;
+  const bool split = 4 * count[fewer] >= count[0] + count[1];
+  const int bass_at = split ? bass_side(bass, beats.front() + centre * period, period, beats.back(), bass_ratio) : -1;
+  const int wrong = bass_at >= 0 ? 1 - bass_at : fewer;
   // What happens to each beat: 0 kept, 1 moved half a period, -1 dropped. A run starts on the
-  // side with fewer and goes on over it and over mid-slide beats while each interval stays
-  // within a quarter of the period (a ritardando that settles at half the tempo would put
-  // every beat on one side).
+  // wrong side and goes on over it and over mid-slide beats while each interval stays within a
+  // quarter of the period (a ritardando that settles at half the tempo would put every beat on
+  // one side).
   std::vector<int> fate(n, 0);
   for (int i = 0; i < n;) {
-    if (side[i] != fewer) {
+    if (side[i] != wrong) {
       ++i;
       continue;
     }
     int end = i + 1, on_side = 1;
-    while (end < n && side[end] != 1 - fewer && std::abs(beats[end] - beats[end - 1] - period) <= 0.25 * period)
-      on_side += side[end++] == fewer;
+    while (end < n && side[end] != 1 - wrong && std::abs(beats[end] - beats[end - 1] - period) <= 0.25 * period)
+      on_side += side[end++] == wrong;
     while (side[end - 1] == -1) --end;  // the run ends on its side; what follows is mid-slide
     if (on_side >= min_beats) {
-      for (int k = i; k < end; ++k) fate[k] = side[k] == fewer ? 1 : -1;
+      for (int k = i; k < end; ++k) fate[k] = side[k] == wrong ? 1 : -1;
       for (int k = i - 1; k >= 0 && side[k] == -1; --k) fate[k] = -1;
       for (int k = end; k < n && side[k] == -1; ++k) fate[k] = -1;
     }
@@ -488,23 +528,14 @@ std::vector<float> with_loudness(const std::vector<float>& db, const std::vector
 // of music whose bass notes or kicks mark the beat (an oom-pah's "pah" chord louder than its
 // "oom", dembow's off-beat snares) finds the loudness rise in the lowest bands halfway between
 // its beats, not on them. Then every beat moves to the point halfway to the next (the last by
-// half its interval, within the song). The median over the intervals, not the mean, so a few
-// loud syncopated bass notes do not count for a whole song; each ratio adds a tenth of the
-// mean rise to both sides, so intervals without bass count as even and the level of the
-// signal does not matter.
+// half its interval, within the song). Judged over the intervals by typical_log_ratio.
 void move_onto_bass(std::vector<int>& beats, const std::vector<float>& bass, double ratio) {
   const int n = int(beats.size()), T = int(bass.size());
   if (n < 8 || !(ratio > 0)) return;
-  std::vector<double> on(n - 1), halfway(n - 1), log_ratio(n - 1);
-  double mean = 0;
-  for (int i = 0; i + 1 < n; ++i) {
+  std::vector<double> on(n - 1), halfway(n - 1);
+  for (int i = 0; i + 1 < n; ++i)
     on[i] = peak_near(bass, beats[i]), halfway[i] = peak_near(bass, (beats[i] + beats[i + 1]) / 2);
-    mean += (on[i] + halfway[i]) / (2 * (n - 1));
-  }
-  if (!(mean > 0)) return;
-  for (int i = 0; i + 1 < n; ++i) log_ratio[i] = std::log((halfway[i] + 0.1 * mean) / (on[i] + 0.1 * mean));
-  std::nth_element(log_ratio.begin(), log_ratio.begin() + (n - 1) / 2, log_ratio.end());
-  if (!(log_ratio[(n - 1) / 2] > std::log(ratio))) return;
+  if (!(typical_log_ratio(halfway, on) > std::log(ratio))) return;
   const int last = beats[n - 1] + (beats[n - 1] - beats[n - 2]) / 2;
   for (int i = 0; i + 1 < n; ++i) beats[i] = (beats[i] + beats[i + 1]) / 2;
   beats.pop_back();
@@ -527,11 +558,14 @@ float peak_near(const std::vector<float>& env, int t) {
   return peak;
 }
 
-BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in) {
+BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, const std::vector<float>& accent_in,
+                      const std::vector<float>& bass_in) {
   if (opt.bpm != 0 && !(opt.bpm >= kMinGivenBpm && opt.bpm <= kMaxGivenBpm))
     throw std::invalid_argument("track_beats: a given tempo of " + std::to_string(opt.bpm) + " BPM is outside " +
                                 std::to_string(int(kMinGivenBpm)) + ".." + std::to_string(int(kMaxGivenBpm)));
   const std::vector<float>& accent = accent_in.size() == onset.size() ? accent_in : onset;
+  const std::vector<float> none;
+  const std::vector<float>& bass = bass_in.size() == onset.size() ? bass_in : none;
   BeatTrack out;
   const int T = int(onset.size());
   if (T < 4) return out;
@@ -564,7 +598,7 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
     check_tempo_octave(beats, bpm, periods, normalised, onset, accent, opt);
     move_off_swung_offbeat(beats, accent, opt.swing_ratio, opt.swing_window, opt.swing_floor);
   }
-  keep_one_phase(beats, T, opt.phase_grid, opt.phase_min_beats);
+  keep_one_phase(beats, T, opt.phase_grid, opt.phase_min_beats, bass, opt.bass_phase_ratio);
   if (beats.size() < 2) return out;  // one beat has no interval: no pulse was found (a 0.5 s sound)
   out.frames = beats;
   out.beats = frame_times(beats);
@@ -587,7 +621,8 @@ BeatTrack track_beats(const Analysis& analysis, const BeatOptions& opt) {
   const auto beat_envelope = [&](const std::vector<float>& db, const std::vector<float>& twin) {
     return opt.loudness_weight > 0 ? with_loudness(db, twin, opt.loudness_weight) : db;
   };
-  BeatTrack track = track_beats(beat_envelope(analysis.onset, magnitude[0]), opt, beat_envelope(analysis.accent, magnitude[1]));
+  BeatTrack track = track_beats(beat_envelope(analysis.onset, magnitude[0]), opt,
+                                beat_envelope(analysis.accent, magnitude[1]), magnitude[2]);
   if (track.beats.empty()) return track;
   if (opt.bass_phase_ratio > 0) {
     move_onto_bass(track.frames, magnitude[2], opt.bass_phase_ratio);

@@ -426,6 +426,31 @@ TEST(BeatTracker, ASectionTrackedOnTheOffBeatsRejoinsTheSongsPhase) {
   for (size_t i = 1; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i] - b.beats[i - 1], 0.5, 0.05) << "beat " << i;
 }
 
+// The same with the off-beats louder for the middle 140 of the 240 beats, so the DP spends
+// most of the song on the wrong side: the beats' majority alone would move the rest there
+// too. A bass note on every beat (the bass envelope) says which side is the song's.
+TEST(BeatTracker, TheBassSaysWhichPhaseASongThatSlidBelongsTo) {
+  std::vector<std::pair<double, float>> notes, bass_notes;
+  std::vector<double> truth;
+  for (int k = 0; k < 240; ++k) {
+    const bool middle = k >= 60 && k < 200;
+    truth.push_back(k * 0.5);
+    notes.push_back({k * 0.5, middle ? 0.6f : 1.0f});
+    notes.push_back({k * 0.5 + 0.25, middle ? 1.4f : 0.5f});
+    bass_notes.push_back({k * 0.5, 1.0f});
+  }
+  const std::vector<float> env = pulses(notes, 120.0), bass = pulses(bass_notes, 120.0);
+  EXPECT_LE(beat_f_measure(truth, track_beats(env, {}, env).beats), 0.2) << "the majority is no longer off the beat";
+  const BeatTrack b = track_beats(env, {}, env, bass);
+  EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
+  EXPECT_GE(beat_f_measure(truth, b.beats), 0.97);
+  for (size_t i = 1; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i] - b.beats[i - 1], 0.5, 0.05) << "beat " << i;
+  // A bass as loud on the off-beats tells nothing: the majority's side again.
+  std::vector<std::pair<double, float>> even_bass = bass_notes;
+  for (int k = 0; k < 240; ++k) even_bass.push_back({k * 0.5 + 0.25, 1.0f});
+  EXPECT_EQ(track_beats(env, {}, env, pulses(even_bass, 120.0)).beats, track_beats(env, {}, env).beats);
+}
+
 // 300 s of a steady 120 BPM pulse, then a closing ritardando: 24 beats, each interval 3 %
 // longer than the one before (to half the tempo). Its beats drift off the song's grid a beat or
 // two at a time; the one-phase check, which moves only runs of phase_min_beats at the song's

@@ -77,24 +77,28 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   const test::TempDir dir;
   const Scores s = score_rendered("midi_songs.py", dir);
   ASSERT_GE(s.pieces, 30u);
-  // Measured 0.867 and 0.909; before the one-phase check 0.854 and 0.897, before the swing
+  // Measured 0.889 and 0.920; before the one-phase check read 0.7 and asked the bass 0.867 and
+  // 0.909, before the one-phase check 0.854 and 0.897, before the swing
   // check judged sections 0.837 and 0.882, before the bass phase check 0.776 and 0.882, before
   // the beat envelope weighed loudness 0.754 and 0.857, before the tempo ceiling and the swing
   // check 0.654 and 0.782.
-  EXPECT_GE(s.notated, 0.85);
-  EXPECT_GE(s.any, 0.90);
+  EXPECT_GE(s.notated, 0.87);
+  EXPECT_GE(s.any, 0.91);
   // Downbeats with the shipped bar model, which was fitted on these pieces, MMA's grooves and
-  // synthetic songs (bar_model.cpp): measured 0.670 (0.632 before the one-phase check). The
-  // hand-weighted cues before it: 0.485.
+  // synthetic songs (bar_model.cpp): measured 0.666 (0.670 before the one-phase check read 0.7:
+  // coconut_run2's beats went from 0.32 to 1.00 and its downbeats from 0.13 to 0, the model
+  // being torn between its beats 1 and 2; 0.632 before the one-phase check). The hand-weighted
+  // cues before it: 0.485.
   EXPECT_GE(s.down, 0.65);
 
   // How the bar model does on pieces it has not seen: fitted on the 8 corpus songs and the
   // other pieces (the 5/4 and 6/4 ones lie on no grid of 3 or 4 and are skipped), each piece
-  // in turn. Measured 0.795 on the notated beats and 0.683 on the tracked ones (0.671 before
-  // the one-phase check; the hand-weighted cues: 0.640 and 0.485).
+  // in turn. Measured 0.795 on the notated beats and 0.711 on the tracked ones (0.683 before
+  // the one-phase check read 0.7, 0.671 before the check; the hand-weighted cues: 0.640 and
+  // 0.485).
   const test::LeftOut left_out = test::left_out_downbeat_f(s.bars, test::corpus_bar_examples(), "piece");
   EXPECT_GE(left_out.on_truth, 0.76);
-  EXPECT_GE(left_out.on_tracked, 0.66);
+  EXPECT_GE(left_out.on_tracked, 0.69);
 }
 
 // Another game's pieces (planetblupi-music-midi), first measured after the shipped bar model
@@ -104,16 +108,18 @@ TEST(MidiSongs, BeatsAndBarsOfAnotherGamesPieces) {
   const test::TempDir dir;
   const Scores s = score_rendered("midi_songs.py --set blupi", dir);
   ASSERT_EQ(s.pieces, 10u);
-  // Measured 0.666 and 0.889 (aubio: 0.232 at the notated level). Before the one-phase check
-  // 0.603 and 0.771: the tracker slid onto the off-beat for sections of six pieces, and the
-  // check puts three of them back. It still sits on the off-beat in three (one of them the
-  // check moved the wrong way), doubles one piece and takes another at 4:3.
-  EXPECT_GE(s.notated, 0.64);
-  EXPECT_GE(s.any, 0.87);
+  // Measured 0.677 and 0.901 (aubio: 0.232 at the notated level); 0.666 and 0.889 before the
+  // one-phase check read 0.7. Before the one-phase check 0.603 and 0.771: the tracker slid onto
+  // the off-beat for sections of six pieces, and the check puts three of them back and most of
+  // a fourth. It still sits on the off-beat in two (one of them the check moved the wrong way),
+  // doubles one piece and takes another at 4:3.
+  EXPECT_GE(s.notated, 0.66);
+  EXPECT_GE(s.any, 0.89);
   // On the notated beats the shipped bar model finds every piece's bars (measured 1.000); on the
-  // tracked ones it follows the beats (0.564; 0.431 before the one-phase check).
+  // tracked ones it follows the beats (0.583; 0.564 before the one-phase check read 0.7, 0.431
+  // before the check).
   EXPECT_GE(s.down_on_truth, 0.95);
-  EXPECT_GE(s.down, 0.54);
+  EXPECT_GE(s.down, 0.57);
 }
 
 }  // namespace

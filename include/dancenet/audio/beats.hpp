@@ -117,17 +117,21 @@ struct BeatOptions {
   // halfway between the tracked beats above this many times that on them (the median over
   // the intervals) means the tracker sits on the off-beat (an oom-pah's chord, dembow's
   // snares): every beat moves halfway to the next. Applied with a given tempo too (bpm fixes
-  // the tempo, not the phase). Measured in docs/audio.md (step 3, "bass phase"). 0: off.
+  // the tempo, not the phase). The same ratio picks the side in the one-phase check below.
+  // Measured in docs/audio.md (step 3, "bass phase"). 0: off.
   double bass_phase_ratio = 1.3;
   // One phase through the song: where the off-beats are louder for a section the DP slides half
   // a beat onto them and back after it, and a song's beat never changes phase. When the beats
   // lie on one steady grid or on its half-period twin (the resultant length of their phases
-  // on the half-period circle at least phase_grid; 0.8 is a jitter of about 5 % of a period),
-  // each run of at least phase_min_beats consecutive beats on the side that has fewer moves
-  // half a period onto the other side (docs/audio.md, step 3, "one phase"); a ritardando
+  // on the half-period circle at least phase_grid; 0.7 is a jitter of about 7 % of a period),
+  // the song belongs on the side whose grid points have bass_phase_ratio times the bass of the
+  // other's (the track_beats(Analysis) form; the bass envelope of the other form), else on the
+  // side with more beats; each run of at least phase_min_beats consecutive beats on the other
+  // side moves half a period onto it (docs/audio.md, step 3, "one phase"); a ritardando
   // crosses the other side a beat or two at a time and stays. Before the bass phase check,
-  // which then judges one phase. 0: off.
-  double phase_grid = 0.8;
+  // which then judges one phase. 0.8 until 25 Dec 2026, when a song with five slides read
+  // 0.78. 0: off.
+  double phase_grid = 0.7;
   int phase_min_beats = 8;
 };
 // Mel bands 0–1, centred at ≈ 80 and 160 Hz. (bars.cpp's bass cue reads bands 0–2 in dB,
@@ -158,13 +162,15 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // section at one local tempo gets its own verdict, and where they differ the DP tracks
 // again — and the swing check may move the beats off the swung off-beat, section by section
 // (BeatOptions::swing_ratio, swing_window, swing_floor); then sections that slid half a beat
-// rejoin the song's majority phase (BeatOptions::phase_grid, phase_min_beats). A silent or
-// beatless envelope gives no beats and tempo 0.
+// rejoin the song's phase (BeatOptions::phase_grid, phase_min_beats). A silent or beatless
+// envelope gives no beats and tempo 0.
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
 // subdivisions do not); empty: the onset envelope itself.
+// `bass` (optional, same length): the envelope that says which phase is the song's, normally
+// the loudness rise of the kBassPhaseBands lowest mel bands; empty: the majority's phase.
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {},
-                      const std::vector<float>& accent = {});
+                      const std::vector<float>& accent = {}, const std::vector<float>& bass = {});
 // The beats of an analysed song: its onset envelope, with its accent envelope for the
 // tempo octave checks, each with its loudness twin mixed in (BeatOptions::loudness_weight);
 // then the bass phase check (BeatOptions::bass_phase_ratio) and the move onto the attacks
