@@ -203,10 +203,10 @@ def track_at(onset, period, tightness, continuity):
 
 
 def typical_log_ratio(over, under):
-    """The median of log((over + f) / (under + f)), f a tenth of the mean of both (0 when both are silent)."""
+    """The median of log((over + f) / (under + f)), f a tenth of the mean of both (NaN when both are silent)."""
     over, under = np.asarray(over, dtype=np.float64), np.asarray(under, dtype=np.float64)
     m = (over.mean() + under.mean()) / 2 if len(over) else 0.0
-    return float(np.sort(np.log((over + 0.1 * m) / (under + 0.1 * m)))[len(over) // 2]) if m > 0 else 0.0
+    return float(np.sort(np.log((over + 0.1 * m) / (under + 0.1 * m)))[len(over) // 2]) if m > 0 else float("nan")
 
 
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,

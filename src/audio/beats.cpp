@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -257,12 +258,13 @@ void move_off_swung_offbeat(std::vector<int>& beats, const std::vector<float>& a
 // How many times `over` typically exceeds `under`, pair by pair: the median over the pairs of
 // log((over + f) / (under + f)), f a tenth of the mean of both. The median, so a few loud
 // syncopated bass notes do not count for a whole song; the floor f, so pairs without bass
-// count as even and the signal's level does not matter. 0 when both are silent.
+// count as even and the signal's level does not matter. NaN (no reading, which no threshold
+// passes either way) when both are silent.
 double typical_log_ratio(const std::vector<double>& over, const std::vector<double>& under) {
   const size_t n = std::min(over.size(), under.size());
   double mean = 0;
   for (size_t i = 0; i < n; ++i) mean += (over[i] + under[i]) / (2.0 * double(n));
-  if (n == 0 || !(mean > 0)) return 0;
+  if (n == 0 || !(mean > 0)) return std::numeric_limits<double>::quiet_NaN();
   std::vector<double> r(n);
   for (size_t i = 0; i < n; ++i) r[i] = std::log((over[i] + 0.1 * mean) / (under[i] + 0.1 * mean));
   std::nth_element(r.begin(), r.begin() + n / 2, r.end());
@@ -291,8 +293,9 @@ int bass_side(const std::vector<float>& bass, double first, double period, int l
 // count alike): their resultant length, maximised over periods within 3 % of the mean
 // interval, says whether one grid holds the song; the nearer half of the circle says on which
 // side of it each beat lies, and a beat more than an eighth of a period from both (in the
-// middle of a slide) on neither. The song belongs on the side where the bass is (bass_side);
-// where the bass does not tell, on the side with more beats. A run of at least min_beats beats
+// middle of a slide) on neither. The song belongs on the side with more beats where the other
+// holds under a quarter of them; between sides nearer even, on the side where the bass is
+// (bass_side) if it tells, else again on the side with more. A run of at least min_beats beats
 // on the other side, at steady intervals, slid there: it moves half a period, the beats on
 // neither side in it and next to it are dropped, a moved beat within half a period of a kept
 // one is dropped too, and a gap of more than 1.5 periods where the tracker had beats is filled

@@ -402,53 +402,67 @@ TEST(BeatTracker, ASectionJustUnderTheSwingBarMovesWithItsSong) {
   EXPECT_GE(beat_f_measure(truth, b.beats), 0.95);
 }
 
-// A straight song at 120 BPM for 120 s whose off-beat notes are the louder ones for 40 s in
-// the middle (a section whose chords or snares fall between the beats): the DP slides half a
-// beat onto them there and back after. The one-phase check (BeatOptions::phase_grid) moves
-// the section, the third of the song on the other side, back onto the beats.
-TEST(BeatTracker, ASectionTrackedOnTheOffBeatsRejoinsTheSongsPhase) {
-  std::vector<std::pair<double, float>> notes;
+// A straight song at 120 BPM, 240 beats, whose off-beat notes are the louder ones for beats
+// [from, to) (a section whose chords or snares fall between the beats): its onset envelope
+// and true beats. The DP slides half a beat onto the off-beats there and back after.
+struct SlidSong {
+  std::vector<float> onset;
   std::vector<double> truth;
+};
+SlidSong slid_song(int from, int to) {
+  std::vector<std::pair<double, float>> notes;
+  SlidSong s;
   for (int k = 0; k < 240; ++k) {
-    const bool middle = k >= 100 && k < 180;
-    truth.push_back(k * 0.5);
-    notes.push_back({k * 0.5, middle ? 0.6f : 1.0f});
-    notes.push_back({k * 0.5 + 0.25, middle ? 1.4f : 0.5f});
+    const bool louder_off = k >= from && k < to;
+    s.truth.push_back(k * 0.5);
+    notes.push_back({k * 0.5, louder_off ? 0.6f : 1.0f});
+    notes.push_back({k * 0.5 + 0.25, louder_off ? 1.4f : 0.5f});
   }
-  const std::vector<float> env = pulses(notes, 120.0);
-  BeatOptions off;
-  off.phase_grid = 0;
-  const BeatTrack slid = track_beats(env, off, env);
-  EXPECT_LE(beat_f_measure(truth, slid.beats), 0.8) << "the DP no longer slides";
-  const BeatTrack b = track_beats(env, {}, env);
+  s.onset = pulses(notes, 120.0);
+  return s;
+}
+
+// A bass envelope for slid_song: a note on every beat, or (off_beats) between the beats, or both.
+std::vector<float> bass_line(bool on_beats, bool off_beats) {
+  std::vector<std::pair<double, float>> notes;
+  for (int k = 0; k < 240; ++k) {
+    if (on_beats) notes.push_back({k * 0.5, 1.0f});
+    if (off_beats) notes.push_back({k * 0.5 + 0.25, 1.0f});
+  }
+  return pulses(notes, 120.0);
+}
+
+// Beats found on the true ones: the tempo, F ≥ 0.97 and every interval within 50 ms.
+void expect_on_the_beats(const SlidSong& s, const BeatTrack& b) {
   EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
-  EXPECT_GE(beat_f_measure(truth, b.beats), 0.97);
+  EXPECT_GE(beat_f_measure(s.truth, b.beats), 0.97);
   for (size_t i = 1; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i] - b.beats[i - 1], 0.5, 0.05) << "beat " << i;
 }
 
-// The same with the off-beats louder for the middle 140 of the 240 beats, so the DP spends
-// most of the song on the wrong side: the beats' majority alone would move the rest there
-// too. A bass note on every beat (the bass envelope) says which side is the song's.
+// The off-beats louder for 40 s in the middle: the one-phase check (BeatOptions::phase_grid)
+// moves the section, the third of the song on the other side, back onto the beats.
+TEST(BeatTracker, ASectionTrackedOnTheOffBeatsRejoinsTheSongsPhase) {
+  const SlidSong s = slid_song(100, 180);
+  BeatOptions off;
+  off.phase_grid = 0;
+  EXPECT_LE(beat_f_measure(s.truth, track_beats(s.onset, off, s.onset).beats), 0.8) << "the DP no longer slides";
+  expect_on_the_beats(s, track_beats(s.onset, {}, s.onset));
+}
+
+// The off-beats louder for 140 of the 240 beats, so the DP spends most of the song on the
+// wrong side: the beats' majority alone moves the rest there too. A bass note on every beat
+// (the bass envelope) says which side is the song's; a bass as loud on the off-beats tells
+// nothing. Where under a quarter of the beats slid (50 of 240) the majority decides whatever
+// the bass plays.
 TEST(BeatTracker, TheBassSaysWhichPhaseASongThatSlidBelongsTo) {
-  std::vector<std::pair<double, float>> notes, bass_notes;
-  std::vector<double> truth;
-  for (int k = 0; k < 240; ++k) {
-    const bool middle = k >= 60 && k < 200;
-    truth.push_back(k * 0.5);
-    notes.push_back({k * 0.5, middle ? 0.6f : 1.0f});
-    notes.push_back({k * 0.5 + 0.25, middle ? 1.4f : 0.5f});
-    bass_notes.push_back({k * 0.5, 1.0f});
-  }
-  const std::vector<float> env = pulses(notes, 120.0), bass = pulses(bass_notes, 120.0);
-  EXPECT_LE(beat_f_measure(truth, track_beats(env, {}, env).beats), 0.2) << "the majority is no longer off the beat";
-  const BeatTrack b = track_beats(env, {}, env, bass);
-  EXPECT_NEAR(b.tempo_bpm, 120.0, 3.0);
-  EXPECT_GE(beat_f_measure(truth, b.beats), 0.97);
-  for (size_t i = 1; i < b.beats.size(); ++i) EXPECT_NEAR(b.beats[i] - b.beats[i - 1], 0.5, 0.05) << "beat " << i;
-  // A bass as loud on the off-beats tells nothing: the majority's side again.
-  std::vector<std::pair<double, float>> even_bass = bass_notes;
-  for (int k = 0; k < 240; ++k) even_bass.push_back({k * 0.5 + 0.25, 1.0f});
-  EXPECT_EQ(track_beats(env, {}, env, pulses(even_bass, 120.0)).beats, track_beats(env, {}, env).beats);
+  const SlidSong most = slid_song(60, 200);
+  const BeatTrack majority = track_beats(most.onset, {}, most.onset);
+  EXPECT_LE(beat_f_measure(most.truth, majority.beats), 0.2) << "the majority is no longer off the beat";
+  expect_on_the_beats(most, track_beats(most.onset, {}, most.onset, bass_line(true, false)));
+  EXPECT_EQ(track_beats(most.onset, {}, most.onset, bass_line(true, true)).beats, majority.beats);
+
+  const SlidSong some = slid_song(100, 150);
+  expect_on_the_beats(some, track_beats(some.onset, {}, some.onset, bass_line(false, true)));
 }
 
 // 300 s of a steady 120 BPM pulse, then a closing ritardando: 24 beats, each interval 3 %

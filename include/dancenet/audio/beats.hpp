@@ -118,19 +118,20 @@ struct BeatOptions {
   // the intervals) means the tracker sits on the off-beat (an oom-pah's chord, dembow's
   // snares): every beat moves halfway to the next. Applied with a given tempo too (bpm fixes
   // the tempo, not the phase). The same ratio picks the side in the one-phase check below.
-  // Measured in docs/audio.md (step 3, "bass phase"). 0: off.
+  // Measured in docs/audio.md (step 3, "bass phase"). 0: off, here and in the one-phase check.
   double bass_phase_ratio = 1.3;
   // One phase through the song: where the off-beats are louder for a section the DP slides half
   // a beat onto them and back after it, and a song's beat never changes phase. When the beats
   // lie on one steady grid or on its half-period twin (the resultant length of their phases
   // on the half-period circle at least phase_grid; 0.7 is a jitter of about 7 % of a period),
-  // the song belongs on the side whose grid points have bass_phase_ratio times the bass of the
-  // other's (the track_beats(Analysis) form; the bass envelope of the other form), else on the
-  // side with more beats; each run of at least phase_min_beats consecutive beats on the other
-  // side moves half a period onto it (docs/audio.md, step 3, "one phase"); a ritardando
-  // crosses the other side a beat or two at a time and stays. Before the bass phase check,
-  // which then judges one phase. 0.8 until 25 Dec 2026, when a song with five slides read
-  // 0.78. 0: off.
+  // the song belongs on the side with more beats where the other holds under a quarter of
+  // them; between sides nearer even, on the side whose grid points have bass_phase_ratio times
+  // the bass of the other's (the track_beats(Analysis) form; the bass envelope of the other
+  // form), if either has, else on the side with more. Each run of at least phase_min_beats
+  // consecutive beats on the other side moves half a period onto it (docs/audio.md, step 3,
+  // "one phase"); a ritardando crosses the other side a beat or two at a time and stays.
+  // Before the bass phase check, which then judges one phase. 0.8 until 25 Dec 2026, when a
+  // song with five slides read 0.78. 0: off.
   double phase_grid = 0.7;
   int phase_min_beats = 8;
 };
@@ -167,8 +168,9 @@ inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn 
 // `accent` (optional, same length as `onset`): the envelope the tempo octave checks read,
 // normally Analysis::accent (low bands only, where kick, snare and bass sit and hi-hat
 // subdivisions do not); empty: the onset envelope itself.
-// `bass` (optional, same length): the envelope that says which phase is the song's, normally
-// the loudness rise of the kBassPhaseBands lowest mel bands; empty: the majority's phase.
+// `bass` (optional, same length): the envelope that says which phase is the song's where its
+// beats slid for much of it, normally the loudness rise of the kBassPhaseBands lowest mel
+// bands; empty, or where it tells neither phase: the majority's phase.
 BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt = {},
                       const std::vector<float>& accent = {}, const std::vector<float>& bass = {});
 // The beats of an analysed song: its onset envelope, with its accent envelope for the
