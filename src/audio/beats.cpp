@@ -302,11 +302,14 @@ int bass_side(const std::vector<float>& bass, double first, double period, int l
 // evenly. Shorter runs are left: a ritardando or a fill passes through the other side a beat
 // or two at a time. A song whose tempo changes has no one period, reads low, and is left as
 // tracked.
-void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats, const std::vector<float>& bass,
-                    double bass_ratio) {
+// Returns how sure it is of the side: 1 where the beats keep to one side or the bass tells,
+// else (the majority decided) 1 − the beats on the side with fewer over those on the other.
+// 1 where the check does not run.
+double keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int min_beats, const std::vector<float>& bass,
+                      double bass_ratio) {
   const int n = int(beats.size());
   min_beats = std::max(1, min_beats);
-  if (!(min_grid > 0) || n < 2 * min_beats || n < 3) return;
+  if (!(min_grid > 0) || n < 2 * min_beats || n < 3) return 1.0;
   const double mean_interval = double(beats.back() - beats.front()) / (n - 1);
   double grid = -1, period = mean_interval;
   std::complex<double> best;
@@ -317,7 +320,7 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
     z /= double(n);
     if (std::abs(z) > grid) grid = std::abs(z), period = p, best = z;
   }
-  if (grid < min_grid) return;
+  if (grid < min_grid) return 1.0;
   const double centre = std::arg(best) / (4 * M_PI);  // in periods, modulo a half
   std::vector<int> side(n);
   int count[2] = {0, 0};
@@ -333,6 +336,8 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
   const bool split = 4 * count[fewer] >= count[0] + count[1];
   const int bass_at = split ? bass_side(bass, beats.front() + centre * period, period, beats.back(), bass_ratio) : -1;
   const int wrong = bass_at >= 0 ? 1 - bass_at : fewer;
+  const double certainty =
+      bass_at >= 0 || count[1 - fewer] == 0 ? 1.0 : 1.0 - double(count[fewer]) / double(count[1 - fewer]);
   // What happens to each beat: 0 kept, 1 moved half a period, -1 dropped. A run starts on the
   // wrong side and goes on over it and over mid-slide beats while each interval stays within a
   // quarter of the period (a ritardando that settles at half the tempo would put every beat on
@@ -354,7 +359,7 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
     }
     i = end;
   }
-  if (std::find(fate.begin(), fate.end(), 1) == fate.end()) return;
+  if (std::find(fate.begin(), fate.end(), 1) == fate.end()) return certainty;
   std::vector<std::pair<int, bool>> placed;  // (frame, moved)
   for (int i = 0; i < n; ++i) {
     const int b = beats[i] + (fate[i] == 1 ? int(std::lround(period / 2)) : 0);
@@ -380,6 +385,7 @@ void keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int mi
     last_moved = moved;
   }
   beats = std::move(out);
+  return certainty;
 }
 
 // The tempo octave checks' verdict on beats[first, last) (BeatOptions::halfway_ratio,
@@ -601,11 +607,11 @@ BeatTrack track_beats(const std::vector<float>& onset, const BeatOptions& opt, c
     check_tempo_octave(beats, bpm, periods, normalised, onset, accent, opt);
     move_off_swung_offbeat(beats, accent, opt.swing_ratio, opt.swing_window, opt.swing_floor);
   }
-  keep_one_phase(beats, T, opt.phase_grid, opt.phase_min_beats, bass, opt.bass_phase_ratio);
+  const double phase_certainty = keep_one_phase(beats, T, opt.phase_grid, opt.phase_min_beats, bass, opt.bass_phase_ratio);
   if (beats.size() < 2) return out;  // one beat has no interval: no pulse was found (a 0.5 s sound)
   out.frames = beats;
   out.beats = frame_times(beats);
-  out.confidence = opt.bpm > 0 ? 1.0 : confidence(tempo.clarity, beats, periods, opt.min_clarity);
+  out.confidence = opt.bpm > 0 ? 1.0 : confidence(tempo.clarity, beats, periods, opt.min_clarity) * phase_certainty;
   // The song's main tempo: the estimate's (after the octave checks), or with a tempo change the
   // median of the local one.
   if (std::any_of(periods.begin(), periods.end(), [&](double q) { return q != periods[0]; })) {

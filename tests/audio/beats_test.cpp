@@ -458,8 +458,14 @@ TEST(BeatTracker, TheBassSaysWhichPhaseASongThatSlidBelongsTo) {
   const SlidSong most = slid_song(60, 200);
   const BeatTrack majority = track_beats(most.onset, {}, most.onset);
   EXPECT_LE(beat_f_measure(most.truth, majority.beats), 0.2) << "the majority is no longer off the beat";
-  expect_on_the_beats(most, track_beats(most.onset, {}, most.onset, bass_line(true, false)));
+  const BeatTrack told = track_beats(most.onset, {}, most.onset, bass_line(true, false));
+  expect_on_the_beats(most, told);
   EXPECT_EQ(track_beats(most.onset, {}, most.onset, bass_line(true, true)).beats, majority.beats);
+  // The majority's guess at a split of about 100 to 140 is unsure (BeatTrack::confidence);
+  // what the bass told is not.
+  std::printf("  confidence: majority %.3f, told by the bass %.3f\n", majority.confidence, told.confidence);
+  EXPECT_LT(majority.confidence, kLowBeatConfidence);
+  EXPECT_GE(told.confidence, 0.9);
 
   const SlidSong some = slid_song(100, 150);
   expect_on_the_beats(some, track_beats(some.onset, {}, some.onset, bass_line(false, true)));
