@@ -461,7 +461,7 @@ TEST(BeatTracker, TheBassSaysWhichPhaseASongThatSlidBelongsTo) {
   const BeatTrack told = track_beats(most.onset, {}, most.onset, bass_line(true, false));
   expect_on_the_beats(most, told);
   EXPECT_EQ(track_beats(most.onset, {}, most.onset, bass_line(true, true)).beats, majority.beats);
-  // The majority's guess at a split of about 100 to 140 is unsure (BeatTrack::confidence);
+  // The majority's guess at a split of some 95 beats to 140 is unsure (BeatTrack::confidence);
   // what the bass told is not.
   std::printf("  confidence: majority %.3f, told by the bass %.3f\n", majority.confidence, told.confidence);
   EXPECT_LT(majority.confidence, kLowBeatConfidence);

@@ -145,12 +145,13 @@ struct BeatTrack {
   std::vector<int> frames;    // the analysis frame nearest to each beat
   // 0..1, how sure the tracker is: the tempo's clarity (0 at min_clarity, 1 from 0.4) times the
   // steadiness of the beat intervals (1 up to a 3 % coefficient of variation, 0 from 8 %) times
-  // the one-phase check's certainty of the phase (BeatOptions::phase_grid: where the beats
-  // slid and only their majority chose the side, 1 − the beats on the other side over the
-  // majority's; else 1). Low for music without a clear pulse or with a wandering one, and for
+  // the one-phase check's certainty of the phase (BeatOptions::phase_grid: where beats lie on
+  // both sides of the grid and the bass did not tell which is the beat, 1 − those on the side
+  // with fewer over those on the other; 1 where all lie on one side, the bass told, or the
+  // check did not run). Low for music without a clear pulse or with a wandering one, and for
   // a song that spent much of its length half a beat off with no bass to say which half is
-  // the beat; it does not detect a steady track at the wrong tempo octave (those are
-  // confident). 1 for a tempo the caller gave (bpm > 0).
+  // the beat; it does not detect a steady track at the wrong tempo octave, nor one on the
+  // off-beat from start to end (those are confident). 1 for a tempo the caller gave (bpm > 0).
   double confidence = 0;
 };
 inline constexpr double kLowBeatConfidence = 0.5;  // below this, commands warn on stderr
