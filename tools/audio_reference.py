@@ -209,6 +209,25 @@ def typical_log_ratio(over, under):
     return float(np.sort(np.log((over + 0.1 * m) / (under + 0.1 * m)))[len(over) // 2]) if m > 0 else float("nan")
 
 
+def peak_of(env, x):
+    """An envelope's peak within ±2 frames of frame x (0 past the end), as peak_near in C++."""
+    return env[max(0, x - 2): x + 3].max() if x < len(env) else 0.0
+
+
+def bass_side(bass, first, period, last, ratio):
+    """The side (0: the points first + q·period, 1: halfway between) whose bass is typically
+    `ratio` times the other's, or -1 (bass_side in C++)."""
+    even, odd, q = [], [], 0
+    while first + q * period + period / 2 <= last + 1:
+        x, y = int(np.floor(first + q * period + 0.5)), int(np.floor(first + q * period + period / 2 + 0.5))
+        if x >= 0 and y < len(bass):
+            even.append(peak_of(bass, x))
+            odd.append(peak_of(bass, y))
+        q += 1
+    r = typical_log_ratio(odd, even)
+    return 1 if r > np.log(ratio) else 0 if r < -np.log(ratio) else -1
+
+
 def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min_p90=0.4, subdivision=0.35,
           subdivision_between=0.35, halfway=0.35, swing=2.5, swing_window=64, swing_floor=0.3, max_bpm=205.0, between_ratio=0.12,
           between_min_bpm=60.0, bass=None, bass_phase=1.3, phase_grid=0.7, phase_min_beats=8):
@@ -221,8 +240,6 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
     if bpm <= 0 or clarity < min_clarity:
         return 0.0, []
     b = track_at(onset / sd, 60 * FPS / bpm, tightness, continuity)
-    # An envelope's peak within ±2 frames of frame x (0 past the end), as peak_near in C++.
-    peak_of = lambda env, x: env[max(0, x - 2): x + 3].max() if x < len(env) else 0.0
     peak = lambda x: peak_of(accent, x)
     if len(b) >= 8:
         peaks = np.array([peak(x) for x in b])
@@ -277,15 +294,8 @@ def beats(onset, accent, tightness=10.0, continuity=200.0, min_clarity=0.08, min
             fewer = 0 if (side == 0).sum() < (side == 1).sum() else 1
             wrong = fewer
             if bass is not None and bass_phase > 0 and 4 * (side == fewer).sum() >= (side >= 0).sum():
-                first, even, odd, q = b[0] + np.angle(z[k]) / (4 * np.pi) * p, [], [], 0  # the bass's side of the grid
-                while first + q * p + p / 2 <= b[-1] + 1:
-                    x, y = int(np.floor(first + q * p + 0.5)), int(np.floor(first + q * p + p / 2 + 0.5))
-                    if x >= 0 and y < len(bass):
-                        even.append(peak_of(bass, x))
-                        odd.append(peak_of(bass, y))
-                    q += 1
-                r = typical_log_ratio(odd, even)
-                wrong = 0 if r > np.log(bass_phase) else 1 if r < -np.log(bass_phase) else fewer
+                told = bass_side(bass, b[0] + np.angle(z[k]) / (4 * np.pi) * p, p, b[-1], bass_phase)
+                wrong = 1 - told if told >= 0 else fewer
             fate = np.zeros(len(b), dtype=int)  # 0 kept, 1 moved half a period, -1 dropped
             i = 0
             while i < len(b):  # a run: from a beat on the wrong side, over it and mid-slide beats, at steady intervals

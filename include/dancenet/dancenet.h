@@ -120,8 +120,9 @@ typedef struct dancenet_dance_info {
 DANCENET_API dancenet_status dancenet_dance_get_info(const dancenet_dance* dance, dancenet_dance_info* info);
 
 /* How sure the beat tracker was of the dance's beats, 0..1 (tempo clarity times steadiness
- * times its certainty of the phase; docs/audio.md, "Confidence"). Below DANCENET_LOW_BEAT_CONFIDENCE the beats may be at the
- * wrong tempo or on the off-beat, and the dance with them: the command line warns there, and
+ * times its certainty of the phase; docs/audio.md, "Confidence"). Below
+ * DANCENET_LOW_BEAT_CONFIDENCE the beats may be at the wrong tempo or on the off-beat, and
+ * the dance with them: the command line warns there, and
  * its --tempo / --beats options override the tracker. The library itself prints nothing. */
 #define DANCENET_LOW_BEAT_CONFIDENCE 0.5
 DANCENET_API dancenet_status dancenet_dance_beat_confidence(const dancenet_dance* dance, double* confidence);

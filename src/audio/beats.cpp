@@ -278,8 +278,10 @@ double typical_log_ratio(const std::vector<double>& over, const std::vector<doub
 int bass_side(const std::vector<float>& bass, double first, double period, int last, double ratio) {
   if (bass.empty() || !(ratio > 0)) return -1;
   std::vector<double> even, odd;
-  for (int q = 0; first + q * period + period / 2 <= last + 1; ++q) {
-    const long a = std::lround(first + q * period), b = std::lround(first + q * period + period / 2);
+  for (int q = 0;; ++q) {
+    const double at = first + q * period;
+    if (at + period / 2 > last + 1) break;
+    const long a = std::lround(at), b = std::lround(at + period / 2);
     if (a < 0 || b >= long(bass.size())) continue;
     even.push_back(peak_near(bass, int(a)));
     odd.push_back(peak_near(bass, int(b)));
@@ -330,8 +332,6 @@ double keep_one_phase(std::vector<int>& beats, int frames, double min_grid, int 
     side[i] = std::abs(halves - double(nearest)) <= 0.25 ? int(nearest & 1) : -1;
     if (side[i] >= 0) ++count[side[i]];
   }
-  // A side with under a quarter of the beats is the wrong one; between sides nearer even, the
-  // bass (when it marks one side) tells which is the song's.
   const int fewer = count[0] < count[1] ? 0 : 1;
   const bool split = 4 * count[fewer] >= count[0] + count[1];
   const int bass_at = split ? bass_side(bass, beats.front() + centre * period, period, beats.back(), bass_ratio) : -1;

@@ -78,10 +78,10 @@ TEST(MidiSongs, BeatsOfRenderedCompositions) {
   const Scores s = score_rendered("midi_songs.py", dir);
   ASSERT_GE(s.pieces, 30u);
   // Measured 0.889 and 0.920; before the one-phase check read 0.7 and asked the bass 0.867 and
-  // 0.909, before the one-phase check 0.854 and 0.897, before the swing
-  // check judged sections 0.837 and 0.882, before the bass phase check 0.776 and 0.882, before
-  // the beat envelope weighed loudness 0.754 and 0.857, before the tempo ceiling and the swing
-  // check 0.654 and 0.782.
+  // 0.909, before the one-phase check 0.854 and 0.897, before the swing check judged sections
+  // 0.837 and 0.882, before the bass phase check 0.776 and 0.882, before the beat envelope
+  // weighed loudness 0.754 and 0.857, before the tempo ceiling and the swing check 0.654 and
+  // 0.782.
   EXPECT_GE(s.notated, 0.87);
   EXPECT_GE(s.any, 0.91);
   // Downbeats with the shipped bar model, which was fitted on these pieces, MMA's grooves and
